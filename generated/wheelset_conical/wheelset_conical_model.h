@@ -1,0 +1,62 @@
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: dc67516d9ca0d1f2389075f4a593e8aa275921ea26abd4aa61774d37cda8882a */
+#ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
+#define RAILHUNT_WHEELSET_CONICAL_MODEL_H
+#define RAILHUNT_WHEELSET_CONICAL_NX 6
+#define RAILHUNT_WHEELSET_CONICAL_NU 2
+#define RAILHUNT_WHEELSET_CONICAL_NP 19
+/* states */
+#define RAILHUNT_WHEELSET_CONICAL_X_Y_W 0  /* wheelset lateral displacement [m] */
+#define RAILHUNT_WHEELSET_CONICAL_X_PSI_W 1  /* wheelset yaw angle [rad] */
+#define RAILHUNT_WHEELSET_CONICAL_X_YD_W 2  /* wheelset lateral velocity [m/s] */
+#define RAILHUNT_WHEELSET_CONICAL_X_PSID_W 3  /* wheelset yaw rate [rad/s] */
+#define RAILHUNT_WHEELSET_CONICAL_X_Y_RAIL_L 4  /* left rail lateral displacement [m] */
+#define RAILHUNT_WHEELSET_CONICAL_X_Y_RAIL_R 5  /* right rail lateral displacement [m] */
+/* inputs */
+#define RAILHUNT_WHEELSET_CONICAL_U_K_PX 0  /* primary longitudinal stiffness per spring [N/m] */
+#define RAILHUNT_WHEELSET_CONICAL_U_K_PY 1  /* primary lateral stiffness per spring [N/m] */
+/* parameters */
+#define RAILHUNT_WHEELSET_CONICAL_P_V 0  /* forward speed [m/s], default 20.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_G 1  /* acceleration due to gravity [m/s^2], default 9.81 */
+#define RAILHUNT_WHEELSET_CONICAL_P_F11_T 2  /* lateral creep coefficient, tread [N], default 9430000.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_F12_T 3  /* lateral/spin creep coefficient, tread [N m], default 1200.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_F22_T 4  /* spin creep coefficient, tread [N m^2], default 1000.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_F33_T 5  /* longitudinal creep coefficient, tread [N], default 10230000.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_LAMBDA_ 6  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
+#define RAILHUNT_WHEELSET_CONICAL_P_MUN 7  /* adhesion limit per contact patch used by the thesis code [N], default 12000.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_N_AXLE 8  /* vertical axle load carried by the wheelset [N], default 100000.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_R0 9  /* centred rolling radius [m], default 0.3556 */
+#define RAILHUNT_WHEELSET_CONICAL_P_A 10  /* half track gauge (contact point lateral distance) [m], default 0.716 */
+#define RAILHUNT_WHEELSET_CONICAL_P_D_P 11  /* half lateral spacing of the primary longitudinal springs [m], default 0.61 */
+#define RAILHUNT_WHEELSET_CONICAL_P_M_W 12  /* wheelset mass [kg], default 1751.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_I_WY 13  /* wheelset pitch moment of inertia [kg m^2], default 130.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_I_WZ 14  /* wheelset yaw moment of inertia [kg m^2], default 761.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_K_RAIL 15  /* effective lateral rail stiffness [N/m], default 146000000.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_C_RAIL 16  /* effective lateral rail damping [N s/m], default 146000.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_C_PX 17  /* primary longitudinal damping (per damper) [N s/m], default 83760.0 */
+#define RAILHUNT_WHEELSET_CONICAL_P_C_PY 18  /* primary lateral damping (per damper) [N s/m], default 45240.0 */
+/* outputs */
+#define RAILHUNT_WHEELSET_CONICAL_Y_REGIME 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [1] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_REGIME_L 1  /* left wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_REGIME_R 2  /* right wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_U_L 3  /* left wheel excursion towards its flange, y_w - y_rail_L [m] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_U_R 4  /* right wheel excursion towards its flange, y_rail_R - y_w [m] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_PHI_W 5  /* wheelset roll angle (eq 2.1) [rad] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FN_LT 6  /* normal force, patch LT [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FN_LF 7  /* normal force, patch LF [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FN_RT 8  /* normal force, patch RT [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FN_RF 9  /* normal force, patch RF [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FCX_LT 10  /* longitudinal creep force, patch LT [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FCY_LT 11  /* lateral creep force (track frame), patch LT [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FCX_LF 12  /* longitudinal creep force, patch LF [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FCY_LF 13  /* lateral creep force (track frame), patch LF [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FCX_RT 14  /* longitudinal creep force, patch RT [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FCY_RT 15  /* lateral creep force (track frame), patch RT [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FCX_RF 16  /* longitudinal creep force, patch RF [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_FCY_RF 17  /* lateral creep force (track frame), patch RF [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_Y_L 18  /* lateral force of wheel L on its rail, positive outwards [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_Q_L 19  /* vertical wheel load, wheel L [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_YQ_L 20  /* derailment quotient Y/Q, wheel L [1] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_Y_R 21  /* lateral force of wheel R on its rail, positive outwards [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_Q_R 22  /* vertical wheel load, wheel R [N] */
+#define RAILHUNT_WHEELSET_CONICAL_Y_YQ_R 23  /* derailment quotient Y/Q, wheel R [1] */
+#endif

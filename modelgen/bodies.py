@@ -1,0 +1,51 @@
+"""Newton-Euler balances of the bodies (thesis 2.1.3.3, 2.1.4.3; truck and carbody in later topologies)."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .frames import resal_frame, truncate, truncate_matrix
+from .options import Options
+
+
+def wheelset_gyroscopic(st, phi, phid, p, opts: Options):
+    """Gyroscopic moments of the spinning wheelset from its angular momentum in the yaw-roll (Resal) frame.
+
+    H' = diag(I_x, I_y, I_z) (Omega' + theta_dot e_y) with Omega = psi_dot e_z + phi_dot i_psi the frame's
+    rotation; dH/dt = dH'/dt + Omega' x H'.  Returns (roll, yaw): the roll balance of the contact moments
+    equals ``roll`` (= -I_wy theta_dot psi_dot, the term of eq 2.16) when the roll acceleration is neglected,
+    and I_wz psi_ddot = sum M_z - ``yaw`` (``yaw`` = I_wy theta_dot phi_dot, eq 2.19 as the code has it).
+    I_x = I_wz by the wheelset's symmetry (section 2.1).
+    """
+    psi, psid = st.psi, st.psid
+    R, yaw_x = resal_frame(psi, phi, small=opts.small_angles)
+    Omega = psid * sp.Matrix([0, 0, 1]) + phid * yaw_x
+    Om_b = R.T * Omega
+    theta_d = p["V"] / p["r0"]
+    w_b = Om_b + sp.Matrix([0, theta_d, 0])
+    H = sp.diag(p["I_wz"], p["I_wy"], p["I_wz"]) * w_b
+    gyro = truncate_matrix(Om_b.cross(H), [psi, phi, psid, phid], order=1)
+    return gyro[0], gyro[2]
+
+
+def wheelset_balances(contact: dict, st, F_susp, M_susp, p, opts: Options):
+    """(y_ddot, psi_ddot, y_rail_L_dot, y_rail_R_dot) of a wheelset from its contact forces and the
+    suspension force (N) and moment (N m) acting on it.
+
+    Lateral (2.18/2.38): m_w y_ddot = F_contact + F_susp + gravity term.
+    Yaw (2.19/2.39):     I_wz psi_ddot = M_contact + M_susp (contact moment includes the gyroscopic term).
+    Massless rails (2.20, 2.21, 2.40, 2.41): C_rail y_rail_dot + K_rail y_rail = force on the rail.
+    """
+    if opts.gravity_term == "conicity":
+        grav = -p["m_w"] * p["g"] * p["lambda_"] * st.y / p["a"]
+    elif opts.gravity_term == "roll":
+        grav = -p["m_w"] * p["g"] * contact["phi"]
+    elif opts.gravity_term == "none":
+        grav = 0
+    else:
+        raise ValueError(f"unknown gravity_term {opts.gravity_term!r}")
+    ydd = (contact["Fy"] + F_susp + grav) / p["m_w"]
+    psidd = (contact["Mz"] + M_susp) / p["I_wz"]
+    yrl_d = (contact["F_rail_L"] - p["k_rail"] * st.yr_l) / p["c_rail"]
+    yrr_d = (contact["F_rail_R"] - p["k_rail"] * st.yr_r) / p["c_rail"]
+    return ydd, psidd, yrl_d, yrr_d

@@ -1,0 +1,332 @@
+"""Wheel/rail contact of one wheelset: regimes, roll, creepages, creep and normal forces, mirror map.
+
+Derivation (thesis 2.1.3-2.1.4, MODEL_NOTES.md):
+
+* Every patch sits on a side s = +1 (left) or -1 (right) with rolling radius R and profile angle delta; the
+  wheelset roll phi tilts its contact plane to the effective angle delta_e = delta + s*phi (eqs 2.12, 2.13).
+  Patch normal n = (0, -s sin delta_e, cos delta_e), lateral tangent t = (0, cos delta_e, s sin delta_e).
+* The contact point on a yawed coned wheel is found from tangency of the wheel surface to the contact plane:
+  at angular position alpha = s psi tan(delta_e) ahead of the bottom, so that it lies at
+  x = -s psi (a - R tan delta_e) -- the moment arm of eqs 2.19/2.39.
+* Creepages are the velocity of the wheel's material point at the contact relative to the rail, divided by V,
+  resolved in the patch (eqs 2.6, 2.7 as the code computes them): omega = psi_dot e_z + phi_dot i_psi +
+  theta_dot j' with theta_dot = V/r0, material point r = s a j' - R k' + R alpha i'.
+* Normal forces come from the quasi-static vertical and roll balances (eqs 2.14-2.17), plus, in two-point
+  contact, the lateral balance of the flanging rail which then moves with the wheel (eqs 2.34-2.37).
+* The right-wheel regimes are the mirror images of the left ones (eqs 2.42, 2.43): the left-regime equations
+  evaluated on the mirrored state S x, with lateral forces and yaw moments mirrored back.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from . import creep
+from .bodies import wheelset_gyroscopic
+from .frames import cross, resal_frame, small_angle_trig, truncate, truncate_matrix
+from .options import Options
+
+#: Order of the five contact regimes (eq 2.44, checked in this order as in `wheelset.m`).
+REGIMES = ("tread", "left_two_point", "left_flange", "right_two_point", "right_flange")
+#: Patch slots reported in the outputs.
+SLOTS = ("LT", "LF", "RT", "RF")
+
+
+@dataclass
+class WheelsetState:
+    """sympy symbols of one wheelset's contact-relevant state."""
+
+    y: sp.Symbol
+    psi: sp.Symbol
+    yd: sp.Symbol
+    psid: sp.Symbol
+    yr_l: sp.Symbol
+    yr_r: sp.Symbol
+
+    def mirror_map(self) -> dict:
+        """S: lateral motion and yaw negated, rails exchanged (y_rail,L <-> -y_rail,R)."""
+        return {self.y: -self.y, self.psi: -self.psi, self.yd: -self.yd, self.psid: -self.psid,
+                self.yr_l: -self.yr_r, self.yr_r: -self.yr_l}
+
+
+def _patch_kinematics(side: int, R, de, st: WheelsetState, phi, phid, p, opts: Options):
+    """Creepages (xi_x, xi_y, xi_sp) and geometry (normal, tangent, moment arm) of one patch.
+
+    R and de (effective angle) are plain symbols here; the profile is substituted by the caller.
+    """
+    psi, psid, yd, V = st.psi, st.psid, st.yd, p["V"]
+    alpha = sp.Symbol("alpha")
+    small = [psi, phi, psid, phid, yd, alpha]
+    Rres, yaw_x = resal_frame(psi, phi, small=opts.small_angles)
+    i1, j1, k1 = Rres[:, 0], Rres[:, 1], Rres[:, 2]
+    ez = sp.Matrix([0, 0, 1])
+    ex = sp.Matrix([1, 0, 0])
+    # Contact point from tangency: the wheel surface normal has no longitudinal component there.
+    Ryaw, _ = resal_frame(psi, 0, small=opts.small_angles)
+    iy, jy = Ryaw[:, 0], Ryaw[:, 1]
+    e_r = sp.sin(alpha) * iy - sp.cos(alpha) * ez
+    n_wheel = sp.cos(de) * e_r + side * sp.sin(de) * jy
+    tangency = truncate(small_angle_trig(n_wheel[0], (alpha,)), [psi, alpha])
+    alpha_c = sp.solve(tangency, alpha)[0]
+
+    theta_d = V / p["r0"] if opts.pitch_rate == "nominal" else sp.Symbol("theta_dot")
+    omega = psid * ez + phid * yaw_x + theta_d * j1
+    r_mat = side * p["a"] * j1 - R * k1 + R * alpha * i1
+    v_rel = sp.Matrix([V, yd, 0]) + cross(omega, r_mat)
+    v_rel = truncate_matrix(v_rel, small).subs(alpha, alpha_c)
+    v_rel = truncate_matrix(v_rel, small)
+    omega_t = truncate_matrix(omega, small)
+    n = sp.Matrix([0, -side * sp.sin(de), sp.cos(de)])
+    t = sp.Matrix([0, sp.cos(de), side * sp.sin(de)])
+    xi_x = v_rel[0] / V
+    if opts.lateral_creepage == "tangent":
+        xi_y = v_rel[1] / (V * sp.cos(de))
+    elif opts.lateral_creepage == "projection":
+        xi_y = (v_rel.T * t)[0] / V
+    else:
+        raise ValueError(f"unknown lateral_creepage option {opts.lateral_creepage!r}")
+    xi_sp = (omega_t.T * n)[0] / V
+
+    if opts.roll_in_moment_arms:
+        arm = r_mat
+    else:
+        arm = side * p["a"] * jy + R * (sp.sin(alpha) * iy - sp.cos(alpha) * ez)
+        arm = small_angle_trig(arm, (alpha,))
+    arm = truncate_matrix(arm.subs(alpha, alpha_c), [psi, phi, alpha])
+    return (xi_x, xi_y, xi_sp), n, t, arm
+
+
+def _solve_linear(eqs, unknowns) -> dict:
+    """Solve a small linear system by Cramer's rule on placeholder coefficients, then substitute them back.
+
+    Keeps the closed form compact (eqs 2.15, 2.35 are exactly this) instead of letting sympy expand and cancel
+    the full trigonometric coefficients.
+    """
+    A, b = sp.linear_eq_to_matrix([e.lhs - e.rhs for e in eqs], list(unknowns))
+    n = len(unknowns)
+    a_sym = sp.Matrix(n, n, lambda i, j: sp.Symbol(f"A_{i}{j}"))
+    b_sym = sp.Matrix(n, 1, lambda i, j: sp.Symbol(f"b_{i}"))
+    det = a_sym.det(method="berkowitz")
+    back = {a_sym[i, j]: A[i, j] for i in range(n) for j in range(n)}
+    back.update({b_sym[i]: b[i] for i in range(n)})
+    sol = {}
+    for k, x in enumerate(unknowns):
+        ak = a_sym.copy()
+        ak[:, k] = b_sym
+        sol[x] = (ak.det(method="berkowitz") / det).xreplace(back)
+    return sol
+
+
+def _coefficients(kind: str, p):
+    sfx = "t" if kind == "tread" else "f"
+    return tuple(p[f"{c}_{sfx}"] for c in ("f11", "f12", "f22", "f33"))
+
+
+def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options, yfc_sign: int = 1) -> dict:
+    """Contact forces of one wheelset with the left wheel in ``wheel_regime`` and the right wheel on its tread.
+
+    Returns sympy expressions: ``Fy`` (lateral contact force on the wheelset, N), ``Mz`` (yaw moment of the
+    contact forces about the wheelset centre, N m), ``F_rail_L``/``F_rail_R`` (lateral force on each rail, N),
+    ``phi``/``phid`` (roll angle rad, roll rate rad/s), gyroscopic terms and per-slot patch forces.
+    """
+    y, yd = st.y, st.yd
+    a = p["a"]
+    u_l = y - st.yr_l
+    u_r = st.yr_r - y
+    left = profile.patches(wheel_regime, u_l, p)
+    right = profile.patches("tread", u_r, p)
+    patches = [(+1, pt, u_l) for pt in left] + [(-1, pt, u_r) for pt in right]
+
+    # Roll angle and rate (eqs 2.1, 2.2): the first patch of a wheel carries its radius (the tread in two-point
+    # contact), the last its slope (the flange in two-point contact), as the code does.
+    def slope(pt, u):
+        if opts.roll_rate_slope == "contact_angle":
+            return sp.tan(pt.angle)
+        if opts.roll_rate_slope == "radius_derivative":
+            return sp.diff(pt.radius, u)
+        raise ValueError(f"unknown roll_rate_slope {opts.roll_rate_slope!r}")
+
+    phi_expr = (left[0].radius - right[0].radius) / (2 * a)
+    phid_expr = (slope(left[-1], u_l) + slope(right[-1], u_r)) * yd / (2 * a)
+    phi, phid = sp.Symbol("phi_w"), sp.Symbol("phid_w")
+
+    n_p = len(patches)
+    Rs = sp.symbols(f"R_0:{n_p}")
+    Ds = sp.symbols(f"de_0:{n_p}")
+    FN = sp.symbols(f"FN_0:{n_p}")
+    # creep force components (track frame) and spin moment components of each patch, as symbols
+    Cx = sp.symbols(f"Cx_0:{n_p}")
+    Cy = sp.symbols(f"Cy_0:{n_p}")
+    Cz = sp.symbols(f"Cz_0:{n_p}")
+    My = sp.symbols(f"My_0:{n_p}")
+    Mz = sp.symbols(f"Mz_0:{n_p}")
+
+    gyro_roll, gyro_yaw = wheelset_gyroscopic(st, phi, phid, p, opts)
+    Rres, _ = resal_frame(st.psi, phi, small=opts.small_angles)
+    i1, k1 = Rres[:, 0], Rres[:, 2]
+    ez = sp.Matrix([0, 0, 1])
+
+    kin = []
+    roll_sum = 0
+    yaw_sum = 0
+    vert_sum = 0
+    lat = []
+    for k, (side, pt, _u) in enumerate(patches):
+        xis, n, t, arm = _patch_kinematics(side, Rs[k], Ds[k], st, phi, phid, p, opts)
+        kin.append((xis, n, t))
+        F = FN[k] * n + sp.Matrix([Cx[k], Cy[k], Cz[k]])
+        Mspin = sp.Matrix([0, My[k], Mz[k]])
+        m = cross(arm, F)
+        roll_sum += truncate((i1.T * (m + Mspin))[0], [st.psi, phi])
+        spin_axis = k1 if opts.spin_moment_on_wheelset_axis else ez
+        yaw_sum += truncate(m[2] + (spin_axis.T * Mspin)[0], [st.psi, phi])
+        vert_sum += F[2]
+        lat.append(F[1])
+
+    # Unknown normal forces: vertical and roll balances (+ the flanging rail in two-point contact).
+    eqs = [sp.Eq(vert_sum, p["N_axle"] + p["m_w"] * p["g"]), sp.Eq(roll_sum, gyro_roll)]
+    if wheel_regime == "two_point":
+        left_lat = sum(lat[k] for k, (side, _, _) in enumerate(patches) if side > 0)
+        eqs.append(sp.Eq(-left_lat, p["c_rail"] * yd + p["k_rail"] * (y - yfc_sign * p["y_fc"])))
+    sol = _solve_linear(eqs, FN)
+
+    geo = {}
+    for k, (_side, pt, _u) in enumerate(patches):
+        geo[Rs[k]] = pt.radius
+        geo[Ds[k]] = pt.angle + _side * phi
+
+    def creep_components(k, scale):
+        (xi_x, xi_y, xi_sp), n, t = kin[k]
+        f11, f12, f22, f33 = _coefficients(patches[k][1].kind, p)
+        if opts.creep_load_scaling:
+            f11, f12, f22, f33 = creep.load_scaled_coefficients(f11, f12, f22, f33, fn0[k], p["F_N_star"])
+        fx, fy, mz = creep.kalker_linear(xi_x, xi_y, xi_sp, f11, f12, f22, f33)
+        if scale is not None:
+            eps = creep.vermeulen_johnson_factor(fx, fy, scale[k])
+            fx, fy, mz = eps * fx, eps * fy, eps * mz
+        vec = fx * sp.Matrix([1, 0, 0]) + fy * t
+        mvec = mz * n
+        return {Cx[k]: vec[0], Cy[k]: vec[1], Cz[k]: vec[2], My[k]: mvec[1], Mz[k]: mvec[2]}, (fx, fy, mz)
+
+    fn0 = None
+    if opts.adhesion_limit == "constant":
+        limits = [p["muN"]] * n_p
+    elif opts.adhesion_limit == "normal_force":
+        raw = {}
+        for k in range(n_p):
+            raw.update(creep_components(k, None)[0])
+        fn0 = [sol[FN[k]].xreplace(raw) for k in range(n_p)]
+        limits = [p["mu"] * f for f in fn0]
+    else:
+        raise ValueError(f"unknown adhesion_limit {opts.adhesion_limit!r}")
+    if opts.creep_load_scaling and fn0 is None:
+        raw = {}
+        for k in range(n_p):
+            raw.update(creep_components(k, None)[0])
+        fn0 = [sol[FN[k]].xreplace(raw) for k in range(n_p)]
+
+    comp = {}
+    patch_forces = []
+    for k in range(n_p):
+        c, cp = creep_components(k, limits)
+        comp.update(c)
+        patch_forces.append(cp)
+
+    def finish(e):
+        return sp.sympify(e).xreplace(sol).xreplace(comp).xreplace(geo).xreplace({phi: phi_expr, phid: phid_expr})
+
+    # Yaw: the code drops the non-flanging wheel's spin moment in two-point contact.
+    yaw_total = yaw_sum
+    if wheel_regime == "two_point" and not opts.two_point_all_spin_moments:
+        for k, (side, _, _) in enumerate(patches):
+            if side < 0:
+                yaw_total = yaw_total.subs(Mz[k], 0)
+
+    fy_total = sum(lat)
+    out = {
+        "Fy": finish(fy_total),
+        "Mz": finish(yaw_total - gyro_yaw),
+        "F_rail_L": finish(-sum(lat[k] for k, (s, _, _) in enumerate(patches) if s > 0)),
+        "F_rail_R": finish(-sum(lat[k] for k, (s, _, _) in enumerate(patches) if s < 0)),
+        "phi": phi_expr,
+        "phid": phid_expr,
+    }
+    # per-slot patch outputs
+    for slot in SLOTS:
+        out[f"FN_{slot}"] = sp.Integer(0)
+        out[f"FCX_{slot}"] = sp.Integer(0)
+        out[f"FCY_{slot}"] = sp.Integer(0)
+    q_l = q_r = y_l = y_r = sp.Integer(0)
+    for k, (side, pt, _u) in enumerate(patches):
+        slot = ("L" if side > 0 else "R") + ("T" if pt.kind == "tread" else "F")
+        n, t = kin[k][1], kin[k][2]
+        out[f"FN_{slot}"] = finish(FN[k])
+        out[f"FCX_{slot}"] = finish(Cx[k])
+        out[f"FCY_{slot}"] = finish(Cy[k])
+        fz = finish(FN[k] * n[2] + Cz[k])
+        fyk = finish(lat[k])
+        if side > 0:
+            q_l, y_l = q_l + fz, y_l - fyk
+        else:
+            q_r, y_r = q_r + fz, y_r + fyk
+    out["Y_L"], out["Q_L"], out["Y_R"], out["Q_R"] = y_l, q_l, y_r, q_r
+    return out
+
+
+#: How each output transforms under the mirror map: (name it comes from, sign).
+def _mirror_rule(name: str):
+    if name in ("Fy", "Mz", "phi", "phid"):
+        return name, -1
+    if name == "F_rail_L":
+        return "F_rail_R", -1
+    if name == "F_rail_R":
+        return "F_rail_L", -1
+    for a, b in (("_L", "_R"), ("_R", "_L")):
+        if name.endswith(a) and name[:2] in ("Y_", "Q_"):
+            return name[: -2] + b, 1
+    if name[-2:] in SLOTS:
+        other = {"L": "R", "R": "L"}[name[-2]] + name[-1]
+        return name[:-2] + other, (-1 if name.startswith("FCY") else 1)
+    raise KeyError(name)
+
+
+def mirror(result: dict, st: WheelsetState) -> dict:
+    """The right-wheel regime derived from a left-wheel one: evaluate on S x and map the outputs back."""
+    smap = st.mirror_map()
+    mirrored = {k: sp.sympify(v).xreplace(smap) for k, v in result.items()}
+    out = {}
+    for name in result:
+        src, sign = _mirror_rule(name)
+        out[name] = sign * mirrored[src]
+    return out
+
+
+def regime_expressions(st: WheelsetState, p, profile, opts: Options) -> dict[str, dict]:
+    """Contact expressions for every regime the profile allows, keyed by the names in ``REGIMES``."""
+    res = {"tread": left_regime("tread", st, p, profile, opts)}
+    if "two_point" in profile.regimes:
+        res["left_two_point"] = left_regime("two_point", st, p, profile, opts)
+        res["left_flange"] = left_regime("flange", st, p, profile, opts)
+        sign = -1 if opts.right_two_point == "thesis_bug" else 1
+        base = res["left_two_point"] if sign == 1 else left_regime("two_point", st, p, profile, opts, yfc_sign=-1)
+        res["right_two_point"] = mirror(base, st)
+        res["right_flange"] = mirror(res["left_flange"], st)
+    return res
+
+
+def regime_conditions(st: WheelsetState, p, profile):
+    """Conditions of eq 2.44 in the order of `wheelset.m`: [(regime, condition)], the last is 'otherwise'."""
+    if "two_point" not in profile.regimes:
+        return [("tread", sp.true)]
+    u_l = st.y - st.yr_l
+    u_r = st.yr_r - st.y
+    yfc, tol = p["y_fc"], p["y_fctol"]
+    return [
+        ("right_flange", u_r > yfc + tol),
+        ("right_two_point", u_r > yfc),
+        ("left_flange", u_l > yfc + tol),
+        ("left_two_point", u_l > yfc),
+        ("tread", sp.true),
+    ]

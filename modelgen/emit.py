@@ -1,0 +1,288 @@
+"""Emission: sympy -> CasADi SX (custom printer) -> CasADi Functions, C code, header and manifest.
+
+Generation is deterministic (sympy's canonical ordering, a fixed cse symbol stream, no timestamps; the
+command line pins PYTHONHASHSEED) and atomic (everything is written to a temporary folder that replaces
+``generated/<model>`` only when complete).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import platform
+import shutil
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import casadi as ca
+import jinja2
+import sympy as sp
+from sympy.printing.pycode import PythonCodePrinter
+
+from . import registry
+from .options import Options
+from .topology import MODELS, ModelSpec
+
+GENERATOR_VERSION = "0.1.0"
+ROOT = Path(__file__).resolve().parent.parent
+TEMPLATES = ROOT / "templates"
+GENERATED = ROOT / "generated"
+#: The files of a generated model folder (``{m}`` = model name).
+ARTIFACTS = ("manifest.json", "{m}.c", "{m}.h", "{m}_model.h", "rhs.casadi", "jac_x.casadi", "jac_u.casadi",
+             "jac_p.casadi", "outputs.casadi")
+FUNCTIONS = ("rhs", "jac_x", "jac_u", "jac_p", "outputs")
+
+
+class CasadiPrinter(PythonCodePrinter):
+    """Prints sympy expressions as Python source building CasADi SX expressions.
+
+    Functions map to ``ca.<name>`` (no ``math.`` prefix), Piecewise to nested ``ca.if_else``, boolean
+    connectives to ``ca.logic_*`` and rationals to float literals.
+    """
+
+    _ca_funcs = {"sin", "cos", "tan", "atan", "asin", "acos", "exp", "log", "sqrt", "tanh", "atan2", "fabs"}
+
+    def _print_Function(self, expr):
+        name = expr.func.__name__
+        if name == "Abs":
+            name = "fabs"
+        if name not in self._ca_funcs:
+            raise NotImplementedError(f"no CasADi translation for {name}")
+        return f"ca.{name}({', '.join(self._print(a) for a in expr.args)})"
+
+    _print_sin = _print_cos = _print_tan = _print_atan = _print_exp = _print_log = _print_Function
+    _print_asin = _print_acos = _print_tanh = _print_atan2 = _print_Abs = _print_Function
+
+    def _print_Pow(self, expr, rational=False):
+        b, e = expr.args
+        if e == sp.S.Half:
+            return f"ca.sqrt({self._print(b)})"
+        if e == -sp.S.Half:
+            return f"(1/ca.sqrt({self._print(b)}))"
+        if e.is_Integer and e == -1:
+            return f"(1/({self._print(b)}))"
+        return f"(({self._print(b)})**({self._print(e)}))"
+
+    def _print_Rational(self, expr):
+        return repr(float(expr))
+
+    _print_Half = _print_Rational
+
+    def _print_Integer(self, expr):
+        return repr(float(expr))
+
+    _print_Zero = _print_One = _print_NegativeOne = _print_Integer
+
+    def _print_Float(self, expr):
+        return repr(float(expr))
+
+    def _print_Piecewise(self, expr):
+        out = None
+        for e, c in reversed(expr.args):
+            if c == sp.true:
+                out = self._print(e)
+            else:
+                if out is None:
+                    raise ValueError("Piecewise without a default branch")
+                out = f"ca.if_else({self._print(c)}, {self._print(e)}, {out})"
+        return out
+
+    def _print_Relational(self, expr):
+        op = {"<": "<", "<=": "<=", ">": ">", ">=": ">=", "==": "==", "!=": "!="}[expr.rel_op]
+        return f"(({self._print(expr.lhs)}) {op} ({self._print(expr.rhs)}))"
+
+    def _print_And(self, expr):
+        out = self._print(expr.args[0])
+        for a in expr.args[1:]:
+            out = f"ca.logic_and({out}, {self._print(a)})"
+        return out
+
+    def _print_Or(self, expr):
+        out = self._print(expr.args[0])
+        for a in expr.args[1:]:
+            out = f"ca.logic_or({out}, {self._print(a)})"
+        return out
+
+    def _print_Not(self, expr):
+        return f"ca.logic_not({self._print(expr.args[0])})"
+
+    def _print_BooleanTrue(self, expr):
+        return "1.0"
+
+    def _print_BooleanFalse(self, expr):
+        return "0.0"
+
+    def _print_Symbol(self, expr):
+        return expr.name
+
+
+def casadi_source(exprs: list, inputs: dict[str, list[sp.Symbol]], func_name: str = "build") -> str:
+    """Python source of ``build(ca, <inputs>) -> list of SX`` for ``exprs``, after common-subexpression
+    elimination (deterministic: canonical ordering and a fixed symbol stream)."""
+    names = [s.name for group in inputs.values() for s in group]
+    if len(set(names)) != len(names):
+        raise ValueError("input symbol names collide")
+    repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_c"), order="canonical")
+    pr = CasadiPrinter({"fully_qualified_modules": False, "strict": False})
+    lines = [f"def {func_name}(ca, {', '.join(inputs)}):"]
+    for vec, syms in inputs.items():
+        for i, s in enumerate(syms):
+            lines.append(f"    {s.name} = {vec}[{i}]")
+    for s, e in repl:
+        lines.append(f"    {s.name} = {pr.doprint(e)}")
+    lines.append("    return [" + ", ".join(pr.doprint(e) for e in reduced) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def build_sx(spec: ModelSpec):
+    """SX symbols and expressions (x, u, p, xdot, outputs) of a model spec."""
+    pnames = spec.used_parameters()
+    psyms = [spec.param_symbols[n] for n in pnames]
+    inputs = {"x": spec.state_symbols, "u": spec.input_symbols, "p": psyms}
+    out_exprs = [e for _, e in spec.outputs]
+    src = casadi_source(list(spec.rhs) + out_exprs, inputs)
+    ns: dict = {}
+    exec(compile(src, f"<{spec.name}-casadi>", "exec"), ns)  # noqa: S102 - our own generated source
+    x = ca.SX.sym("x", len(spec.state_symbols))
+    u = ca.SX.sym("u", len(spec.input_symbols))
+    p = ca.SX.sym("p", len(psyms))
+    vals = ns["build"](ca, x, u, p)
+    n = len(spec.rhs)
+    xdot = ca.vertcat(*vals[:n])
+    outs = ca.vertcat(*vals[n:])
+    return x, u, p, xdot, outs, pnames, src
+
+
+def make_functions(x, u, p, xdot, outs) -> dict[str, ca.Function]:
+    io = ["x", "u", "p"]
+    return {
+        "rhs": ca.Function("rhs", [x, u, p], [xdot], io, ["xdot"]),
+        "jac_x": ca.Function("jac_x", [x, u, p], [ca.densify(ca.jacobian(xdot, x))], io, ["J"]),
+        "jac_u": ca.Function("jac_u", [x, u, p], [ca.densify(ca.jacobian(xdot, u))], io, ["J"]),
+        "jac_p": ca.Function("jac_p", [x, u, p], [ca.densify(ca.jacobian(xdot, p))], io, ["J"]),
+        "outputs": ca.Function("outputs", [x, u, p], [outs], io, ["y"]),
+    }
+
+
+def source_hash(model: str, opts: Options) -> str:
+    """sha256 of the model's symbolic source: every modelgen module and template, the model name, options."""
+    h = hashlib.sha256()
+    for path in sorted(Path(__file__).parent.glob("*.py")) + sorted(TEMPLATES.glob("*.j2")):
+        h.update(path.name.encode())
+        h.update(path.read_bytes())
+    h.update(model.encode())
+    h.update(json.dumps(opts.to_dict(), sort_keys=True).encode())
+    return h.hexdigest()
+
+
+def _env() -> jinja2.Environment:
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), keep_trailing_newline=True,
+                             undefined=jinja2.StrictUndefined)
+    env.filters["tojson"] = lambda v: json.dumps(v, sort_keys=True)
+    env.filters["cident"] = lambda s: "".join(ch if ch.isalnum() else "_" for ch in s).upper()
+    return env
+
+
+def generate_into(model: str, opts: Options, outdir: Path, log: Callable[[str], None] = lambda s: None) -> dict:
+    """Generate every artifact of ``model`` into ``outdir`` (which must exist).  Returns timing info (s)."""
+    timing = {}
+    t0 = time.perf_counter()
+    spec = MODELS[model](opts)
+    timing["derive_s"] = time.perf_counter() - t0
+    log(f"  derived {model} equations in {timing['derive_s']:.2f} s")
+    t0 = time.perf_counter()
+    x, u, p, xdot, outs, pnames, _src = build_sx(spec)
+    funcs = make_functions(x, u, p, xdot, outs)
+    timing["casadi_s"] = time.perf_counter() - t0
+    log(f"  built CasADi functions in {timing['casadi_s']:.2f} s")
+
+    t0 = time.perf_counter()
+    shash = source_hash(model, opts)
+    with tempfile.TemporaryDirectory() as td:
+        cg = ca.CodeGenerator(f"{model}_casadi.c", {"with_header": False, "prefix": f"{model}_"})
+        for name in FUNCTIONS:
+            cg.add(funcs[name])
+        cg.generate(td + os.sep)
+        c_body = Path(td, f"{model}_casadi.c").read_text()
+    env = _env()
+    ctx = {
+        "model": model,
+        "ident": model.upper(),
+        "source_hash": shash,
+        "generator_version": GENERATOR_VERSION,
+        "casadi_version": ca.__version__,
+        "sympy_version": sp.__version__,
+        "functions": FUNCTIONS,
+        "states": [s.__dict__ for s in spec.states],
+        "inputs": [s.__dict__ for s in spec.inputs],
+        "outputs": [s.__dict__ for s, _ in spec.outputs],
+        "parameters": [dict(registry.get(n).as_dict(), default=registry.default(n, model)) for n in pnames],
+        "input_defaults": [registry.default(s.name, model) for s in spec.inputs],
+        "n_x": len(spec.states),
+        "n_u": len(spec.inputs),
+        "n_p": len(pnames),
+    }
+    c_text = env.get_template("model.c.j2").render(body=c_body, **ctx)
+    (outdir / f"{model}.c").write_text(c_text)
+    (outdir / f"{model}.h").write_text(env.get_template("model.h.j2").render(**ctx))
+    (outdir / f"{model}_model.h").write_text(env.get_template("model_indices.h.j2").render(**ctx))
+    for name in FUNCTIONS:
+        funcs[name].save(str(outdir / f"{name}.casadi"))
+    timing["emit_s"] = time.perf_counter() - t0
+    ops = {name: int(funcs[name].n_instructions()) for name in FUNCTIONS}
+    manifest = env.get_template("manifest.json.j2").render(
+        description=spec.description,
+        options=opts.to_dict(),
+        profile=spec.profile,
+        initial_states=spec.initial_states,
+        mirror=spec.mirror,
+        c_sha256=hashlib.sha256(c_text.encode()).hexdigest(),
+        c_bytes=len(c_text.encode()),
+        instructions=ops,
+        **ctx,
+    )
+    json.loads(manifest)  # a broken template must not write a broken manifest
+    (outdir / "manifest.json").write_text(manifest)
+    log(f"  wrote C ({len(c_text.encode()) / 1024:.0f} KiB), serialized functions and manifest in "
+        f"{timing['emit_s']:.2f} s")
+    return timing
+
+
+def regenerate(model: str, opts: Options, target_root: Path = GENERATED, log: Callable[[str], None] = print) -> dict:
+    """Regenerate ``generated/<model>`` atomically: build in a temporary sibling folder, then swap."""
+    target_root.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{model}-", dir=target_root))
+    try:
+        timing = generate_into(model, opts, tmp, log)
+        final = target_root / model
+        old = target_root / f".{model}-old-{os.getpid()}"
+        if final.exists():
+            final.rename(old)
+        tmp.rename(final)
+        if old.exists():
+            shutil.rmtree(old)
+        return timing
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def check(model: str, opts: Options, target_root: Path = GENERATED, log: Callable[[str], None] = print) -> list[str]:
+    """Names of the files of ``generated/<model>`` that differ from what the source produces now."""
+    with tempfile.TemporaryDirectory() as td:
+        generate_into(model, opts, Path(td), log)
+        stale = []
+        for pattern in ARTIFACTS:
+            name = pattern.format(m=model)
+            fresh = Path(td, name).read_bytes()
+            cur = target_root / model / name
+            if not cur.exists() or cur.read_bytes() != fresh:
+                stale.append(name)
+        return stale
+
+
+def machine() -> str:
+    return f"{platform.machine()} {platform.system()} python {platform.python_version()}"

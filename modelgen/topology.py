@@ -1,0 +1,149 @@
+"""Models as assemblies of components.  This issue's topology: one wheelset on a fixed frame.
+
+A ``ModelSpec`` is everything the emitter needs: named states (thesis order), inputs, the symbolic right-hand
+side and outputs, and the thesis's initial states.  The truck and vehicle topologies add bodies and
+connections around the same wheelset contact component.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from . import registry
+from .bodies import wheelset_balances
+from .contact import REGIMES, SLOTS, WheelsetState, regime_conditions, regime_expressions
+from .options import Options
+from .profiles import PROFILES
+from .suspension import GROUND, PlanarBody, primary_suspension
+
+
+@dataclass
+class Signal:
+    name: str
+    unit: str
+    description: str
+
+
+@dataclass
+class ModelSpec:
+    name: str
+    description: str
+    options: Options
+    profile: str
+    states: list[Signal]
+    inputs: list[Signal]
+    rhs: list[sp.Expr]
+    outputs: list[tuple[Signal, sp.Expr]]
+    state_symbols: list[sp.Symbol]
+    input_symbols: list[sp.Symbol]
+    param_symbols: dict[str, sp.Symbol]
+    initial_states: dict[str, list[float]] = field(default_factory=dict)
+    mirror: dict = field(default_factory=dict)
+
+    def used_parameters(self) -> list[str]:
+        """Registry parameters the model depends on, in registry order (V always included)."""
+        free = set()
+        for e in list(self.rhs) + [e for _, e in self.outputs]:
+            free |= sp.sympify(e).free_symbols
+        inputs = {s.name for s in self.input_symbols}
+        names = {n for n, s in self.param_symbols.items() if s in free and n not in inputs} | {"V"}
+        return [n for n in registry.PARAMETERS if n in names]
+
+
+def parameter_symbols() -> dict[str, sp.Symbol]:
+    return {n: sp.Symbol(n, real=True) for n in registry.PARAMETERS}
+
+
+def _select(conds, per_regime: dict, key: str):
+    pieces = [(per_regime[r][key], c) for r, c in conds]
+    if len(pieces) == 1:
+        return pieces[0][0]
+    return sp.Piecewise(*pieces)
+
+
+def wheelset_model(name: str, opts: Options, profile_name: str) -> ModelSpec:
+    """Single wheelset on a fixed truck frame (thesis chapter 2), states of eq 2.45."""
+    p = parameter_symbols()
+    y, psi, yd, psid, yrl, yrr = sp.symbols("y_w psi_w yd_w psid_w y_rail_L y_rail_R", real=True)
+    k_px, k_py = sp.symbols("k_px k_py", real=True)
+    st = WheelsetState(y, psi, yd, psid, yrl, yrr)
+    profile = PROFILES[profile_name]
+    per_regime = regime_expressions(st, p, profile, opts)
+    conds = regime_conditions(st, p, profile)
+
+    ws = PlanarBody(y, psi, yd, psid)
+    F_susp, M_susp, _, _ = primary_suspension(ws, GROUND, k_px, p["c_px"], k_py, p["c_py"], p["d_p"], 0)
+    for r in per_regime.values():
+        r["_bal"] = wheelset_balances(r, st, F_susp, M_susp, p, opts)
+        for i, key in enumerate(("ydd", "psidd", "yrl_d", "yrr_d")):
+            r[key] = r["_bal"][i]
+    rhs = [yd, psid] + [_select(conds, per_regime, k) for k in ("ydd", "psidd", "yrl_d", "yrr_d")]
+
+    wheel_code = {"tread": (0, 0), "left_two_point": (1, 0), "left_flange": (2, 0),
+                  "right_two_point": (0, 1), "right_flange": (0, 2)}
+    for r, rr in per_regime.items():
+        rr["regime"] = sp.Integer(REGIMES.index(r))
+        rr["regime_L"] = sp.Integer(wheel_code[r][0])
+        rr["regime_R"] = sp.Integer(wheel_code[r][1])
+        rr["YQ_L"] = rr["Y_L"] / rr["Q_L"]
+        rr["YQ_R"] = rr["Y_R"] / rr["Q_R"]
+    outs: list[tuple[Signal, sp.Expr]] = [
+        (Signal("regime", "1", "contact regime index: 0 tread, 1 left two-point, 2 left flange, "
+                "3 right two-point, 4 right flange (eq 2.44)"), _select(conds, per_regime, "regime")),
+        (Signal("regime_L", "1", "left wheel: 0 tread, 1 two-point, 2 flange"), _select(conds, per_regime, "regime_L")),
+        (Signal("regime_R", "1", "right wheel: 0 tread, 1 two-point, 2 flange"),
+         _select(conds, per_regime, "regime_R")),
+        (Signal("u_L", "m", "left wheel excursion towards its flange, y_w - y_rail_L"), y - yrl),
+        (Signal("u_R", "m", "right wheel excursion towards its flange, y_rail_R - y_w"), yrr - y),
+        (Signal("phi_w", "rad", "wheelset roll angle (eq 2.1)"), _select(conds, per_regime, "phi")),
+    ]
+    for slot in SLOTS:
+        outs.append((Signal(f"FN_{slot}", "N", f"normal force, patch {slot}"), _select(conds, per_regime, f"FN_{slot}")))
+    for slot in SLOTS:
+        outs.append((Signal(f"FCX_{slot}", "N", f"longitudinal creep force, patch {slot}"),
+                     _select(conds, per_regime, f"FCX_{slot}")))
+        outs.append((Signal(f"FCY_{slot}", "N", f"lateral creep force (track frame), patch {slot}"),
+                     _select(conds, per_regime, f"FCY_{slot}")))
+    for w in ("L", "R"):
+        outs.append((Signal(f"Y_{w}", "N", f"lateral force of wheel {w} on its rail, positive outwards"),
+                     _select(conds, per_regime, f"Y_{w}")))
+        outs.append((Signal(f"Q_{w}", "N", f"vertical wheel load, wheel {w}"), _select(conds, per_regime, f"Q_{w}")))
+        outs.append((Signal(f"YQ_{w}", "1", f"derailment quotient Y/Q, wheel {w}"), _select(conds, per_regime, f"YQ_{w}")))
+
+    states = [
+        Signal("y_w", "m", "wheelset lateral displacement"),
+        Signal("psi_w", "rad", "wheelset yaw angle"),
+        Signal("yd_w", "m/s", "wheelset lateral velocity"),
+        Signal("psid_w", "rad/s", "wheelset yaw rate"),
+        Signal("y_rail_L", "m", "left rail lateral displacement"),
+        Signal("y_rail_R", "m", "right rail lateral displacement"),
+    ]
+    inputs = [Signal("k_px", "N/m", "primary longitudinal stiffness per spring"),
+              Signal("k_py", "N/m", "primary lateral stiffness per spring")]
+    return ModelSpec(
+        name=name,
+        description=("single wheelset on a fixed frame, thesis chapter 2 ("
+                     + ("new wheel with flange" if profile_name == "new_wheel" else "constant conicity, no flange")
+                     + ")"),
+        options=opts,
+        profile=profile_name,
+        states=states,
+        inputs=inputs,
+        rhs=rhs,
+        outputs=outs,
+        state_symbols=[y, psi, yd, psid, yrl, yrr],
+        input_symbols=[k_px, k_py],
+        param_symbols=p,
+        # sections 2.3.2.1: y = 6.35 mm, y_dot = 0.01 m/s, psi = 1 mrad (the text's values, MODEL_NOTES.md)
+        initial_states={"thesis": [0.00635, 0.001, 0.010, 0.0, 0.0, 0.0]},
+        # S: negate lateral/yaw, exchange rails (index map with signs)
+        mirror={"perm": [0, 1, 2, 3, 5, 4], "sign": [-1, -1, -1, -1, -1, -1]},
+    )
+
+
+MODELS = {
+    "wheelset": lambda opts: wheelset_model("wheelset", opts, "new_wheel"),
+    "wheelset_conical": lambda opts: wheelset_model("wheelset_conical", opts, "conical"),
+}
