@@ -156,15 +156,17 @@ def build_sx(spec: ModelSpec):
     return x, u, p, xdot, outs, pnames, src
 
 
-def make_functions(x, u, p, xdot, outs) -> dict[str, ca.Function]:
+def make_functions(model: str, x, u, p, xdot, outs) -> dict[str, ca.Function]:
+    """The model's CasADi Functions, named ``<model>_<fn>`` so several models can share a process."""
     io = ["x", "u", "p"]
-    return {
-        "rhs": ca.Function("rhs", [x, u, p], [xdot], io, ["xdot"]),
-        "jac_x": ca.Function("jac_x", [x, u, p], [ca.densify(ca.jacobian(xdot, x))], io, ["J"]),
-        "jac_u": ca.Function("jac_u", [x, u, p], [ca.densify(ca.jacobian(xdot, u))], io, ["J"]),
-        "jac_p": ca.Function("jac_p", [x, u, p], [ca.densify(ca.jacobian(xdot, p))], io, ["J"]),
-        "outputs": ca.Function("outputs", [x, u, p], [outs], io, ["y"]),
+    exprs = {
+        "rhs": (xdot, "xdot"),
+        "jac_x": (ca.densify(ca.jacobian(xdot, x)), "J"),
+        "jac_u": (ca.densify(ca.jacobian(xdot, u)), "J"),
+        "jac_p": (ca.densify(ca.jacobian(xdot, p)), "J"),
+        "outputs": (outs, "y"),
     }
+    return {k: ca.Function(f"{model}_{k}", [x, u, p], [e], io, [o]) for k, (e, o) in exprs.items()}
 
 
 def source_hash(model: str, opts: Options) -> str:
@@ -195,14 +197,14 @@ def generate_into(model: str, opts: Options, outdir: Path, log: Callable[[str], 
     log(f"  derived {model} equations in {timing['derive_s']:.2f} s")
     t0 = time.perf_counter()
     x, u, p, xdot, outs, pnames, _src = build_sx(spec)
-    funcs = make_functions(x, u, p, xdot, outs)
+    funcs = make_functions(model, x, u, p, xdot, outs)
     timing["casadi_s"] = time.perf_counter() - t0
     log(f"  built CasADi functions in {timing['casadi_s']:.2f} s")
 
     t0 = time.perf_counter()
     shash = source_hash(model, opts)
     with tempfile.TemporaryDirectory() as td:
-        cg = ca.CodeGenerator(f"{model}_casadi.c", {"with_header": False, "prefix": f"{model}_"})
+        cg = ca.CodeGenerator(f"{model}_casadi.c", {"with_header": False})
         for name in FUNCTIONS:
             cg.add(funcs[name])
         cg.generate(td + os.sep)
@@ -255,6 +257,7 @@ def regenerate(model: str, opts: Options, target_root: Path = GENERATED, log: Ca
     """Regenerate ``generated/<model>`` atomically: build in a temporary sibling folder, then swap."""
     target_root.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{model}-", dir=target_root))
+    tmp.chmod(0o755)
     try:
         timing = generate_into(model, opts, tmp, log)
         final = target_root / model

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: f569c3276dd099fbe0e44b7793c85bae07cc4b7071311cc9588b6ae47d451889
+ * source sha256: 632568bf63febab94dd0d6400c8e68675034abbd5caca973a0fd333749832758
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w, psi_w, yd_w, psid_w, y_rail_L, y_rail_R
@@ -23,7 +23,7 @@ extern "C" {
   #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
   #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
 #else
-  #define CASADI_PREFIX(ID) wheelset__ ## ID
+  #define CASADI_PREFIX(ID) wheelset_casadi_ ## ID
 #endif
 
 #include <math.h>
@@ -69,13 +69,13 @@ extern "C" {
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
 /* Configuration this file was compiled with */
-CASADI_SYMBOL_EXPORT void wheelset__casadi_version(int* major, int* minor, int* patch) {
+CASADI_SYMBOL_EXPORT void wheelset_casadi_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
   *minor = 8;
   *patch = 2;
 }
-CASADI_SYMBOL_EXPORT int wheelset__casadi_int_size(void) { return (int) sizeof(casadi_int); }
-CASADI_SYMBOL_EXPORT int wheelset__casadi_real_size(void) { return (int) sizeof(casadi_real); }
+CASADI_SYMBOL_EXPORT int wheelset_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+CASADI_SYMBOL_EXPORT int wheelset_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
 static const casadi_int casadi_s0[3] = {6, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
@@ -85,7 +85,7 @@ static const casadi_int casadi_s4[3] = {6, 2, 1};
 static const casadi_int casadi_s5[3] = {6, 25, 1};
 static const casadi_int casadi_s6[3] = {24, 1, 1};
 
-/* rhs:(x[6],u[2],p[25])->(xdot[6]) */
+/* wheelset_rhs:(x[6],u[2],p[25])->(xdot[6]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -1477,34 +1477,34 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_rhs_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_rhs_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_rhs_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_rhs_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int rhs_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_rhs_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int rhs_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_rhs_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_rhs_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_rhs_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -1513,14 +1513,14 @@ CASADI_SYMBOL_EXPORT const char* rhs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_rhs_name_out(casadi_int i) {
   switch (i) {
     case 0: return "xdot";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_rhs_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -1529,14 +1529,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* rhs_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_rhs_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1544,7 +1544,7 @@ CASADI_SYMBOL_EXPORT int rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -1552,7 +1552,7 @@ CASADI_SYMBOL_EXPORT int rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
   return 0;
 }
 
-/* jac_x:(x[6],u[2],p[25])->(J[6x6]) */
+/* wheelset_jac_x:(x[6],u[2],p[25])->(J[6x6]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -10906,34 +10906,34 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f1(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_x_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_x_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_x_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_x_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_x_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_x_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_x_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_x_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_x_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_jac_x_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_x_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_jac_x_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_x_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_jac_x_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_x_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_jac_x_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -10942,14 +10942,14 @@ CASADI_SYMBOL_EXPORT const char* jac_x_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_x_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_jac_x_name_out(casadi_int i) {
   switch (i) {
     case 0: return "J";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_x_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_jac_x_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -10958,14 +10958,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_x_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_x_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_jac_x_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s3;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -10973,7 +10973,7 @@ CASADI_SYMBOL_EXPORT int jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -10981,7 +10981,7 @@ CASADI_SYMBOL_EXPORT int jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* jac_u:(x[6],u[2],p[25])->(J[6x2]) */
+/* wheelset_jac_u:(x[6],u[2],p[25])->(J[6x2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
@@ -11074,34 +11074,34 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f2(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_u_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_u_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_u_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_u_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_u_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_u_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_u_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_u_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_u_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_jac_u_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_u_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_jac_u_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_u_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_jac_u_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_u_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_jac_u_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -11110,14 +11110,14 @@ CASADI_SYMBOL_EXPORT const char* jac_u_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_u_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_jac_u_name_out(casadi_int i) {
   switch (i) {
     case 0: return "J";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_u_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_jac_u_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -11126,14 +11126,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_u_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_u_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_jac_u_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -11141,7 +11141,7 @@ CASADI_SYMBOL_EXPORT int jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -11149,7 +11149,7 @@ CASADI_SYMBOL_EXPORT int jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* jac_p:(x[6],u[2],p[25])->(J[6x25]) */
+/* wheelset_jac_p:(x[6],u[2],p[25])->(J[6x25]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0000, a0001, a0002, a0003, a0004, a0005, a0006, a0007, a0008, a0009, a0010, a0011;
   casadi_real a0012, a0013, a0014, a0015, a0016, a0017, a0018, a0019, a0020, a0021, a0022, a0023;
@@ -23835,34 +23835,34 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f3(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_p_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_p_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_p_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_p_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_p_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_p_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_p_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_jac_p_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_p_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_jac_p_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_p_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_jac_p_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_p_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_jac_p_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_p_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_jac_p_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -23871,14 +23871,14 @@ CASADI_SYMBOL_EXPORT const char* jac_p_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_p_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_jac_p_name_out(casadi_int i) {
   switch (i) {
     case 0: return "J";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_p_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -23887,14 +23887,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_p_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_p_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -23902,7 +23902,7 @@ CASADI_SYMBOL_EXPORT int jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -23910,7 +23910,7 @@ CASADI_SYMBOL_EXPORT int jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* outputs:(x[6],u[2],p[25])->(y[24]) */
+/* wheelset_outputs:(x[6],u[2],p[25])->(y[24]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -25196,34 +25196,34 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int outputs_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_outputs_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void outputs_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_outputs_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void outputs_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_outputs_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void outputs_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_outputs_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int outputs_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_outputs_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int outputs_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_outputs_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real outputs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_outputs_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* outputs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_outputs_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -25232,14 +25232,14 @@ CASADI_SYMBOL_EXPORT const char* outputs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* outputs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_outputs_name_out(casadi_int i) {
   switch (i) {
     case 0: return "y";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* outputs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_outputs_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -25248,14 +25248,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* outputs_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* outputs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_outputs_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s6;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -25263,7 +25263,7 @@ CASADI_SYMBOL_EXPORT int outputs_work(casadi_int *sz_arg, casadi_int* sz_res, ca
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -25280,4 +25280,4 @@ CASADI_SYMBOL_EXPORT int outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "f569c3276dd099fbe0e44b7793c85bae07cc4b7071311cc9588b6ae47d451889"; }
+const char* railhunt_wheelset_source_hash(void) { return "632568bf63febab94dd0d6400c8e68675034abbd5caca973a0fd333749832758"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: f569c3276dd099fbe0e44b7793c85bae07cc4b7071311cc9588b6ae47d451889 */
+/* railhunt generated model "wheelset" -- source sha256: 632568bf63febab94dd0d6400c8e68675034abbd5caca973a0fd333749832758 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: dc67516d9ca0d1f2389075f4a593e8aa275921ea26abd4aa61774d37cda8882a
+ * source sha256: 4e93b993d68087c8c6f2ace8de0c6d7e9409289ddb541d18c6285d7696965f59
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w, psi_w, yd_w, psid_w, y_rail_L, y_rail_R
@@ -23,7 +23,7 @@ extern "C" {
   #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
   #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
 #else
-  #define CASADI_PREFIX(ID) wheelset_conical__ ## ID
+  #define CASADI_PREFIX(ID) wheelset_conical_casadi_ ## ID
 #endif
 
 #include <math.h>
@@ -69,13 +69,13 @@ extern "C" {
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
 /* Configuration this file was compiled with */
-CASADI_SYMBOL_EXPORT void wheelset_conical__casadi_version(int* major, int* minor, int* patch) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_casadi_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
   *minor = 8;
   *patch = 2;
 }
-CASADI_SYMBOL_EXPORT int wheelset_conical__casadi_int_size(void) { return (int) sizeof(casadi_int); }
-CASADI_SYMBOL_EXPORT int wheelset_conical__casadi_real_size(void) { return (int) sizeof(casadi_real); }
+CASADI_SYMBOL_EXPORT int wheelset_conical_casadi_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+CASADI_SYMBOL_EXPORT int wheelset_conical_casadi_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
 static const casadi_int casadi_s0[3] = {6, 1, 1};
 static const casadi_int casadi_s1[3] = {2, 1, 1};
@@ -85,7 +85,7 @@ static const casadi_int casadi_s4[3] = {6, 2, 1};
 static const casadi_int casadi_s5[3] = {6, 19, 1};
 static const casadi_int casadi_s6[3] = {24, 1, 1};
 
-/* rhs:(x[6],u[2],p[19])->(xdot[6]) */
+/* wheelset_conical_rhs:(x[6],u[2],p[19])->(xdot[6]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -369,34 +369,34 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_conical_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f0(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_rhs_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_rhs_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_rhs_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_rhs_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int rhs_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_rhs_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int rhs_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_rhs_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_conical_rhs_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_rhs_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -405,14 +405,14 @@ CASADI_SYMBOL_EXPORT const char* rhs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_rhs_name_out(casadi_int i) {
   switch (i) {
     case 0: return "xdot";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_rhs_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -421,14 +421,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* rhs_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_rhs_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -436,7 +436,7 @@ CASADI_SYMBOL_EXPORT int rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -444,7 +444,7 @@ CASADI_SYMBOL_EXPORT int rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
   return 0;
 }
 
-/* jac_x:(x[6],u[2],p[19])->(J[6x6]) */
+/* wheelset_conical_jac_x:(x[6],u[2],p[19])->(J[6x6]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -1996,34 +1996,34 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f1(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_x_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_x_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_x_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_x_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_x_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_x_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_x_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_x_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_x_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_jac_x_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_x_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_jac_x_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_x_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_conical_jac_x_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_x_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_jac_x_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -2032,14 +2032,14 @@ CASADI_SYMBOL_EXPORT const char* jac_x_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_x_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_jac_x_name_out(casadi_int i) {
   switch (i) {
     case 0: return "J";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_x_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_jac_x_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -2048,14 +2048,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_x_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_x_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_jac_x_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s3;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -2063,7 +2063,7 @@ CASADI_SYMBOL_EXPORT int jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -2071,7 +2071,7 @@ CASADI_SYMBOL_EXPORT int jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* jac_u:(x[6],u[2],p[19])->(J[6x2]) */
+/* wheelset_conical_jac_u:(x[6],u[2],p[19])->(J[6x2]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2;
   a0=0.;
@@ -2103,34 +2103,34 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f2(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_u_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_u_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_u_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_u_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_u_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_u_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_u_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_u_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_u_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_jac_u_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_u_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_jac_u_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_u_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_conical_jac_u_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_u_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_jac_u_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -2139,14 +2139,14 @@ CASADI_SYMBOL_EXPORT const char* jac_u_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_u_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_jac_u_name_out(casadi_int i) {
   switch (i) {
     case 0: return "J";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_u_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_jac_u_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -2155,14 +2155,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_u_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_u_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_jac_u_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s4;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -2170,7 +2170,7 @@ CASADI_SYMBOL_EXPORT int jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -2178,7 +2178,7 @@ CASADI_SYMBOL_EXPORT int jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* jac_p:(x[6],u[2],p[19])->(J[6x19]) */
+/* wheelset_conical_jac_p:(x[6],u[2],p[19])->(J[6x19]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -3902,34 +3902,34 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f3(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_p_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_p_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_p_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_p_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_p_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_p_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_p_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_jac_p_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_p_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_jac_p_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_p_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_jac_p_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_p_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_conical_jac_p_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_p_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_jac_p_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -3938,14 +3938,14 @@ CASADI_SYMBOL_EXPORT const char* jac_p_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_p_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_jac_p_name_out(casadi_int i) {
   switch (i) {
     case 0: return "J";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_p_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -3954,14 +3954,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_p_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_p_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -3969,7 +3969,7 @@ CASADI_SYMBOL_EXPORT int jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -3977,7 +3977,7 @@ CASADI_SYMBOL_EXPORT int jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* outputs:(x[6],u[2],p[19])->(y[24]) */
+/* wheelset_conical_outputs:(x[6],u[2],p[19])->(y[24]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -4202,34 +4202,34 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int wheelset_conical_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f4(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int outputs_checkout(void) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_outputs_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void outputs_release(int mem) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_outputs_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void outputs_incref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_outputs_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void outputs_decref(void) {
+CASADI_SYMBOL_EXPORT void wheelset_conical_outputs_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int outputs_n_in(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_outputs_n_in(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_int outputs_n_out(void) { return 1;}
+CASADI_SYMBOL_EXPORT casadi_int wheelset_conical_outputs_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real outputs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real wheelset_conical_outputs_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* outputs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_outputs_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -4238,14 +4238,14 @@ CASADI_SYMBOL_EXPORT const char* outputs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* outputs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* wheelset_conical_outputs_name_out(casadi_int i) {
   switch (i) {
     case 0: return "y";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* outputs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_outputs_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -4254,14 +4254,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* outputs_sparsity_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* outputs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* wheelset_conical_outputs_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s6;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -4269,7 +4269,7 @@ CASADI_SYMBOL_EXPORT int outputs_work(casadi_int *sz_arg, casadi_int* sz_res, ca
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int wheelset_conical_outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -4286,4 +4286,4 @@ CASADI_SYMBOL_EXPORT int outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "dc67516d9ca0d1f2389075f4a593e8aa275921ea26abd4aa61774d37cda8882a"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "4e93b993d68087c8c6f2ace8de0c6d7e9409289ddb541d18c6285d7696965f59"; }

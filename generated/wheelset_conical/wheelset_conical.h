@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: dc67516d9ca0d1f2389075f4a593e8aa275921ea26abd4aa61774d37cda8882a */
+/* railhunt generated model "wheelset_conical" -- source sha256: 4e93b993d68087c8c6f2ace8de0c6d7e9409289ddb541d18c6285d7696965f59 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

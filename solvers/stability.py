@@ -1,0 +1,99 @@
+"""Linear stability: centred equilibrium, eigenvalues with frequency, damping and mode shapes.
+
+The centred equilibrium is not x = 0: the lateral components of the tread normal forces push each rail
+outwards by a few tens of micrometres (MODEL_NOTES.md), so it is solved for by Newton's method with the
+exact Jacobian.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .model import Model
+
+
+class EquilibriumError(RuntimeError):
+    pass
+
+
+def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=None, tol: float = 1e-12,
+                max_iter: int = 50) -> np.ndarray:
+    """Centred equilibrium x* with rhs(x*) = 0, by Newton from x0 (default 0) with the exact Jacobian.
+
+    Raises EquilibriumError naming the residual if Newton does not converge.
+    """
+    x = np.zeros(model.nx) if x0 is None else model.check_state(x0, "initial guess").copy()
+    scale = 1.0
+    for it in range(max_iter):
+        f = model.rhs(x, u, p)
+        res = np.max(np.abs(f))
+        if res < tol * scale:
+            return x
+        J = model.jac_x(x, u, p)
+        try:
+            dx = np.linalg.solve(J, -f)
+        except np.linalg.LinAlgError:
+            raise EquilibriumError(f"singular Jacobian at Newton iteration {it}") from None
+        x = x + dx
+        scale = max(1.0, np.max(np.abs(J)) * 1e-6)
+    raise EquilibriumError(f"Newton did not converge in {max_iter} iterations (residual {res:.3e})")
+
+
+@dataclass
+class Mode:
+    eigenvalue: complex
+    frequency_hz: float
+    damping_ratio: float
+    shape: dict[str, complex]
+    dominant: str
+
+    def describe(self) -> str:
+        lam = self.eigenvalue
+        return (f"{lam.real:+11.4f} {lam.imag:+11.4f}j  f = {self.frequency_hz:7.3f} Hz  "
+                f"zeta = {self.damping_ratio:+.4f}  ({self.dominant})")
+
+
+def body_of(state_name: str) -> str:
+    """Body a state belongs to, from its name (y_w1 -> wheelset 1, psi_f -> truck frame, ...)."""
+    base = state_name.replace("d_", "_").split("_")
+    tag = base[-1] if len(base) > 1 else state_name
+    if state_name.startswith("y_rail"):
+        return "rail " + state_name[-1]
+    kinds = {"w": "wheelset", "f": "truck frame", "b": "bolster", "c": "carbody"}
+    for k, v in kinds.items():
+        if tag.startswith(k):
+            return v + (" " + tag[1:] if tag[1:] else "")
+    return state_name
+
+
+def modes(model: Model, J: np.ndarray) -> list[Mode]:
+    """Eigenvalues of J sorted by decreasing real part, with frequency (Hz), damping ratio and mode shape.
+
+    The shape is normalised on the largest displacement-type state (metres and radians are compared as they
+    are, as engineers read them: 1 mrad yaw against 1 mm lateral).
+    """
+    lam, vec = np.linalg.eig(J)
+    order = np.argsort(-lam.real)
+    out = []
+    disp_idx = [i for i, n in enumerate(model.state_names) if "d_" not in n]
+    for k in order:
+        l_k, v = lam[k], vec[:, k]
+        if l_k.imag < -1e-9:
+            continue  # report each complex pair once
+        w = abs(l_k)
+        zeta = -l_k.real / w if w > 0 else 1.0
+        ref = disp_idx[int(np.argmax(np.abs(v[disp_idx])))] if disp_idx else int(np.argmax(np.abs(v)))
+        v = v / v[ref] if abs(v[ref]) > 0 else v
+        shape = {n: complex(v[i]) for i, n in enumerate(model.state_names)}
+        out.append(Mode(complex(l_k), abs(l_k.imag) / (2 * np.pi), float(zeta), shape,
+                        body_of(model.state_names[ref]) + " " + model.state_names[ref]))
+    return out
+
+
+def linearise(model: Model, p: np.ndarray, u: np.ndarray | None = None):
+    """(x*, J(x*), modes) at the centred equilibrium."""
+    x = equilibrium(model, p, u)
+    J = model.jac_x(x, u, p)
+    return x, J, modes(model, J)

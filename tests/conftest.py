@@ -1,0 +1,46 @@
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+
+@pytest.fixture(scope="session")
+def ws():
+    from solvers import load_model
+
+    return load_model("wheelset")
+
+
+@pytest.fixture(scope="session")
+def ws_vm():
+    from solvers.model import Model
+
+    return Model("wheelset", backend="vm")
+
+
+def regime_states(rng, n_each=4):
+    """Random wheelset states inside each of the five contact regimes, away from the boundaries."""
+    out = {}
+    centres = {"tread": [0.003, -0.005], "left_two_point": [0.0085], "left_flange": [0.0097],
+               "right_two_point": [-0.0085], "right_flange": [-0.0097]}
+    for reg, us in centres.items():
+        xs = []
+        for k in range(n_each):
+            u = us[k % len(us)] + rng.uniform(-2e-4, 2e-4)
+            yr = rng.normal(0, 3e-5, 2)
+            y = u + yr[0] if u > 0 else u + yr[1]
+            xs.append(np.array([y, rng.normal(0, 2e-3), rng.normal(0, 0.05), rng.normal(0, 0.05), yr[0], yr[1]]))
+        out[reg] = xs
+    return out
+
+
+def ref_params(model):
+    """Reference-implementation parameter dict from a model's defaults (tread = flange coefficients)."""
+    d = model.parameter_dict(model.p_default)
+    for c in ("f11", "f12", "f22", "f33"):
+        d[c] = d[f"{c}_t"]
+    d["k_px"], d["k_py"] = model.u_default
+    return d

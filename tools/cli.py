@@ -1,0 +1,115 @@
+"""`railhunt` command line: argument parsing and output only."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+GENERATED_MODELS = ("wheelset", "wheelset_conical")
+
+
+def _settings(pairs: list[str] | None) -> dict[str, float]:
+    out = {}
+    for item in pairs or []:
+        if "=" not in item:
+            raise ValueError(f"--set expects NAME=VALUE (SI units), got {item!r}")
+        k, v = item.split("=", 1)
+        try:
+            out[k.strip()] = float(v)
+        except ValueError:
+            raise ValueError(f"--set {k}: value {v!r} is not a number") from None
+    return out
+
+
+def cmd_regenerate(args) -> int:
+    from modelgen import emit
+    from modelgen.options import option_set
+
+    opts = option_set(args.options)
+    models = list(GENERATED_MODELS) if args.all or not args.model else [args.model]
+    for m in models:
+        if m not in GENERATED_MODELS:
+            print(f"error: unknown model {m!r}; choose from {', '.join(GENERATED_MODELS)}", file=sys.stderr)
+            return 2
+    stale_models = []
+    for m in models:
+        t0 = time.perf_counter()
+        if args.check:
+            print(f"checking {m} ...")
+            stale = emit.check(m, opts, log=print)
+            if stale:
+                stale_models.append(m)
+                print(f"STALE: generated/{m} differs from its source in {', '.join(stale)}; "
+                      f"run `railhunt regenerate-model {m}`")
+            else:
+                print(f"  {m} is up to date ({time.perf_counter() - t0:.1f} s)")
+        else:
+            print(f"regenerating {m} ...")
+            emit.regenerate(m, opts, log=print)
+            print(f"  done in {time.perf_counter() - t0:.1f} s -> generated/{m}")
+    if stale_models:
+        print(f"stale models: {', '.join(stale_models)}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def cmd_demo(args) -> int:
+    import numpy as np
+
+    from solvers import load_model, stability
+
+    m = load_model(args.model)
+    u, p = m.split_settings({"V": args.speed, **_settings(args.set)})
+    print(f"model {m.name}: {m.manifest['description']}  [{m.backend} backend]")
+    x = stability.equilibrium(m, p, u)
+    print("centred equilibrium (it is not x = 0: the tread normal forces push the rails outwards):")
+    for n, unit, v in zip(m.state_names, m.state_units, x, strict=True):
+        print(f"  {n:10s} = {v:+.6e} {unit}")
+    J = m.jac_x(x, u, p)
+    print(f"eigenvalues at V = {args.speed:g} m/s ({args.speed * 3.6:.1f} km/h):")
+    for mode in stability.modes(m, J):
+        print("  " + mode.describe())
+    t_c = m.timing()
+    print(f"rhs + jac_x evaluation: {t_c * 1e6:.2f} us per call ({m.backend}, buffered)")
+    if m.backend == "c":
+        from solvers.model import Model
+
+        vm = Model(m.name, backend="vm")
+        print(f"                        {vm.timing(repeat=300) * 1e6:.2f} us per call (CasADi VM)")
+    print(f"rails pushed outwards at the centre: left {x[m.state_names.index('y_rail_L')] * 1e6:+.1f} um, "
+          f"right {x[m.state_names.index('y_rail_R')] * 1e6:+.1f} um")
+    return 0 if np.all(np.isfinite(J)) else 1
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="railhunt", description="Lateral stability (hunting) of railway vehicles")
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    r = sub.add_parser("regenerate-model", help="re-derive models from modelgen into generated/")
+    r.add_argument("model", nargs="?", help=f"one of {', '.join(GENERATED_MODELS)} (default: all)")
+    r.add_argument("--all", action="store_true", help="regenerate every model")
+    r.add_argument("--check", action="store_true", help="exit non-zero naming stale models instead of writing")
+    r.add_argument("--options", default="thesis", help="derivation option set: thesis (default) or consistent")
+    r.set_defaults(func=cmd_regenerate)
+
+    d = sub.add_parser("demo", help="centred equilibrium, eigenvalues and evaluation time of a model")
+    d.add_argument("--model", default="wheelset", help="model name (default wheelset)")
+    d.add_argument("--speed", type=float, default=30.0, help="forward speed V in m/s (default 30)")
+    d.add_argument("--set", action="append", metavar="NAME=VALUE", help="override a parameter (SI units)")
+    d.set_defaults(func=cmd_demo)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ValueError, KeyError, RuntimeError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
