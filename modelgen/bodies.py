@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .frames import resal_frame, truncate, truncate_matrix
+from .frames import resal_frame, truncate_matrix
 from .options import Options
 
 

@@ -62,7 +62,6 @@ def _patch_kinematics(side: int, R, de, st: WheelsetState, phi, phid, p, opts: O
     Rres, yaw_x = resal_frame(psi, phi, small=opts.small_angles)
     i1, j1, k1 = Rres[:, 0], Rres[:, 1], Rres[:, 2]
     ez = sp.Matrix([0, 0, 1])
-    ex = sp.Matrix([1, 0, 0])
     # Contact point from tangency: the wheel surface normal has no longitudinal component there.
     Ryaw, _ = resal_frame(psi, 0, small=opts.small_angles)
     iy, jy = Ryaw[:, 0], Ryaw[:, 1]
@@ -173,7 +172,7 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     yaw_sum = 0
     vert_sum = 0
     lat = []
-    for k, (side, pt, _u) in enumerate(patches):
+    for k, (side, _pt, _u) in enumerate(patches):
         xis, n, t, arm = _patch_kinematics(side, Rs[k], Ds[k], st, phi, phid, p, opts)
         kin.append((xis, n, t))
         F = FN[k] * n + sp.Matrix([Cx[k], Cy[k], Cz[k]])
@@ -193,9 +192,9 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     sol = _solve_linear(eqs, FN)
 
     geo = {}
-    for k, (_side, pt, _u) in enumerate(patches):
+    for k, (side, pt, _u) in enumerate(patches):
         geo[Rs[k]] = pt.radius
-        geo[Ds[k]] = pt.angle + _side * phi
+        geo[Ds[k]] = pt.angle + side * phi
 
     def creep_components(k, scale):
         (xi_x, xi_y, xi_sp), n, t = kin[k]

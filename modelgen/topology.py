@@ -92,7 +92,8 @@ def wheelset_model(name: str, opts: Options, profile_name: str) -> ModelSpec:
     outs: list[tuple[Signal, sp.Expr]] = [
         (Signal("regime", "1", "contact regime index: 0 tread, 1 left two-point, 2 left flange, "
                 "3 right two-point, 4 right flange (eq 2.44)"), _select(conds, per_regime, "regime")),
-        (Signal("regime_L", "1", "left wheel: 0 tread, 1 two-point, 2 flange"), _select(conds, per_regime, "regime_L")),
+        (Signal("regime_L", "1", "left wheel: 0 tread, 1 two-point, 2 flange"),
+         _select(conds, per_regime, "regime_L")),
         (Signal("regime_R", "1", "right wheel: 0 tread, 1 two-point, 2 flange"),
          _select(conds, per_regime, "regime_R")),
         (Signal("u_L", "m", "left wheel excursion towards its flange, y_w - y_rail_L"), y - yrl),
@@ -100,7 +101,8 @@ def wheelset_model(name: str, opts: Options, profile_name: str) -> ModelSpec:
         (Signal("phi_w", "rad", "wheelset roll angle (eq 2.1)"), _select(conds, per_regime, "phi")),
     ]
     for slot in SLOTS:
-        outs.append((Signal(f"FN_{slot}", "N", f"normal force, patch {slot}"), _select(conds, per_regime, f"FN_{slot}")))
+        outs.append((Signal(f"FN_{slot}", "N", f"normal force, patch {slot}"),
+                     _select(conds, per_regime, f"FN_{slot}")))
     for slot in SLOTS:
         outs.append((Signal(f"FCX_{slot}", "N", f"longitudinal creep force, patch {slot}"),
                      _select(conds, per_regime, f"FCX_{slot}")))
@@ -110,7 +112,8 @@ def wheelset_model(name: str, opts: Options, profile_name: str) -> ModelSpec:
         outs.append((Signal(f"Y_{w}", "N", f"lateral force of wheel {w} on its rail, positive outwards"),
                      _select(conds, per_regime, f"Y_{w}")))
         outs.append((Signal(f"Q_{w}", "N", f"vertical wheel load, wheel {w}"), _select(conds, per_regime, f"Q_{w}")))
-        outs.append((Signal(f"YQ_{w}", "1", f"derailment quotient Y/Q, wheel {w}"), _select(conds, per_regime, f"YQ_{w}")))
+        outs.append((Signal(f"YQ_{w}", "1", f"derailment quotient Y/Q, wheel {w}"),
+                     _select(conds, per_regime, f"YQ_{w}")))
 
     states = [
         Signal("y_w", "m", "wheelset lateral displacement"),

@@ -6,8 +6,6 @@ import pytest
 import thesis_reference as ref
 from conftest import ref_params, regime_states
 
-from solvers.model import Model
-
 REGIME_INDEX = {"tread": 0, "left_two_point": 1, "left_flange": 2, "right_two_point": 3, "right_flange": 4}
 
 
@@ -25,12 +23,18 @@ def test_thesis_set_equals_thesis_equations(ws, regime):
 
 
 def _derived_function(opts, model="wheelset"):
+    """CasADi rhs and parameter names of a model derived with ``opts`` (the sympy graph is dropped at once:
+    keeping it alive makes every later garbage collection crawl through millions of objects)."""
+    import gc
+
     from modelgen.emit import build_sx
     from modelgen.topology import MODELS
 
     spec = MODELS[model](opts)
     x, u, p, xdot, outs, pnames, _ = build_sx(spec)
-    return ca.Function("f", [x, u, p], [xdot]), spec
+    del spec
+    gc.collect()
+    return ca.Function("f", [x, u, p], [xdot]), pnames
 
 
 @pytest.fixture(scope="module")
@@ -43,10 +47,9 @@ def consistent_fn():
 @pytest.mark.parametrize("regime", list(REGIME_INDEX))
 def test_consistent_differs_exactly_by_named_terms(ws, consistent_fn, regime):
     """consistent = thesis + text-form yaw terms (-phi*sum M_CY, all M_CZ) + adhesion mu*F_N, nothing else."""
-    f, spec = consistent_fn
+    f, pn = consistent_fn
     rng = np.random.default_rng(2)
     P = ref_params(ws)
-    pn = spec.used_parameters()
     P["mu"] = ref.DEFAULTS["mu"]
     pv = np.array([P[n] for n in pn])
     variant = {"text_yaw": True, "adhesion": "normal_force"}
@@ -66,6 +69,8 @@ def test_option_sets_differ_in_named_fields_only():
 
 
 def test_compiled_vm_and_sympy_agree(ws, ws_vm):
+    import gc
+
     import sympy as sp
 
     from modelgen.options import THESIS
@@ -75,6 +80,8 @@ def test_compiled_vm_and_sympy_agree(ws, ws_vm):
     pn = spec.used_parameters()
     syms = spec.state_symbols + spec.input_symbols + [spec.param_symbols[n] for n in pn]
     f_sym = sp.lambdify(syms, spec.rhs, modules="math", cse=True)
+    del spec
+    gc.collect()
     rng = np.random.default_rng(3)
     for xs in regime_states(rng, 2).values():
         for x in xs:

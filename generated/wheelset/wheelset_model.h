@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 632568bf63febab94dd0d6400c8e68675034abbd5caca973a0fd333749832758 */
+/* Named indices of railhunt model "wheelset" -- source sha256: 25c73ba2b66bd5a0bfa7a7a25ddb1abb49ff3e40ee01b501fe123324d9d221a7 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 4e93b993d68087c8c6f2ace8de0c6d7e9409289ddb541d18c6285d7696965f59 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 995bbb683a19256f3088f7d100d7fa118f98bd9b0533109dbfc156e8ef54a251 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

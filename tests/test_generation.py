@@ -1,0 +1,138 @@
+"""Deterministic, atomic, checked generation; the loader refuses what does not match its manifest."""
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from modelgen import emit, registry
+from modelgen.options import THESIS
+from solvers.model import Model, ModelError, library_hash
+from tools.cli import main
+
+
+def test_generation_is_deterministic(tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    a.mkdir()
+    b.mkdir()
+    emit.generate_into("wheelset_conical", THESIS, a)
+    emit.generate_into("wheelset_conical", THESIS, b)
+    for f in sorted(a.iterdir()):
+        assert f.read_bytes() == (b / f.name).read_bytes(), f.name
+    # and equal to what is committed
+    for f in sorted(a.iterdir()):
+        assert f.read_bytes() == (emit.GENERATED / "wheelset_conical" / f.name).read_bytes(), f.name
+
+
+def test_check_fails_after_a_change_to_the_source(monkeypatch, capsys):
+    assert main(["regenerate-model", "wheelset_conical", "--check"]) == 0
+    monkeypatch.setitem(registry.MODEL_DEFAULTS["wheelset_conical"], "c_px", 1234.5)
+    assert main(["regenerate-model", "wheelset_conical", "--check"]) == 1
+    out = capsys.readouterr()
+    assert "STALE" in out.out and "wheelset_conical" in out.err
+
+
+def test_regeneration_is_atomic_on_failure(tmp_path, monkeypatch):
+    emit.regenerate("wheelset_conical", THESIS, target_root=tmp_path, log=lambda s: None)
+    before = {f.name: f.read_bytes() for f in (tmp_path / "wheelset_conical").iterdir()}
+
+    def boom(*a, **k):
+        raise RuntimeError("interrupted")
+
+    monkeypatch.setattr(emit, "make_functions", boom)
+    with pytest.raises(RuntimeError):
+        emit.regenerate("wheelset_conical", THESIS, target_root=tmp_path, log=lambda s: None)
+    after = {f.name: f.read_bytes() for f in (tmp_path / "wheelset_conical").iterdir()}
+    assert before == after
+    assert [p.name for p in tmp_path.iterdir()] == ["wheelset_conical"]
+
+
+def test_corrupted_library_is_refused(tmp_path):
+    bad = tmp_path / "libwheelset_conical.so"
+    bad.write_bytes(b"\x7fELF this is not a library")
+    with pytest.raises(ModelError, match="corrupted"):
+        Model("wheelset_conical", library=bad)
+
+
+@pytest.mark.skipif(shutil.which("cc") is None and shutil.which("gcc") is None, reason="no C compiler")
+def test_hash_mismatched_library_is_refused(tmp_path):
+    src = (emit.GENERATED / "wheelset_conical" / "wheelset_conical.c").read_text()
+    good = Model("wheelset_conical").source_hash
+    src = src.replace(f'return "{good}"', 'return "0000"')
+    c = tmp_path / "m.c"
+    c.write_text(src)
+    lib = tmp_path / "libm.so"
+    subprocess.run(["cc", "-O0", "-fPIC", "-shared", str(c), "-o", str(lib), "-lm"], check=True)
+    assert library_hash(lib, "wheelset_conical") == "0000"
+    with pytest.raises(ModelError, match="refusing"):
+        Model("wheelset_conical", library=lib)
+
+
+def test_stale_c_source_is_refused(tmp_path, monkeypatch):
+    root = tmp_path / "gen"
+    shutil.copytree(emit.GENERATED / "wheelset_conical", root / "wheelset_conical")
+    c = root / "wheelset_conical" / "wheelset_conical.c"
+    c.write_text(c.read_text() + "\n/* edited by hand */\n")
+    monkeypatch.setenv("RAILHUNT_GENERATED", str(root))
+    with pytest.raises(ModelError, match="does not match its manifest"):
+        Model("wheelset_conical")
+
+
+def test_unknown_model_is_a_clear_error():
+    with pytest.raises(ModelError, match="no generated model 'truckk'"):
+        Model("truckk")
+
+
+class TestBadInput:
+    def test_unknown_parameter(self, ws):
+        with pytest.raises(ValueError, match=r"unknown parameter 'k_pxx'.*did you mean k_px|unknown parameter"):
+            ws.parameters(k_pxx=1.0)
+
+    def test_negative_mass(self, ws):
+        with pytest.raises(ValueError, match=r"m_w \(wheelset mass\) = -1 kg is out of range; allowed \(0, "):
+            ws.parameters(m_w=-1)
+
+    def test_negative_stiffness(self, ws):
+        with pytest.raises(ValueError, match=r"k_rail .* N/m is out of range"):
+            ws.parameters(k_rail=-5.0)
+        with pytest.raises(ValueError, match=r"k_px .* N/m"):
+            ws.split_settings({"k_px": -1.0})
+
+    @pytest.mark.parametrize("v", [0.0, -3.0])
+    def test_non_positive_speed(self, ws, v):
+        with pytest.raises(ValueError, match=r"V \(forward speed\) .* m/s is out of range; allowed \(0, 300\] m/s"):
+            ws.parameters(V=v)
+
+    def test_nan(self, ws):
+        with pytest.raises(ValueError, match="c_py .* is nan"):
+            ws.parameters(c_py=float("nan"))
+        with pytest.raises(ValueError, match="non-finite entries: psi_w"):
+            ws.rhs([0, np.nan, 0, 0, 0, 0])
+
+    def test_wrong_state_length(self, ws):
+        with pytest.raises(ValueError, match=r"must have 6 entries \(y_w, psi_w"):
+            ws.rhs(np.zeros(5))
+
+    def test_input_passed_as_parameter(self, ws):
+        with pytest.raises(ValueError, match="k_px is an input"):
+            ws.parameters(k_px=1e6)
+
+    def test_cli_reports_bad_input(self, capsys):
+        assert main(["demo", "--set", "V=-2"]) == 2
+        assert "V (forward speed)" in capsys.readouterr().err
+        assert main(["demo", "--set", "m_w"]) == 2
+
+
+def test_demo_prints_equilibrium_eigenvalues_and_timing(capsys):
+    assert main(["demo"]) == 0
+    out = capsys.readouterr().out
+    assert "centred equilibrium" in out and "eigenvalues at V = 30 m/s" in out and "us per call" in out
+
+
+def test_solvers_does_not_import_sympy_or_modelgen():
+    code = ("import sys, solvers, solvers.stability; m = solvers.load_model('wheelset_conical'); "
+            "bad = [k for k in sys.modules if k.split('.')[0] in ('sympy', 'modelgen')]; "
+            "assert not bad, bad")
+    subprocess.run([__import__("sys").executable, "-c", code], check=True, cwd=Path(__file__).parent.parent)
