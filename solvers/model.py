@@ -168,6 +168,14 @@ class Model:
                 raise ModelError(f"serialized function {f} of {self.name} cannot be read: {e}") from None
         return funcs, "vm"
 
+    def _vm_functions(self) -> dict[str, ca.Function]:
+        """The serialized (differentiable) CasADi functions, for analyses that need derivatives of Jacobians."""
+        if self.backend == "vm":
+            return self.functions
+        if not hasattr(self, "_vm"):
+            self._vm = {f: ca.Function.load(str(self.folder / f"{f}.casadi")) for f in FUNCTIONS}
+        return self._vm
+
     # -- parameters and validation --------------------------------------------------------------------
     def parameters(self, overrides: dict | None = None, **kw) -> np.ndarray:
         """Parameter vector with named overrides (SI units); unknown names and bad values raise ValueError."""

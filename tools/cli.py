@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 
@@ -82,6 +83,56 @@ def cmd_demo(args) -> int:
     return 0 if np.all(np.isfinite(J)) else 1
 
 
+def cmd_critical_speed(args) -> int:
+    from solvers import load_model
+    from solvers.critical import critical_speeds
+
+    m = load_model(args.model)
+    u, p = m.split_settings(_settings(args.set))
+    r = critical_speeds(m, p, u, v_min=args.v_min, v_max=args.v_max, n_grid=args.grid)
+    if args.plot:
+        from solvers.plots import damping_vs_speed
+
+        damping_vs_speed(r, args.plot)
+    if args.json:
+        print(json.dumps(r.to_json(), indent=2))
+        return 0
+    if r.critical_speed_mps is None:
+        print(f"{m.name}: {r.status}")
+    else:
+        print(f"{m.name}: linear critical speed V_c = {r.critical_speed_mps:.3f} m/s "
+              f"({r.critical_speed_mps * 3.6:.1f} km/h), hunting frequency {r.frequency_hz:.3f} Hz, "
+              f"mode {r.hunting_mode}")
+    for lo, hi in r.intervals:
+        a = "V_min" if lo is None else f"{lo:.3f}"
+        b = "V_max" if hi is None else f"{hi:.3f}"
+        print(f"  unstable from {a} to {b} m/s")
+    return 0
+
+
+def cmd_table(args) -> int:
+    import numpy as np
+
+    from solvers import load_model
+    from solvers.critical import critical_speeds
+    from solvers.tables import THESIS_TABLES
+
+    tab = THESIS_TABLES[args.table]
+    m = load_model(tab["model"])
+    print(f"Table {args.table}: linear critical speed (m/s) [thesis nonlinear value] -- {tab['title']}")
+    print("k_px \\ k_py " + "".join(f"{k:>16.3g}" for k in tab["k_py"]))
+    for i, kpx in enumerate(tab["k_px"]):
+        row = []
+        for j, kpy in enumerate(tab["k_py"]):
+            r = critical_speeds(m, m.parameters(**tab.get("set", {})), np.array([kpx, kpy]), v_max=args.v_max,
+                                n_grid=120)
+            vc = r.critical_speed_mps
+            th = tab["thesis"][i][j]
+            row.append(f"{vc:8.2f} [{th:>4}]" if vc is not None else f"{'-':>8} [{th:>4}]")
+        print(f"{kpx:>11.3g} " + "".join(f"{c:>16}" for c in row))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="railhunt", description="Lateral stability (hunting) of railway vehicles")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -98,6 +149,21 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--speed", type=float, default=30.0, help="forward speed V in m/s (default 30)")
     d.add_argument("--set", action="append", metavar="NAME=VALUE", help="override a parameter (SI units)")
     d.set_defaults(func=cmd_demo)
+
+    c = sub.add_parser("critical-speed", help="linear critical speed and every instability interval")
+    c.add_argument("--model", default="wheelset", help="model name (default wheelset)")
+    c.add_argument("--set", action="append", metavar="NAME=VALUE", help="override a parameter or input (SI units)")
+    c.add_argument("--v-min", type=float, default=1.0, help="lowest speed of the scan, m/s (default 1)")
+    c.add_argument("--v-max", type=float, default=150.0, help="highest speed of the scan, m/s (default 150)")
+    c.add_argument("--grid", type=int, default=150, help="number of speeds in the bracketing grid (default 150)")
+    c.add_argument("--json", action="store_true", help="print one JSON object")
+    c.add_argument("--plot", metavar="FILE", help="write a damping-ratio / root-locus figure (PNG)")
+    c.set_defaults(func=cmd_critical_speed)
+
+    t = sub.add_parser("table", help="linear critical-speed grid of a thesis stiffness table beside the thesis")
+    t.add_argument("table", choices=["2-4"], help="thesis table number")
+    t.add_argument("--v-max", type=float, default=200.0, help="highest speed of the scan, m/s (default 200)")
+    t.set_defaults(func=cmd_table)
     return ap
 
 

@@ -1,0 +1,176 @@
+"""Linear critical speed: every speed interval where the centred equilibrium is unstable.
+
+Each stability change is bracketed on a speed grid, narrowed by Brent's method on the largest real part,
+then polished by solving the augmented Hopf system with Newton (CasADi rootfinder on the serialized,
+differentiable functions):
+
+    f(x, V) = 0,  J(x, V) v_r = -omega v_i,  J(x, V) v_i = omega v_r,  c.v_r = 1,  c.v_i = 0.
+
+The hunting critical speed is the onset of the instability that persists to the top of the range.
+"Stable up to V_max" and "unstable at V_min" are explicit results.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+from scipy.optimize import brentq
+
+from .model import Model
+from .stability import Mode, equilibrium, modes
+
+
+@dataclass
+class Crossing:
+    speed_mps: float
+    frequency_hz: float
+    direction: str  # "destabilising" or "stabilising"
+    mode: str
+    bracket_mps: tuple[float, float]
+    real_part_at_speed: float
+    shape: dict = field(default_factory=dict)
+
+
+@dataclass
+class CriticalSpeedResult:
+    model: str
+    speeds: np.ndarray
+    max_real: np.ndarray
+    crossings: list[Crossing]
+    intervals: list[list[float | None]]
+    critical_speed_mps: float | None
+    frequency_hz: float | None
+    hunting_mode: str | None
+    status: str
+    parameters: dict
+    inputs: dict
+    grid_modes: list[list[Mode]] = field(default_factory=list, repr=False)
+
+    def to_json(self) -> dict:
+        return {
+            "model": self.model,
+            "critical_speed_mps": self.critical_speed_mps,
+            "critical_speed_kmh": None if self.critical_speed_mps is None else self.critical_speed_mps * 3.6,
+            "frequency_hz": self.frequency_hz,
+            "hunting_mode": self.hunting_mode,
+            "status": self.status,
+            "instability_intervals_mps": self.intervals,
+            "crossings": [{"speed_mps": c.speed_mps, "frequency_hz": c.frequency_hz, "direction": c.direction,
+                           "mode": c.mode, "bracket_mps": list(c.bracket_mps),
+                           "real_part_at_speed": c.real_part_at_speed} for c in self.crossings],
+            "parameters": self.parameters,
+            "inputs": self.inputs,
+        }
+
+
+def _set_speed(model: Model, p: np.ndarray, V: float) -> np.ndarray:
+    q = p.copy()
+    q[model.params["V"].index] = V
+    return q
+
+
+def least_damped(model: Model, p, u, V, x_guess=None):
+    """(max real part, mode, equilibrium) at speed V."""
+    q = _set_speed(model, p, V)
+    x = equilibrium(model, q, u, x_guess)
+    md = modes(model, model.jac_x(x, u, q))
+    top = md[0]
+    return top.eigenvalue.real, top, x
+
+
+def _hopf_polish(model: Model, p, u, V0, x0, mode: Mode, tol=1e-12):
+    """Newton on the augmented Hopf system from (V0, x0, mode); returns (V, omega) or None."""
+    vm = model._vm_functions()
+    n = model.nx
+    iv = model.params["V"].index
+    lam = mode.eigenvalue
+    if abs(lam.imag) < 1e-9:
+        return None
+    q0 = np.asarray(p, dtype=float)
+    z = ca.MX.sym("z", 3 * n + 2)
+    x, vr, vi, w, V = z[:n], z[n:2 * n], z[2 * n:3 * n], z[3 * n], z[3 * n + 1]
+    e = np.zeros(model.np)
+    e[iv] = 1.0
+    pm = ca.DM(q0) + ca.DM(e) * (V - q0[iv])
+    J = vm["jac_x"](x, ca.DM(u), pm)
+    f = vm["rhs"](x, ca.DM(u), pm)
+    v = np.array([mode.shape[s] for s in model.state_names])
+    c = np.conj(v) / np.vdot(v, v)  # normalisation c . v = 1 with the guess
+    cr, ci = np.real(c), np.imag(c)
+    # c.(vr + i vi) = 1  ->  cr.vr - ci.vi = 1, cr.vi + ci.vr = 0
+    g = ca.vertcat(f, J @ vr + w * vi, J @ vi - w * vr, ca.dot(ca.DM(cr), vr) - ca.dot(ca.DM(ci), vi) - 1,
+                   ca.dot(ca.DM(cr), vi) + ca.dot(ca.DM(ci), vr))
+    G = ca.Function("hopf", [z], [g])
+    rf = ca.rootfinder("hopf_newton", "newton", G, {"abstol": tol, "max_iter": 30, "error_on_fail": False})
+    z0 = np.concatenate([x0, v.real, v.imag, [abs(lam.imag), V0]])
+    try:
+        sol = np.array(rf(z0)).ravel()
+    except RuntimeError:
+        return None
+    if not np.all(np.isfinite(sol)) or np.max(np.abs(np.array(G(sol)).ravel())) > 1e-6:
+        return None
+    return float(sol[-1]), abs(float(sol[-2]))
+
+
+def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None,
+                    v_min: float = 1.0, v_max: float = 150.0, n_grid: int = 150, xtol: float = 1e-3,
+                    polish: bool = True) -> CriticalSpeedResult:
+    """Every instability interval of the centred equilibrium in [v_min, v_max] (m/s), crossings to ``xtol`` m/s."""
+    if not (0 < v_min < v_max):
+        raise ValueError(f"speed range must satisfy 0 < v_min < v_max (m/s), got [{v_min}, {v_max}]")
+    p = model.p_default if p is None else np.asarray(p, dtype=float)
+    u = model.u_default if u is None else np.asarray(u, dtype=float)
+    speeds = np.linspace(v_min, v_max, n_grid)
+    g = np.empty(n_grid)
+    grid_modes = []
+    xg = None
+    xs = []
+    for k, V in enumerate(speeds):
+        g[k], top, xg = least_damped(model, p, u, V, xg)
+        xs.append(xg)
+        grid_modes.append(top)
+    crossings = []
+    for k in range(n_grid - 1):
+        if (g[k] > 0) == (g[k + 1] > 0):
+            continue
+        a, b = speeds[k], speeds[k + 1]
+        x_k = xs[k]
+        Vc = brentq(lambda V, xk=x_k: least_damped(model, p, u, V, xk)[0], a, b, xtol=xtol * 1e-3, rtol=1e-12)
+        re, top, xc = least_damped(model, p, u, Vc, xs[k])
+        freq = top.frequency_hz
+        if polish:
+            res = _hopf_polish(model, p, u, Vc, xc, top)
+            if res is not None and a <= res[0] <= b:
+                Vc, w = res
+                re, top, xc = least_damped(model, p, u, Vc, xc)
+                freq = w / (2 * np.pi)
+        crossings.append(Crossing(float(Vc), float(freq), "destabilising" if g[k] <= 0 else "stabilising",
+                                  top.dominant, (float(a), float(b)), float(re), top.shape))
+    # instability intervals: [onset, end], None for an open end of the speed range
+    intervals: list[list[float | None]] = []
+    lo: float | None = None
+    for c in crossings:
+        if c.direction == "destabilising":
+            lo = c.speed_mps
+        else:
+            intervals.append([lo, c.speed_mps])
+            lo = None
+    if g[-1] > 0:
+        intervals.append([lo, None])
+    if g[-1] > 0:
+        last = [c for c in crossings if c.direction == "destabilising"]
+        if last:
+            hunt = last[-1]
+            status = "hunting onset found"
+            Vc, f, modename = hunt.speed_mps, hunt.frequency_hz, hunt.mode
+        else:
+            status = f"unstable at V_min = {v_min:g} m/s"
+            Vc, f, modename = None, grid_modes[0].frequency_hz, grid_modes[0].dominant
+    else:
+        status = f"stable up to V_max = {v_max:g} m/s"
+        Vc, f, modename = None, None, None
+    return CriticalSpeedResult(model.name, speeds, g, crossings, intervals, Vc, f, modename, status,
+                               model.parameter_dict(p), dict(zip(model.input_names, u.tolist(), strict=True)),
+                               grid_modes)
