@@ -23,6 +23,7 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from . import registry
+from .assembly import TOPOLOGIES, assemble, build_functions
 from .options import Options
 from .topology import MODELS, ModelSpec
 
@@ -137,6 +138,14 @@ def casadi_source(exprs: list, inputs: dict[str, list[sp.Symbol]], func_name: st
     return "\n".join(lines) + "\n"
 
 
+def sx_from_sympy(exprs: list, inputs: dict[str, list[sp.Symbol]], *vectors) -> list:
+    """SX expressions of ``exprs`` with the symbol groups of ``inputs`` bound to the SX ``vectors``."""
+    src = casadi_source(list(exprs), inputs)
+    ns: dict = {}
+    exec(compile(src, "<casadi-build>", "exec"), ns)  # noqa: S102 - our own generated source
+    return ns["build"](ca, *vectors)
+
+
 def build_sx(spec: ModelSpec):
     """SX symbols and expressions (x, u, p, xdot, outputs) of a model spec."""
     pnames = spec.used_parameters()
@@ -192,12 +201,21 @@ def generate_into(model: str, opts: Options, outdir: Path, log: Callable[[str], 
     """Generate every artifact of ``model`` into ``outdir`` (which must exist).  Returns timing info (s)."""
     timing = {}
     t0 = time.perf_counter()
-    spec = MODELS[model](opts)
+    if model in TOPOLOGIES:
+        spec = assemble(TOPOLOGIES[model], opts)
+    else:
+        spec = MODELS[model](opts)
     timing["derive_s"] = time.perf_counter() - t0
     log(f"  derived {model} equations in {timing['derive_s']:.2f} s")
     t0 = time.perf_counter()
-    x, u, p, xdot, outs, pnames, _src = build_sx(spec)
-    funcs = make_functions(model, x, u, p, xdot, outs)
+    if model in TOPOLOGIES:
+        funcs, pnames, out_signals = build_functions(spec, sx_from_sympy)
+        profile = "new_wheel"
+    else:
+        x, u, p, xdot, outs, pnames, _src = build_sx(spec)
+        funcs = make_functions(model, x, u, p, xdot, outs)
+        out_signals = [s for s, _ in spec.outputs]
+        profile = spec.profile
     timing["casadi_s"] = time.perf_counter() - t0
     log(f"  built CasADi functions in {timing['casadi_s']:.2f} s")
 
@@ -220,9 +238,9 @@ def generate_into(model: str, opts: Options, outdir: Path, log: Callable[[str], 
         "functions": FUNCTIONS,
         "states": [s.__dict__ for s in spec.states],
         "inputs": [s.__dict__ for s in spec.inputs],
-        "outputs": [s.__dict__ for s, _ in spec.outputs],
+        "outputs": [s.__dict__ for s in out_signals],
         "parameters": [dict(registry.get(n).as_dict(), default=registry.default(n, model)) for n in pnames],
-        "input_defaults": [registry.default(s.name, model) for s in spec.inputs],
+        "input_defaults": [registry.default(s.name.rstrip("0123456789"), model) for s in spec.inputs],
         "n_x": len(spec.states),
         "n_u": len(spec.inputs),
         "n_p": len(pnames),
@@ -238,7 +256,7 @@ def generate_into(model: str, opts: Options, outdir: Path, log: Callable[[str], 
     manifest = env.get_template("manifest.json.j2").render(
         description=spec.description,
         options=opts.to_dict(),
-        profile=spec.profile,
+        profile=profile,
         initial_states=spec.initial_states,
         mirror=spec.mirror,
         c_sha256=hashlib.sha256(c_text.encode()).hexdigest(),

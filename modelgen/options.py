@@ -59,6 +59,10 @@ class Options:
     #: for the normal-force balance).
     right_two_point: str = "mirror"
 
+    #: Bolster yaw balance: "bolster" uses the bolster moment M_SUSPZB (eq 3.11 and the vehicle code); "frame"
+    #: reproduces the single-truck code's `ydot18 = 1/Ibz*Msuspzf` (the frame's moment), a bug of that program.
+    truck_bolster_moment: str = "bolster"
+
     def to_dict(self) -> dict:
         return asdict(self)
 

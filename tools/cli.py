@@ -7,7 +7,7 @@ import json
 import sys
 import time
 
-GENERATED_MODELS = ("wheelset", "wheelset_conical")
+GENERATED_MODELS = ("wheelset", "wheelset_conical", "truck", "vehicle")
 
 
 def _settings(pairs: list[str] | None) -> dict[str, float]:
@@ -111,11 +111,9 @@ def cmd_critical_speed(args) -> int:
 
 
 def cmd_table(args) -> int:
-    import numpy as np
-
     from solvers import load_model
     from solvers.critical import critical_speeds
-    from solvers.tables import THESIS_TABLES
+    from solvers.tables import THESIS_TABLES, uniform_inputs
 
     tab = THESIS_TABLES[args.table]
     m = load_model(tab["model"])
@@ -124,12 +122,15 @@ def cmd_table(args) -> int:
     for i, kpx in enumerate(tab["k_px"]):
         row = []
         for j, kpy in enumerate(tab["k_py"]):
-            r = critical_speeds(m, m.parameters(**tab.get("set", {})), np.array([kpx, kpy]), v_max=args.v_max,
-                                n_grid=120)
+            r = critical_speeds(m, m.parameters(**tab.get("set", {})), uniform_inputs(m, kpx, kpy),
+                                v_max=args.v_max, n_grid=120)
             vc = r.critical_speed_mps
-            th = tab["thesis"][i][j]
-            row.append(f"{vc:8.2f} [{th:>4}]" if vc is not None else f"{'-':>8} [{th:>4}]")
+            th = "-" if tab["thesis"][i][j] is None else tab["thesis"][i][j]
+            low = [iv for iv in r.intervals if iv[1] is not None]
+            note = "*" if low else " "
+            row.append(f"{vc:8.2f}{note}[{th:>4}]" if vc is not None else f"{'-':>8} [{th:>4}]")
         print(f"{kpx:>11.3g} " + "".join(f"{c:>16}" for c in row))
+    print("* = a further, bounded instability interval below the hunting onset (see critical-speed)")
     return 0
 
 
@@ -161,7 +162,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(func=cmd_critical_speed)
 
     t = sub.add_parser("table", help="linear critical-speed grid of a thesis stiffness table beside the thesis")
-    t.add_argument("table", choices=["2-4"], help="thesis table number")
+    t.add_argument("table", choices=["2-4", "3-3", "4-3"], help="thesis table number")
     t.add_argument("--v-max", type=float, default=200.0, help="highest speed of the scan, m/s (default 200)")
     t.set_defaults(func=cmd_table)
     return ap

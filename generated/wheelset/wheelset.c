@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: 25c73ba2b66bd5a0bfa7a7a25ddb1abb49ff3e40ee01b501fe123324d9d221a7
+ * source sha256: 6c5f92e30289b91f67edc3b76f3d0904ca7a2ea2f05a77de2f8a5d3d6a7d78c8
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w, psi_w, yd_w, psid_w, y_rail_L, y_rail_R
@@ -25280,4 +25280,4 @@ CASADI_SYMBOL_EXPORT int wheelset_outputs_work_bytes(casadi_int *sz_arg, casadi_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "25c73ba2b66bd5a0bfa7a7a25ddb1abb49ff3e40ee01b501fe123324d9d221a7"; }
+const char* railhunt_wheelset_source_hash(void) { return "6c5f92e30289b91f67edc3b76f3d0904ca7a2ea2f05a77de2f8a5d3d6a7d78c8"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 25c73ba2b66bd5a0bfa7a7a25ddb1abb49ff3e40ee01b501fe123324d9d221a7 */
+/* railhunt generated model "wheelset" -- source sha256: 6c5f92e30289b91f67edc3b76f3d0904ca7a2ea2f05a77de2f8a5d3d6a7d78c8 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

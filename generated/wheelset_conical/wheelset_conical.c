@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: 995bbb683a19256f3088f7d100d7fa118f98bd9b0533109dbfc156e8ef54a251
+ * source sha256: a24dd5e35b465e59d4dd9a191a18c199a8125644fe14d4a5d7c9d8e85c8f356e
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w, psi_w, yd_w, psid_w, y_rail_L, y_rail_R
@@ -4286,4 +4286,4 @@ CASADI_SYMBOL_EXPORT int wheelset_conical_outputs_work_bytes(casadi_int *sz_arg,
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "995bbb683a19256f3088f7d100d7fa118f98bd9b0533109dbfc156e8ef54a251"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "a24dd5e35b465e59d4dd9a191a18c199a8125644fe14d4a5d7c9d8e85c8f356e"; }

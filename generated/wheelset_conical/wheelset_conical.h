@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 995bbb683a19256f3088f7d100d7fa118f98bd9b0533109dbfc156e8ef54a251 */
+/* railhunt generated model "wheelset_conical" -- source sha256: a24dd5e35b465e59d4dd9a191a18c199a8125644fe14d4a5d7c9d8e85c8f356e */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

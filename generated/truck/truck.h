@@ -1,0 +1,39 @@
+/* railhunt generated model "truck" -- source sha256: 8892082e3abe858ff93ea79f89dbb84ae9d7d58f0ee274ee64cccef3543a3776 */
+#ifndef RAILHUNT_TRUCK_H
+#define RAILHUNT_TRUCK_H
+#include "truck_model.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* rhs(x[18], u[4], p[36]) */
+int truck_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int truck_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_x(x[18], u[4], p[36]) */
+int truck_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int truck_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_u(x[18], u[4], p[36]) */
+int truck_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int truck_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_p(x[18], u[4], p[36]) */
+int truck_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int truck_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* outputs(x[18], u[4], p[36]) */
+int truck_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int truck_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+const char* railhunt_truck_source_hash(void);
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,342 @@
+"""Trucks and vehicles assembled from components (thesis chapters 3 and 4).
+
+A ``Topology`` lists trucks (longitudinal position in the carbody, m, as a multiple of l_s) and the axles of
+each truck (position in the frame, as a multiple of b), and whether the carbody is free.  `truck` and
+`vehicle` are two such topologies; another number of axles or trucks needs no new equations.
+
+The generated code is compact: the wheel/rail contact of one wheelset is one CasADi Function called once per
+axle (nested, not inlined), and the Jacobian is assembled from that Function's own exact Jacobian by the
+chain rule, J = dG/dx + dG/dw * blockdiag(dW_i/dq_i) * S_i, where G holds the (cheap) suspension and body
+balances and w_i are the contact outputs of axle i.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import sympy as sp
+
+from .contact import REGIMES, WheelsetState, regime_conditions, regime_expressions
+from .options import Options
+from .profiles import PROFILES
+from .suspension import PlanarBody, primary_suspension
+from .topology import Signal, parameter_symbols
+
+#: Contact outputs of one wheelset used by the body balances.
+CONTACT_OUTPUTS = ("Fy", "Mz", "F_rail_L", "F_rail_R", "phi")
+#: Contact quantities reported per axle in the model outputs.
+AXLE_REPORT = ("regime", "FN_LT", "FN_LF", "FN_RT", "FN_RF", "Y_L", "Q_L", "Y_R", "Q_R", "YQ_L", "YQ_R")
+
+
+@dataclass(frozen=True)
+class Topology:
+    name: str
+    description: str
+    trucks: tuple[float, ...]          # truck centre x in the carbody, in units of l_s
+    axles: tuple[float, ...] = (1.0, -1.0)  # axle x in the truck frame, in units of b
+    carbody_free: bool = False
+
+
+TOPOLOGIES = {
+    "truck": Topology("truck", "single truck with bolster on a fixed carbody, thesis chapter 3", (0.0,)),
+    "vehicle": Topology("vehicle", "full vehicle: two trucks with bolsters and a free carbody, thesis chapter 4",
+                        (1.0, -1.0), carbody_free=True),
+}
+
+
+@dataclass
+class RigidBody:
+    """Lateral/yaw(/roll) coordinates of a body as sympy symbols (x0 = centre position in its parent)."""
+
+    y: sp.Expr
+    psi: sp.Expr
+    yd: sp.Expr
+    psid: sp.Expr
+    phi: sp.Expr = sp.Integer(0)
+    phid: sp.Expr = sp.Integer(0)
+
+
+def centre_plate_torque(rel_rate, T0, C0):
+    """Coulomb-viscous centre-plate torque on the bolster (eq 3.8): viscous band |rate| < T0/C0, then +-T0."""
+    return sp.Piecewise((T0, rel_rate >= T0 / C0), (-T0, rel_rate <= -T0 / C0), (C0 * rel_rate, True))
+
+
+@dataclass
+class AssemblySpec:
+    name: str
+    description: str
+    options: Options
+    states: list[Signal]
+    inputs: list[Signal]
+    state_symbols: list[sp.Symbol]
+    input_symbols: list[sp.Symbol]
+    param_symbols: dict
+    body_rhs: list[sp.Expr]                     # G(x, u, p, w)
+    w_symbols: list[list[sp.Symbol]]            # contact outputs per axle
+    axle_states: list[list[int]]                # indices of (y, psi, yd, psid, yrL, yrR) per axle
+    contact: dict                               # regime expressions of one wheelset (sympy)
+    contact_state: WheelsetState
+    contact_conditions: list
+    extra_outputs: list[tuple[Signal, sp.Expr]]
+    forces: dict = field(default_factory=dict)  # named suspension forces/moments for the tests
+    initial_states: dict = field(default_factory=dict)
+    mirror: dict = field(default_factory=dict)
+
+    def used_parameters(self) -> list[str]:
+        from . import registry
+
+        free = set()
+        for e in self.body_rhs + [e for _, e in self.extra_outputs]:
+            free |= sp.sympify(e).free_symbols
+        for r in self.contact.values():
+            for k in CONTACT_OUTPUTS + AXLE_REPORT:
+                free |= sp.sympify(r[k]).free_symbols
+        ins = {s.name for s in self.input_symbols}
+        names = {n for n, s in self.param_symbols.items() if s in free and n not in ins} | {"V"}
+        return [n for n in registry.PARAMETERS if n in names]
+
+
+def assemble(topo: Topology, opts: Options, profile_name: str = "new_wheel") -> AssemblySpec:
+    p = parameter_symbols()
+    states: list[Signal] = []
+    syms: list[sp.Symbol] = []
+
+    def add(name, unit, desc):
+        s = sp.Symbol(name, real=True)
+        states.append(Signal(name, unit, desc))
+        syms.append(s)
+        return s
+
+    n_axles = len(topo.trucks) * len(topo.axles)
+    k_px = [sp.Symbol(f"k_px{i + 1}", real=True) for i in range(n_axles)]
+    k_py = [sp.Symbol(f"k_py{i + 1}", real=True) for i in range(n_axles)]
+    inputs = ([Signal(f"k_px{i + 1}", "N/m", f"primary longitudinal stiffness per spring, wheelset {i + 1}")
+               for i in range(n_axles)]
+              + [Signal(f"k_py{i + 1}", "N/m", f"primary lateral stiffness per spring, wheelset {i + 1}")
+                 for i in range(n_axles)])
+
+    wheelsets, frames, bolsters, axle_states, w_syms = [], [], [], [], []
+    axle = 0
+    for j, _xt in enumerate(topo.trucks):
+        tag = str(j + 1) if len(topo.trucks) > 1 else ""
+        for _ in topo.axles:
+            i = axle + 1
+            idx0 = len(syms)
+            q = [add(f"y_w{i}", "m", f"wheelset {i} lateral displacement"),
+                 add(f"psi_w{i}", "rad", f"wheelset {i} yaw angle"),
+                 add(f"yd_w{i}", "m/s", f"wheelset {i} lateral velocity"),
+                 add(f"psid_w{i}", "rad/s", f"wheelset {i} yaw rate"),
+                 add(f"y_rail_L{i}", "m", f"left rail displacement under wheelset {i}"),
+                 add(f"y_rail_R{i}", "m", f"right rail displacement under wheelset {i}")]
+            wheelsets.append(q)
+            axle_states.append(list(range(idx0, idx0 + 6)))
+            w_syms.append([sp.Symbol(f"w{i}_{k}", real=True) for k in CONTACT_OUTPUTS])
+            axle += 1
+        yF = add(f"y_f{tag}", "m", f"truck frame {tag} lateral displacement (bolster moves with it)")
+        psiF = add(f"psi_f{tag}", "rad", f"truck frame {tag} yaw angle")
+        ydF = add(f"yd_f{tag}", "m/s", f"truck frame {tag} lateral velocity")
+        psidF = add(f"psid_f{tag}", "rad/s", f"truck frame {tag} yaw rate")
+        psiB = add(f"psi_b{tag}", "rad", f"bolster {tag} yaw angle")
+        psidB = add(f"psid_b{tag}", "rad/s", f"bolster {tag} yaw rate")
+        frames.append(RigidBody(yF, psiF, ydF, psidF))
+        bolsters.append((psiB, psidB))
+    if topo.carbody_free:
+        yC = add("y_c", "m", "carbody lateral displacement")
+        psiC = add("psi_c", "rad", "carbody yaw angle")
+        phiC = add("phi_c", "rad", "carbody roll angle")
+        ydC = add("yd_c", "m/s", "carbody lateral velocity")
+        psidC = add("psid_c", "rad/s", "carbody yaw rate")
+        phidC = add("phid_c", "rad/s", "carbody roll rate")
+        car = RigidBody(yC, psiC, ydC, psidC, phiC, phidC)
+    else:
+        car = RigidBody(*(sp.Integer(0),) * 6)
+
+    xdot: dict[sp.Symbol, sp.Expr] = {}
+    forces: dict[str, sp.Expr] = {}
+    car_F = car_Mz = car_Mx = 0
+    axle = 0
+    for j, xt in enumerate(topo.trucks):
+        fr = frames[j]
+        psiB, psidB = bolsters[j]
+        frame_body = PlanarBody(fr.y, fr.psi, fr.yd, fr.psid)
+        F_f = M_f = 0
+        phis = []
+        for xa in topo.axles:
+            q = wheelsets[axle]
+            i = axle + 1
+            w = dict(zip(CONTACT_OUTPUTS, w_syms[axle], strict=True))
+            ws_body = PlanarBody(q[0], q[1], q[2], q[3])
+            Fw, Mw, Ff, Mf = primary_suspension(ws_body, frame_body, k_px[axle], p["c_px"], k_py[axle], p["c_py"],
+                                                p["d_p"], xa * p["b"])
+            forces[f"F_SUSPYW{i}"], forces[f"M_SUSPZW{i}"] = Fw, Mw
+            F_f += Ff
+            M_f += Mf
+            grav = -p["m_w"] * p["g"] * p["lambda_"] * q[0] / p["a"] if opts.gravity_term == "conicity" else (
+                -p["m_w"] * p["g"] * w["phi"] if opts.gravity_term == "roll" else 0)
+            xdot[q[0]] = q[2]
+            xdot[q[1]] = q[3]
+            xdot[q[2]] = (w["Fy"] + Fw + grav) / p["m_w"]
+            xdot[q[3]] = (w["Mz"] + Mw) / p["I_wz"]
+            xdot[q[4]] = (w["F_rail_L"] - p["k_rail"] * q[4]) / p["c_rail"]
+            xdot[q[5]] = (w["F_rail_R"] - p["k_rail"] * q[5]) / p["c_rail"]
+            phis.append(w["phi"])
+            axle += 1
+        # secondary lateral: frame centre <-> carbody point (x_t l_s, 0, -h_cs), two springs/dampers
+        X = xt * p["l_s"]
+        car_pt_y = car.y + X * car.psi + p["h_cs"] * car.phi
+        car_pt_v = car.yd + X * car.psid + p["h_cs"] * car.phid
+        f_on_car = 2 * p["k_sy"] * (fr.y - car_pt_y) + 2 * p["c_sy"] * (fr.yd - car_pt_v)
+        if opts.reciprocal_suspension:
+            f_on_frame = -f_on_car
+            f_car_lat, f_car_yaw = f_on_car, f_on_car
+        else:
+            # thesis eqs 4.1/4.3 drop the carbody roll on the frame side; 4.8/4.9 drop the carbody yaw and
+            # 4.10/4.11 the carbody lateral and roll motion on the carbody side.
+            f_on_frame = (-f_on_car).subs({car.phi: 0, car.phid: 0})
+            f_car_lat = f_on_car.subs({car.psi: 0, car.psid: 0})
+            f_car_yaw = f_on_car.subs({car.y: 0, car.yd: 0, car.phi: 0, car.phid: 0})
+        T = centre_plate_torque(fr.psid - psidB, p["T_0"], p["C_0"])
+        forces[f"T_COUL{j + 1}"] = T
+        F_frame = sp.expand(F_f + f_on_frame)
+        M_frame = sp.expand(M_f) - T
+        M_bolster = -p["k_spsi"] * (psiB - car.psi) - p["c_spsi"] * (psidB - car.psid) + T
+        forces[f"F_SUSPYF{j + 1}"], forces[f"M_SUSPZF{j + 1}"] = F_frame, M_frame
+        forces[f"M_SUSPZB{j + 1}"] = M_bolster
+        mfb = p["m_f"] + p["m_b"]
+        xdot[fr.y] = fr.yd
+        xdot[fr.psi] = fr.psid
+        xdot[fr.yd] = (-mfb * p["g"] * sum(phis) / len(phis) + F_frame) / mfb
+        xdot[fr.psid] = M_frame / p["I_fz"]
+        xdot[psiB] = psidB
+        bolster_moment = M_frame if opts.truck_bolster_moment == "frame" else M_bolster
+        xdot[psidB] = bolster_moment / p["I_bz"]
+        # carbody side
+        Fc = sp.expand(f_car_lat)
+        Mzc = sp.expand(X * f_car_yaw + p["k_spsi"] * (psiB - car.psi) + p["c_spsi"] * (psidB - car.psid))
+        Mxc = sp.expand(p["h_cs"] * Fc - 2 * p["k_sz"] * p["d_s"] ** 2 * car.phi - 2 * p["c_sz"] * p["d_s"] ** 2
+                        * car.phid)
+        forces[f"F_SUSPYC{j + 1}"], forces[f"M_SUSPZC{j + 1}"], forces[f"M_SUSPXC{j + 1}"] = Fc, Mzc, Mxc
+        car_F += Fc
+        car_Mz += Mzc
+        car_Mx += Mxc
+    if topo.carbody_free:
+        xdot[car.y] = car.yd
+        xdot[car.psi] = car.psid
+        xdot[car.phi] = car.phid
+        xdot[car.yd] = (-p["m_c"] * p["g"] * car.phi + car_F) / p["m_c"]
+        xdot[car.psid] = car_Mz / p["I_cz"]
+        xdot[car.phid] = car_Mx / p["I_cx"]
+
+    body_rhs = [xdot[s] for s in syms]
+    st = WheelsetState(*sp.symbols("y_w psi_w yd_w psid_w y_rail_L y_rail_R", real=True))
+    profile = PROFILES[profile_name]
+    contact = regime_expressions(st, p, profile, opts)
+    for r in contact.values():
+        r["regime"] = sp.Integer(REGIMES.index([k for k, v in contact.items() if v is r][0]))
+        r["YQ_L"] = r["Y_L"] / r["Q_L"]
+        r["YQ_R"] = r["Y_R"] / r["Q_R"]
+    extra = [(Signal(f"T_coul{j + 1}", "N m", f"centre-plate torque on bolster {j + 1} (eq 3.8)"),
+              forces[f"T_COUL{j + 1}"]) for j in range(len(topo.trucks))]
+
+    x0 = [0.0] * len(syms)
+    # sections 3.3.1 / 4.3.1: leading wheelset of each truck 6.35 mm, 0.01 m/s, 1 mrad; trailing 3 mm, 0.01, 1 mrad
+    for a, idx in enumerate(axle_states):
+        lead = a % len(topo.axles) == 0
+        x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if lead else 0.003), 0.001, 0.01
+    perm, sign = list(range(len(syms))), [-1] * len(syms)
+    for idx in axle_states:
+        perm[idx[4]], perm[idx[5]] = idx[5], idx[4]
+    return AssemblySpec(
+        name=topo.name, description=topo.description, options=opts, states=states, inputs=inputs,
+        state_symbols=syms, input_symbols=k_px + k_py, param_symbols=p, body_rhs=body_rhs, w_symbols=w_syms,
+        axle_states=axle_states, contact=contact, contact_state=st,
+        contact_conditions=regime_conditions(st, p, profile), extra_outputs=extra, forces=forces,
+        initial_states={"thesis": x0}, mirror={"perm": perm, "sign": sign},
+    )
+
+
+def _select(conds, contact, key):
+    pieces = [(contact[r][key], c) for r, c in conds]
+    return pieces[0][0] if len(pieces) == 1 else sp.Piecewise(*pieces)
+
+
+def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Function], list[str], list[Signal]]:
+    """CasADi Functions of an assembly: nested contact Function per axle, chain-rule Jacobians.
+
+    ``sx_from_sympy(exprs, inputs) -> list[SX]`` is the emitter's printer (sympy -> SX).
+    """
+    name = spec.name
+    pnames = spec.used_parameters()
+    psyms = [spec.param_symbols[n] for n in pnames]
+    st = spec.contact_state
+    qsyms = [st.y, st.psi, st.yd, st.psid, st.yr_l, st.yr_r]
+    # one wheelset's contact, shared by every axle
+    c_exprs = [_select(spec.contact_conditions, spec.contact, k) for k in CONTACT_OUTPUTS]
+    r_exprs = [_select(spec.contact_conditions, spec.contact, k) for k in AXLE_REPORT]
+    q = ca.SX.sym("q", 6)
+    pc = ca.SX.sym("p", len(psyms))
+    vals = sx_from_sympy(c_exprs + r_exprs, {"q": qsyms, "p": psyms}, q, pc)
+    w = ca.vertcat(*vals[: len(c_exprs)])
+    rep = ca.vertcat(*vals[len(c_exprs):])
+    W = ca.Function(f"{name}_contact", [q, pc], [w], ["q", "p"], ["w"])
+    Wq = ca.Function(f"{name}_contact_jq", [q, pc], [ca.densify(ca.jacobian(w, q))], ["q", "p"], ["J"])
+    Wp = ca.Function(f"{name}_contact_jp", [q, pc], [ca.densify(ca.jacobian(w, pc))], ["q", "p"], ["J"])
+    Wr = ca.Function(f"{name}_contact_report", [q, pc], [rep], ["q", "p"], ["y"])
+
+    # body balances G(x, u, p, w) in SX
+    n, nu, na = len(spec.state_symbols), len(spec.input_symbols), len(spec.axle_states)
+    xs, us, ps = ca.SX.sym("x", n), ca.SX.sym("u", nu), ca.SX.sym("p", len(psyms))
+    ws = ca.SX.sym("w", na * len(CONTACT_OUTPUTS))
+    wsyms = [s for group in spec.w_symbols for s in group]
+    gvals = sx_from_sympy(spec.body_rhs + [e for _, e in spec.extra_outputs],
+                          {"x": spec.state_symbols, "u": spec.input_symbols, "p": psyms, "w": wsyms}, xs, us, ps, ws)
+    g = ca.vertcat(*gvals[:n])
+    extra = ca.vertcat(*gvals[n:])
+    gargs = [xs, us, ps, ws]
+    G = ca.Function(f"{name}_bodies", gargs, [g, extra])
+    G_x = ca.Function(f"{name}_bodies_jx", gargs, [ca.jacobian(g, xs), ca.jacobian(g, ws)])
+    G_u = ca.Function(f"{name}_bodies_ju", gargs, [ca.jacobian(g, us)])
+    G_p = ca.Function(f"{name}_bodies_jp", gargs, [ca.jacobian(g, ps), ca.jacobian(g, ws)])
+
+    # MX assembly
+    x, u, p = ca.MX.sym("x", n), ca.MX.sym("u", nu), ca.MX.sym("p", len(psyms))
+    w_list, dwq, dwp, reps = [], [], [], []
+    for idx in spec.axle_states:
+        qi = ca.vertcat(*[x[k] for k in idx])
+        w_list.append(W(qi, p))
+        dwq.append(Wq(qi, p))
+        dwp.append(Wp(qi, p))
+        reps.append(Wr(qi, p))
+    wv = ca.vertcat(*w_list)
+    g_, ex = G(x, u, p, wv)
+    gx, gw = G_x(x, u, p, wv)
+    gp, gw_p = G_p(x, u, p, wv)
+    gu = G_u(x, u, p, wv)
+    nw = len(CONTACT_OUTPUTS)
+    # dw/dx: rows of axle i depend only on its six states
+    jx = gx
+    jp = gp
+    for i, idx in enumerate(spec.axle_states):
+        gwi = gw[:, i * nw:(i + 1) * nw]
+        contrib = ca.mtimes(gwi, dwq[i])
+        sel = ca.DM.zeros(6, n)
+        for r, k in enumerate(idx):
+            sel[r, k] = 1
+        jx = jx + ca.mtimes(contrib, sel)
+        jp = jp + ca.mtimes(gw_p[:, i * nw:(i + 1) * nw], dwp[i])
+    io = ["x", "u", "p"]
+    funcs = {
+        "rhs": ca.Function(f"{name}_rhs", [x, u, p], [g_], io, ["xdot"]),
+        "jac_x": ca.Function(f"{name}_jac_x", [x, u, p], [ca.densify(jx)], io, ["J"]),
+        "jac_u": ca.Function(f"{name}_jac_u", [x, u, p], [ca.densify(gu)], io, ["J"]),
+        "jac_p": ca.Function(f"{name}_jac_p", [x, u, p], [ca.densify(jp)], io, ["J"]),
+        "outputs": ca.Function(f"{name}_outputs", [x, u, p], [ca.vertcat(*reps, ex)], io, ["y"]),
+    }
+    out_signals = []
+    for i in range(na):
+        for k in AXLE_REPORT:
+            unit = {"regime": "1", "YQ_L": "1", "YQ_R": "1"}.get(k, "N")
+            out_signals.append(Signal(f"{k}_w{i + 1}", unit, f"{k} of wheelset {i + 1}"))
+    out_signals += [s for s, _ in spec.extra_outputs]
+    return funcs, pnames, out_signals
