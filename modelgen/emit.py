@@ -37,6 +37,18 @@ ARTIFACTS = ("manifest.json", "{m}.c", "{m}.h", "{m}_model.h", "rhs.casadi", "ja
 FUNCTIONS = ("rhs", "jac_x", "jac_u", "jac_p", "outputs")
 
 
+def derivative_function(model: str, funcs: dict[str, ca.Function]) -> ca.Function:
+    """``jac_<model>_rhs(x, u, p, xdot) -> (dxdot/dx, dxdot/du, dxdot/dp)``: CasADi's naming convention for the
+    Jacobian of an external function, so that ``casadi.external('<model>_rhs', lib)`` is differentiable (CVODES
+    then runs on compiled code with the exact Jacobian)."""
+    rhs = funcs["rhs"]
+    x, u, p = (ca.MX.sym(n, rhs.sparsity_in(i)) for i, n in enumerate(("x", "u", "p")))
+    out = ca.MX.sym("out_xdot", rhs.sparsity_out(0))
+    return ca.Function(f"jac_{model}_rhs", [x, u, p, out],
+                       [funcs["jac_x"](x, u, p), funcs["jac_u"](x, u, p), funcs["jac_p"](x, u, p)],
+                       ["x", "u", "p", "out_xdot"], ["jac_xdot_x", "jac_xdot_u", "jac_xdot_p"])
+
+
 class CasadiPrinter(PythonCodePrinter):
     """Prints sympy expressions as Python source building CasADi SX expressions.
 
@@ -225,6 +237,7 @@ def generate_into(model: str, opts: Options, outdir: Path, log: Callable[[str], 
         cg = ca.CodeGenerator(f"{model}_casadi.c", {"with_header": False})
         for name in FUNCTIONS:
             cg.add(funcs[name])
+        cg.add(derivative_function(model, funcs))
         cg.generate(td + os.sep)
         c_body = Path(td, f"{model}_casadi.c").read_text()
     env = _env()

@@ -33,3 +33,82 @@ def damping_vs_speed(result, path: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def simulation_figures(res, outdir) -> list[str]:
+    """Thesis-style figures of a simulation: lateral and yaw time histories, phase portraits, rail
+    displacements and (for the vehicle) the carbody response.  Returns the files written."""
+    from pathlib import Path
+
+    out = Path(outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    files = []
+    wheelsets = [n[len("y_w"):] for n in res.state_names if n.startswith("y_w")]
+
+    def save(fig, name):
+        fig.tight_layout()
+        p = out / name
+        fig.savefig(p, dpi=100)
+        plt.close(fig)
+        files.append(str(p))
+
+    title = f"{res.model}, V = {res.parameters['V']:g} m/s ({res.status})"
+    fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    for w in wheelsets:
+        axs[0].plot(res.t, 1e3 * res.state(f"y_w{w}"), label=f"wheelset {w or 1}")
+        axs[1].plot(res.t, 1e3 * res.state(f"psi_w{w}"), label=f"wheelset {w or 1}")
+    for n in res.state_names:
+        if n.startswith("y_f"):
+            axs[0].plot(res.t, 1e3 * res.state(n), "k--", lw=0.8, label=n)
+    y_fc = res.parameters.get("y_fc")
+    if y_fc:
+        for s in (1, -1):
+            axs[0].axhline(s * 1e3 * y_fc, color="r", lw=0.6, ls=":")
+    axs[0].set_ylabel("lateral displacement (mm)")
+    axs[1].set_ylabel("yaw angle (mrad)")
+    axs[1].set_xlabel("time (s)")
+    axs[0].set_title(title)
+    for a in axs:
+        a.grid(True)
+        a.legend(fontsize=7, loc="upper right")
+    save(fig, "time_histories.png")
+
+    fig, axs = plt.subplots(1, 2, figsize=(10, 4.5))
+    for w in wheelsets:
+        axs[0].plot(1e3 * res.state(f"y_w{w}"), res.state(f"yd_w{w}"), lw=0.7, label=f"wheelset {w or 1}")
+        axs[1].plot(1e3 * res.state(f"psi_w{w}"), res.state(f"psid_w{w}"), lw=0.7)
+    axs[0].set_xlabel("lateral displacement (mm)")
+    axs[0].set_ylabel("lateral velocity (m/s)")
+    axs[1].set_xlabel("yaw angle (mrad)")
+    axs[1].set_ylabel("yaw rate (rad/s)")
+    axs[0].set_title("lateral phase portrait")
+    axs[1].set_title("yaw phase portrait")
+    for a in axs:
+        a.grid(True)
+    save(fig, "phase_portraits.png")
+
+    fig, axs = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
+    for w in wheelsets:
+        axs[0].plot(res.t, 1e6 * res.state(f"y_rail_L{w}"), lw=0.7, label=f"under wheelset {w or 1}")
+        axs[1].plot(res.t, 1e6 * res.state(f"y_rail_R{w}"), lw=0.7)
+    axs[0].set_ylabel("left rail (um)")
+    axs[1].set_ylabel("right rail (um)")
+    axs[1].set_xlabel("time (s)")
+    axs[0].legend(fontsize=7)
+    for a in axs:
+        a.grid(True)
+    save(fig, "rail_displacements.png")
+
+    if "y_c" in res.state_names:
+        fig, axs = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+        axs[0].plot(res.t, 1e3 * res.state("y_c"))
+        axs[1].plot(res.t, 1e3 * res.state("psi_c"))
+        axs[2].plot(res.t, 1e3 * res.state("phi_c"))
+        axs[0].set_ylabel("carbody lateral (mm)")
+        axs[1].set_ylabel("carbody yaw (mrad)")
+        axs[2].set_ylabel("carbody roll (mrad)")
+        axs[2].set_xlabel("time (s)")
+        for a in axs:
+            a.grid(True)
+        save(fig, "carbody.png")
+    return files

@@ -110,6 +110,37 @@ def cmd_critical_speed(args) -> int:
     return 0
 
 
+def cmd_simulate(args) -> int:
+    from pathlib import Path
+
+    from solvers import load_model
+    from solvers.plots import simulation_figures
+    from solvers.simulate import simulate
+
+    m = load_model(args.model)
+    u, p = m.split_settings({"V": args.speed, **_settings(args.set)})
+
+    def progress(f):
+        bar = int(40 * f)
+        print(f"\r  [{'#' * bar}{'.' * (40 - bar)}] {100 * f:5.1f} %", end="", file=sys.stderr, flush=True)
+
+    r = simulate(m, p, t_end=args.t_end, inputs=u, method=args.method, rtol=args.rtol, atol=args.rtol * 1e-3,
+                 progress=progress)
+    print(file=sys.stderr)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    r.to_csv(out / "simulation.csv")
+    r.to_npz(out / "simulation.npz")
+    files = simulation_figures(r, out)
+    lead = m.state_names[0]
+    tail = r.x[len(r.t) // 2:, 0]
+    print(f"{m.name} at V = {args.speed:g} m/s for {r.t[-1]:g} s: {r.status} ({r.message}); "
+          f"{args.method} in {r.wall_time_s:.2f} s")
+    print(f"  max |{lead}| over the second half: {1e3 * abs(tail).max():.3f} mm")
+    print(f"  wrote {out / 'simulation.csv'}, {out / 'simulation.npz'} and {len(files)} figures")
+    return 0
+
+
 def cmd_table(args) -> int:
     from solvers import load_model
     from solvers.critical import critical_speeds
@@ -160,6 +191,16 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--json", action="store_true", help="print one JSON object")
     c.add_argument("--plot", metavar="FILE", help="write a damping-ratio / root-locus figure (PNG)")
     c.set_defaults(func=cmd_critical_speed)
+
+    s = sub.add_parser("simulate", help="time simulation from the thesis initial disturbance, with figures")
+    s.add_argument("--model", default="wheelset", help="model name (default wheelset)")
+    s.add_argument("--speed", type=float, required=True, help="forward speed V in m/s")
+    s.add_argument("--set", action="append", metavar="NAME=VALUE", help="override a parameter or input (SI units)")
+    s.add_argument("--t-end", type=float, default=10.0, help="simulated time in s (default 10)")
+    s.add_argument("--method", default="cvodes", choices=["cvodes", "radau", "bdf"], help="integrator")
+    s.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
+    s.add_argument("--out", default="out/simulation", help="output folder for data and figures")
+    s.set_defaults(func=cmd_simulate)
 
     t = sub.add_parser("table", help="linear critical-speed grid of a thesis stiffness table beside the thesis")
     t.add_argument("table", choices=["2-4", "3-3", "4-3"], help="thesis table number")

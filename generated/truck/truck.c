@@ -1,5 +1,5 @@
 /* railhunt generated model "truck" -- do not edit; rebuild with `railhunt regenerate-model truck`.
- * source sha256: 8892082e3abe858ff93ea79f89dbb84ae9d7d58f0ee274ee64cccef3543a3776
+ * source sha256: 7d8bef3c9470287f841916bbeb013be75745dbe85145c0a102217f52ecf7e3da
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_rhs, truck_jac_x, truck_jac_u, truck_jac_p, truck_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -47,6 +47,7 @@ extern "C" {
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -25114,6 +25115,124 @@ CASADI_SYMBOL_EXPORT int truck_outputs_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
+/* jac_truck_rhs:(x[18],u[4],p[36],out_xdot[18])->(jac_xdot_x[18x18],jac_xdot_u[18x4],jac_xdot_p[18x36]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+3, *w1=w+3299, *w3=w+3303, *w4=w+3627, *w5=w+3699;
+  const casadi_real **arg1=arg+4, *wr0, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  casadi_copy(arg[1], 4, w1);
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = truck_jac_x(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=w1;
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
+  /* #4: output[0][0] = @3 */
+  casadi_copy(w3, 324, res[0]);
+  /* #5: @4 = truck_jac_u(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=w1;
+  arg1[2]=wr2;
+  res1[0]=w4;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #6: output[1][0] = @4 */
+  casadi_copy(w4, 72, res[1]);
+  /* #7: @5 = truck_jac_p(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=w1;
+  arg1[2]=wr2;
+  res1[0]=w5;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  /* #8: output[2][0] = @5 */
+  casadi_copy(w5, 648, res[2]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int jac_truck_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f13(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int jac_truck_rhs_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void jac_truck_rhs_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void jac_truck_rhs_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void jac_truck_rhs_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_rhs_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_rhs_n_out(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_real jac_truck_rhs_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* jac_truck_rhs_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "p";
+    case 3: return "out_xdot";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* jac_truck_rhs_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_xdot_x";
+    case 1: return "jac_xdot_u";
+    case 2: return "jac_xdot_p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_rhs_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_rhs_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s13;
+    case 1: return casadi_s15;
+    case 2: return casadi_s22;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int jac_truck_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13;
+  if (sz_res) *sz_res = 6;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 4347;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int jac_truck_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 4347*sizeof(casadi_real);
+  return 0;
+}
+
 
 #ifdef __cplusplus
 } /* extern "C" */
@@ -25123,4 +25242,4 @@ CASADI_SYMBOL_EXPORT int truck_outputs_work_bytes(casadi_int *sz_arg, casadi_int
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_source_hash(void) { return "8892082e3abe858ff93ea79f89dbb84ae9d7d58f0ee274ee64cccef3543a3776"; }
+const char* railhunt_truck_source_hash(void) { return "7d8bef3c9470287f841916bbeb013be75745dbe85145c0a102217f52ecf7e3da"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 8892082e3abe858ff93ea79f89dbb84ae9d7d58f0ee274ee64cccef3543a3776 */
+/* railhunt generated model "truck" -- source sha256: 7d8bef3c9470287f841916bbeb013be75745dbe85145c0a102217f52ecf7e3da */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

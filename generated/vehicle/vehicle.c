@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle" -- do not edit; rebuild with `railhunt regenerate-model vehicle`.
- * source sha256: 19473c691c3ba92467722778f85f1499afba92ee34ecab59231f5ab7dc49e528
+ * source sha256: 9539f38fa40adaa166c782799194d24d5fc76be5c4c3111c62cb5dc25470fee8
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_rhs, vehicle_jac_x, vehicle_jac_u, vehicle_jac_p, vehicle_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -49,6 +49,7 @@ extern "C" {
 #define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f11 CASADI_PREFIX(f11)
 #define casadi_f12 CASADI_PREFIX(f12)
+#define casadi_f13 CASADI_PREFIX(f13)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -27760,6 +27761,124 @@ CASADI_SYMBOL_EXPORT int vehicle_outputs_work_bytes(casadi_int *sz_arg, casadi_i
   return 0;
 }
 
+/* jac_vehicle_rhs:(x[42],u[8],p[44],out_xdot[42])->(jac_xdot_x[42x42],jac_xdot_u[42x8],jac_xdot_p[42x44]) */
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+3, *w3=w+8212, *w4=w+9976, *w5=w+10312;
+  const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  wr1 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = vehicle_jac_x(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=wr1;
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
+  /* #4: output[0][0] = @3 */
+  casadi_copy(w3, 1764, res[0]);
+  /* #5: @4 = vehicle_jac_u(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=wr1;
+  arg1[2]=wr2;
+  res1[0]=w4;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #6: output[1][0] = @4 */
+  casadi_copy(w4, 336, res[1]);
+  /* #7: @5 = vehicle_jac_p(@0, @1, @2) */
+  arg1[0]=wr0;
+  arg1[1]=wr1;
+  arg1[2]=wr2;
+  res1[0]=w5;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  /* #8: output[2][0] = @5 */
+  casadi_copy(w5, 1848, res[2]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f13(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_rhs_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_rhs_n_out(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_real jac_vehicle_rhs_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "p";
+    case 3: return "out_xdot";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_xdot_x";
+    case 1: return "jac_xdot_u";
+    case 2: return "jac_xdot_p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s21;
+    case 1: return casadi_s23;
+    case 2: return casadi_s34;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13;
+  if (sz_res) *sz_res = 6;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 12160;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 12160*sizeof(casadi_real);
+  return 0;
+}
+
 
 #ifdef __cplusplus
 } /* extern "C" */
@@ -27769,4 +27888,4 @@ CASADI_SYMBOL_EXPORT int vehicle_outputs_work_bytes(casadi_int *sz_arg, casadi_i
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_source_hash(void) { return "19473c691c3ba92467722778f85f1499afba92ee34ecab59231f5ab7dc49e528"; }
+const char* railhunt_vehicle_source_hash(void) { return "9539f38fa40adaa166c782799194d24d5fc76be5c4c3111c62cb5dc25470fee8"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 19473c691c3ba92467722778f85f1499afba92ee34ecab59231f5ab7dc49e528 */
+/* railhunt generated model "vehicle" -- source sha256: 9539f38fa40adaa166c782799194d24d5fc76be5c4c3111c62cb5dc25470fee8 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

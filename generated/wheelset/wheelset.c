@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: 6c5f92e30289b91f67edc3b76f3d0904ca7a2ea2f05a77de2f8a5d3d6a7d78c8
+ * source sha256: 6ac94cc9fc57f84861815ff4551a091121ed3cde5e74af7328dfaec8eb03d5d5
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w, psi_w, yd_w, psid_w, y_rail_L, y_rail_R
@@ -37,11 +37,13 @@ extern "C" {
 #endif
 
 /* Add prefix to internal symbols */
+#define casadi_copy CASADI_PREFIX(copy)
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
@@ -50,6 +52,7 @@ extern "C" {
 #define casadi_s5 CASADI_PREFIX(s5)
 #define casadi_s6 CASADI_PREFIX(s6)
 #define casadi_sq CASADI_PREFIX(sq)
+#define casadi_zeros CASADI_PREFIX(zeros)
 
 /* Symbol visibility in DLLs */
 #ifndef CASADI_SYMBOL_EXPORT
@@ -68,6 +71,17 @@ extern "C" {
 
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
+void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+  casadi_int i;
+  if (y) {
+    if (x) {
+      for (i=0; i<n; ++i) *y++ = *x++;
+    } else {
+      for (i=0; i<n; ++i) *y++ = 0.;
+    }
+  }
+}
+
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void wheelset_casadi_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
@@ -84,6 +98,9 @@ static const casadi_int casadi_s3[3] = {6, 6, 1};
 static const casadi_int casadi_s4[3] = {6, 2, 1};
 static const casadi_int casadi_s5[3] = {6, 25, 1};
 static const casadi_int casadi_s6[3] = {24, 1, 1};
+
+static const casadi_real casadi_zeros[25] = 
+  {0.};
 
 /* wheelset_rhs:(x[6],u[2],p[25])->(xdot[6]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -25271,6 +25288,124 @@ CASADI_SYMBOL_EXPORT int wheelset_outputs_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
+/* jac_wheelset_rhs:(x[6],u[2],p[25],out_xdot[6])->(jac_xdot_x[6x6],jac_xdot_u[6x2],jac_xdot_p[6x25]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+3, *w0=w+1189, *w1=w+1195, *w3=w+1197, *w4=w+1233, *w5=w+1245;
+  const casadi_real **arg1=arg+4, *wr2;
+  /* #0: @0 = input[0][0] */
+  casadi_copy(arg[0], 6, w0);
+  /* #1: @1 = input[1][0] */
+  casadi_copy(arg[1], 2, w1);
+  /* #2: @2 = input[2][0] */
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  /* #3: @3 = wheelset_jac_x(@0, @1, @2) */
+  arg1[0]=w0;
+  arg1[1]=w1;
+  arg1[2]=wr2;
+  res1[0]=w3;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  /* #4: output[0][0] = @3 */
+  casadi_copy(w3, 36, res[0]);
+  /* #5: @4 = wheelset_jac_u(@0, @1, @2) */
+  arg1[0]=w0;
+  arg1[1]=w1;
+  arg1[2]=wr2;
+  res1[0]=w4;
+  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  /* #6: output[1][0] = @4 */
+  casadi_copy(w4, 12, res[1]);
+  /* #7: @5 = wheelset_jac_p(@0, @1, @2) */
+  arg1[0]=w0;
+  arg1[1]=w1;
+  arg1[2]=wr2;
+  res1[0]=w5;
+  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
+  /* #8: output[2][0] = @5 */
+  casadi_copy(w5, 150, res[2]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int jac_wheelset_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void jac_wheelset_rhs_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void jac_wheelset_rhs_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void jac_wheelset_rhs_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_rhs_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_rhs_n_out(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_rhs_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_rhs_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "u";
+    case 2: return "p";
+    case 3: return "out_xdot";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_rhs_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_xdot_x";
+    case 1: return "jac_xdot_u";
+    case 2: return "jac_xdot_p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_rhs_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    case 2: return casadi_s2;
+    case 3: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_rhs_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s4;
+    case 2: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 1395;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 1395*sizeof(casadi_real);
+  return 0;
+}
+
 
 #ifdef __cplusplus
 } /* extern "C" */
@@ -25280,4 +25415,4 @@ CASADI_SYMBOL_EXPORT int wheelset_outputs_work_bytes(casadi_int *sz_arg, casadi_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "6c5f92e30289b91f67edc3b76f3d0904ca7a2ea2f05a77de2f8a5d3d6a7d78c8"; }
+const char* railhunt_wheelset_source_hash(void) { return "6ac94cc9fc57f84861815ff4551a091121ed3cde5e74af7328dfaec8eb03d5d5"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 6c5f92e30289b91f67edc3b76f3d0904ca7a2ea2f05a77de2f8a5d3d6a7d78c8 */
+/* railhunt generated model "wheelset" -- source sha256: 6ac94cc9fc57f84861815ff4551a091121ed3cde5e74af7328dfaec8eb03d5d5 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

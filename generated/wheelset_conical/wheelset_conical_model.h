@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: a24dd5e35b465e59d4dd9a191a18c199a8125644fe14d4a5d7c9d8e85c8f356e */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: bf0dfc20c7ff0e789d9fef4165289219d03514cbcc5d0e679e10c88e20500ecf */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

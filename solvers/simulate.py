@@ -1,0 +1,282 @@
+"""Stiff time integration with exact Jacobians, contact-regime switches, derailment and limits.
+
+Methods:
+* ``"cvodes"`` -- SUNDIALS CVODES (BDF, Newton with the exact Jacobian by CasADi AD of the model's
+  serialized functions), through ``casadi.integrator``; the output grid is integrated in chunks, and a chunk
+  whose Newton iteration fails is retried with a bounded step and then with scipy's Radau.
+* ``"radau"`` / ``"bdf"`` -- scipy's implicit methods with the compiled right-hand side and exact Jacobian.
+
+Contact-regime switches (the if_else branches of the model): by default the solver's error test rejects the
+steps that straddle a switch (CVODES counts them as error-test failures) so the switch is located to the
+tolerance; with ``switch_handling="restart"`` every output interval in which a wheel changes regime is
+re-integrated from its start with the step bounded by ``switch_step``.  Sliding along the two-point boundary
+(a Filippov motion, MODEL_NOTES.md) then costs many short steps but does not stall: a chunk whose Newton
+iteration fails is retried with the bounded step and then with Radau.  Tests show that the result converges
+as the tolerances tighten, including runs in flange contact, with both switch treatments.
+
+Derailment is flange climb beyond the flange region (u > y_FC + y_FCTOL, thesis 2.1.4).  In this model the
+massless flanging rail moves with the wheel in two-point contact (eq 2.36), which drives u back to y_FC, so the
+flange is climbed only by a state that starts beyond the band; the largest Y/Q is reported in ``stats``.
+
+Inputs are fixed (vector), a time series ``(t, U)`` held piecewise constant, or a feedback law
+``u = control(t, x)`` evaluated at every output instant (zero-order hold over the output interval, s).
+"""
+
+from __future__ import annotations
+
+import csv
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .model import Model
+
+
+class IntegrationError(RuntimeError):
+    """The integration failed or hit a limit; carries the time (s) and the state where it stopped."""
+
+    def __init__(self, message: str, t: float, x: np.ndarray, names: list[str]):
+        detail = ", ".join(f"{n}={v:+.4e}" for n, v in zip(names, x, strict=False))
+        super().__init__(f"{message} at t = {t:.6f} s; state: {detail}")
+        self.t = t
+        self.x = x
+
+
+@dataclass
+class SimulationResult:
+    model: str
+    t: np.ndarray
+    x: np.ndarray                  # (n_t, n_x)
+    u: np.ndarray                  # (n_t, n_u), input held over each output interval
+    state_names: list[str]
+    input_names: list[str]
+    output_names: list[str]
+    y: np.ndarray                  # (n_t, n_y) model outputs
+    status: str                    # "completed" or "derailed"
+    message: str
+    method: str
+    wall_time_s: float
+    parameters: dict
+    stats: dict = field(default_factory=dict)
+
+    def state(self, name: str) -> np.ndarray:
+        return self.x[:, self.state_names.index(name)]
+
+    def output(self, name: str) -> np.ndarray:
+        return self.y[:, self.output_names.index(name)]
+
+    def to_csv(self, path: str | Path) -> None:
+        with open(path, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["t_s"] + self.state_names + self.input_names + self.output_names)
+            for k in range(len(self.t)):
+                w.writerow([f"{self.t[k]:.9g}"] + [f"{v:.9g}" for v in self.x[k]] + [f"{v:.9g}" for v in self.u[k]]
+                           + [f"{v:.9g}" for v in self.y[k]])
+
+    def to_npz(self, path: str | Path) -> None:
+        np.savez(path, t=self.t, x=self.x, u=self.u, y=self.y, state_names=self.state_names,
+                 input_names=self.input_names, output_names=self.output_names, status=self.status)
+
+
+def _input_source(model: Model, inputs, control):
+    if control is not None:
+        return lambda t, x: np.asarray(control(t, x), dtype=float)
+    if inputs is None:
+        u = model.u_default.copy()
+        return lambda t, x: u
+    if callable(inputs):
+        return lambda t, x: np.asarray(inputs(t), dtype=float)
+    if isinstance(inputs, tuple) and len(inputs) == 2:
+        ts, us = np.asarray(inputs[0], float), np.asarray(inputs[1], float)
+        if us.ndim != 2 or us.shape[1] != model.nu or len(ts) != len(us):
+            raise ValueError(f"input time series must be (t[n], U[n, {model.nu}]) for inputs "
+                             f"{', '.join(model.input_names)}")
+        return lambda t, x: us[max(0, np.searchsorted(ts, t, side="right") - 1)]
+    u = np.asarray(inputs, dtype=float).ravel()
+    if u.size != model.nu:
+        raise ValueError(f"inputs of {model.name} must have {model.nu} entries ({', '.join(model.input_names)})")
+    return lambda t, x: u
+
+
+def _regime_indices(model: Model) -> list[int]:
+    """Outputs that index the contact regime of a wheelset (eq 2.44): "regime" or "regime_w<i>"."""
+    import re
+
+    return [i for i, n in enumerate(model.output_names) if n == "regime" or re.fullmatch(r"regime_w\d+", n)]
+
+
+def _outputs_many(model: Model, Z: np.ndarray, U: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """Model outputs at many points in one CasADi call (a Python call costs ~25 us whatever it computes)."""
+    n = len(Z)
+    if n == 0:
+        return np.zeros((0, len(model.output_names)))
+    f = model.functions["outputs"].map(n)
+    return np.array(f(Z.T, U.T, np.repeat(p[:, None], n, axis=1))).T
+
+
+def _excursions(model: Model, x: np.ndarray) -> np.ndarray:
+    """u_L, u_R of every wheelset (m)."""
+    out = []
+    for i, n in enumerate(model.state_names):
+        if n.startswith("y_rail_L"):
+            tag = n[len("y_rail_L"):]
+            y = x[..., model.state_names.index("y_w" + tag)]
+            out.append(y - x[..., i])
+            out.append(x[..., model.state_names.index("y_rail_R" + tag)] - y)
+    return np.stack(out, axis=-1)
+
+
+class _Cvodes:
+    """CVODES integrators on the model's compiled rhs (differentiable through the generated ``jac_<model>_rhs``),
+    cached by (number of output intervals, step bound)."""
+
+    def __init__(self, model: Model, rtol: float, atol: float, max_steps: int, dt: float):
+        f = model.functions["rhs"] if model.backend == "c" else model._vm_functions()["rhs"]
+        x, up = ca.MX.sym("x", model.nx), ca.MX.sym("up", model.nu + model.np)
+        self.dae = {"x": x, "p": up, "ode": f(x, up[: model.nu], up[model.nu:])}
+        self.opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps}
+        self.dt = dt
+        self.cache: dict = {}
+
+    def __call__(self, x0, u, p, n: int, max_step=None) -> np.ndarray:
+        key = (n, max_step)
+        if key not in self.cache:
+            opts = dict(self.opts)
+            if max_step is not None:
+                opts["max_step_size"] = max_step
+            grid = self.dt * np.arange(1, n + 1)
+            self.cache[key] = ca.integrator("sim", "cvodes", self.dae, 0.0, grid, opts)
+        res = self.cache[key](x0=x0, p=np.concatenate([u, p]))
+        return np.array(res["xf"]).T.reshape(n, -1)
+
+
+def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_end: float = 10.0,
+             inputs=None, control: Callable | None = None, method: str = "cvodes", rtol: float = 1e-6,
+             atol: float = 1e-9, dt_out: float = 1e-3, switch_step: float = 2e-5, max_wall_s: float = 300.0,
+             max_steps: int = 100000, stop_on_derailment: bool = True, chunk_s: float = 0.25,
+             switch_handling: str = "error_control",
+             progress: Callable[[float], None] | None = None) -> SimulationResult:
+    """Integrate ``model`` from ``x0`` (default: the thesis initial state) to ``t_end`` (s).
+
+    ``params``: dict of overrides (validated) or a full parameter vector.  ``dt_out`` is the output interval
+    (s), ``switch_step`` the step bound (s) used across contact-regime switches, ``chunk_s`` the length (s)
+    integrated per solver call with fixed inputs.  ``switch_handling``: "error_control" lets the solver's error
+    test reject steps across a contact-regime switch (fast; the default); "restart" additionally restarts the
+    integration at every output interval in which a wheel changes regime and crosses it with ``switch_step``.  Raises IntegrationError naming
+    the time and state when the solver fails or a wall-clock/step limit is hit.
+    """
+    if not t_end > 0:
+        raise ValueError(f"t_end must be positive (s), got {t_end}")
+    if not 0 < dt_out <= t_end:
+        raise ValueError(f"dt_out must be in (0, t_end] s, got {dt_out}")
+    if switch_handling not in ("error_control", "restart"):
+        raise ValueError(f"unknown switch_handling {switch_handling!r}; choose error_control or restart")
+    if method not in ("cvodes", "radau", "bdf"):
+        raise ValueError(f"unknown method {method!r}; choose cvodes, radau or bdf")
+    p = model.parameters(params) if (params is None or isinstance(params, dict)) else np.asarray(params, float)
+    x = model.initial_state() if x0 is None else model.check_state(x0, "initial state").copy()
+    src = _input_source(model, inputs, control)
+    n_out = int(round(t_end / dt_out))
+    ts = np.linspace(0.0, n_out * dt_out, n_out + 1)
+    X = np.empty((n_out + 1, model.nx))
+    U = np.empty((n_out + 1, model.nu))
+    X[0] = x
+    reg_idx = _regime_indices(model)
+    yfc = p[model.params["y_fc"].index] if "y_fc" in model.params else np.inf
+    tol = p[model.params["y_fctol"].index] if "y_fctol" in model.params else 0.0
+    cv = _Cvodes(model, rtol, atol, max_steps, dt_out) if method == "cvodes" else None
+    fns = model.functions
+    t_wall = time.perf_counter()
+    status, message = "completed", "reached t_end"
+    stats = {"switch_restarts": 0, "fallbacks": 0, "chunks": 0}
+    held = control is None and (inputs is None or not (callable(inputs) or isinstance(inputs, tuple)))
+    chunk_n = max(1, int(round(chunk_s / dt_out))) if held else 1
+
+    def scipy_run(x0, u, t0, n, max_step=np.inf):
+        sol = solve_ivp(lambda t, z: np.array(fns["rhs"](z, u, p)).ravel(), (t0, t0 + n * dt_out), x0,
+                        method="BDF" if method == "bdf" else "Radau", t_eval=t0 + dt_out * np.arange(1, n + 1),
+                        jac=lambda t, z: np.array(fns["jac_x"](z, u, p)), rtol=rtol, atol=atol, max_step=max_step)
+        if not sol.success:
+            raise IntegrationError(f"scipy {method} failed: {sol.message}", sol.t[-1] if sol.t.size else t0,
+                                   sol.y[:, -1] if sol.y.size else x0, model.state_names)
+        return sol.y.T
+
+    def run(x0, u, t0, n, max_step=None):
+        if cv is None:
+            return scipy_run(x0, u, t0, n, np.inf if max_step is None else max_step)
+        try:
+            return cv(x0, u, p, n, max_step)
+        except RuntimeError:
+            stats["fallbacks"] += 1
+            try:  # CVODES can fail to converge in flange contact at tight tolerances: bound the step
+                return cv(x0, u, p, n, switch_step)
+            except RuntimeError:
+                return scipy_run(x0, u, t0, n, switch_step)
+
+    def regimes(Z):
+        """Contact regime of every wheel (0 tread, 1 two-point, 2 flange) from its excursion (eq 2.44)."""
+        e = _excursions(model, Z)
+        return (e > yfc).astype(int) + (e > yfc + tol).astype(int)
+
+    last = n_out
+    k = 0
+    if stop_on_derailment and reg_idx and np.any(_excursions(model, X[:1]) > yfc + tol):
+        n_out = 0
+        last = 0
+        status = "derailed"
+        message = "the initial state is beyond the flange region (derailed at t = 0 s)"
+    n_cur = chunk_n  # shortened after a switch, so that sliding along a boundary does not waste long chunks
+    while k < n_out:
+        u = src(ts[k], X[k])
+        n = min(n_cur, n_out - k)
+        Z = run(X[k], u, ts[k], n)
+        stats["chunks"] += 1
+        if not np.all(np.isfinite(Z)):
+            bad = int(np.argmax(~np.all(np.isfinite(Z), axis=1)))
+            raise IntegrationError("integration produced non-finite values", ts[k + bad + 1], Z[bad],
+                                   model.state_names)
+        if reg_idx and switch_handling == "restart":
+            R = regimes(np.vstack([X[k][None], Z]))
+            changed = np.flatnonzero(np.any(R[1:] != R[:-1], axis=1))
+            if changed.size:
+                # restart at the switch: keep the solution up to the interval where the regime changed and
+                # re-integrate that interval with a bounded step so the switch is resolved, not stepped over
+                j = int(changed[0])
+                Z = Z[:j]
+                zj = run(X[k + j] if j == 0 else Z[j - 1], u, ts[k + j], 1, switch_step)
+                Z = np.vstack([Z, zj]) if j else zj
+                stats["switch_restarts"] += 1
+                n_cur = max(1, n_cur // 8)
+            else:
+                n_cur = min(chunk_n, 2 * n_cur)
+        m_ok = len(Z)
+        X[k + 1: k + 1 + m_ok] = Z
+        U[k: k + m_ok] = u
+        if stop_on_derailment and reg_idx:
+            exc = _excursions(model, Z)
+            hit = np.flatnonzero(np.any(exc > yfc + tol, axis=1))
+            if hit.size:
+                kk = k + 1 + int(hit[0])
+                status = "derailed"
+                message = (f"flange climbed beyond the flange region (u = {1e3 * exc[hit[0]].max():.2f} mm > "
+                           f"{1e3 * (yfc + tol):.2f} mm) at t = {ts[kk]:.4f} s")
+                last = kk
+                break
+        k += m_ok
+        if time.perf_counter() - t_wall > max_wall_s:
+            raise IntegrationError(f"wall-clock limit of {max_wall_s:g} s reached", ts[k], X[k], model.state_names)
+        if progress is not None:
+            progress(ts[k] / ts[-1])
+    U[last] = src(ts[last], X[last])
+    ts, X, U = ts[: last + 1], X[: last + 1], U[: last + 1]
+    Y = _outputs_many(model, X, U, p)
+    yq = [i for i, n in enumerate(model.output_names) if n.startswith("YQ_")]
+    if yq:
+        stats["max_YQ"] = float(np.max(Y[:, yq]))
+    return SimulationResult(model.name, ts, X, U, model.state_names, model.input_names, model.output_names, Y,
+                            status, message, method, time.perf_counter() - t_wall, model.parameter_dict(p), stats)
