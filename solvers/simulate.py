@@ -167,8 +167,8 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
     (s), ``switch_step`` the step bound (s) used across contact-regime switches, ``chunk_s`` the length (s)
     integrated per solver call with fixed inputs.  ``switch_handling``: "error_control" lets the solver's error
     test reject steps across a contact-regime switch (fast; the default); "restart" additionally restarts the
-    integration at every output interval in which a wheel changes regime and crosses it with ``switch_step``.  Raises IntegrationError naming
-    the time and state when the solver fails or a wall-clock/step limit is hit.
+    integration at every output interval in which a wheel changes regime and crosses it with ``switch_step``.
+    Raises IntegrationError naming the time and state when the solver fails or a wall-clock/step limit is hit.
     """
     if not t_end > 0:
         raise ValueError(f"t_end must be positive (s), got {t_end}")
