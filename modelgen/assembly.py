@@ -271,18 +271,36 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
     psyms = [spec.param_symbols[n] for n in pnames]
     st = spec.contact_state
     qsyms = [st.y, st.psi, st.yd, st.psid, st.yr_l, st.yr_r]
-    # one wheelset's contact, shared by every axle
-    c_exprs = [_select(spec.contact_conditions, spec.contact, k) for k in CONTACT_OUTPUTS]
-    r_exprs = [_select(spec.contact_conditions, spec.contact, k) for k in AXLE_REPORT]
+    # One wheelset's contact, shared by every axle: one Function per contact regime, selected by a Switch on
+    # the regime index of eq 2.44, so that only the active regime is evaluated (an if_else over the five regimes
+    # would evaluate all of them, and their Jacobians, at every call).
     q = ca.SX.sym("q", 6)
     pc = ca.SX.sym("p", len(psyms))
-    vals = sx_from_sympy(c_exprs + r_exprs, {"q": qsyms, "p": psyms}, q, pc)
-    w = ca.vertcat(*vals[: len(c_exprs)])
-    rep = ca.vertcat(*vals[len(c_exprs):])
-    W = ca.Function(f"{name}_contact", [q, pc], [w], ["q", "p"], ["w"])
-    Wq = ca.Function(f"{name}_contact_jq", [q, pc], [ca.densify(ca.jacobian(w, q))], ["q", "p"], ["J"])
-    Wp = ca.Function(f"{name}_contact_jp", [q, pc], [ca.densify(ca.jacobian(w, pc))], ["q", "p"], ["J"])
-    Wr = ca.Function(f"{name}_contact_report", [q, pc], [rep], ["q", "p"], ["y"])
+    order = [r for r, _ in spec.contact_conditions]  # right_flange, right_two_point, left_flange, left_two_point, tread
+    cond_vals = sx_from_sympy([sp.Piecewise(*[(sp.Integer(k), c) for k, (_, c) in enumerate(spec.contact_conditions)])],
+                              {"q": qsyms, "p": psyms}, q, pc)
+    regime_fn = ca.Function(f"{name}_contact_regime", [q, pc], [cond_vals[0]], ["q", "p"], ["k"])
+    branches = {kind: [] for kind in ("w", "jq", "jp")}
+    for r in order:
+        vals = sx_from_sympy([spec.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc)
+        w_r = ca.vertcat(*vals)
+        branches["w"].append(ca.Function(f"{name}_contact_{r}", [q, pc], [w_r]))
+        branches["jq"].append(ca.Function(f"{name}_contact_{r}_jq", [q, pc], [ca.densify(ca.jacobian(w_r, q))]))
+        branches["jp"].append(ca.Function(f"{name}_contact_{r}_jp", [q, pc], [ca.densify(ca.jacobian(w_r, pc))]))
+    switch = {kind: ca.Function.conditional(f"{name}_contact_{kind}", fs[:-1], fs[-1])
+              for kind, fs in branches.items()}
+    r_exprs = [_select(spec.contact_conditions, spec.contact, k) for k in AXLE_REPORT]
+    Wr = ca.Function(f"{name}_contact_report", [q, pc], [ca.vertcat(*sx_from_sympy(r_exprs, {"q": qsyms, "p": psyms},
+                                                                                    q, pc))], ["q", "p"], ["y"])
+
+    def W(qi, pi):
+        return switch["w"](regime_fn(qi, pi), qi, pi)
+
+    def Wq(qi, pi):
+        return switch["jq"](regime_fn(qi, pi), qi, pi)
+
+    def Wp(qi, pi):
+        return switch["jp"](regime_fn(qi, pi), qi, pi)
 
     # body balances G(x, u, p, w) in SX
     n, nu, na = len(spec.state_symbols), len(spec.input_symbols), len(spec.axle_states)
@@ -314,17 +332,13 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
     gp, gw_p = G_p(x, u, p, wv)
     gu = G_u(x, u, p, wv)
     nw = len(CONTACT_OUTPUTS)
-    # dw/dx: rows of axle i depend only on its six states
-    jx = gx
-    jp = gp
+    # dw/dx is block-sparse: the contact outputs of axle i depend only on its six states
+    blocks = []
     for i, idx in enumerate(spec.axle_states):
-        gwi = gw[:, i * nw:(i + 1) * nw]
-        contrib = ca.mtimes(gwi, dwq[i])
-        sel = ca.DM.zeros(6, n)
-        for r, k in enumerate(idx):
-            sel[r, k] = 1
-        jx = jx + ca.mtimes(contrib, sel)
-        jp = jp + ca.mtimes(gw_p[:, i * nw:(i + 1) * nw], dwp[i])
+        lo = idx[0]
+        blocks.append(ca.horzcat(ca.MX(nw, lo), dwq[i], ca.MX(nw, n - lo - 6)))
+    jx = gx + ca.mtimes(gw, ca.vertcat(*blocks))
+    jp = gp + ca.mtimes(gw_p, ca.vertcat(*dwp))
     io = ["x", "u", "p"]
     funcs = {
         "rhs": ca.Function(f"{name}_rhs", [x, u, p], [g_], io, ["xdot"]),

@@ -183,3 +183,26 @@ def test_kpx_input_changes_the_frame_reaction():
     u2[0] *= 10
     i = tr.state_names.index("psid_f")
     assert abs(tr.rhs(x, u2)[i] - tr.rhs(x)[i]) > 1e-3
+
+
+@pytest.mark.parametrize("name", ["truck", "vehicle"])
+def test_generated_equals_hand_transcription_of_thesis_code(name):
+    """The assembled models against an independent numpy transcription of the thesis's truck/vehicle code
+    (benchmarks/baseline.py), at random states with the wheelsets in every contact regime."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
+    from baseline import BASELINES
+
+    m = load_model(name)
+    rng = np.random.default_rng(10)
+    for u_lat in (0.002, 0.0085, 0.0097, -0.0085, -0.0097, -0.004):
+        x = m.initial_state() + rng.normal(0, 1e-3, m.nx)
+        for i in range(1, m.nu // 2 + 1):
+            iy, il, ir = (m.state_names.index(f"{k}{i}") for k in ("y_w", "y_rail_L", "y_rail_R"))
+            x[il], x[ir] = rng.normal(0, 3e-5, 2)
+            x[iy] = u_lat + (x[il] if u_lat > 0 else x[ir])
+        x[m.state_names.index("psid_f" if name == "truck" else "psid_f1")] = rng.choice([-1e-3, 1e-5])
+        want = BASELINES[name](x)
+        np.testing.assert_allclose(m.rhs(x), want, rtol=1e-9, atol=1e-9 * np.max(np.abs(want)))

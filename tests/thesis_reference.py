@@ -127,7 +127,7 @@ def _left_side(x, P, regime, variant):
         if variant.get("text_yaw"):
             Mz += -phi * (cl[3] + cr[3])
         rail_l, rail_r = -fnyl - cl[1], -fnyr - cr[1]
-        return Fy, Mz, rail_l, rail_r, {"FN": (fnl, fnr)}
+        return Fy, Mz, rail_l, rail_r, {"FN": (fnl, fnr), "phi": phi}
     # left two-point
     phi = (rlt - rr) / (2 * a)
     dphi = (math.tan(dlf) + math.tan(drt)) * x[2] / (2 * a)
@@ -154,7 +154,21 @@ def _left_side(x, P, regime, variant):
     if variant.get("text_yaw"):
         Mz += cr[4] - phi * (ct[3] + cf[3] + cr[3])
     rail_l, rail_r = -fnyt - fnyf - ct[1] - cf[1], -fnyr - cr[1]
-    return Fy, Mz, rail_l, rail_r, {"FN": (fnt, fnf, fnr)}
+    return Fy, Mz, rail_l, rail_r, {"FN": (fnt, fnf, fnr), "phi": phi}
+
+
+def contact(x, P, variant=None):
+    """(F_y, M_z, force on left rail, force on right rail, roll angle) of one wheelset, regime by eq 2.44."""
+    variant = variant or {}
+    ul, ur = x[0] - x[4], x[5] - x[0]
+    yfc, tol = P["y_fc"], P["y_fctol"]
+    if ur > yfc:  # right regimes: mirror image of the left ones (eqs 2.42, 2.43)
+        xm = np.array([-x[0], -x[1], -x[2], -x[3], -x[5], -x[4]])
+        Fy, Mz, rl, rr, d = _left_side(xm, P, "flange" if ur > yfc + tol else "two_point", variant)
+        return -Fy, -Mz, -rr, -rl, -d["phi"]
+    reg = "flange" if ul > yfc + tol else ("two_point" if ul > yfc else "tread")
+    Fy, Mz, rail_l, rail_r, d = _left_side(x, P, reg, variant)
+    return Fy, Mz, rail_l, rail_r, d["phi"]
 
 
 def rhs(x, P=None, variant=None):

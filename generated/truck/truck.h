@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 7d8bef3c9470287f841916bbeb013be75745dbe85145c0a102217f52ecf7e3da */
+/* railhunt generated model "truck" -- source sha256: a2928f427cb1e9583a7fae67e567a0cd5cfcb23071f1592ab6b21d252d1f3df7 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 9539f38fa40adaa166c782799194d24d5fc76be5c4c3111c62cb5dc25470fee8 */
+/* railhunt generated model "vehicle" -- source sha256: e358f3130d9eb8ed813a3a27999de70d01c252565fb8b33f1d9a1ba4086714a1 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

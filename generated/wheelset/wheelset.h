@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 6ac94cc9fc57f84861815ff4551a091121ed3cde5e74af7328dfaec8eb03d5d5 */
+/* railhunt generated model "wheelset" -- source sha256: 886c788945ed997214898d894cd75a20a9db2e2b08f9e1db3d51d767e453eb72 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: bf0dfc20c7ff0e789d9fef4165289219d03514cbcc5d0e679e10c88e20500ecf */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: fb31ee49dbb70cb4bcc1492e77edb1b8a74bea82cce5b54a2f246aae20872475 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6
