@@ -35,7 +35,8 @@ def _truck(x, car, sgn, P):
     phis = []
     for i, s in ((0, 1), (6, -1)):
         w = x[i:i + 6]
-        Fs = -2 * kpy * w[0] + 2 * kpy * yF + s * 2 * b * kpy * pF - 2 * cpy * w[2] + 2 * cpy * ydF + s * 2 * b * cpy * pdF
+        Fs = (-2 * kpy * w[0] + 2 * kpy * yF + s * 2 * b * kpy * pF - 2 * cpy * w[2] + 2 * cpy * ydF
+              + s * 2 * b * cpy * pdF)
         Ms = -2 * dp**2 * kpx * (w[1] - pF) - 2 * dp**2 * cpx * (w[3] - pdF)
         out[i:i + 6], phi = _wheelset(w, Fs, Ms, P)
         phis.append(phi)

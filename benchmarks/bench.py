@@ -14,7 +14,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from baseline import BASELINES, fd_jacobian  # noqa: E402
+from baseline import BASELINES, P0, fd_jacobian  # noqa: E402
 
 from solvers import load_model  # noqa: E402
 from solvers.critical import critical_speeds  # noqa: E402
@@ -57,7 +57,7 @@ def main():
         V = round(0.95 * vc, 1)
         p = c.parameters(V=V)
         r1 = simulate(c, p, t_end=10.0)
-        t1 = best(lambda p=p: simulate(c, p, t_end=10.0), repeat=3)
+        t1 = best(lambda p=p, c=c: simulate(c, p, t_end=10.0), repeat=3)
         t_radau = None
         try:
             t0 = time.perf_counter()
@@ -66,7 +66,7 @@ def main():
         except Exception as e:  # noqa: BLE001 - reported in the table
             t_radau = f"failed: {str(e)[:40]}"
         pd = c.parameter_dict(p)
-        P = dict(BASELINES and __import__("baseline").P0)
+        P = dict(P0)
         P.update({k: v for k, v in pd.items() if k in P})
         P["V"] = V
         t0 = time.perf_counter()
@@ -77,7 +77,7 @@ def main():
         err = np.abs(sol.y.T[: len(r1.t)] - r1.x[: sol.y.shape[1]]).max() if sol.success else float("nan")
         rows_sim.append((name, V, r1.status, t1, t_radau, t_base, sol.success, err))
 
-        t_cs = best(lambda: critical_speeds(c, v_min=1.0, v_max=150.0, n_grid=150), repeat=3)
+        t_cs = best(lambda c=c: critical_speeds(c, v_min=1.0, v_max=150.0, n_grid=150), repeat=3)
         rows_cs.append((name, vc, t_cs))
         if args.quick:
             break

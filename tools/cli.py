@@ -80,6 +80,14 @@ def cmd_demo(args) -> int:
         print(f"                        {vm.timing(repeat=300) * 1e6:.2f} us per call (CasADi VM)")
     print(f"rails pushed outwards at the centre: left {x[m.state_names.index('y_rail_L')] * 1e6:+.1f} um, "
           f"right {x[m.state_names.index('y_rail_R')] * 1e6:+.1f} um")
+    if args.vehicle:
+        from solvers.critical import critical_speeds
+
+        veh = load_model("vehicle")
+        r = critical_speeds(veh)
+        print(f"full vehicle (42 states, thesis defaults): linear critical speed V_c = {r.critical_speed_mps:.3f} m/s "
+              f"({3.6 * r.critical_speed_mps:.1f} km/h) at {r.frequency_hz:.2f} Hz, mode {r.hunting_mode}; "
+              f"unstable intervals {r.intervals}")
     return 0 if np.all(np.isfinite(J)) else 1
 
 
@@ -180,6 +188,8 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--model", default="wheelset", help="model name (default wheelset)")
     d.add_argument("--speed", type=float, default=30.0, help="forward speed V in m/s (default 30)")
     d.add_argument("--set", action="append", metavar="NAME=VALUE", help="override a parameter (SI units)")
+    d.add_argument("--no-vehicle", dest="vehicle", action="store_false",
+                   help="skip the full vehicle's critical speed at the end")
     d.set_defaults(func=cmd_demo)
 
     c = sub.add_parser("critical-speed", help="linear critical speed and every instability interval")
