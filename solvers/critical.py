@@ -71,6 +71,13 @@ def _set_speed(model: Model, p: np.ndarray, V: float) -> np.ndarray:
     return q
 
 
+def growth_rate(model: Model, p, u, V, x_guess=None):
+    """(largest real part of the eigenvalues (1/s), equilibrium) at speed V (m/s): the cheap scan quantity."""
+    q = _set_speed(model, p, V)
+    x = equilibrium(model, q, u, x_guess)
+    return float(np.max(np.linalg.eigvals(model.jac_x(x, u, q)).real)), x
+
+
 def least_damped(model: Model, p, u, V, x_guess=None):
     """(max real part, mode, equilibrium) at speed V."""
     q = _set_speed(model, p, V)
@@ -80,44 +87,63 @@ def least_damped(model: Model, p, u, V, x_guess=None):
     return top.eigenvalue.real, top, x
 
 
+_HOPF: dict = {}
+
+
+def _hopf_system(model: Model, tol: float):
+    """Augmented Hopf residual G(z; u, p, c) and its Newton rootfinder, built once per model.
+
+    z = (x, v_r, v_i, omega, V); c = (c_r, c_i) normalises the complex eigenvector: c.(v_r + i v_i) = 1.
+    """
+    key = (model.name, model.backend, tol)
+    if key not in _HOPF:
+        vm = model._vm_functions()
+        n = model.nx
+        iv = model.params["V"].index
+        z = ca.MX.sym("z", 3 * n + 2)
+        par = ca.MX.sym("par", model.nu + model.np + 2 * n)
+        u, p0 = par[: model.nu], par[model.nu: model.nu + model.np]
+        cr, ci = par[model.nu + model.np: model.nu + model.np + n], par[model.nu + model.np + n:]
+        x, vr, vi, w, V = z[:n], z[n:2 * n], z[2 * n:3 * n], z[3 * n], z[3 * n + 1]
+        e = np.zeros(model.np)
+        e[iv] = 1.0
+        pm = p0 + ca.DM(e) * (V - p0[iv])
+        J = vm["jac_x"](x, u, pm)
+        f = vm["rhs"](x, u, pm)
+        g = ca.vertcat(f, J @ vr + w * vi, J @ vi - w * vr, ca.dot(cr, vr) - ca.dot(ci, vi) - 1,
+                       ca.dot(cr, vi) + ca.dot(ci, vr))
+        G = ca.Function("hopf", [z, par], [g])
+        rf = ca.rootfinder("hopf_newton", "newton", G, {"abstol": tol, "max_iter": 30, "error_on_fail": False})
+        _HOPF[key] = (G, rf)
+    return _HOPF[key]
+
+
 def _hopf_polish(model: Model, p, u, V0, x0, mode: Mode, tol=1e-12):
     """Newton on the augmented Hopf system from (V0, x0, mode); returns (V, omega) or None."""
-    vm = model._vm_functions()
-    n = model.nx
-    iv = model.params["V"].index
     lam = mode.eigenvalue
     if abs(lam.imag) < 1e-9:
         return None
-    q0 = np.asarray(p, dtype=float)
-    z = ca.MX.sym("z", 3 * n + 2)
-    x, vr, vi, w, V = z[:n], z[n:2 * n], z[2 * n:3 * n], z[3 * n], z[3 * n + 1]
-    e = np.zeros(model.np)
-    e[iv] = 1.0
-    pm = ca.DM(q0) + ca.DM(e) * (V - q0[iv])
-    J = vm["jac_x"](x, ca.DM(u), pm)
-    f = vm["rhs"](x, ca.DM(u), pm)
+    G, rf = _hopf_system(model, tol)
     v = np.array([mode.shape[s] for s in model.state_names])
     c = np.conj(v) / np.vdot(v, v)  # normalisation c . v = 1 with the guess
-    cr, ci = np.real(c), np.imag(c)
-    # c.(vr + i vi) = 1  ->  cr.vr - ci.vi = 1, cr.vi + ci.vr = 0
-    g = ca.vertcat(f, J @ vr + w * vi, J @ vi - w * vr, ca.dot(ca.DM(cr), vr) - ca.dot(ca.DM(ci), vi) - 1,
-                   ca.dot(ca.DM(cr), vi) + ca.dot(ca.DM(ci), vr))
-    G = ca.Function("hopf", [z], [g])
-    rf = ca.rootfinder("hopf_newton", "newton", G, {"abstol": tol, "max_iter": 30, "error_on_fail": False})
+    par = np.concatenate([u, p, np.real(c), np.imag(c)])
     z0 = np.concatenate([x0, v.real, v.imag, [abs(lam.imag), V0]])
     try:
-        sol = np.array(rf(z0)).ravel()
+        sol = np.array(rf(z0, par)).ravel()
     except RuntimeError:
         return None
-    if not np.all(np.isfinite(sol)) or np.max(np.abs(np.array(G(sol)).ravel())) > 1e-6:
+    if not np.all(np.isfinite(sol)) or np.max(np.abs(np.array(G(sol, par)).ravel())) > 1e-6:
         return None
     return float(sol[-1]), abs(float(sol[-2]))
 
 
 def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None,
                     v_min: float = 1.0, v_max: float = 150.0, n_grid: int = 150, xtol: float = 1e-3,
-                    polish: bool = True) -> CriticalSpeedResult:
-    """Every instability interval of the centred equilibrium in [v_min, v_max] (m/s), crossings to ``xtol`` m/s."""
+                    polish: bool = True, keep_modes: bool = False) -> CriticalSpeedResult:
+    """Every instability interval of the centred equilibrium in [v_min, v_max] (m/s), crossings to ``xtol`` m/s.
+
+    ``keep_modes`` stores the least-damped mode at every grid speed (for root-locus plots).
+    """
     if not (0 < v_min < v_max):
         raise ValueError(f"speed range must satisfy 0 < v_min < v_max (m/s), got [{v_min}, {v_max}]")
     p = model.p_default if p is None else np.asarray(p, dtype=float)
@@ -128,16 +154,15 @@ def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     xg = None
     xs = []
     for k, V in enumerate(speeds):
-        g[k], top, xg = least_damped(model, p, u, V, xg)
+        g[k], xg = growth_rate(model, p, u, V, xg)
         xs.append(xg)
-        grid_modes.append(top)
     crossings = []
     for k in range(n_grid - 1):
         if (g[k] > 0) == (g[k + 1] > 0):
             continue
         a, b = speeds[k], speeds[k + 1]
         x_k = xs[k]
-        Vc = brentq(lambda V, xk=x_k: least_damped(model, p, u, V, xk)[0], a, b, xtol=xtol * 1e-3, rtol=1e-12)
+        Vc = brentq(lambda V, xk=x_k: growth_rate(model, p, u, V, xk)[0], a, b, xtol=xtol * 1e-3, rtol=1e-12)
         re, top, xc = least_damped(model, p, u, Vc, xs[k])
         freq = top.frequency_hz
         if polish:
@@ -148,6 +173,8 @@ def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                 freq = w / (2 * np.pi)
         crossings.append(Crossing(float(Vc), float(freq), "destabilising" if g[k] <= 0 else "stabilising",
                                   top.dominant, (float(a), float(b)), float(re), top.shape))
+    if keep_modes:
+        grid_modes = [least_damped(model, p, u, V, xs[k])[1] for k, V in enumerate(speeds)]
     # instability intervals: [onset, end], None for an open end of the speed range
     intervals: list[list[float | None]] = []
     lo: float | None = None
@@ -167,7 +194,8 @@ def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             Vc, f, modename = hunt.speed_mps, hunt.frequency_hz, hunt.mode
         else:
             status = f"unstable at V_min = {v_min:g} m/s"
-            Vc, f, modename = None, grid_modes[0].frequency_hz, grid_modes[0].dominant
+            top0 = least_damped(model, p, u, speeds[0], xs[0])[1]
+            Vc, f, modename = None, top0.frequency_hz, top0.dominant
     else:
         status = f"stable up to V_max = {v_max:g} m/s"
         Vc, f, modename = None, None, None

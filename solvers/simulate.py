@@ -16,7 +16,8 @@ as the tolerances tighten, including runs in flange contact, with both switch tr
 
 Derailment is flange climb beyond the flange region (u > y_FC + y_FCTOL, thesis 2.1.4).  In this model the
 massless flanging rail moves with the wheel in two-point contact (eq 2.36), which drives u back to y_FC, so the
-flange is climbed only by a state that starts beyond the band; the largest Y/Q is reported in ``stats``.
+flange is climbed only by a state that starts beyond the band; ``SimulationResult.max_yq()`` gives the largest
+Y/Q.
 
 Inputs are fixed (vector), a time series ``(t, U)`` held piecewise constant, or a feedback law
 ``u = control(t, x)`` evaluated at every output instant (zero-order hold over the output interval, s).
@@ -56,13 +57,26 @@ class SimulationResult:
     state_names: list[str]
     input_names: list[str]
     output_names: list[str]
-    y: np.ndarray                  # (n_t, n_y) model outputs
     status: str                    # "completed" or "derailed"
     message: str
     method: str
     wall_time_s: float
     parameters: dict
     stats: dict = field(default_factory=dict)
+    outputs_fn: Callable | None = field(default=None, repr=False)
+    _y: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def y(self) -> np.ndarray:
+        """(n_t, n_y) model outputs (contact regime, forces, Y/Q), evaluated on first use."""
+        if self._y is None:
+            self._y = self.outputs_fn(self.x, self.u)
+        return self._y
+
+    def max_yq(self) -> float:
+        """Largest derailment quotient Y/Q of any wheel over the run (-)."""
+        idx = [i for i, n in enumerate(self.output_names) if n.startswith("YQ_")]
+        return float(np.max(self.y[:, idx])) if idx else float("nan")
 
     def state(self, name: str) -> np.ndarray:
         return self.x[:, self.state_names.index(name)]
@@ -110,13 +124,19 @@ def _regime_indices(model: Model) -> list[int]:
     return [i for i, n in enumerate(model.output_names) if n == "regime" or re.fullmatch(r"regime_w\d+", n)]
 
 
+_MAPS: dict = {}
+
+
 def _outputs_many(model: Model, Z: np.ndarray, U: np.ndarray, p: np.ndarray) -> np.ndarray:
     """Model outputs at many points in one CasADi call (a Python call costs ~25 us whatever it computes)."""
     n = len(Z)
     if n == 0:
         return np.zeros((0, len(model.output_names)))
-    f = model.functions["outputs"].map(n)
-    return np.array(f(Z.T, U.T, np.repeat(p[:, None], n, axis=1))).T
+    key = (id(model), n)
+    if key not in _MAPS:
+        _MAPS[key] = model.functions["outputs"].map(n)
+    f = _MAPS[key]
+    return f(Z.T, U.T, np.repeat(p[:, None], n, axis=1)).full().T
 
 
 def _excursions(model: Model, x: np.ndarray) -> np.ndarray:
@@ -144,21 +164,48 @@ class _Cvodes:
         self.cache: dict = {}
 
     def __call__(self, x0, u, p, n: int, max_step=None) -> np.ndarray:
+        """States at the n output instants after x0 (n x nx); RuntimeError if CVODES fails."""
         key = (n, max_step)
         if key not in self.cache:
             opts = dict(self.opts)
             if max_step is not None:
                 opts["max_step_size"] = max_step
+            opts["error_on_fail"] = False
             grid = self.dt * np.arange(1, n + 1)
-            self.cache[key] = ca.integrator("sim", "cvodes", self.dae, 0.0, grid, opts)
-        res = self.cache[key](x0=x0, p=np.concatenate([u, p]))
-        return np.array(res["xf"]).T.reshape(n, -1)
+            integ = ca.integrator("sim", "cvodes", self.dae, 0.0, grid, opts)
+            # zero-copy buffers: converting a large DM result to numpy costs more than the integration
+            buf, trigger = integ.buffer()
+            xa, pa = np.zeros(len(x0)), np.zeros(len(u) + len(p))
+            out = np.zeros((n, len(x0)))
+            buf.set_arg(integ.index_in("x0"), memoryview(xa))
+            buf.set_arg(integ.index_in("p"), memoryview(pa))
+            buf.set_res(integ.index_out("xf"), memoryview(out))
+            self.cache[key] = (integ, buf, trigger, xa, pa, out)
+        integ, buf, trigger, xa, pa, out = self.cache[key]
+        xa[:] = x0
+        pa[: len(u)] = u
+        pa[len(u):] = p
+        trigger()
+        if buf.ret() != 0:
+            raise RuntimeError(f"CVODES failed (return code {buf.ret()})")
+        return out.copy()
+
+
+_CVODES: dict = {}
+
+
+def _cvodes(model: Model, rtol, atol, max_steps, dt) -> _Cvodes:
+    """Integrators are costly to build (~10 ms each); keep them per model and settings for the process."""
+    key = (model.name, model.backend, id(model), rtol, atol, max_steps, dt)
+    if key not in _CVODES:
+        _CVODES[key] = _Cvodes(model, rtol, atol, max_steps, dt)
+    return _CVODES[key]
 
 
 def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_end: float = 10.0,
              inputs=None, control: Callable | None = None, method: str = "cvodes", rtol: float = 1e-6,
              atol: float = 1e-9, dt_out: float = 1e-3, switch_step: float = 2e-5, max_wall_s: float = 300.0,
-             max_steps: int = 100000, stop_on_derailment: bool = True, chunk_s: float = 0.25,
+             max_steps: int = 100000, stop_on_derailment: bool = True, chunk_s: float = 2.0,
              switch_handling: str = "error_control",
              progress: Callable[[float], None] | None = None) -> SimulationResult:
     """Integrate ``model`` from ``x0`` (default: the thesis initial state) to ``t_end`` (s).
@@ -189,7 +236,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
     reg_idx = _regime_indices(model)
     yfc = p[model.params["y_fc"].index] if "y_fc" in model.params else np.inf
     tol = p[model.params["y_fctol"].index] if "y_fctol" in model.params else 0.0
-    cv = _Cvodes(model, rtol, atol, max_steps, dt_out) if method == "cvodes" else None
+    cv = _cvodes(model, rtol, atol, max_steps, dt_out) if method == "cvodes" else None
     fns = model.functions
     t_wall = time.perf_counter()
     status, message = "completed", "reached t_end"
@@ -274,9 +321,6 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
             progress(ts[k] / ts[-1])
     U[last] = src(ts[last], X[last])
     ts, X, U = ts[: last + 1], X[: last + 1], U[: last + 1]
-    Y = _outputs_many(model, X, U, p)
-    yq = [i for i, n in enumerate(model.output_names) if n.startswith("YQ_")]
-    if yq:
-        stats["max_YQ"] = float(np.max(Y[:, yq]))
-    return SimulationResult(model.name, ts, X, U, model.state_names, model.input_names, model.output_names, Y,
-                            status, message, method, time.perf_counter() - t_wall, model.parameter_dict(p), stats)
+    return SimulationResult(model.name, ts, X, U, model.state_names, model.input_names, model.output_names,
+                            status, message, method, time.perf_counter() - t_wall, model.parameter_dict(p), stats,
+                            outputs_fn=lambda X, U: _outputs_many(model, X, U, p))

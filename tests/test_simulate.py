@@ -74,7 +74,7 @@ def test_derailment_stops_the_run(ws):
     # a violent kick into the flange is caught by the flanging rail, which moves with the wheel (eq 2.36)
     r = simulate(ws, {"V": 60.0}, x0=np.array([0.0085, 0.0, 3.0, 0.0, 0.0, 0.0]), t_end=0.05)
     assert r.status == "completed" and np.max(r.output("u_L")) <= 0.0085 + 1e-9
-    assert r.stats["max_YQ"] > 0.5
+    assert r.max_yq() > 0.5
 
 
 def test_feedback_law_and_time_series_inputs(ws):

@@ -97,7 +97,7 @@ def cmd_critical_speed(args) -> int:
 
     m = load_model(args.model)
     u, p = m.split_settings(_settings(args.set))
-    r = critical_speeds(m, p, u, v_min=args.v_min, v_max=args.v_max, n_grid=args.grid)
+    r = critical_speeds(m, p, u, v_min=args.v_min, v_max=args.v_max, n_grid=args.grid, keep_modes=bool(args.plot))
     if args.plot:
         from solvers.plots import damping_vs_speed
 
