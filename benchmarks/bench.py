@@ -36,7 +36,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args()
-    rows_eval, rows_sim, rows_cs = [], [], []
+    rows_eval, rows_sim, rows_cs, rows_flange = [], [], [], []
     for name in ("wheelset", "truck", "vehicle"):
         c, vm = load_model(name), Model(name, backend="vm")
         base = BASELINES[name]
@@ -77,6 +77,10 @@ def main():
         err = np.abs(sol.y.T[: len(r1.t)] - r1.x[: sol.y.shape[1]]).max() if sol.success else float("nan")
         rows_sim.append((name, V, r1.status, t1, t_radau, t_base, sol.success, err))
 
+        V2 = round(1.15 * vc, 1)
+        r2 = simulate(c, c.parameters(V=V2), t_end=10.0)
+        amp = np.abs(r2.x[len(r2.t) // 2:, 0]).max()
+        rows_flange.append((name, V2, r2.status, r2.wall_time_s, amp, r2.stats))
         t_cs = best(lambda c=c: critical_speeds(c, v_min=1.0, v_max=150.0, n_grid=150), repeat=3)
         rows_cs.append((name, vc, t_cs))
         if args.quick:
@@ -101,6 +105,11 @@ def main():
         trs = f"{tr:.2f} s" if isinstance(tr, float) else tr
         print(f"| {name} | {V} | {st} | {t1:.3f} s | {trs} | {tb:.2f} s{'' if ok else ' (failed)'} | "
               f"{tb / t1:.0f}x | {err:.1e} |")
+    print("\n## 10 s simulation hunting into flange contact (1.15 V_c), CVODES\n")
+    print("| model | V (m/s) | status | wall time | amplitude of y_w1 (mm) | chunk fallbacks |")
+    print("|---|---|---|---|---|---|")
+    for name, V, st, t, amp, stt in rows_flange:
+        print(f"| {name} | {V} | {st} | {t:.2f} s | {1e3 * amp:.2f} | {stt['fallbacks']} |")
     print("\n## Linear critical speed (instability-interval search 1-150 m/s, 150-speed grid, Hopf polish)\n")
     print("| model | V_c (m/s) | wall time |")
     print("|---|---|---|")

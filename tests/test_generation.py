@@ -136,3 +136,29 @@ def test_solvers_does_not_import_sympy_or_modelgen():
             "bad = [k for k in sys.modules if k.split('.')[0] in ('sympy', 'modelgen')]; "
             "assert not bad, bad")
     subprocess.run([__import__("sys").executable, "-c", code], check=True, cwd=Path(__file__).parent.parent)
+
+
+def test_without_compiler_falls_back_to_the_vm_with_one_warning(tmp_path, monkeypatch):
+    import solvers.model as sm
+
+    monkeypatch.setenv("RAILHUNT_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(sm, "_compiler", lambda: None)
+    with pytest.warns(UserWarning, match="no C compiler found") as rec:
+        m = Model("wheelset_conical")
+    assert m.backend == "vm" and len(rec) == 1
+    assert np.all(np.isfinite(m.rhs(m.initial_state())))
+
+
+def test_thesis_code_bolster_bug_is_an_option():
+    """The single-truck program's bolster yaw uses the frame moment; eq 3.11 (default) uses the bolster's."""
+    import sympy as sp
+
+    from modelgen.assembly import TOPOLOGIES, assemble
+    from modelgen.options import option_set
+
+    fixed = assemble(TOPOLOGIES["truck"], option_set("thesis"))
+    buggy = assemble(TOPOLOGIES["truck"], option_set("thesis", truck_bolster_moment="frame"))
+    i = [s.name for s in fixed.states].index("psid_b")
+    I_bz = sp.Symbol("I_bz", real=True)
+    assert sp.expand(fixed.body_rhs[i] * I_bz - fixed.forces["M_SUSPZB1"]) == 0
+    assert sp.expand(buggy.body_rhs[i] * I_bz - buggy.forces["M_SUSPZF1"]) == 0
