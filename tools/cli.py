@@ -149,6 +149,35 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def cmd_study(args) -> int:
+    from pathlib import Path
+
+    from solvers.studies import load_study, plot_study, run_study
+
+    st = load_study(args.study)
+    out = Path(args.out or f"out/{st.name}")
+
+    def progress(done, total):
+        bar = int(40 * done / max(total, 1))
+        print(f"\r  {st.name}: [{'#' * bar}{'.' * (40 - bar)}] {done}/{total} cases", end="", file=sys.stderr,
+              flush=True)
+
+    t0 = time.perf_counter()
+    rows = run_study(st, out, workers=args.workers, scheduler=args.scheduler, progress=progress, method=args.method)
+    print(file=sys.stderr)
+    plot_study(st, rows, out / "critical_speed.png")
+    failed = [r for r in rows if r["error"]]
+    print(f"{st.name}: {len(rows)} cases ({len(failed)} failed) in {time.perf_counter() - t0:.1f} s -> "
+          f"{out / 'results.csv'}, {out / 'critical_speed.png'}")
+    for r in rows:
+        th = r["thesis_critical_speed_mps"]
+        vc = r["critical_speed_mps"]
+        keys = ", ".join(f"{k}={r[k]:g}" for k in st.grid)
+        print(f"  {keys}: {'-' if vc is None else f'{vc:.2f}'} m/s" + ("" if th is None else f"  [thesis {th}]")
+              + (f"  ERROR {r['error']}" if r["error"] else ""))
+    return 1 if failed else 0
+
+
 def cmd_table(args) -> int:
     from solvers import load_model
     from solvers.critical import critical_speeds
@@ -211,6 +240,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     s.add_argument("--out", default="out/simulation", help="output folder for data and figures")
     s.set_defaults(func=cmd_simulate)
+
+    st = sub.add_parser("study", help="run a parameter study (built-in thesis-<table> or a TOML file), resumable")
+    st.add_argument("study", help="built-in name (thesis-2-4, thesis-3-3, thesis-4-3) or a TOML file")
+    st.add_argument("--out", help="output folder (default out/<study>); rerunning skips finished cases")
+    st.add_argument("--method", choices=["linear", "thesis"], help="override the study's analysis method")
+    st.add_argument("--workers", type=int, help="local worker processes (default: one per core; 1 = in-process)")
+    st.add_argument("--scheduler", help="Dask scheduler address, or 'local' to start a LocalCluster")
+    st.set_defaults(func=cmd_study)
 
     t = sub.add_parser("table", help="linear critical-speed grid of a thesis stiffness table beside the thesis")
     t.add_argument("table", choices=["2-4", "3-3", "4-3"], help="thesis table number")
