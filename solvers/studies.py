@@ -173,11 +173,15 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
         progress(n_done, n_total)
 
     def record(k, c, res):
+        nonlocal n_done
         rec = {"key": k, "case": c, "method": method, **res}
         with open(store, "a") as fh:
             fh.write(_json.dumps(rec) + "\n")
             fh.flush()
         done[k] = rec
+        n_done += 1
+        if progress:
+            progress(n_done, n_total)
 
     if todo:
         if scheduler:
@@ -191,28 +195,17 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
                 from dask.distributed import as_completed as dask_completed
 
                 for f in dask_completed(futs):
-                    k, c = futs[f]
-                    record(k, c, f.result())
-                    n_done += 1
-                    if progress:
-                        progress(n_done, n_total)
+                    record(*futs[f], f.result())
             finally:
                 client.close()
         elif workers == 1:
             for k, c, s in todo:
                 record(k, c, _safe(study.model, s, method, study.options))
-                n_done += 1
-                if progress:
-                    progress(n_done, n_total)
         else:
             with ProcessPoolExecutor(max_workers=workers) as ex:
                 futs = {ex.submit(_safe, study.model, s, method, study.options): (k, c) for k, c, s in todo}
                 for f in as_completed(futs):
-                    k, c = futs[f]
-                    record(k, c, f.result())
-                    n_done += 1
-                    if progress:
-                        progress(n_done, n_total)
+                    record(*futs[f], f.result())
     rows = []
     for i, c in enumerate(cases):
         rec = done[case_key(model_hash, {**study.fixed, **c}, method)]
