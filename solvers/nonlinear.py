@@ -99,3 +99,53 @@ def thesis_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | Non
         else:
             lo = mid
     return NonlinearResult(model.name, "thesis", 0.5 * (lo + hi), "bracketed", (lo, hi), runs)
+
+
+@dataclass
+class RampResult:
+    model: str
+    critical_speed_mps: float | None
+    status: str
+    speeds_mps: np.ndarray
+    amplitudes_m: np.ndarray
+    rate_mps2: float
+
+
+def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None, v_start: float = 80.0,
+                v_stop: float = 5.0, rate_mps2: float = 0.5, segment_s: float = 0.5, warm_s: float = 10.0,
+                die_m: float = 2e-4, state: str | None = None) -> RampResult:
+    """Deceleration method: settle on the hunting motion at ``v_start`` (m/s), then lower the speed at
+    ``rate_mps2`` (m/s^2) in constant-speed segments of ``segment_s`` (s) and report the speed at which the
+    oscillation of ``state`` (default the first wheelset's lateral displacement) dies, i.e. its amplitude per
+    segment about the centred equilibrium falls below ``die_m`` (m) and keeps falling.
+    """
+    p = model.p_default if p is None else np.asarray(p, dtype=float)
+    iv = model.params["V"].index
+    name = state or model.state_names[0]
+    k = model.state_names.index(name)
+    q = p.copy()
+    q[iv] = v_start
+    r = simulate(model, q, t_end=warm_s, inputs=u)
+    x = r.x[-1]
+    V = v_start
+    speeds, amps = [], []
+    dv = rate_mps2 * segment_s
+    while V > v_stop:
+        q[iv] = V
+        xe = equilibrium(model, q, u)
+        seg = simulate(model, q, x0=x, t_end=segment_s, inputs=u, stop_on_derailment=False)
+        x = seg.x[-1]
+        speeds.append(V)
+        amps.append(float(np.abs(seg.x[:, k] - xe[k]).max()))
+        if len(amps) >= 3 and amps[-1] < die_m and amps[-1] <= amps[-2] <= amps[-3]:
+            # first speed of the final decay below die_m, refined by linear interpolation of the amplitude
+            j = next(i for i in range(len(amps)) if all(a < die_m for a in amps[i:]))
+            if j == 0:
+                return RampResult(model.name, None, f"no hunting at {v_start:g} m/s", np.array(speeds),
+                                  np.array(amps), rate_mps2)
+            a0, a1 = amps[j - 1], amps[j]
+            vc = speeds[j - 1] - (speeds[j - 1] - speeds[j]) * (a0 - die_m) / max(a0 - a1, 1e-30)
+            return RampResult(model.name, float(vc), "oscillation died", np.array(speeds), np.array(amps), rate_mps2)
+        V -= dv
+    return RampResult(model.name, None, f"still oscillating at {v_stop:g} m/s", np.array(speeds), np.array(amps),
+                      rate_mps2)

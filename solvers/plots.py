@@ -112,3 +112,26 @@ def simulation_figures(res, outdir) -> list[str]:
             a.grid(True)
         save(fig, "carbody.png")
     return files
+
+
+def bifurcation_diagram(branch, path: str) -> None:
+    """Limit-cycle amplitude versus speed: stable solid, unstable dashed; Hopf and folds marked."""
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    V = np.array([q.speed_mps for q in branch.points])
+    A = np.array([1e3 * q.amplitude_m for q in branch.points])
+    st = np.array([q.stable for q in branch.points])
+    for k in range(len(V) - 1):
+        ax.plot(V[k:k + 2], A[k:k + 2], "b-" if st[k] and st[k + 1] else "r--", lw=1.6)
+    ax.plot([min(V.min(), branch.hopf_speed_mps) * 0.95, branch.hopf_speed_mps], [0, 0], "b-", lw=1.6)
+    ax.plot([branch.hopf_speed_mps, V.max() * 1.02], [0, 0], "r--", lw=1.6)
+    ax.plot(branch.hopf_speed_mps, 0, "ko", label=f"Hopf ({branch.hopf}) {branch.hopf_speed_mps:.2f} m/s")
+    for f in branch.folds_mps:
+        ax.axvline(f, color="g", ls=":", label=f"fold {f:.2f} m/s")
+    ax.set_xlabel("speed V (m/s)")
+    ax.set_ylabel("limit-cycle amplitude of y_w (mm)")
+    ax.set_title(f"{branch.model}: periodic orbits (solid stable, dashed unstable)")
+    ax.grid(True)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

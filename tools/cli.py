@@ -178,6 +178,41 @@ def cmd_study(args) -> int:
     return 1 if failed else 0
 
 
+def cmd_bifurcation(args) -> int:
+    from solvers import load_model
+    from solvers.continuation import continue_orbits
+
+    m = load_model(args.model)
+    u, p = m.split_settings(_settings(args.set))
+    b = continue_orbits(m, p, u, amplitude0=args.amplitude0, ds=args.ds, n_points=args.points)
+    if args.plot and b.points:
+        from solvers.plots import bifurcation_diagram
+
+        bifurcation_diagram(b, args.plot)
+    out = {
+        "model": m.name,
+        "linear_critical_speed_mps": b.hopf_speed_mps,
+        "nonlinear_critical_speed_mps": b.nonlinear_critical_speed_mps,
+        "hopf": b.hopf,
+        "folds_mps": b.folds_mps,
+        "status": b.status,
+        "branch": [{"speed_mps": q.speed_mps, "amplitude_m": q.amplitude_m, "period_s": q.period_s,
+                    "stable": q.stable, "max_nontrivial_multiplier": float(sorted(abs(q.multipliers))[-2])}
+                   for q in b.points],
+        "parameters": m.parameter_dict(p),
+    }
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    nl = b.nonlinear_critical_speed_mps
+    print(f"{m.name}: linear critical speed (Hopf) {b.hopf_speed_mps:.3f} m/s, {b.hopf}; nonlinear critical speed "
+          f"(lowest stable limit cycle on the branch) {'-' if nl is None else f'{nl:.3f} m/s'}; {b.status}")
+    for q in b.points:
+        print(f"  V = {q.speed_mps:8.3f} m/s  amplitude {1e3 * q.amplitude_m:6.3f} mm  period {q.period_s:.4f} s  "
+              f"{'stable' if q.stable else 'unstable'}")
+    return 0
+
+
 def cmd_table(args) -> int:
     from solvers import load_model
     from solvers.critical import critical_speeds
@@ -248,6 +283,16 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("--workers", type=int, help="local worker processes (default: one per core; 1 = in-process)")
     st.add_argument("--scheduler", help="Dask scheduler address, or 'local' to start a LocalCluster")
     st.set_defaults(func=cmd_study)
+
+    bf = sub.add_parser("bifurcation", help="limit-cycle branch from the Hopf point (shooting, pseudo-arclength)")
+    bf.add_argument("--model", default="wheelset", help="model name (default wheelset)")
+    bf.add_argument("--set", action="append", metavar="NAME=VALUE", help="override a parameter or input (SI units)")
+    bf.add_argument("--amplitude0", type=float, default=2e-4, help="amplitude of the first orbit, m (default 2e-4)")
+    bf.add_argument("--ds", type=float, default=2e-3, help="pseudo-arclength step (default 2e-3)")
+    bf.add_argument("--points", type=int, default=20, help="number of continuation steps (default 20)")
+    bf.add_argument("--json", action="store_true", help="print one JSON object")
+    bf.add_argument("--plot", metavar="FILE", help="write the bifurcation diagram (PNG)")
+    bf.set_defaults(func=cmd_bifurcation)
 
     t = sub.add_parser("table", help="linear critical-speed grid of a thesis stiffness table beside the thesis")
     t.add_argument("table", choices=["2-4", "3-3", "4-3"], help="thesis table number")

@@ -1,0 +1,44 @@
+"""Periodic-orbit continuation: Hopf end, criticality, Floquet stability, cross-check by long simulation."""
+
+import numpy as np
+import pytest
+
+from solvers.continuation import continue_orbits
+from solvers.critical import critical_speeds
+from solvers.simulate import simulate
+
+
+@pytest.fixture(scope="module")
+def branch(ws):
+    # thesis Figure 2-32: K_PX = 2.85e4, K_PY = 5.84e6 -- limit cycles inside the tread region
+    return continue_orbits(ws, u=np.array([2.85e4, 5.84e6]), n_points=6, ds=1e-2, amplitude0=3e-4)
+
+
+def test_branch_starts_at_the_linear_hopf_point(ws, branch):
+    vc = critical_speeds(ws, u=np.array([2.85e4, 5.84e6]), v_max=200).critical_speed_mps
+    assert branch.hopf_speed_mps == pytest.approx(vc, abs=1e-6)
+    first = branch.points[0]
+    assert abs(first.speed_mps - vc) / vc < 0.02          # 0.3 mm orbit, close to the Hopf point
+    lam_period = first.period_s
+    assert 2 * np.pi / lam_period == pytest.approx(2 * np.pi * 9.6, rel=0.2)  # about the hunting frequency
+
+
+def test_supercritical_with_stable_growing_cycles(branch):
+    assert branch.hopf == "supercritical"
+    V = [q.speed_mps for q in branch.points]
+    A = [q.amplitude_m for q in branch.points]
+    assert all(np.diff(V) > 0) and all(np.diff(A) > 0)
+    assert all(q.stable for q in branch.points)
+    # the trivial Floquet multiplier is 1
+    assert all(np.min(np.abs(q.multipliers - 1)) < 1e-5 for q in branch.points)
+    assert branch.nonlinear_critical_speed_mps == pytest.approx(branch.points[0].speed_mps)
+
+
+def test_branch_agrees_with_a_long_simulation(ws, branch):
+    q = branch.points[-1]
+    p = ws.parameters(V=q.speed_mps)
+    u = np.array([2.85e4, 5.84e6])
+    x0 = q.x0 * np.array([1.3, 1.3, 1.3, 1.3, 1, 1])  # start off the cycle; a stable cycle attracts it
+    r = simulate(ws, p, x0=x0, t_end=30.0, inputs=u)
+    amp_sim = np.abs(r.state("y_w")[-2000:]).max()
+    assert amp_sim == pytest.approx(q.amplitude_m, rel=0.05)
