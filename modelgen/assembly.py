@@ -21,7 +21,7 @@ from .contact import REGIMES, WheelsetState, regime_conditions, regime_expressio
 from .options import Options
 from .profiles import PROFILES
 from .suspension import PlanarBody, primary_suspension
-from .topology import Signal, parameter_symbols
+from .topology import Signal, _select, parameter_symbols
 
 #: Contact outputs of one wheelset used by the body balances.
 CONTACT_OUTPUTS = ("Fy", "Mz", "F_rail_L", "F_rail_R", "phi")
@@ -254,11 +254,6 @@ def assemble(topo: Topology, opts: Options, profile_name: str = "new_wheel") -> 
         contact_conditions=regime_conditions(st, p, profile), extra_outputs=extra, forces=forces,
         initial_states={"thesis": x0}, mirror={"perm": perm, "sign": sign},
     )
-
-
-def _select(conds, contact, key):
-    pieces = [(contact[r][key], c) for r, c in conds]
-    return pieces[0][0] if len(pieces) == 1 else sp.Piecewise(*pieces)
 
 
 def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Function], list[str], list[Signal]]:

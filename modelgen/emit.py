@@ -163,18 +163,12 @@ def build_sx(spec: ModelSpec):
     pnames = spec.used_parameters()
     psyms = [spec.param_symbols[n] for n in pnames]
     inputs = {"x": spec.state_symbols, "u": spec.input_symbols, "p": psyms}
-    out_exprs = [e for _, e in spec.outputs]
-    src = casadi_source(list(spec.rhs) + out_exprs, inputs)
-    ns: dict = {}
-    exec(compile(src, f"<{spec.name}-casadi>", "exec"), ns)  # noqa: S102 - our own generated source
     x = ca.SX.sym("x", len(spec.state_symbols))
     u = ca.SX.sym("u", len(spec.input_symbols))
     p = ca.SX.sym("p", len(psyms))
-    vals = ns["build"](ca, x, u, p)
+    vals = sx_from_sympy(list(spec.rhs) + [e for _, e in spec.outputs], inputs, x, u, p)
     n = len(spec.rhs)
-    xdot = ca.vertcat(*vals[:n])
-    outs = ca.vertcat(*vals[n:])
-    return x, u, p, xdot, outs, pnames, src
+    return x, u, p, ca.vertcat(*vals[:n]), ca.vertcat(*vals[n:]), pnames
 
 
 def make_functions(model: str, x, u, p, xdot, outs) -> dict[str, ca.Function]:
@@ -224,7 +218,7 @@ def generate_into(model: str, opts: Options, outdir: Path, log: Callable[[str], 
         funcs, pnames, out_signals = build_functions(spec, sx_from_sympy)
         profile = "new_wheel"
     else:
-        x, u, p, xdot, outs, pnames, _src = build_sx(spec)
+        x, u, p, xdot, outs, pnames = build_sx(spec)
         funcs = make_functions(model, x, u, p, xdot, outs)
         out_signals = [s for s, _ in spec.outputs]
         profile = spec.profile

@@ -72,20 +72,16 @@ class _Shooting:
         self.n = n
 
 
-def _amplitude(model, sh, z, k, xe):
-    """max |y - y*| over the orbit (m), from a dense re-integration."""
-    n = model.nx
-    T, V = z[n], z[n + 1]
+def _amplitude(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int, xe: np.ndarray) -> float:
+    """max |x_k - x*_k| over the orbit z = (x0, T, V), from a dense re-integration with parameters p."""
     from .simulate import simulate
 
-    q = model.p_default.copy()
+    n = model.nx
+    T, V = z[n], z[n + 1]
+    q = p.copy()
     q[model.params["V"].index] = V
-    r = simulate(model, q, x0=z[:n], t_end=T, inputs=sh_u(sh), dt_out=T / 200, stop_on_derailment=False)
+    r = simulate(model, q, x0=z[:n], t_end=T, inputs=u, dt_out=T / 200, stop_on_derailment=False)
     return float(np.abs(r.x[:, k] - xe[k]).max())
-
-
-def sh_u(sh):
-    return sh.u
 
 
 def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None,
@@ -105,7 +101,6 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     if max_amplitude is None:
         max_amplitude = float(p[model.params["y_fc"].index]) if "y_fc" in model.params else 0.02
     sh = _Shooting(model, u, p)
-    sh.u = u
 
     def eq_at(V):
         q = p.copy()
@@ -162,7 +157,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         nontriv = np.delete(mult, np.argmin(np.abs(mult - 1)))
         stable = bool(np.all(np.abs(nontriv) < 1 - 1e-6))
         V = z[n + 1]
-        a = _amplitude(model, sh, z, iy, eq_at(V))
+        a = _amplitude(model, p, u, z, iy, eq_at(V))
         return OrbitPoint(float(V), float(z[n]), a, stable, mult, z[:n].copy())
 
     branch.points.append(point(z, J))

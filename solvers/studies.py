@@ -109,18 +109,12 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
     from .nonlinear import thesis_method
 
     m = load_model(model_name)
-    settings = dict(settings)
-    u = m.u_default.copy()
-    for base in ("k_px", "k_py"):
-        if base in settings:
-            v = settings.pop(base)
-            for i, n in enumerate(m.input_names):
-                if n.rstrip("0123456789") == base:
-                    u[i] = v
-    u2, p = m.split_settings(settings)
-    for i, n in enumerate(m.input_names):
-        if n in settings:
-            u[i] = u2[i]
+    # k_px / k_py without an axle number set that input on every wheelset (k_px1, k_px2, ...)
+    expanded = {}
+    for k, v in settings.items():
+        axles = [n for n in m.input_names if n.rstrip("0123456789") == k and n != k]
+        expanded.update({n: v for n in axles} if axles else {k: v})
+    u, p = m.split_settings(expanded)
     lin = critical_speeds(m, p, u, v_max=options.get("v_max", 150.0), n_grid=options.get("n_grid", 120))
     out = {"linear_critical_speed_mps": lin.critical_speed_mps, "frequency_hz": lin.frequency_hz,
            "instability_intervals_mps": lin.intervals}
@@ -143,8 +137,6 @@ def _safe(model_name, settings, method, options):
 def run_study(study: Study, outdir: str | Path, workers: int | None = None, scheduler: str | None = None,
               progress: Callable[[int, int], None] | None = None, method: str | None = None) -> list[dict]:
     """Run (or resume) a study into ``outdir``; returns one row per case, in grid order."""
-    import json as _json
-
     from . import load_model
 
     method = method or study.method
@@ -156,7 +148,7 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
     if store.exists():
         for line in store.read_text().splitlines():
             try:
-                rec = _json.loads(line)
+                rec = json.loads(line)
             except ValueError:
                 continue  # a line cut by an interruption
             if rec.get("ok"):
@@ -176,7 +168,7 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
         nonlocal n_done
         rec = {"key": k, "case": c, "method": method, **res}
         with open(store, "a") as fh:
-            fh.write(_json.dumps(rec) + "\n")
+            fh.write(json.dumps(rec) + "\n")
             fh.flush()
         done[k] = rec
         n_done += 1

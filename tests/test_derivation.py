@@ -31,7 +31,7 @@ def _derived_function(opts, model="wheelset"):
     from modelgen.topology import MODELS
 
     spec = MODELS[model](opts)
-    x, u, p, xdot, outs, pnames, _ = build_sx(spec)
+    x, u, p, xdot, outs, pnames = build_sx(spec)
     del spec
     gc.collect()
     return ca.Function("f", [x, u, p], [xdot]), pnames

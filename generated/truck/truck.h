@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: a2928f427cb1e9583a7fae67e567a0cd5cfcb23071f1592ab6b21d252d1f3df7 */
+/* railhunt generated model "truck" -- source sha256: b8442c6d27ba7523dbfe872ca91fd12abe0b1ffbe1d09d2a266ba7c21b088baa */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

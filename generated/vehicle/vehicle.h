@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: e358f3130d9eb8ed813a3a27999de70d01c252565fb8b33f1d9a1ba4086714a1 */
+/* railhunt generated model "vehicle" -- source sha256: a20a47437ff813a2c400c3f5f4a80cb074a0910cdb343814fb3bf6512befac84 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

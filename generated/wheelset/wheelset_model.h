@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 886c788945ed997214898d894cd75a20a9db2e2b08f9e1db3d51d767e453eb72 */
+/* Named indices of railhunt model "wheelset" -- source sha256: 01bd5954b103d8d12694d59dc32b8e99851f3463b4b767d6864bfea2e5cc5f81 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

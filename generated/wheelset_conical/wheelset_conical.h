@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: fb31ee49dbb70cb4bcc1492e77edb1b8a74bea82cce5b54a2f246aae20872475 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 83a017c5ae9729d891f3d7a5476046af65060f098a033a67fab131f8cafd5388 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"
