@@ -42,6 +42,9 @@ TOPOLOGIES = {
     "truck": Topology("truck", "single truck with bolster on a fixed carbody, thesis chapter 3", (0.0,)),
     "vehicle": Topology("vehicle", "full vehicle: two trucks with bolsters and a free carbody, thesis chapter 4",
                         (1.0, -1.0), carbody_free=True),
+    "vehicle_consistent": Topology("vehicle_consistent", "full vehicle derived with the consistent option set "
+                                   "(reciprocal suspension, mu F_N adhesion, text-form yaw terms)", (1.0, -1.0),
+                                   carbody_free=True),
 }
 
 

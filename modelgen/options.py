@@ -86,6 +86,9 @@ CONSISTENT = replace(
 
 OPTION_SETS: dict[str, Options] = {"thesis": THESIS, "consistent": CONSISTENT}
 
+#: Generated variants derived with another option set than ``thesis`` (so both can be compared side by side).
+MODEL_OPTION_SETS: dict[str, str] = {"wheelset_consistent": "consistent", "vehicle_consistent": "consistent"}
+
 
 def option_set(name: str, **overrides) -> Options:
     """Named option set with individual fields overridden; unknown names raise ``ValueError``."""

@@ -149,4 +149,5 @@ def wheelset_model(name: str, opts: Options, profile_name: str) -> ModelSpec:
 MODELS = {
     "wheelset": lambda opts: wheelset_model("wheelset", opts, "new_wheel"),
     "wheelset_conical": lambda opts: wheelset_model("wheelset_conical", opts, "conical"),
+    "wheelset_consistent": lambda opts: wheelset_model("wheelset_consistent", opts, "new_wheel"),
 }

@@ -1,14 +1,22 @@
 """Nonlinear critical speed by time simulation: the thesis method (bisection on decaying vs sustained).
 
-Classification rule (stated, and tested on clear cases): after the thesis's initial disturbance, the lateral
-displacement of the leading wheelset is cut into windows of ``window_s`` seconds and A_k is the largest
-|y_w - y_w*| in window k (y_w* the centred equilibrium).  The motion is
+Classification rule (stated, and tested on clear cases).  After the thesis's initial disturbance (sections
+2.3.2.1, 3.3.1, 4.3.1) the model runs for the thesis's run length (``THESIS_RUN_S``: 50 s for the wheelset as in
+its main file, 10 s for the vehicle as in its main file, 10 s for the truck, whose main file's 1.5 s is too short
+to judge a 1 Hz motion).  Let B1 and B2 be the largest |y_w1 - y_w1*| (y_w1* the centred equilibrium) in the
+third and the fourth quarter of the run.  The motion is
 
-* "decaying" when A_last < ``decay_ratio`` * A_(last-2) (still shrinking over the last two windows) or
-  A_last < ``floor_m`` (settled at the centre);
-* "sustained" otherwise (growing, a limit cycle, or flange hunting).
+* "decaying" when B2 < ``decay_ratio`` * B1 (still shrinking over the second half; 0.995 by default) or
+  B2 < ``floor_m`` (settled at the centre);
+* "sustained" otherwise: growing, settled on a limit cycle of any amplitude, or flange hunting;
+* "derailed" when a wheel climbs beyond the flange region (counts as not decaying).
 
-The critical speed is bisected between a decaying and a sustained speed to ``tol_mps``.
+Comparing quarter-run maxima rather than single peaks makes the rule insensitive to the irregular peaks of
+flange hunting, and comparing the end with the middle of the run (not with the disturbance) lets a stable
+small-amplitude limit cycle count as hunting while a slow decay (a few 0.1 % per second) does not.  This is what
+reading the thesis's time histories by eye does; it reproduces the sharp transitions seen in its tables.
+
+The critical speed is bisected between a decaying and a sustained speed to ``tol_rel`` of the speed.
 """
 
 from __future__ import annotations
@@ -21,13 +29,21 @@ from .model import Model
 from .simulate import simulate
 from .stability import equilibrium
 
+THESIS_RUN_S = {"wheelset": 50.0, "truck": 10.0, "vehicle": 10.0}
+
+
+def run_length_s(model: Model) -> float:
+    """The thesis's run length (s) for ``model`` or its base model (``vehicle_consistent`` -> ``vehicle``)."""
+    return THESIS_RUN_S.get(model.name.split("_")[0], 20.0)
+
 
 @dataclass
 class Classification:
     speed_mps: float
     verdict: str           # "decaying" | "sustained" | "derailed"
-    amplitudes_m: list[float]
-    final_amplitude_m: float
+    amplitudes_m: list[float]   # largest |y - y*| per window (m)
+    final_amplitude_m: float    # largest |y - y*| in the last quarter of the run (m)
+    end_state: np.ndarray | None = None  # state at the end of the run (to continue from it)
 
 
 @dataclass
@@ -40,29 +56,35 @@ class NonlinearResult:
     runs: list[Classification] = field(default_factory=list)
 
 
-def classify(model: Model, p: np.ndarray, u: np.ndarray | None = None, t_end: float = 20.0,
-             window_s: float = 2.0, decay_ratio: float = 0.97, floor_m: float = 1e-5,
+def classify(model: Model, p: np.ndarray, u: np.ndarray | None = None, t_end: float | None = None,
+             window_s: float = 0.5, decay_ratio: float = 0.995, floor_m: float = 1e-5,
              state: str | None = None, x0=None) -> Classification:
-    """Simulate from the thesis's initial disturbance and classify the motion (rule in the module docstring)."""
+    """Simulate from the thesis's initial disturbance for ``t_end`` s (default ``THESIS_RUN_S``) and classify
+    the motion of ``state`` (default the leading wheelset's lateral displacement, m) by the module's rule."""
+    t_end = run_length_s(model) if t_end is None else float(t_end)
     name = state or model.state_names[0]
     r = simulate(model, p, x0=x0, t_end=t_end, inputs=u)
     V = float(p[model.params["V"].index])
     if r.status == "derailed":
-        return Classification(V, "derailed", [], float("nan"))
+        return Classification(V, "derailed", [], float("nan"), None)
     xe = equilibrium(model, p, u)
-    y = r.state(name) - xe[model.state_names.index(name)]
-    n_w = int(round(window_s / (r.t[1] - r.t[0])))
-    amps = [float(np.abs(y[k:k + n_w]).max()) for k in range(0, len(y) - n_w + 1, n_w)]
-    if len(amps) < 3:
-        raise ValueError(f"t_end = {t_end} s gives fewer than three {window_s} s windows")
-    decaying = amps[-1] < decay_ratio * amps[-3] or amps[-1] < floor_m
-    return Classification(V, "decaying" if decaying else "sustained", amps, amps[-1])
+    y = np.abs(r.state(name) - xe[model.state_names.index(name)])
+    n_w = max(1, int(round(window_s / (r.t[1] - r.t[0]))))
+    amps = [float(y[k:k + n_w].max()) for k in range(0, len(y) - n_w + 1, n_w)]
+    q = len(y) // 4
+    if q < 2 * n_w:
+        raise ValueError(f"t_end = {t_end} s is too short: a quarter of the run must hold two {window_s} s windows")
+    b1, b2 = float(y[2 * q:3 * q].max()), float(y[3 * q:].max())
+    decaying = b2 < decay_ratio * b1 or b2 < floor_m
+    return Classification(V, "decaying" if decaying else "sustained", amps, b2, r.x[-1].copy())
 
 
 def thesis_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None,
-                  v_lo: float = 5.0, v_hi: float = 150.0, tol_mps: float = 0.1, guess: float | None = None,
-                  **classify_kw) -> NonlinearResult:
-    """Bisect the speed (m/s) at which the response to the thesis disturbance stops decaying."""
+                  v_lo: float = 5.0, v_hi: float = 150.0, tol_rel: float = 0.01, guess: float | None = None,
+                  tol_mps: float | None = None, **classify_kw) -> NonlinearResult:
+    """Bisect the speed (m/s) at which the response to the thesis disturbance stops decaying, to ``tol_rel`` of
+    the speed (or ``tol_mps`` m/s).  ``guess`` (m/s, e.g. the linear hunting onset) brackets the search from
+    there, so that a separate low-speed instability interval is not mistaken for the hunting onset."""
     p = model.p_default if p is None else np.asarray(p, dtype=float)
     iv = model.params["V"].index
     runs: list[Classification] = []
@@ -76,8 +98,6 @@ def thesis_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | Non
 
     lo, hi = v_lo, v_hi
     if guess is not None and v_lo < guess < v_hi:
-        # bracket by stepping from a guess (e.g. the linear hunting onset), so that a separate low-speed
-        # instability interval below it is not mistaken for the hunting onset
         hi = min(v_hi, 1.05 * guess)
         for _ in range(12):
             if at(hi) or hi >= v_hi:
@@ -92,7 +112,7 @@ def thesis_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | Non
         return NonlinearResult(model.name, "thesis", None, f"sustained already at {lo:g} m/s", (None, lo), runs)
     if not at(hi):
         return NonlinearResult(model.name, "thesis", None, f"decaying up to {hi:g} m/s", (hi, None), runs)
-    while hi - lo > tol_mps:
+    while hi - lo > (tol_mps if tol_mps is not None else tol_rel * hi):
         mid = 0.5 * (lo + hi)
         if at(mid):
             hi = mid
@@ -106,46 +126,76 @@ class RampResult:
     model: str
     critical_speed_mps: float | None
     status: str
-    speeds_mps: np.ndarray
-    amplitudes_m: np.ndarray
+    speeds_mps: np.ndarray      # speed of each dwell (m/s), in the order run
+    amplitudes_m: np.ndarray    # largest |y - y*| in the last quarter of each dwell (m)
     rate_mps2: float
 
 
 def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None, v_start: float = 80.0,
-                v_stop: float = 5.0, rate_mps2: float = 0.5, segment_s: float = 0.5, warm_s: float = 10.0,
-                die_m: float = 2e-4, state: str | None = None) -> RampResult:
-    """Deceleration method: settle on the hunting motion at ``v_start`` (m/s), then lower the speed at
-    ``rate_mps2`` (m/s^2) in constant-speed segments of ``segment_s`` (s) and report the speed at which the
-    oscillation of ``state`` (default the first wheelset's lateral displacement) dies, i.e. its amplitude per
-    segment about the centred equilibrium falls below ``die_m`` (m) and keeps falling.
+                v_stop: float = 5.0, rate_mps2: float = 0.25, dwell_s: float | None = None, tol_rel: float = 0.01,
+                state: str | None = None, **classify_kw) -> RampResult:
+    """Deceleration method: settle on the hunting motion at ``v_start`` (m/s), then lower the speed in steps
+    of ``rate_mps2 * dwell_s`` (m/s), each held for ``dwell_s`` s (default the thesis run length) and started
+    from the end state of the previous one, so the speed is a slowly decreasing staircase input with mean
+    deceleration ``rate_mps2`` (m/s^2).  Each dwell is classified by the module's rule; the oscillation has
+    died at the first decaying dwell.  The last step is then bisected (every trial starting from the state on
+    the limit cycle at the last sustained speed) to ``tol_rel``, so the answer is the lowest speed with a
+    stable limit cycle reached from the hunting branch, to within the tolerance and independent of the rate.
     """
     p = model.p_default if p is None else np.asarray(p, dtype=float)
     iv = model.params["V"].index
-    name = state or model.state_names[0]
-    k = model.state_names.index(name)
+    dwell = run_length_s(model) if dwell_s is None else float(dwell_s)
+    dv = rate_mps2 * dwell
+    if not dv > 0:
+        raise ValueError(f"rate_mps2 and dwell_s must be positive (m/s^2, s), got {rate_mps2}, {dwell}")
     q = p.copy()
-    q[iv] = v_start
-    r = simulate(model, q, t_end=warm_s, inputs=u)
-    x = r.x[-1]
-    V = v_start
-    speeds, amps = [], []
-    dv = rate_mps2 * segment_s
-    while V > v_stop:
+
+    def dwell_at(V, x0):
         q[iv] = V
-        xe = equilibrium(model, q, u)
-        seg = simulate(model, q, x0=x, t_end=segment_s, inputs=u, stop_on_derailment=False)
-        x = seg.x[-1]
-        speeds.append(V)
-        amps.append(float(np.abs(seg.x[:, k] - xe[k]).max()))
-        if len(amps) >= 3 and amps[-1] < die_m and amps[-1] <= amps[-2] <= amps[-3]:
-            # first speed of the final decay below die_m, refined by linear interpolation of the amplitude
-            j = next(i for i in range(len(amps)) if all(a < die_m for a in amps[i:]))
-            if j == 0:
-                return RampResult(model.name, None, f"no hunting at {v_start:g} m/s", np.array(speeds),
-                                  np.array(amps), rate_mps2)
-            a0, a1 = amps[j - 1], amps[j]
-            vc = speeds[j - 1] - (speeds[j - 1] - speeds[j]) * (a0 - die_m) / max(a0 - a1, 1e-30)
-            return RampResult(model.name, float(vc), "oscillation died", np.array(speeds), np.array(amps), rate_mps2)
-        V -= dv
-    return RampResult(model.name, None, f"still oscillating at {v_stop:g} m/s", np.array(speeds), np.array(amps),
+        c = classify(model, q, u, t_end=dwell, x0=x0, state=state, **classify_kw)
+        if c.verdict == "derailed":
+            raise _Derailed(V)
+        # died = still shrinking at the end and lost more than half of the amplitude it entered with; settling
+        # from a larger onto a smaller stable cycle (slow near a supercritical Hopf) is not dying
+        if c.verdict == "decaying" and x0 is not None and c.final_amplitude_m > 0.5 * c.amplitudes_m[0]:
+            c.verdict = "settling"
+        return c, c.end_state
+
+    speeds, amps = [], []
+    try:
+        return _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps)
+    except _Derailed as e:
+        return RampResult(model.name, None, f"derailed at {e.args[0]:g} m/s", np.array(speeds), np.array(amps),
+                          rate_mps2)
+
+
+class _Derailed(Exception):
+    pass
+
+
+def _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps) -> RampResult:
+    c, x = dwell_at(v_start, None)
+    if c.verdict == "decaying":
+        return RampResult(model.name, None, f"no hunting at {v_start:g} m/s", np.array([v_start]),
+                          np.array([c.final_amplitude_m]), rate_mps2)
+    V = v_start
+    while V - dv >= v_stop:
+        c_new, x_new = dwell_at(V - dv, x)
+        speeds.append(V - dv)
+        amps.append(c_new.final_amplitude_m)
+        if c_new.verdict == "decaying":
+            lo, hi, x_hi = V - dv, V, x
+            while hi - lo > tol_rel * hi:
+                mid = 0.5 * (lo + hi)
+                cm, xm = dwell_at(mid, x_hi)
+                speeds.append(mid)
+                amps.append(cm.final_amplitude_m)
+                if cm.verdict == "decaying":
+                    lo = mid
+                else:
+                    hi, x_hi = mid, xm
+            return RampResult(model.name, 0.5 * (lo + hi), "oscillation died", np.array(speeds), np.array(amps),
+                              rate_mps2)
+        V, x = V - dv, x_new
+    return RampResult(model.name, None, f"still oscillating at {V:g} m/s", np.array(speeds), np.array(amps),
                       rate_mps2)

@@ -159,7 +159,8 @@ class _Cvodes:
         f = model.functions["rhs"] if model.backend == "c" else model._vm_functions()["rhs"]
         x, up = ca.MX.sym("x", model.nx), ca.MX.sym("up", model.nu + model.np)
         self.dae = {"x": x, "p": up, "ode": f(x, up[: model.nu], up[model.nu:])}
-        self.opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps}
+        # failures are handled (bounded-step retry, then scipy), so CVODES's own messages are noise
+        self.opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps, "disable_internal_warnings": True}
         self.dt = dt
         self.cache: dict = {}
 

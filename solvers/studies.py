@@ -121,7 +121,7 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
     if method == "linear":
         out["critical_speed_mps"] = lin.critical_speed_mps
     else:
-        r = thesis_method(m, p, u, guess=lin.critical_speed_mps, tol_mps=options.get("tol_mps", 0.25))
+        r = thesis_method(m, p, u, guess=lin.critical_speed_mps, tol_rel=options.get("tol_rel", 0.01))
         out["critical_speed_mps"] = r.critical_speed_mps
         out["nonlinear_status"] = r.status
     return out

@@ -7,7 +7,7 @@ import json
 import sys
 import time
 
-GENERATED_MODELS = ("wheelset", "wheelset_conical", "truck", "vehicle")
+GENERATED_MODELS = ("wheelset", "wheelset_conical", "truck", "vehicle", "wheelset_consistent", "vehicle_consistent")
 
 
 def _settings(pairs: list[str] | None) -> dict[str, float]:
@@ -23,32 +23,54 @@ def _settings(pairs: list[str] | None) -> dict[str, float]:
     return out
 
 
-def cmd_regenerate(args) -> int:
+def _regenerate_one(model: str, option_name: str, check: bool) -> tuple[str, list[str], list[str], float]:
+    """Check or regenerate one model (in a worker process); returns (model, stale files, log lines, seconds)."""
     from modelgen import emit
     from modelgen.options import option_set
 
-    opts = option_set(args.options)
+    lines: list[str] = []
+    t0 = time.perf_counter()
+    opts = option_set(option_name)
+    if check:
+        stale = emit.check(model, opts, log=lines.append)
+    else:
+        emit.regenerate(model, opts, log=lines.append)
+        stale = []
+    return model, stale, lines, time.perf_counter() - t0
+
+
+def cmd_regenerate(args) -> int:
+    import os
+    from concurrent.futures import ProcessPoolExecutor
+
+    from modelgen.options import MODEL_OPTION_SETS
+
     models = list(GENERATED_MODELS) if args.all or not args.model else [args.model]
     for m in models:
         if m not in GENERATED_MODELS:
             print(f"error: unknown model {m!r}; choose from {', '.join(GENERATED_MODELS)}", file=sys.stderr)
             return 2
+    # the *_consistent variants carry their option set; --options applies to the others
+    jobs = [(m, MODEL_OPTION_SETS.get(m, args.options), args.check) for m in models]
+    n_proc = max(1, min(len(jobs), args.jobs or os.cpu_count() or 1))
+    print(f"{'checking' if args.check else 'regenerating'} {', '.join(models)} ({n_proc} process(es)) ...")
+    if n_proc == 1:
+        results = [_regenerate_one(*j) for j in jobs]
+    else:  # derivation is CPU-bound sympy work: one process per model
+        with ProcessPoolExecutor(n_proc) as ex:
+            results = list(ex.map(_regenerate_one, *zip(*jobs, strict=True)))
     stale_models = []
-    for m in models:
-        t0 = time.perf_counter()
-        if args.check:
-            print(f"checking {m} ...")
-            stale = emit.check(m, opts, log=print)
-            if stale:
-                stale_models.append(m)
-                print(f"STALE: generated/{m} differs from its source in {', '.join(stale)}; "
-                      f"run `railhunt regenerate-model {m}`")
-            else:
-                print(f"  {m} is up to date ({time.perf_counter() - t0:.1f} s)")
+    for m, stale, lines, dt in results:
+        for line in lines:
+            print(f"  [{m}] {line.strip()}")
+        if args.check and stale:
+            stale_models.append(m)
+            print(f"STALE: generated/{m} differs from its source in {', '.join(stale)}; "
+                  f"run `railhunt regenerate-model {m}`")
+        elif args.check:
+            print(f"  {m} is up to date ({dt:.1f} s)")
         else:
-            print(f"regenerating {m} ...")
-            emit.regenerate(m, opts, log=print)
-            print(f"  done in {time.perf_counter() - t0:.1f} s -> generated/{m}")
+            print(f"  {m} done in {dt:.1f} s -> generated/{m}")
     if stale_models:
         print(f"stale models: {', '.join(stale_models)}", file=sys.stderr)
         return 1
@@ -246,6 +268,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--all", action="store_true", help="regenerate every model")
     r.add_argument("--check", action="store_true", help="exit non-zero naming stale models instead of writing")
     r.add_argument("--options", default="thesis", help="derivation option set: thesis (default) or consistent")
+    r.add_argument("--jobs", type=int, help="worker processes (default: one per core)")
     r.set_defaults(func=cmd_regenerate)
 
     d = sub.add_parser("demo", help="centred equilibrium, eigenvalues and evaluation time of a model")

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: b8442c6d27ba7523dbfe872ca91fd12abe0b1ffbe1d09d2a266ba7c21b088baa */
+/* railhunt generated model "truck" -- source sha256: 5f9ac73c31726f0419bda96c367927e9d0aae46a0cb8855913eb9e1526ce4480 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

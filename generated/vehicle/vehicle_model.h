@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: a20a47437ff813a2c400c3f5f4a80cb074a0910cdb343814fb3bf6512befac84 */
+/* Named indices of railhunt model "vehicle" -- source sha256: 6ef6a4cf08ec6956225a8fd6f085a5b38219159036ab5041ec5a5b80a4e2102d */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: 01bd5954b103d8d12694d59dc32b8e99851f3463b4b767d6864bfea2e5cc5f81
+ * source sha256: 6a6ab6e6fa0db5e88ec0329ffa221e8bdebe5a3f7b82e5da26de53212faa657c
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w, psi_w, yd_w, psid_w, y_rail_L, y_rail_R
@@ -25415,4 +25415,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_work_bytes(casadi_int *sz_arg, casadi_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "01bd5954b103d8d12694d59dc32b8e99851f3463b4b767d6864bfea2e5cc5f81"; }
+const char* railhunt_wheelset_source_hash(void) { return "6a6ab6e6fa0db5e88ec0329ffa221e8bdebe5a3f7b82e5da26de53212faa657c"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 01bd5954b103d8d12694d59dc32b8e99851f3463b4b767d6864bfea2e5cc5f81 */
+/* Named indices of railhunt model "wheelset" -- source sha256: 6a6ab6e6fa0db5e88ec0329ffa221e8bdebe5a3f7b82e5da26de53212faa657c */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 83a017c5ae9729d891f3d7a5476046af65060f098a033a67fab131f8cafd5388 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: e9d7b39e24e715b17746d84e345d38d58e10d4aa1f8c0661d0338ccbbee1ae0e */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

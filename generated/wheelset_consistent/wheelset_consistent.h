@@ -1,0 +1,39 @@
+/* railhunt generated model "wheelset_consistent" -- source sha256: c10c44530e33e8c9da0e7924c7fa41bbf01454f792c7bd629a22584938da5b3c */
+#ifndef RAILHUNT_WHEELSET_CONSISTENT_H
+#define RAILHUNT_WHEELSET_CONSISTENT_H
+#include "wheelset_consistent_model.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* rhs(x[6], u[2], p[25]) */
+int wheelset_consistent_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_consistent_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_x(x[6], u[2], p[25]) */
+int wheelset_consistent_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_consistent_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_u(x[6], u[2], p[25]) */
+int wheelset_consistent_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_consistent_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_p(x[6], u[2], p[25]) */
+int wheelset_consistent_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_consistent_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* outputs(x[6], u[2], p[25]) */
+int wheelset_consistent_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_consistent_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+const char* railhunt_wheelset_consistent_source_hash(void);
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,68 @@
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: c10c44530e33e8c9da0e7924c7fa41bbf01454f792c7bd629a22584938da5b3c */
+#ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
+#define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
+#define RAILHUNT_WHEELSET_CONSISTENT_NX 6
+#define RAILHUNT_WHEELSET_CONSISTENT_NU 2
+#define RAILHUNT_WHEELSET_CONSISTENT_NP 25
+/* states */
+#define RAILHUNT_WHEELSET_CONSISTENT_X_Y_W 0  /* wheelset lateral displacement [m] */
+#define RAILHUNT_WHEELSET_CONSISTENT_X_PSI_W 1  /* wheelset yaw angle [rad] */
+#define RAILHUNT_WHEELSET_CONSISTENT_X_YD_W 2  /* wheelset lateral velocity [m/s] */
+#define RAILHUNT_WHEELSET_CONSISTENT_X_PSID_W 3  /* wheelset yaw rate [rad/s] */
+#define RAILHUNT_WHEELSET_CONSISTENT_X_Y_RAIL_L 4  /* left rail lateral displacement [m] */
+#define RAILHUNT_WHEELSET_CONSISTENT_X_Y_RAIL_R 5  /* right rail lateral displacement [m] */
+/* inputs */
+#define RAILHUNT_WHEELSET_CONSISTENT_U_K_PX 0  /* primary longitudinal stiffness per spring [N/m] */
+#define RAILHUNT_WHEELSET_CONSISTENT_U_K_PY 1  /* primary lateral stiffness per spring [N/m] */
+/* parameters */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_V 0  /* forward speed [m/s], default 20.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_G 1  /* acceleration due to gravity [m/s^2], default 9.81 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_F11_T 2  /* lateral creep coefficient, tread [N], default 9430000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_F12_T 3  /* lateral/spin creep coefficient, tread [N m], default 1200.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_F22_T 4  /* spin creep coefficient, tread [N m^2], default 1000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_F33_T 5  /* longitudinal creep coefficient, tread [N], default 10230000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_F11_F 6  /* lateral creep coefficient, flange [N], default 9430000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_F12_F 7  /* lateral/spin creep coefficient, flange [N m], default 1200.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_F22_F 8  /* spin creep coefficient, flange [N m^2], default 1000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_F33_F 9  /* longitudinal creep coefficient, flange [N], default 10230000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_MU 11  /* wheel/rail coefficient of friction [1], default 0.15 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_N_AXLE 12  /* vertical axle load carried by the wheelset [N], default 100000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_R0 13  /* centred rolling radius [m], default 0.3556 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_A 14  /* half track gauge (contact point lateral distance) [m], default 0.716 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_D_P 15  /* half lateral spacing of the primary longitudinal springs [m], default 0.61 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_Y_FC 16  /* flange clearance [m], default 0.008 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_Y_FCTOL 17  /* width of the two-point (tread + flange) contact band [m], default 0.001 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_M_W 18  /* wheelset mass [kg], default 1751.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_I_WY 19  /* wheelset pitch moment of inertia [kg m^2], default 130.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_I_WZ 20  /* wheelset yaw moment of inertia [kg m^2], default 761.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_K_RAIL 21  /* effective lateral rail stiffness [N/m], default 146000000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_C_RAIL 22  /* effective lateral rail damping [N s/m], default 146000.0 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_C_PX 23  /* primary longitudinal damping (per damper) [N s/m], default 8376.9 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_C_PY 24  /* primary lateral damping (per damper) [N s/m], default 9048.2 */
+/* outputs */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [1] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME_L 1  /* left wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME_R 2  /* right wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_U_L 3  /* left wheel excursion towards its flange, y_w - y_rail_L [m] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_U_R 4  /* right wheel excursion towards its flange, y_rail_R - y_w [m] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_PHI_W 5  /* wheelset roll angle (eq 2.1) [rad] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FN_LT 6  /* normal force, patch LT [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FN_LF 7  /* normal force, patch LF [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FN_RT 8  /* normal force, patch RT [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FN_RF 9  /* normal force, patch RF [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FCX_LT 10  /* longitudinal creep force, patch LT [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FCY_LT 11  /* lateral creep force (track frame), patch LT [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FCX_LF 12  /* longitudinal creep force, patch LF [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FCY_LF 13  /* lateral creep force (track frame), patch LF [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FCX_RT 14  /* longitudinal creep force, patch RT [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FCY_RT 15  /* lateral creep force (track frame), patch RT [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FCX_RF 16  /* longitudinal creep force, patch RF [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_FCY_RF 17  /* lateral creep force (track frame), patch RF [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_Y_L 18  /* lateral force of wheel L on its rail, positive outwards [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_Q_L 19  /* vertical wheel load, wheel L [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_YQ_L 20  /* derailment quotient Y/Q, wheel L [1] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_Y_R 21  /* lateral force of wheel R on its rail, positive outwards [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_Q_R 22  /* vertical wheel load, wheel R [N] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_YQ_R 23  /* derailment quotient Y/Q, wheel R [1] */
+#endif
