@@ -8,7 +8,8 @@ third and the fourth quarter of the run.  The motion is
 
 * "decaying" when B2 < ``decay_ratio`` * B1 (still shrinking over the second half; 0.995 by default) or
   B2 < ``floor_m`` (settled at the centre);
-* "sustained" otherwise: growing, settled on a limit cycle of any amplitude, or flange hunting;
+* "sustained" otherwise: growing, settled on a limit cycle of any amplitude, or flange hunting (B2 >= y_FC:
+  the peaks of flange impacts are irregular, so reaching the flange in the last quarter is hunting outright);
 * "derailed" when a wheel climbs beyond the flange region (counts as not decaying).
 
 Comparing quarter-run maxima rather than single peaks makes the rule insensitive to the irregular peaks of
@@ -75,7 +76,9 @@ def classify(model: Model, p: np.ndarray, u: np.ndarray | None = None, t_end: fl
     if q < 2 * n_w:
         raise ValueError(f"t_end = {t_end} s is too short: a quarter of the run must hold two {window_s} s windows")
     b1, b2 = float(y[2 * q:3 * q].max()), float(y[3 * q:].max())
-    decaying = b2 < decay_ratio * b1 or b2 < floor_m
+    # at the flange the peaks are irregular (impacts), so reaching it in the last quarter is hunting outright
+    at_flange = "y_fc" in model.params and b2 >= p[model.params["y_fc"].index]
+    decaying = not at_flange and (b2 < decay_ratio * b1 or b2 < floor_m)
     return Classification(V, "decaying" if decaying else "sustained", amps, b2, r.x[-1].copy())
 
 

@@ -22,6 +22,7 @@ never a pickled compiled handle.
 
 from __future__ import annotations
 
+import copy
 import csv
 import hashlib
 import itertools
@@ -33,32 +34,35 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover
     import tomli as tomllib
 
-BUILTIN: dict[str, str] = {}
-
-
-def _table_study(name, model, title, kpx, kpy, values):
-    flat = [v for row in values for v in row] if values else None
-    vals = "" if flat is None else "[thesis]\nvalues = [" + ", ".join(
-        "nan" if v is None else str(v) for v in flat) + "]\n"
-    return (f'name = "{name}"\ntitle = "{title}"\nmodel = "{model}"\nmethod = "linear"\n'
-            f'[set]\nc_px = 8376.9\nc_py = 9048.2\n[grid]\nk_px = {kpx}\nk_py = {kpy}\n' + vals)
+#: Built-in studies, as the dict a TOML study file parses to.
+BUILTIN: dict[str, dict] = {}
 
 
 def _register_builtins():
-    from .tables import THESIS_TABLES
+    from .tables import THESIS_STUDIES, THESIS_TABLES
 
     for key, tab in THESIS_TABLES.items():
-        vals = None if all(v is None for row in tab["thesis"] for v in row) else tab["thesis"]
-        BUILTIN[f"thesis-{key}"] = _table_study(f"thesis-{key}", tab["model"], tab["title"], tab["k_px"],
-                                                tab["k_py"], vals)
+        flat = [v for row in tab["thesis"] for v in row]
+        BUILTIN[f"thesis-{key}"] = {
+            "name": f"thesis-{key}", "title": tab["title"], "model": tab["model"], "method": "thesis",
+            "set": dict(tab["set"]), "grid": {"k_px": list(tab["k_px"]), "k_py": list(tab["k_py"])},
+            **({"thesis": {"values": flat}} if any(v is not None for v in flat) else {})}
+    for key, st in THESIS_STUDIES.items():
+        BUILTIN[f"thesis-{key}"] = {"name": f"thesis-{key}", "title": st["title"], "model": st["model"],
+                                    "method": "thesis", "set": dict(st["set"]),
+                                    "grid": {k: list(v) for k, v in st["grid"].items()}}
 
 
 _register_builtins()
+BUILTIN = dict(sorted(BUILTIN.items(), key=lambda kv: [int(n) for n in kv[0].split("-")[1:]]))
+METHODS = ("linear", "thesis", "ramp", "continuation")
 
 
 @dataclass
@@ -80,7 +84,7 @@ class Study:
 def load_study(name_or_file: str) -> Study:
     """A built-in study by name (``thesis-2-4`` ...) or a TOML file; errors name the missing key."""
     if name_or_file in BUILTIN:
-        data = tomllib.loads(BUILTIN[name_or_file])
+        data = copy.deepcopy(BUILTIN[name_or_file])
     else:
         path = Path(name_or_file)
         if not path.exists():
@@ -90,23 +94,29 @@ def load_study(name_or_file: str) -> Study:
         if key not in data:
             raise ValueError(f"study {name_or_file!r} has no {key!r}")
     method = data.get("method", "linear")
-    if method not in ("linear", "thesis"):
-        raise ValueError(f"study method must be 'linear' or 'thesis', got {method!r}")
+    if method not in METHODS:
+        raise ValueError(f"study method must be one of {', '.join(METHODS)}, got {method!r}")
     thesis = data.get("thesis", {}).get("values")
     return Study(data.get("name", Path(name_or_file).stem), data["model"], method, data.get("set", {}),
                  data["grid"], thesis, data.get("title", ""), data.get("options", {}))
 
 
-def case_key(model_hash: str, settings: dict, method: str) -> str:
-    blob = json.dumps({"model": model_hash, "settings": settings, "method": method}, sort_keys=True)
+#: Bumped when an analysis method changes its answer, so stored cases of the old method are not reused.
+ANALYSIS_VERSION = 2
+
+
+def case_key(model_hash: str, settings: dict, method: str, options: dict | None = None) -> str:
+    blob = json.dumps({"model": model_hash, "settings": settings, "method": method, "options": options or {},
+                       "analysis": ANALYSIS_VERSION}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:24]
 
 
 def run_case(model_name: str, settings: dict, method: str, options: dict) -> dict:
     """One case, in any process: load the generated model by name and compute its critical speed (m/s)."""
     from . import load_model
+    from .continuation import continue_orbits
     from .critical import critical_speeds
-    from .nonlinear import thesis_method
+    from .nonlinear import ramp_method, thesis_method
 
     m = load_model(model_name)
     # k_px / k_py without an axle number set that input on every wheelset (k_px1, k_px2, ...)
@@ -118,12 +128,35 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
     lin = critical_speeds(m, p, u, v_max=options.get("v_max", 150.0), n_grid=options.get("n_grid", 120))
     out = {"linear_critical_speed_mps": lin.critical_speed_mps, "frequency_hz": lin.frequency_hz,
            "instability_intervals_mps": lin.intervals}
+    vc = lin.critical_speed_mps
     if method == "linear":
-        out["critical_speed_mps"] = lin.critical_speed_mps
-    else:
-        r = thesis_method(m, p, u, guess=lin.critical_speed_mps, tol_rel=options.get("tol_rel", 0.01))
+        out["critical_speed_mps"] = vc
+    elif vc is None:
+        out["critical_speed_mps"] = None
+        out["nonlinear_status"] = f"no linear hunting onset below {options.get('v_max', 150.0):g} m/s"
+    elif method == "thesis":
+        r = thesis_method(m, p, u, guess=vc, tol_rel=options.get("tol_rel", 0.01))
         out["critical_speed_mps"] = r.critical_speed_mps
         out["nonlinear_status"] = r.status
+    elif method == "ramp":
+        r = ramp_method(m, p, u, v_start=options.get("ramp_start_factor", 1.3) * vc,
+                        rate_mps2=options.get("rate_mps2", 0.05), tol_rel=options.get("tol_rel", 0.01))
+        out["critical_speed_mps"] = r.critical_speed_mps
+        out["nonlinear_status"] = r.status
+    else:
+        b = continue_orbits(m, p, u, n_points=options.get("n_points", 30), ds=options.get("ds", 1e-2),
+                            amplitude0=options.get("amplitude0", 3e-4))
+        out["hopf"] = b.hopf
+        out["folds_mps"] = b.folds_mps
+        if b.hopf == "supercritical" or b.folds_mps:
+            out["critical_speed_mps"] = b.nonlinear_critical_speed_mps
+            out["nonlinear_status"] = f"continuation: {b.status}"
+        else:
+            # the unstable branch reached the flange without a fold: the shooting does not cross contact-regime
+            # switches, so the large-amplitude stable cycle is found by the ramp method instead
+            r = ramp_method(m, p, u, v_start=1.3 * vc, rate_mps2=options.get("rate_mps2", 0.05))
+            out["critical_speed_mps"] = r.critical_speed_mps
+            out["nonlinear_status"] = f"continuation: subcritical up to the flange; ramp: {r.status}"
     return out
 
 
@@ -157,7 +190,7 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
     todo = []
     for c in cases:
         settings = {**study.fixed, **c}
-        k = case_key(model_hash, settings, method)
+        k = case_key(model_hash, settings, method, study.options)
         if k not in done:
             todo.append((k, c, settings))
     n_total, n_done = len(cases), len(cases) - len(todo)
@@ -200,10 +233,11 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
                     record(*futs[f], f.result())
     rows = []
     for i, c in enumerate(cases):
-        rec = done[case_key(model_hash, {**study.fixed, **c}, method)]
+        rec = done[case_key(model_hash, {**study.fixed, **c}, method, study.options)]
         row = {**c, "method": method, "critical_speed_mps": rec.get("critical_speed_mps"),
                "linear_critical_speed_mps": rec.get("linear_critical_speed_mps"),
                "thesis_critical_speed_mps": (study.thesis[i] if study.thesis else None),
+               "status": rec.get("nonlinear_status", ""), "hopf": rec.get("hopf", ""),
                "error": rec.get("error", "")}
         rows.append(row)
     with open(out / "results.csv", "w", newline="") as fh:
@@ -214,23 +248,34 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
 
 
 def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:
-    """Critical speed versus k_px, one curve per k_py (thesis Figures 2-33, 3-9, 4-15), thesis values dotted."""
+    """Critical speed versus the study's first grid parameter, one curve per combination of the others (thesis
+    Figures 2-27, 2-33, 2-43, 3-9, 3-13, 3-17, 3-20, 4-15); the thesis's printed values dotted."""
     from .plots import plt
 
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    kpys = sorted({r["k_py"] for r in rows}) if rows and "k_py" in rows[0] else [None]
-    for kpy in kpys:
-        sub = [r for r in rows if kpy is None or r["k_py"] == kpy]
-        xs = [r["k_px"] for r in sub]
-        line = ax.semilogx(xs, [r["critical_speed_mps"] for r in sub], "o-", label=f"k_py = {kpy:g} N/m")[0]
+    keys = list(study.grid)
+    xkey, others = keys[0], keys[1:]
+    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    groups: dict[tuple, list[dict]] = {}
+    for r in rows:
+        groups.setdefault(tuple(r[k] for k in others), []).append(r)
+    xs_all = [r[xkey] for r in rows]
+    logx = min(xs_all) > 0 and max(xs_all) / min(xs_all) > 10
+    plot = ax.semilogx if logx else ax.plot
+    for g, sub in groups.items():
+        label = ", ".join(f"{k} = {v:g}" for k, v in zip(others, g, strict=True)) or None
+        vals = [np.nan if r["critical_speed_mps"] in (None, "") else r["critical_speed_mps"] for r in sub]
+        line = plot([r[xkey] for r in sub], vals, "o-", label=label)[0]
         th = [r["thesis_critical_speed_mps"] for r in sub]
-        if any(t is not None for t in th):
-            ax.semilogx(xs, th, "s:", color=line.get_color(), alpha=0.6)
-    ax.set_xlabel("primary longitudinal stiffness k_px (N/m)")
+        if any(t is not None and t == t for t in th):
+            plot([r[xkey] for r in sub], [np.nan if t is None else t for t in th], "s:", color=line.get_color(),
+                 alpha=0.6)
+    unit = {"k": "N/m", "c": "N s/m", "T": "N m", "l": "-"}.get(xkey[0], "")
+    ax.set_xlabel(f"{xkey} ({unit})")
     ax.set_ylabel("critical speed (m/s)")
-    ax.set_title(f"{study.name}: {study.model} ({rows[0]['method']}; dotted = thesis)")
+    ax.set_title(f"{study.name}: {study.model} ({rows[0]['method']}; dotted = thesis)", fontsize=10)
     ax.grid(True, which="both")
-    ax.legend(fontsize=8)
+    if len(groups) > 1:
+        ax.legend(fontsize=6 if len(groups) > 8 else 8, ncol=2 if len(groups) > 8 else 1)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

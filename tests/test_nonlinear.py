@@ -1,9 +1,12 @@
-"""Groundwork of the nonlinear critical speed: the decaying/sustained rule on clear cases and the bisection."""
+"""Nonlinear critical speed by simulation: the decaying/sustained rule on clear cases, the bisection, the ramp."""
 
 import numpy as np
+import pytest
 
 from solvers.critical import critical_speeds
-from solvers.nonlinear import classify, thesis_method
+from solvers.nonlinear import classify, ramp_method, thesis_method
+
+SUPERCRITICAL = np.array([2.85e6, 1.84e6])  # k_px, k_py (N/m): Table 2-4's last cell, Hopf supercritical
 
 
 def test_classifier_on_clear_cases(ws):
@@ -14,10 +17,31 @@ def test_classifier_on_clear_cases(ws):
     assert above.verdict == "sustained" and above.final_amplitude_m > 0.008  # flange hunting
 
 
-def test_thesis_method_brackets_near_the_supercritical_linear_onset(ws):
-    """The wheelset's Hopf is supercritical (thesis 2.4): the simulated onset lies close to the linear one."""
-    u = np.array([2.85e6, 1.84e6])
-    vc = critical_speeds(ws, u=u, n_grid=60).critical_speed_mps
-    r = thesis_method(ws, u=u, guess=vc, tol_mps=0.25)
+def test_classifier_calls_a_settled_small_limit_cycle_sustained_and_a_slow_decay_decaying(ws):
+    """A stable cycle of a few mm is hunting (thesis Fig 2-32); a decay of ~1 %/s is not."""
+    u = np.array([2.85e4, 5.84e6])
+    cycle = classify(ws, ws.parameters(V=115.0), u, t_end=30.0)
+    assert cycle.verdict == "sustained" and 1e-3 < cycle.final_amplitude_m < 6e-3
+    slow = classify(ws, ws.parameters(V=0.97 * critical_speeds(ws, u=u, n_grid=60).critical_speed_mps), u,
+                    t_end=30.0)
+    assert slow.verdict == "decaying"
+    with pytest.raises(ValueError, match="too short"):
+        classify(ws, ws.parameters(V=50.0), t_end=1.0)
+
+
+def test_thesis_method_and_ramp_agree_with_the_linear_onset_in_the_supercritical_case(ws):
+    vc = critical_speeds(ws, u=SUPERCRITICAL, n_grid=60).critical_speed_mps
+    r = thesis_method(ws, u=SUPERCRITICAL, guess=vc)
     assert r.status == "bracketed" and abs(r.critical_speed_mps / vc - 1) < 0.03
     assert {c.verdict for c in r.runs} == {"decaying", "sustained"}
+    fast = ramp_method(ws, u=SUPERCRITICAL, v_start=1.1 * vc, rate_mps2=0.2)
+    slow = ramp_method(ws, u=SUPERCRITICAL, v_start=1.1 * vc, rate_mps2=0.05)
+    assert fast.status == slow.status == "oscillation died"
+    # insensitive to the deceleration rate (factor 4), and on the linear onset
+    assert abs(fast.critical_speed_mps / slow.critical_speed_mps - 1) < 0.015
+    assert abs(slow.critical_speed_mps / vc - 1) < 0.03
+
+
+def test_ramp_reports_no_hunting_when_started_below_the_onset(ws):
+    r = ramp_method(ws, u=SUPERCRITICAL, v_start=50.0)
+    assert r.critical_speed_mps is None and r.status.startswith("no hunting")

@@ -8,9 +8,9 @@ from solvers import studies
 from solvers.studies import load_study, run_study
 
 
-def test_builtin_table_study_matches_thesis_within_5_percent(tmp_path):
+def test_builtin_table_study_linear_matches_thesis_within_5_percent(tmp_path):
     st = load_study("thesis-2-4")
-    rows = run_study(st, tmp_path, workers=2)
+    rows = run_study(st, tmp_path, workers=2, method="linear")
     assert len(rows) == 20
     for r in rows:
         assert abs(r["critical_speed_mps"] / r["thesis_critical_speed_mps"] - 1) < 0.05
@@ -59,3 +59,14 @@ def test_bad_study_file_is_a_clear_error(tmp_path):
         load_study(str(f))
     with pytest.raises(ValueError, match="no built-in study or file"):
         load_study("thesis-9-9")
+
+
+def test_dask_local_cluster_gives_the_same_table_as_the_process_pool(tmp_path):
+    pytest.importorskip("distributed", reason="dask[distributed] is part of the test extra")
+    f = tmp_path / "s.toml"
+    f.write_text('name = "small"\nmodel = "wheelset_conical"\n[grid]\nlambda_ = [0.05, 0.1, 0.2]\n')
+    st = load_study(str(f))
+    pool = run_study(st, tmp_path / "pool", workers=2)
+    dask = run_study(st, tmp_path / "dask", workers=2, scheduler="local")
+    assert dask == pool and all(r["critical_speed_mps"] > 0 for r in pool)
+    assert (tmp_path / "dask/results.csv").read_text() == (tmp_path / "pool/results.csv").read_text()

@@ -174,8 +174,15 @@ def cmd_simulate(args) -> int:
 def cmd_study(args) -> int:
     from pathlib import Path
 
-    from solvers.studies import load_study, plot_study, run_study
+    from solvers.studies import BUILTIN, load_study, plot_study, run_study
 
+    if args.list or not args.study:
+        for name, d in BUILTIN.items():
+            n = 1
+            for v in d["grid"].values():
+                n *= len(v)
+            print(f"  {name:11s} {d['model']:17s} {n:3d} cases  {d['title']}")
+        return 0 if args.list else 2
     st = load_study(args.study)
     out = Path(args.out or f"out/{st.name}")
 
@@ -195,7 +202,10 @@ def cmd_study(args) -> int:
         th = r["thesis_critical_speed_mps"]
         vc = r["critical_speed_mps"]
         keys = ", ".join(f"{k}={r[k]:g}" for k in st.grid)
-        print(f"  {keys}: {'-' if vc is None else f'{vc:.2f}'} m/s" + ("" if th is None else f"  [thesis {th}]")
+        lin = r["linear_critical_speed_mps"]
+        print(f"  {keys}: {'-' if vc is None else f'{vc:.2f}'} m/s ({r['method']})"
+              + ("" if lin is None else f"  linear {lin:.2f}") + ("" if th is None else f"  [thesis {th}]")
+              + (f"  {r['status']}" if r["status"] and vc is None else "")
               + (f"  ERROR {r['error']}" if r["error"] else ""))
     return 1 if failed else 0
 
@@ -300,9 +310,11 @@ def build_parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_simulate)
 
     st = sub.add_parser("study", help="run a parameter study (built-in thesis-<table> or a TOML file), resumable")
-    st.add_argument("study", help="built-in name (thesis-2-4, thesis-3-3, thesis-4-3) or a TOML file")
+    st.add_argument("study", nargs="?", help="built-in name (thesis-2-3 ... thesis-4-3; see --list) or a TOML file")
+    st.add_argument("--list", action="store_true", help="list the built-in studies")
     st.add_argument("--out", help="output folder (default out/<study>); rerunning skips finished cases")
-    st.add_argument("--method", choices=["linear", "thesis"], help="override the study's analysis method")
+    st.add_argument("--method", choices=["linear", "thesis", "ramp", "continuation"],
+                    help="override the study's analysis method (built-in studies: thesis)")
     st.add_argument("--workers", type=int, help="local worker processes (default: one per core; 1 = in-process)")
     st.add_argument("--scheduler", help="Dask scheduler address, or 'local' to start a LocalCluster")
     st.set_defaults(func=cmd_study)
