@@ -1,0 +1,272 @@
+"""Optimal primary-stiffness schedules through CasADi's nlpsol (IPOPT).
+
+**Time schedule** (thesis section 5.4's question: the best path for raising the stiffness).  At a speed above
+the passive onset, k_px of every wheelset is piecewise constant on a control grid within [k_lo, k_hi] (N/m).
+The optimiser uses the full generated model by direct multiple shooting: one CVODES integration per control
+interval on the serialized model functions, with exact first derivatives from CVODES forward sensitivities
+(IPOPT with a limited-memory Hessian).  A linearised model is not good enough here: the centre-plate Coulomb
+friction slips at yaw rates above T_0/C_0 = 0.3 mrad/s, far below hunting rates, so the locked-bolster
+linearisation mispredicts the motion even at 0.3 mm amplitude (measured).  The contact is kept in the tread
+regime at the nodes by constraint.  Objective: stiffness use
+int sum_i (k_i - k_lo)/(k_hi - k_lo) dt (s) plus ``ride_weight`` times int (a_c / 1 m s^-2)^2 dt (carbody
+lateral acceleration); constraints: every wheel excursion below y_FC and every wheelset's lateral displacement
+and yaw below ``decay_fraction`` of their initial values at the end of the horizon.  The answer is then
+re-simulated with the full nonlinear model (time-series input) to verify it.
+
+**Speed schedule**.  For operating speeds V_op on a grid, the smallest uniform k_px (optionally k_py) such that
+the linear onset speed is at least ``margin`` x V_op: minimise log k subject to the largest real part of the
+eigenvalues of the centred-equilibrium Jacobian being <= -``sigma_min`` (1/s) at speeds up to margin x V_op,
+with the exact eigenvalue sensitivity d sigma / d k = Re(w^H (dA/dk) v) / (w^H v) as the constraint gradient.
+Every point is verified by the critical-speed calculator.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+import scipy.linalg as sla
+
+from .model import Model
+from .stability import equilibrium
+
+
+def _index(model: Model, prefix: str) -> list[int]:
+    return [i for i, n in enumerate(model.input_names) if n.rstrip("0123456789") == prefix]
+
+
+def affine_jacobians(model: Model, p: np.ndarray, u0: np.ndarray, idx: list[int], k_lo: float):
+    """x*, A_0 = df/dx at k = k_lo and A_i = d(df/dx)/dk_i (1/(N/m) per entry) for the inputs ``idx``."""
+    u = np.asarray(u0, dtype=float).copy()
+    u[idx] = k_lo
+    xe = equilibrium(model, p, u)
+    A0 = model.jac_x(xe, u, p)
+    Ai = []
+    for i in idx:
+        du = u.copy()
+        du[i] = k_lo + 1e5
+        xe_i = equilibrium(model, p, du)
+        if np.max(np.abs(xe_i - xe)) > 1e-12:
+            raise ValueError(f"the centred equilibrium moves with {model.input_names[i]}: not affine")
+        Ai.append((model.jac_x(xe, du, p) - A0) / 1e5)
+    return xe, A0, Ai
+
+
+@dataclass
+class TimeSchedule:
+    status: str                       # IPOPT's return status
+    success: bool
+    speed_mps: float
+    t_control_s: np.ndarray           # start of each control interval (s)
+    k_px: np.ndarray                  # (n_intervals, n_wheelsets) N/m
+    stiffness_use_s: float            # int sum_i (k_i - k_lo)/(k_hi - k_lo) dt (s), optimiser's model
+    objective: float
+    wall_time_s: float
+    predicted: dict = field(default_factory=dict)   # linear-model trajectory (t, y_w1, ...)
+
+
+def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, k_lo: float = 2.85e5,
+                          k_hi: float = 2.85e6, horizon_s: float = 2.0, control_dt_s: float = 0.1,
+                          ride_weight: float = 1.0, decay_fraction: float = 0.1, max_iter: int = 200,
+                          max_cpu_s: float = 600.0, ipopt_options: dict | None = None) -> TimeSchedule:
+    """Solve the time-schedule NLP (module docstring) from ``x0`` at the speed in ``p``; stiffness in N/m."""
+    import time
+
+    t0 = time.perf_counter()
+    idx = _index(model, "k_px")
+    n, m = model.nx, len(idx)
+    nc = int(round(horizon_s / control_dt_s))
+    u_lo = np.asarray(u0, dtype=float).copy()
+    u_lo[idx] = k_lo
+    xe = equilibrium(model, p, u_lo)
+    names = model.state_names
+    scale = k_hi - k_lo
+    # the serialized (twice differentiable) model functions: CVODES forward sensitivities need d(jac)/dx
+    f = model._vm_functions()["rhs"]
+    x = ca.MX.sym("x", n)
+    w = ca.MX.sym("w", m)
+    u = ca.MX(ca.DM(u_lo))
+    for j, i in enumerate(idx):
+        u[i] = k_lo + scale * w[j]
+    xdot = f(x, u, ca.DM(p))
+    iac = names.index("yd_c") if "yd_c" in names else None
+    quad = xdot[iac] ** 2 if iac is not None else ca.MX(0)
+    F = ca.integrator("interval", "cvodes", {"x": x, "p": w, "ode": xdot, "quad": quad}, 0.0, control_dt_s,
+                      {"abstol": 1e-10, "reltol": 1e-7, "max_num_steps": 100000})
+    # scaled nodes z = (x - x*)/d (1 mm, 1 mrad, 10 mm/s, rails 10 um) keep the NLP rows O(1)
+    d = np.array([1e-5 if nm.startswith("y_rail") else (1e-2 if nm.startswith(("yd", "psid", "phid")) else 1e-3)
+                  for nm in names])
+    Z = ca.MX.sym("Z", n, nc + 1)
+    W = ca.MX.sym("W", m, nc)
+    Xn = ca.repmat(ca.DM(xe), 1, nc + 1) + ca.diag(ca.DM(d)) @ Z
+    Fm = F.map(nc)
+    res = Fm(x0=Xn[:, :nc], p=W)
+    g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ (res["xf"] - Xn[:, 1:]))]
+    lbg, ubg = [np.zeros(n * nc)], [np.zeros(n * nc)]
+    yfc = float(p[model.params["y_fc"].index])
+    dx0 = np.asarray(x0, dtype=float) - xe
+    for i in range(1, m + 1):
+        iy, ipsi = names.index(f"y_w{i}"), names.index(f"psi_w{i}")
+        irl, irr = names.index(f"y_rail_L{i}"), names.index(f"y_rail_R{i}")
+        # tread regime at the nodes: each wheel's excursion towards its flange below y_FC (eq 2.44)
+        g += [ca.vec(Xn[iy, 1:] - Xn[irl, 1:]) / yfc, ca.vec(Xn[irr, 1:] - Xn[iy, 1:]) / yfc]
+        lbg += [-np.inf * np.ones(nc)] * 2
+        ubg += [np.ones(nc)] * 2
+        ay = max(abs(dx0[iy]), abs(dx0[names.index("y_w1")])) / d[iy]
+        apsi = max(abs(dx0[ipsi]), abs(dx0[names.index("psi_w1")])) / d[ipsi]
+        g += [Z[iy, nc], Z[ipsi, nc]]
+        lbg += [np.array([-decay_fraction * ay]), np.array([-decay_fraction * apsi])]
+        ubg += [np.array([decay_fraction * ay]), np.array([decay_fraction * apsi])]
+    use = control_dt_s * ca.sum1(ca.sum2(W))
+    ride = ca.sum2(res["qf"])
+    obj = use + ride_weight * ride
+    vars_ = ca.vertcat(ca.vec(Z), ca.vec(W))
+    nlp = {"x": vars_, "f": obj, "g": ca.vertcat(*g)}
+    opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": max_iter,
+            "ipopt.tol": 1e-6, "ipopt.acceptable_tol": 1e-4, "ipopt.max_cpu_time": max_cpu_s,
+            "ipopt.hessian_approximation": "limited-memory"}
+    opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
+    solver = ca.nlpsol("time_schedule", "ipopt", nlp, opts)
+    # initial guess: the eq 5.2-like "half stiff" trajectory is unknown, so start from the passive soft
+    # simulation's nodes (feasible continuity) and half stiffness
+    from .simulate import simulate
+
+    guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=u_lo + 0.5 * scale * np.isin(np.arange(len(u_lo)),
+                                                                                          idx),
+                     dt_out=control_dt_s, stop_on_derailment=False)
+    z0 = ((guess.x - xe) / d).T
+    lbx = np.concatenate([np.full(n * (nc + 1), -np.inf), np.zeros(m * nc)])
+    ubx = np.concatenate([np.full(n * (nc + 1), np.inf), np.ones(m * nc)])
+    lbx[:n] = ubx[:n] = dx0 / d
+    sol = solver(x0=np.concatenate([z0.ravel(order="F"), 0.5 * np.ones(m * nc)]), lbx=lbx, ubx=ubx,
+                 lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+    st = solver.stats()
+    xs = np.array(sol["x"]).ravel()
+    Zv = xs[: n * (nc + 1)].reshape((n, nc + 1), order="F")
+    Wv = xs[n * (nc + 1):].reshape((m, nc), order="F")
+    k = (k_lo + scale * Wv).T
+    t_ctrl = control_dt_s * np.arange(nc)
+    pred = {"t": control_dt_s * np.arange(nc + 1), "y_w1": Zv[names.index("y_w1")] * d[0] + xe[0]}
+    return TimeSchedule(st.get("return_status", "unknown"), bool(st.get("success", False)),
+                        float(p[model.params["V"].index]), t_ctrl, k, float(control_dt_s * Wv.sum()),
+                        float(sol["f"]), time.perf_counter() - t0, pred)
+
+
+def schedule_inputs(model: Model, u0: np.ndarray, sched: TimeSchedule, t_end: float):
+    """The schedule as a (t, U) time series for ``simulate`` (k_lo after the horizon)."""
+    idx = _index(model, "k_px")
+    U = np.tile(np.asarray(u0, dtype=float), (len(sched.t_control_s) + 1, 1))
+    U[:-1, idx] = sched.k_px
+    U[-1, idx] = sched.k_px.min()
+    t = np.append(sched.t_control_s, sched.t_control_s[-1] + (sched.t_control_s[1] - sched.t_control_s[0]))
+    return t, U
+
+
+def stiffness_use_s(model: Model, result, k_lo: float, k_hi: float) -> float:
+    """int sum_i (k_px,i - k_lo)/(k_hi - k_lo) dt (s) of a simulation result (inputs held per interval)."""
+    idx = _index(model, "k_px")
+    dt = np.diff(result.t)
+    return float(((result.u[:-1, idx] - k_lo) / (k_hi - k_lo)).sum(axis=1) @ dt)
+
+
+# ---------------------------------------------------------------------------------------------- speed schedule
+
+def _sigma_and_grad(model: Model, p: np.ndarray, u0: np.ndarray, idx: list[int], k: float, speeds: np.ndarray):
+    """Largest real eigenvalue part (1/s) at each speed and its exact derivative with respect to k (N/m)."""
+    iv = model.params["V"].index
+    sig, grad = [], []
+    for V in speeds:
+        q = p.copy()
+        q[iv] = V
+        u = np.asarray(u0, dtype=float).copy()
+        u[idx] = k
+        xe = equilibrium(model, q, u)
+        A = model.jac_x(xe, u, q)
+        du = u.copy()
+        du[idx] = k + 1.0
+        dA = model.jac_x(xe, du, q) - A        # exact: the Jacobian is affine in the stiffness inputs
+        lam, vl, vr = sla.eig(A, left=True, right=True)
+        j = int(np.argmax(lam.real))
+        w, v = vl[:, j], vr[:, j]
+        sig.append(lam[j].real)
+        grad.append(float((np.conj(w) @ dA @ v / (np.conj(w) @ v)).real))
+    return np.array(sig), np.array(grad)
+
+
+class _Stability(ca.Callback):
+    """g(z) = sigma_max at each speed, z = log10(k / 1 N/m); with its exact Jacobian."""
+
+    def __init__(self, name, model, p, u0, idx, speeds, jac=False):
+        ca.Callback.__init__(self)
+        self.model, self.p, self.u0, self.idx, self.speeds, self.jac = model, p, u0, idx, speeds, jac
+        self._jac_cb = None
+        self.construct(name, {"enable_fd": False})
+
+    def get_n_in(self):
+        return 2 if self.jac else 1
+
+    def get_n_out(self):
+        return 1
+
+    def get_sparsity_in(self, i):
+        return ca.Sparsity.dense(1, 1)
+
+    def get_sparsity_out(self, i):
+        return ca.Sparsity.dense(len(self.speeds), 1)
+
+    def eval(self, args):
+        k = 10.0 ** float(args[0])
+        s, g = _sigma_and_grad(self.model, self.p, self.u0, self.idx, k, self.speeds)
+        return [ca.DM(g * k * np.log(10.0))] if self.jac else [ca.DM(s)]
+
+    def has_jacobian(self):
+        return not self.jac
+
+    def get_jacobian(self, name, inames, onames, opts):
+        self._jac_cb = _Stability(name, self.model, self.p, self.u0, self.idx, self.speeds, jac=True)
+        return self._jac_cb
+
+
+@dataclass
+class SpeedSchedulePoint:
+    operating_speed_mps: float
+    k_px: float | None                # N/m
+    status: str                       # IPOPT's return status, or "infeasible"
+    linear_onset_mps: float | None    # verified by critical_speeds with this k_px
+    required_mps: float
+
+
+def speed_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speeds_mps, margin: float = 1.2,
+                   k_min: float = 2.85e4, k_max: float = 2.85e7, sigma_min: float = 0.02,
+                   n_check: int = 6) -> list[SpeedSchedulePoint]:
+    """Smallest uniform k_px (N/m) keeping the linear onset >= margin x V_op for each V_op (m/s)."""
+    from .critical import critical_speeds
+
+    idx = _index(model, "k_px")
+    out = []
+    z0 = np.log10(k_min)
+    for V in speeds_mps:
+        req = margin * float(V)
+        checks = np.linspace(max(1.0, 0.3 * req), req, n_check)
+        g = _Stability("stab", model, np.asarray(p, float), np.asarray(u0, float), idx, checks)
+        z = ca.MX.sym("z")
+        nlp = {"x": z, "f": z, "g": g(z)}
+        solver = ca.nlpsol("speed_schedule", "ipopt", nlp,
+                           {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+                            "ipopt.hessian_approximation": "limited-memory", "ipopt.tol": 1e-8,
+                            "ipopt.max_iter": 100})
+        res = solver(x0=max(z0, np.log10(k_min)), lbx=np.log10(k_min), ubx=np.log10(k_max),
+                     lbg=-np.inf, ubg=-sigma_min)
+        st = solver.stats()
+        status = st.get("return_status", "unknown")
+        if not st.get("success", False):
+            out.append(SpeedSchedulePoint(float(V), None, status, None, req))
+            continue
+        z0 = float(res["x"])
+        k = 10.0 ** z0
+        u = np.asarray(u0, float).copy()
+        u[idx] = k
+        lin = critical_speeds(model, p, u, v_max=max(150.0, 1.5 * req), n_grid=120)
+        out.append(SpeedSchedulePoint(float(V), k, status, lin.critical_speed_mps, req))
+    return out

@@ -1,0 +1,109 @@
+"""Speeds and amplitudes of a vehicle under a semi-active stiffness law (thesis section 5.2), by simulation.
+
+A law that is soft while the motion is small leaves the linearisation at the centre equal to the soft passive
+vehicle, so every controlled case reports two speeds:
+
+* the **onset speed**: the lowest speed at which a tiny disturbance (the thesis's disturbance scaled to
+  ``tiny_m`` of leading-wheelset lateral displacement) is not decaying -- the centre has lost stability;
+* the **flange-hunting speed**: the lowest speed at which the motion from the thesis's full disturbance
+  (6.35 mm) still reaches flange contact (excursion > y_FC) in the last quarter of the run;
+
+and the amplitude of the bounded motion at a stated speed.  Both speeds are bisected to ``tol_rel``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from .control import SwitchingLaw, controller, metrics
+from .model import Model
+from .nonlinear import run_length_s
+from .simulate import _excursions, simulate
+from .stability import equilibrium
+
+
+@dataclass
+class Run:
+    speed_mps: float
+    growing: bool           # not decaying (the module rule of nonlinear.py)
+    flange: bool            # flange contact in the last quarter of the run
+    amplitude_m: float      # largest |y_w1 - y*| in the last quarter (m)
+    fraction_stiff: float
+    switches_per_s: float
+    peak_carbody_accel_mps2: float | None
+    decay_time_s: float | None
+
+
+def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | None, V: float, scale: float = 1.0,
+            t_end: float | None = None, dt_out: float = 2e-3) -> Run:
+    """Simulate from ``scale`` times the thesis disturbance at ``V`` (m/s) under ``law`` (None = passive)."""
+    q = np.asarray(p, dtype=float).copy()
+    q[model.params["V"].index] = V
+    t_end = run_length_s(model) if t_end is None else t_end
+    xe = equilibrium(model, q, u0 if law is None else controller(model, law, u0).u_base)
+    x0 = xe + scale * (model.initial_state() - xe)
+    ctrl = None if law is None else controller(model, law, u0)
+    r = simulate(model, q, x0=x0, t_end=t_end, inputs=u0 if ctrl is None else None, control=ctrl, dt_out=dt_out)
+    if r.status == "derailed":  # climbed beyond the flange region: flange hunting, whatever else
+        return Run(V, True, True, float("nan"), float("nan"), float("nan"), None, None)
+    m = metrics(model, r, ctrl, xe)
+    y = np.abs(r.x[:, 0] - xe[0])
+    n = len(y) // 4
+    b1, b2 = y[2 * n:3 * n].max(), y[3 * n:].max()
+    yfc = q[model.params["y_fc"].index]
+    flange = bool(_excursions(model, r.x[3 * n:]).max() > yfc)
+    growing = flange or not (b2 < 0.995 * b1 or b2 < 1e-5 * scale)
+    return Run(V, growing, flange, float(b2), m.fraction_stiff, m.switches_per_s, m.peak_carbody_accel_mps2,
+               m.decay_time_s)
+
+
+def _lowest_speed(pred: Callable[[float], bool], v_lo: float, v_hi: float, tol_rel: float) -> tuple[float | None, str]:
+    """Lowest speed (m/s) in [v_lo, v_hi] where ``pred`` holds, by bisection (pred monotone in V)."""
+    if pred(v_lo):
+        return None, f"already at {v_lo:g} m/s"
+    if not pred(v_hi):
+        return None, f"not up to {v_hi:g} m/s"
+    lo, hi = v_lo, v_hi
+    while hi - lo > tol_rel * hi:
+        mid = 0.5 * (lo + hi)
+        if pred(mid):
+            hi = mid
+        else:
+            lo = mid
+    return 0.5 * (lo + hi), "bracketed"
+
+
+def law_speeds(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | None, v_lo: float = 8.0,
+               v_hi: float = 120.0, tol_rel: float = 0.02, tiny_m: float = 1e-4, amplitude_speed_mps: float = 30.0,
+               dt_out: float = 2e-3) -> dict:
+    """Onset and flange-hunting speeds (m/s) of ``law`` and the bounded amplitude (m) at ``amplitude_speed_mps``."""
+    scale = tiny_m / abs(model.initial_state()[0])
+    onset, s1 = _lowest_speed(lambda V: run_law(model, p, u0, law, V, scale, dt_out=dt_out).growing, v_lo, v_hi,
+                              tol_rel)
+    flange, s2 = _lowest_speed(lambda V: run_law(model, p, u0, law, V, 1.0, dt_out=dt_out).flange, v_lo, v_hi,
+                               tol_rel)
+    at = run_law(model, p, u0, law, amplitude_speed_mps, 1.0, dt_out=dt_out)
+    return {"onset_speed_mps": onset, "onset_status": s1, "flange_hunting_speed_mps": flange, "flange_status": s2,
+            "bounded_amplitude_m": None if at.flange else at.amplitude_m, "amplitude_speed_mps": amplitude_speed_mps,
+            "fraction_stiff": at.fraction_stiff, "switches_per_s": at.switches_per_s,
+            "peak_carbody_accel_mps2": at.peak_carbody_accel_mps2, "decay_time_s": at.decay_time_s,
+            "law": "passive" if law is None else law.kind, **({} if law is None else {"law_settings": asdict(law)})}
+
+
+def passive_tradeoff(model: Model, p: np.ndarray, u0: np.ndarray, k_lo: float, k_hi: float, n: int = 9,
+                     target: str = "k_px") -> list[dict]:
+    """The yardstick: linear onset speed (m/s) for constant ``target`` stiffness between k_lo and k_hi (N/m),
+    against the fraction of time stiff it corresponds to, f = (k - k_lo)/(k_hi - k_lo) (1 at k_hi)."""
+    from .critical import critical_speeds
+
+    out = []
+    idx = [i for i, nme in enumerate(model.input_names) if nme.rstrip("0123456789") == target]
+    for f in np.linspace(0.0, 1.0, n):
+        u = np.asarray(u0, dtype=float).copy()
+        u[idx] = k_lo + f * (k_hi - k_lo)
+        r = critical_speeds(model, p, u, v_max=150.0, n_grid=100)
+        out.append({"fraction_stiff": float(f), target: float(u[idx[0]]), "onset_speed_mps": r.critical_speed_mps})
+    return out
