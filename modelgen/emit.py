@@ -298,8 +298,23 @@ def regenerate(model: str, opts: Options, target_root: Path = GENERATED, log: Ca
         raise
 
 
-def check(model: str, opts: Options, target_root: Path = GENERATED, log: Callable[[str], None] = print) -> list[str]:
-    """Names of the files of ``generated/<model>`` that differ from what the source produces now."""
+def check(model: str, opts: Options, target_root: Path = GENERATED, log: Callable[[str], None] = print,
+          full: bool = True) -> list[str]:
+    """Names of the files of ``generated/<model>`` that differ from what the source produces now.
+
+    ``full=False`` is the quick check: every artifact exists, the manifest's source hash equals the hash of the
+    current modelgen sources, templates and options (``source_hash``), and the C file matches the manifest's
+    sha256.  Generation is deterministic (tested byte for byte), so equal hashes mean equal output; the full
+    check regenerates and compares bytes."""
+    if not full:
+        d = target_root / model
+        missing = [p.format(m=model) for p in ARTIFACTS if not (d / p.format(m=model)).exists()]
+        if missing:
+            return missing
+        man = json.loads((d / "manifest.json").read_text())
+        stale = [] if man.get("source_sha256") == source_hash(model, opts) else ["manifest.json (source hash)"]
+        c_sha = hashlib.sha256((d / f"{model}.c").read_bytes()).hexdigest()
+        return stale + ([] if c_sha == man.get("c_sha256") else [f"{model}.c (sha256)"])
     with tempfile.TemporaryDirectory() as td:
         generate_into(model, opts, Path(td), log)
         stale = []

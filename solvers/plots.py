@@ -135,3 +135,41 @@ def bifurcation_diagram(branch, path: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def semi_active_figure(rows: list[dict], tradeoff: list[dict], path: str) -> None:
+    """Left: onset and flange-hunting speeds versus the yaw threshold of eq 5.2 (thesis Table 5-2).  Right: the
+    yardstick -- the passive trade-off curve (linear onset vs constant k_px, plotted against the fraction of
+    time stiff it corresponds to) with every law placed at its measured fraction of time stiff."""
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4.6))
+    yaw = [r for r in rows if r["law"] == "relative_yaw"]
+    th = [1e3 * float(r["threshold_rad"]) for r in yaw]
+    for key, style, label in (("onset_speed_mps", "o-", "onset (centre unstable)"),
+                              ("flange_hunting_speed_mps", "s-", "flange hunting")):
+        axs[0].plot(th, [np.nan if r[key] is None else r[key] for r in yaw], style, label=label)
+    for r in rows:
+        if r["law"].startswith("passive"):
+            axs[0].axhline(r["onset_speed_mps"] or np.nan, ls=":", lw=0.8, color="gray")
+    axs[0].set_xlabel("yaw threshold |psi_w - psi_f| (mrad)")
+    axs[0].set_ylabel("speed (m/s)")
+    axs[0].set_title("eq 5.2: k_px 2.85e5 -> 2.85e6 N/m above the threshold (dotted: passive)")
+    axs[0].legend(fontsize=8)
+    axs[0].grid(True)
+    f = [t["fraction_stiff"] for t in tradeoff]
+    axs[1].plot(f, [t["onset_speed_mps"] for t in tradeoff], "k-", lw=2, label="passive constant k_px (linear onset)")
+    markers = {"relative_yaw": "o", "lateral": "^", "yaw_work": "D"}
+    for r in rows:
+        if r["law"] in markers and r["fraction_stiff"] is not None and r["fraction_stiff"] == r["fraction_stiff"]:
+            lab = f"{r['law']} {r['threshold_rad'] or r['threshold_m']}"
+            axs[1].plot(r["fraction_stiff"], r["onset_speed_mps"] or np.nan, markers[r["law"]], mfc="none",
+                        label=f"{lab}: onset")
+            axs[1].plot(r["fraction_stiff"], r["flange_hunting_speed_mps"] or np.nan, markers[r["law"]],
+                        label=f"{lab}: flange hunting")
+    axs[1].set_xlabel("fraction of time stiff (-)")
+    axs[1].set_ylabel("speed (m/s)")
+    axs[1].set_title("yardstick: laws against the passive trade-off")
+    axs[1].legend(fontsize=5, ncol=2)
+    axs[1].grid(True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

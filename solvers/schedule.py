@@ -10,7 +10,7 @@ linearisation mispredicts the motion even at 0.3 mm amplitude (measured).  The c
 regime at the nodes by constraint.  Objective: stiffness use
 int sum_i (k_i - k_lo)/(k_hi - k_lo) dt (s) plus ``ride_weight`` times int (a_c / 1 m s^-2)^2 dt (carbody
 lateral acceleration); constraints: every wheel excursion below y_FC and every wheelset's lateral displacement
-and yaw below ``decay_fraction`` of their initial values at the end of the horizon.  The answer is then
+and yaw below ``decay_fraction`` of their initial values over the last 0.3 s of the horizon.  The answer is then
 re-simulated with the full nonlinear model (time-series input) to verify it.
 
 **Speed schedule**.  For operating speeds V_op on a grid, the smallest uniform k_px (optionally k_py) such that
@@ -69,8 +69,12 @@ class TimeSchedule:
 def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, k_lo: float = 2.85e5,
                           k_hi: float = 2.85e6, horizon_s: float = 2.0, control_dt_s: float = 0.1,
                           ride_weight: float = 1.0, decay_fraction: float = 0.1, max_iter: int = 200,
-                          max_cpu_s: float = 600.0, ipopt_options: dict | None = None) -> TimeSchedule:
-    """Solve the time-schedule NLP (module docstring) from ``x0`` at the speed in ``p``; stiffness in N/m."""
+                          max_cpu_s: float = 600.0, ipopt_options: dict | None = None, warm_law=None,
+                          threads: int = 2) -> TimeSchedule:
+    """Solve the time-schedule NLP (module docstring) from ``x0`` at the speed in ``p``; stiffness in N/m.
+
+    ``warm_law`` (a SwitchingLaw) starts IPOPT from that law's simulated trajectory and stiffness pattern;
+    without it, from the half-stiff passive trajectory."""
     import time
 
     t0 = time.perf_counter()
@@ -93,19 +97,20 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     iac = names.index("yd_c") if "yd_c" in names else None
     quad = xdot[iac] ** 2 if iac is not None else ca.MX(0)
     F = ca.integrator("interval", "cvodes", {"x": x, "p": w, "ode": xdot, "quad": quad}, 0.0, control_dt_s,
-                      {"abstol": 1e-10, "reltol": 1e-7, "max_num_steps": 100000})
+                      {"abstol": 1e-8, "reltol": 1e-5, "max_num_steps": 100000})
     # scaled nodes z = (x - x*)/d (1 mm, 1 mrad, 10 mm/s, rails 10 um) keep the NLP rows O(1)
     d = np.array([1e-5 if nm.startswith("y_rail") else (1e-2 if nm.startswith(("yd", "psid", "phid")) else 1e-3)
                   for nm in names])
     Z = ca.MX.sym("Z", n, nc + 1)
     W = ca.MX.sym("W", m, nc)
     Xn = ca.repmat(ca.DM(xe), 1, nc + 1) + ca.diag(ca.DM(d)) @ Z
-    Fm = F.map(nc)
+    Fm = F.map(nc, "thread", threads)  # the intervals are independent: integrate them in parallel
     res = Fm(x0=Xn[:, :nc], p=W)
     g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ (res["xf"] - Xn[:, 1:]))]
     lbg, ubg = [np.zeros(n * nc)], [np.zeros(n * nc)]
     yfc = float(p[model.params["y_fc"].index])
     dx0 = np.asarray(x0, dtype=float) - xe
+    n_end = max(1, int(round(0.3 / control_dt_s)))
     for i in range(1, m + 1):
         iy, ipsi = names.index(f"y_w{i}"), names.index(f"psi_w{i}")
         irl, irr = names.index(f"y_rail_L{i}"), names.index(f"y_rail_R{i}")
@@ -115,9 +120,12 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         ubg += [np.ones(nc)] * 2
         ay = max(abs(dx0[iy]), abs(dx0[names.index("y_w1")])) / d[iy]
         apsi = max(abs(dx0[ipsi]), abs(dx0[names.index("psi_w1")])) / d[ipsi]
-        g += [Z[iy, nc], Z[ipsi, nc]]
-        lbg += [np.array([-decay_fraction * ay]), np.array([-decay_fraction * apsi])]
-        ubg += [np.array([decay_fraction * ay]), np.array([decay_fraction * apsi])]
+        # decayed: lateral displacement and yaw inside the bound at the nodes of the last ~0.3 s (about half a
+        # hunting period, so a bound at one node cannot be met by passing through zero)
+        last = list(range(max(1, nc + 1 - n_end), nc + 1))
+        g += [ca.vec(Z[iy, last]), ca.vec(Z[ipsi, last])]
+        lbg += [-decay_fraction * ay * np.ones(len(last)), -decay_fraction * apsi * np.ones(len(last))]
+        ubg += [decay_fraction * ay * np.ones(len(last)), decay_fraction * apsi * np.ones(len(last))]
     use = control_dt_s * ca.sum1(ca.sum2(W))
     ride = ca.sum2(res["qf"])
     obj = use + ride_weight * ride
@@ -128,18 +136,27 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
             "ipopt.hessian_approximation": "limited-memory"}
     opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
     solver = ca.nlpsol("time_schedule", "ipopt", nlp, opts)
-    # initial guess: the eq 5.2-like "half stiff" trajectory is unknown, so start from the passive soft
-    # simulation's nodes (feasible continuity) and half stiffness
     from .simulate import simulate
 
-    guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=u_lo + 0.5 * scale * np.isin(np.arange(len(u_lo)),
-                                                                                          idx),
-                     dt_out=control_dt_s, stop_on_derailment=False)
-    z0 = ((guess.x - xe) / d).T
+    if warm_law is not None:
+        from .control import controller
+
+        ctrl = controller(model, warm_law, u_lo)
+        guess = simulate(model, p, x0=x0, t_end=horizon_s, control=ctrl, stop_on_derailment=False)
+        per = int(round(control_dt_s / (guess.t[1] - guess.t[0])))
+        z0 = ((guess.x[::per][: nc + 1] - xe) / d).T
+        w0 = np.clip((guess.u[:-1, idx] - k_lo) / scale, 0, 1)[: nc * per].reshape(nc, per, m).mean(axis=1).T
+    else:
+        half = u_lo.copy()
+        half[idx] += 0.5 * scale
+        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=half, dt_out=control_dt_s,
+                         stop_on_derailment=False)
+        z0 = ((guess.x - xe) / d).T
+        w0 = 0.5 * np.ones((m, nc))
     lbx = np.concatenate([np.full(n * (nc + 1), -np.inf), np.zeros(m * nc)])
     ubx = np.concatenate([np.full(n * (nc + 1), np.inf), np.ones(m * nc)])
     lbx[:n] = ubx[:n] = dx0 / d
-    sol = solver(x0=np.concatenate([z0.ravel(order="F"), 0.5 * np.ones(m * nc)]), lbx=lbx, ubx=ubx,
+    sol = solver(x0=np.concatenate([z0.ravel(order="F"), w0.ravel(order="F")]), lbx=lbx, ubx=ubx,
                  lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
     st = solver.stats()
     xs = np.array(sol["x"]).ravel()
@@ -210,7 +227,8 @@ class _Stability(ca.Callback):
         return 1
 
     def get_sparsity_in(self, i):
-        return ca.Sparsity.dense(1, 1)
+        # the Jacobian callback receives (z, nominal output)
+        return ca.Sparsity.dense(1, 1) if i == 0 else ca.Sparsity.dense(len(self.speeds), 1)
 
     def get_sparsity_out(self, i):
         return ca.Sparsity.dense(len(self.speeds), 1)
@@ -238,7 +256,7 @@ class SpeedSchedulePoint:
 
 
 def speed_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speeds_mps, margin: float = 1.2,
-                   k_min: float = 2.85e4, k_max: float = 2.85e7, sigma_min: float = 0.02,
+                   k_min: float = 2.85e4, k_max: float = 2.85e7, sigma_min: float = 1e-3,
                    n_check: int = 6) -> list[SpeedSchedulePoint]:
     """Smallest uniform k_px (N/m) keeping the linear onset >= margin x V_op for each V_op (m/s)."""
     from .critical import critical_speeds
@@ -269,4 +287,52 @@ def speed_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speeds_mps, marg
         u[idx] = k
         lin = critical_speeds(model, p, u, v_max=max(150.0, 1.5 * req), n_grid=120)
         out.append(SpeedSchedulePoint(float(V), k, status, lin.critical_speed_mps, req))
+    return out
+
+
+def away_share(model: Model, result, k_lo: float) -> float:
+    """Share of the stiffness use (k_px - k_lo) spent while each wheelset's yaw relative to its frame moves away
+    from zero (s ds/dt > 0): 1 = stiffens only on the way out (the yaw-work law), 0.5 = phase-blind."""
+    from .control import _axle_signals
+
+    idx = _index(model, "k_px")
+    num = den = 0.0
+    for a, i in zip(_axle_signals(model), idx, strict=True):
+        s = result.x[:, a["psi"]] - (result.x[:, a["psi_f"]] if a["psi_f"] is not None else 0.0)
+        sd = result.x[:, a["psid"]] - (result.x[:, a["psid_f"]] if a["psid_f"] is not None else 0.0)
+        extra = result.u[:, i] - k_lo
+        num += float((extra * (s * sd > 0)).sum())
+        den += float(extra.sum())
+    return num / den if den > 0 else float("nan")
+
+
+def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, t_end: float, k_lo: float,
+                    k_hi: float, schedule: TimeSchedule | None = None, laws=()) -> list[dict]:
+    """Full-model runs of the schedule and of each law from ``x0`` over ``t_end`` s: stiffness use (s), peak
+    carbody lateral acceleration (m/s^2), decay time (s), end amplitude of y_w1 (m), share stiff on the way out."""
+    from .control import controller, metrics
+    from .simulate import simulate
+
+    u_lo = np.asarray(u0, dtype=float).copy()
+    u_lo[_index(model, "k_px")] = k_lo
+    xe = equilibrium(model, p, u_lo)
+    runs = []
+    if schedule is not None:
+        runs.append(("optimal schedule", None, simulate(model, p, x0=x0, t_end=t_end,
+                                                        inputs=schedule_inputs(model, u_lo, schedule, t_end))))
+    for law in laws:
+        c = controller(model, law, u_lo)
+        runs.append((f"{law.kind} {law.label.split(' ', 1)[1]}", c, simulate(model, p, x0=x0, t_end=t_end,
+                                                                           control=c)))
+    out = []
+    y0 = abs(x0[0] - xe[0])
+    for name, c, r in runs:
+        mt = metrics(model, r, c, xe)
+        y = np.abs(r.x[:, 0] - xe[0])
+        end = float(y[-int(0.1 * len(y)) - 1:].max())
+        out.append({"name": name, "stiffness_use_s": stiffness_use_s(model, r, k_lo, k_hi),
+                    "peak_carbody_accel_mps2": mt.peak_carbody_accel_mps2, "decay_time_s": mt.decay_time_s,
+                    "end_amplitude_m": end, "decayed": bool(end <= 0.1 * y0 * 1.05), "status": r.status,
+                    "away_share": away_share(model, r, k_lo), "max_excursion_m": mt.max_excursion_m,
+                    "_result": r})
     return out

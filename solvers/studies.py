@@ -60,9 +60,23 @@ def _register_builtins():
                                     "grid": {k: list(v) for k, v in st["grid"].items()}}
 
 
+THRESHOLDS_5_2 = [0.0, 0.001, 0.002, 0.003, 0.004, 0.005, 0.006]
+BUILTIN["thesis-5-2"] = {
+    "name": "thesis-5-2", "model": "vehicle", "method": "semi-active",
+    "title": "full vehicle, k_px 2.85e5/2.85e6 N/m switched by wheelset yaw (eq 5.2) vs threshold (thesis Table 5-2); "
+             "lateral law (eq 5.1, sec 5.2.1) and the yaw-work law for comparison",
+    "set": {"k_lo": 2.85e5, "k_hi": 2.85e6, "k_py": 5.84e5},
+    "grid": {"law": ["relative_yaw"], "threshold": THRESHOLDS_5_2},
+    "cases": [{"law": "relative_yaw", "threshold": t} for t in THRESHOLDS_5_2]
+    + [{"law": "lateral", "threshold": t} for t in (0.002, 0.005)]
+    + [{"law": "yaw_work", "threshold": t} for t in (0.0, 0.001)]
+    + [{"law": "passive_lo", "threshold": 0.0}, {"law": "passive_hi", "threshold": 0.0}],
+}
 _register_builtins()
 BUILTIN = dict(sorted(BUILTIN.items(), key=lambda kv: [int(n) for n in kv[0].split("-")[1:]]))
-METHODS = ("linear", "thesis", "ramp", "continuation")
+METHODS = ("linear", "thesis", "ramp", "continuation", "semi-active")
+#: Settings of a semi-active case that belong to the law, not to the model (SI units).
+LAW_KEYS = ("law", "threshold", "hysteresis", "min_dwell_s", "k_lo", "k_hi")
 
 
 @dataclass
@@ -75,8 +89,11 @@ class Study:
     thesis: list | None = None
     title: str = ""
     options: dict = field(default_factory=dict)
+    explicit: list[dict] | None = None   # a list of cases instead of the grid's product
 
     def cases(self) -> list[dict]:
+        if self.explicit:
+            return [dict(c) for c in self.explicit]
         keys = list(self.grid)
         return [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*(self.grid[k] for k in keys))]
 
@@ -98,7 +115,7 @@ def load_study(name_or_file: str) -> Study:
         raise ValueError(f"study method must be one of {', '.join(METHODS)}, got {method!r}")
     thesis = data.get("thesis", {}).get("values")
     return Study(data.get("name", Path(name_or_file).stem), data["model"], method, data.get("set", {}),
-                 data["grid"], thesis, data.get("title", ""), data.get("options", {}))
+                 data["grid"], thesis, data.get("title", ""), data.get("options", {}), data.get("cases"))
 
 
 #: Bumped when an analysis method changes its answer, so stored cases of the old method are not reused.
@@ -119,12 +136,9 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
     from .nonlinear import ramp_method, thesis_method
 
     m = load_model(model_name)
-    # k_px / k_py without an axle number set that input on every wheelset (k_px1, k_px2, ...)
-    expanded = {}
-    for k, v in settings.items():
-        axles = [n for n in m.input_names if n.rstrip("0123456789") == k and n != k]
-        expanded.update({n: v for n in axles} if axles else {k: v})
-    u, p = m.split_settings(expanded)
+    if method == "semi-active":
+        return _semi_active_case(m, settings, options)
+    u, p = m.split_settings(_expand(m, settings))
     lin = critical_speeds(m, p, u, v_max=options.get("v_max", 150.0), n_grid=options.get("n_grid", 120))
     out = {"linear_critical_speed_mps": lin.critical_speed_mps, "frequency_hz": lin.frequency_hz,
            "instability_intervals_mps": lin.intervals}
@@ -157,6 +171,36 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
             r = ramp_method(m, p, u, v_start=1.3 * vc, rate_mps2=options.get("rate_mps2", 0.05))
             out["critical_speed_mps"] = r.critical_speed_mps
             out["nonlinear_status"] = f"continuation: subcritical up to the flange; ramp: {r.status}"
+    return out
+
+
+def _expand(m, settings: dict) -> dict:
+    """k_px / k_py without an axle number set that input on every wheelset (k_px1, k_px2, ...)."""
+    expanded = {}
+    for k, v in settings.items():
+        axles = [n for n in m.input_names if n.rstrip("0123456789") == k and n != k]
+        expanded.update({n: v for n in axles} if axles else {k: v})
+    return expanded
+
+
+def _semi_active_case(m, settings: dict, options: dict) -> dict:
+    from .control import SwitchingLaw
+    from .semiactive import law_speeds
+
+    law_set = {k: settings[k] for k in LAW_KEYS if k in settings}
+    u, p = m.split_settings(_expand(m, {k: v for k, v in settings.items() if k not in LAW_KEYS}))
+    kind = law_set.pop("law")
+    k_lo, k_hi = law_set.get("k_lo", 2.85e5), law_set.get("k_hi", 2.85e6)
+    if kind.startswith("passive"):
+        idx = [i for i, n in enumerate(m.input_names) if n.startswith("k_px")]
+        u[idx] = k_lo if kind == "passive_lo" else k_hi
+        law = None
+    else:
+        law = SwitchingLaw(kind, **{k: float(v) for k, v in law_set.items()})
+    out = law_speeds(m, p, u, law, tol_rel=options.get("tol_rel", 0.02),
+                     amplitude_speed_mps=options.get("amplitude_speed_mps", 30.0))
+    out["law"] = kind
+    out["critical_speed_mps"] = out["flange_hunting_speed_mps"]
     return out
 
 
@@ -239,6 +283,14 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
                "thesis_critical_speed_mps": (study.thesis[i] if study.thesis else None),
                "status": rec.get("nonlinear_status", ""), "hopf": rec.get("hopf", ""),
                "error": rec.get("error", "")}
+        if method == "semi-active":
+            th = c.get("threshold")
+            row = {"law": c.get("law"), "threshold_rad": th if c.get("law") in ("relative_yaw", "yaw_work") else "",
+                   "threshold_m": th if c.get("law") == "lateral" else "",
+                   **{k: rec.get(k) for k in ("onset_speed_mps", "flange_hunting_speed_mps", "bounded_amplitude_m",
+                                              "amplitude_speed_mps", "fraction_stiff", "switches_per_s",
+                                              "peak_carbody_accel_mps2", "decay_time_s")},
+                   "method": method, "error": rec.get("error", "")}
         rows.append(row)
     with open(out / "results.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))

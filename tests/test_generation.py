@@ -27,11 +27,22 @@ def test_generation_is_deterministic(tmp_path):
 
 
 def test_check_fails_after_a_change_to_the_source(monkeypatch, capsys):
+    assert main(["regenerate-model", "wheelset_conical", "--check", "--full"]) == 0
     assert main(["regenerate-model", "wheelset_conical", "--check"]) == 0
     monkeypatch.setitem(registry.MODEL_DEFAULTS["wheelset_conical"], "c_px", 1234.5)
-    assert main(["regenerate-model", "wheelset_conical", "--check"]) == 1
+    assert main(["regenerate-model", "wheelset_conical", "--check", "--full"]) == 1
     out = capsys.readouterr()
     assert "STALE" in out.out and "wheelset_conical" in out.err
+
+
+def test_quick_check_detects_a_changed_source_file_and_a_tampered_c_file(tmp_path, monkeypatch):
+    emit.regenerate("wheelset_conical", THESIS, target_root=tmp_path, log=lambda s: None)
+    assert emit.check("wheelset_conical", THESIS, target_root=tmp_path, full=False) == []
+    c = tmp_path / "wheelset_conical" / "wheelset_conical.c"
+    c.write_text(c.read_text() + "/* edited */\n")
+    assert emit.check("wheelset_conical", THESIS, target_root=tmp_path, full=False) == ["wheelset_conical.c (sha256)"]
+    monkeypatch.setattr(emit, "source_hash", lambda model, opts: "0" * 64)  # as after an edit of modelgen
+    assert "manifest.json (source hash)" in emit.check("wheelset_conical", THESIS, target_root=tmp_path, full=False)
 
 
 def test_regeneration_is_atomic_on_failure(tmp_path, monkeypatch):

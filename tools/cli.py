@@ -23,7 +23,8 @@ def _settings(pairs: list[str] | None) -> dict[str, float]:
     return out
 
 
-def _regenerate_one(model: str, option_name: str, check: bool) -> tuple[str, list[str], list[str], float]:
+def _regenerate_one(model: str, option_name: str, check: bool, full: bool = True
+                    ) -> tuple[str, list[str], list[str], float]:
     """Check or regenerate one model (in a worker process); returns (model, stale files, log lines, seconds)."""
     from modelgen import emit
     from modelgen.options import option_set
@@ -32,7 +33,7 @@ def _regenerate_one(model: str, option_name: str, check: bool) -> tuple[str, lis
     t0 = time.perf_counter()
     opts = option_set(option_name)
     if check:
-        stale = emit.check(model, opts, log=lines.append)
+        stale = emit.check(model, opts, log=lines.append, full=full)
     else:
         emit.regenerate(model, opts, log=lines.append)
         stale = []
@@ -51,7 +52,7 @@ def cmd_regenerate(args) -> int:
             print(f"error: unknown model {m!r}; choose from {', '.join(GENERATED_MODELS)}", file=sys.stderr)
             return 2
     # the *_consistent variants carry their option set; --options applies to the others
-    jobs = [(m, MODEL_OPTION_SETS.get(m, args.options), args.check) for m in models]
+    jobs = [(m, MODEL_OPTION_SETS.get(m, args.options), args.check, args.full) for m in models]
     n_proc = max(1, min(len(jobs), args.jobs or os.cpu_count() or 1))
     print(f"{'checking' if args.check else 'regenerating'} {', '.join(models)} ({n_proc} process(es)) ...")
     if n_proc == 1:
@@ -171,6 +172,136 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def _report_semi_active(st, rows, out, wall_s: float) -> int:
+    """thesis-5-2 style report: the threshold table, the passive yardstick and the 35 m/s case (Figs 5-1/5-2)."""
+    import json as _json
+
+    from solvers import load_model
+    from solvers.control import SwitchingLaw, controller
+    from solvers.plots import semi_active_figure, simulation_figures
+    from solvers.semiactive import passive_tradeoff
+    from solvers.simulate import simulate
+
+    m = load_model(st.model)
+    fixed = st.fixed
+    u, p = m.split_settings({n: fixed["k_py"] for n in m.input_names if n.startswith("k_py")})
+    trade = passive_tradeoff(m, p, u, fixed["k_lo"], fixed["k_hi"])
+    (out / "passive_tradeoff.json").write_text(_json.dumps(trade, indent=1))
+    semi_active_figure(rows, trade, str(out / "semi_active.png"))
+    law = SwitchingLaw("relative_yaw", fixed["k_lo"], fixed["k_hi"], threshold=0.003)
+    q = p.copy()
+    q[m.params["V"].index] = 35.0
+    r = simulate(m, q, t_end=10.0, control=controller(m, law, u))
+    figs = simulation_figures(r, out / "fig5-1_35mps_3mrad")
+    failed = [r for r in rows if r["error"]]
+    print(f"{st.name}: {len(rows)} cases ({len(failed)} failed) in {wall_s:.1f} s -> {out / 'results.csv'}, "
+          f"{out / 'semi_active.png'}, {len(figs)} figures of the 35 m/s case")
+
+    def f(v, scale=1.0, unit=""):
+        return "-" if v is None or v != v else f"{scale * v:.2f}{unit}"
+
+    print(f"  {'law':13s} {'threshold':>10s} {'onset':>8s} {'flange':>8s} {'amplitude':>10s} {'stiff':>6s}")
+    for row in rows:
+        thr = row["threshold_rad"] if row["threshold_rad"] != "" else row["threshold_m"]
+        print(f"  {row['law']:13s} {thr!s:>10s} {f(row['onset_speed_mps']):>8s} "
+              f"{f(row['flange_hunting_speed_mps']):>8s} {f(row['bounded_amplitude_m'], 1e3, ' mm'):>10s} "
+              f"{f(row['fraction_stiff']):>6s}" + (f"  ERROR {row['error']}" if row["error"] else ""))
+    print("  passive trade-off (fraction stiff -> linear onset m/s): "
+          + ", ".join(f"{t['fraction_stiff']:.2f}->{f(t['onset_speed_mps'])}" for t in trade))
+    return 1 if failed else 0
+
+
+def cmd_schedule(args) -> int:
+    import numpy as np
+
+    from solvers import load_model
+    from solvers.plots import plt
+
+    m = load_model(args.model)
+    u, p = m.split_settings(_settings(args.set))
+    ipy = [i for i, n in enumerate(m.input_names) if n.startswith("k_py")]
+    if not any(k.startswith("k_py") for k in _settings(args.set)):
+        u[ipy] = 5.84e5
+    if args.problem == "speed":
+        from solvers.schedule import speed_schedule
+
+        t0 = time.perf_counter()
+        pts = speed_schedule(m, p, u, args.speeds, margin=args.margin)
+        wall = time.perf_counter() - t0
+        data = {"problem": "speed", "model": m.name, "margin": args.margin, "wall_time_s": wall,
+                "points": [pt.__dict__ for pt in pts]}
+        if args.json:
+            print(json.dumps(data, indent=1))
+        else:
+            print(f"speed schedule of {m.name}: smallest uniform k_px with linear onset >= {args.margin:g} x V_op "
+                  f"({wall:.1f} s)")
+            for pt in pts:
+                k = "-" if pt.k_px is None else f"{pt.k_px:.4g} N/m"
+                on = "-" if pt.linear_onset_mps is None else f"{pt.linear_onset_mps:.2f}"
+                print(f"  V_op {pt.operating_speed_mps:6.1f} m/s: k_px {k:>14s}  onset {on:>7s} m/s "
+                      f"(required {pt.required_mps:.1f})  IPOPT: {pt.status}")
+        if args.plot:
+            fig, ax = plt.subplots(figsize=(6.5, 4))
+            ax.semilogy([q.operating_speed_mps for q in pts], [np.nan if q.k_px is None else q.k_px for q in pts],
+                        "o-")
+            ax.set_xlabel("operating speed V_op (m/s)")
+            ax.set_ylabel("smallest k_px (N/m)")
+            ax.set_title(f"{m.name}: linear onset >= {args.margin:g} V_op")
+            ax.grid(True, which="both")
+            fig.tight_layout()
+            fig.savefig(args.plot, dpi=110)
+        return 0 if all(q.k_px is not None for q in pts) else 1
+    from solvers.control import SwitchingLaw
+    from solvers.schedule import compare_on_case, optimal_time_schedule
+
+    q = p.copy()
+    q[m.params["V"].index] = args.speed
+    x0 = m.initial_state()
+    t0 = time.perf_counter()
+    print(f"time schedule of {m.name} at {args.speed:g} m/s over {args.horizon:g} s (IPOPT, multiple shooting) ...",
+          file=sys.stderr)
+    sched = optimal_time_schedule(m, q, u, x0, k_lo=args.k_lo, k_hi=args.k_hi, horizon_s=args.horizon,
+                                  control_dt_s=args.control_dt, max_iter=args.max_iter,
+                                  warm_law=SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=5e-4))
+    laws = [SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=t) for t in (0.0, 0.001, 0.003)] + [
+        SwitchingLaw("yaw_work", args.k_lo, args.k_hi)]
+    rows = compare_on_case(m, q, u, x0, args.horizon, args.k_lo, args.k_hi, sched, laws)
+    wall = time.perf_counter() - t0
+    clean = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
+    data = {"problem": "time", "model": m.name, "speed_mps": args.speed, "ipopt_status": sched.status,
+            "success": sched.success, "solve_time_s": sched.wall_time_s, "wall_time_s": wall,
+            "t_control_s": sched.t_control_s.tolist(), "k_px": sched.k_px.tolist(), "comparison": clean}
+    if args.json:
+        print(json.dumps(data, indent=1))
+    else:
+        print(f"IPOPT: {sched.status} in {sched.wall_time_s:.1f} s; stiffness use {sched.stiffness_use_s:.3f} s "
+              f"(sum over wheelsets of the time at k_hi-equivalent)")
+        print(f"  {'run (full model)':28s} {'use s':>7s} {'peak a_c':>9s} {'decay s':>8s} {'end mm':>7s} "
+              f"{'away':>5s}")
+        for r in clean:
+            dec = "-" if r["decay_time_s"] is None else f"{r['decay_time_s']:.2f}"
+            acc = r["peak_carbody_accel_mps2"]
+            print(f"  {r['name']:28s} {r['stiffness_use_s']:7.3f} {'-' if acc is None else f'{acc:.3f}':>9s} "
+                  f"{dec:>8s} {1e3 * r['end_amplitude_m']:7.3f} {r['away_share']:5.2f}")
+    if args.plot:
+        fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        for j in range(sched.k_px.shape[1]):
+            axs[0].step(sched.t_control_s, sched.k_px[:, j], where="post", label=f"wheelset {j + 1}")
+        axs[0].set_ylabel("k_px (N/m)")
+        axs[0].legend(fontsize=7)
+        for r in rows:
+            res = r["_result"]
+            axs[1].plot(res.t, 1e3 * res.x[:, 0], lw=0.8, label=r["name"])
+        axs[1].set_xlabel("time (s)")
+        axs[1].set_ylabel("y_w1 (mm)")
+        axs[1].legend(fontsize=7)
+        for a in axs:
+            a.grid(True)
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=110)
+    return 0 if sched.success or rows[0]["decayed"] else 1
+
+
 def cmd_study(args) -> int:
     from pathlib import Path
 
@@ -194,6 +325,8 @@ def cmd_study(args) -> int:
     t0 = time.perf_counter()
     rows = run_study(st, out, workers=args.workers, scheduler=args.scheduler, progress=progress, method=args.method)
     print(file=sys.stderr)
+    if (args.method or st.method) == "semi-active":
+        return _report_semi_active(st, rows, out, time.perf_counter() - t0)
     plot_study(st, rows, out / "critical_speed.png")
     failed = [r for r in rows if r["error"]]
     print(f"{st.name}: {len(rows)} cases ({len(failed)} failed) in {time.perf_counter() - t0:.1f} s -> "
@@ -279,6 +412,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--check", action="store_true", help="exit non-zero naming stale models instead of writing")
     r.add_argument("--options", default="thesis", help="derivation option set: thesis (default) or consistent")
     r.add_argument("--jobs", type=int, help="worker processes (default: one per core)")
+    r.add_argument("--full", action="store_true",
+                   help="with --check: regenerate and compare every byte (slow) instead of the source hashes")
     r.set_defaults(func=cmd_regenerate)
 
     d = sub.add_parser("demo", help="centred equilibrium, eigenvalues and evaluation time of a model")
@@ -313,7 +448,7 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("study", nargs="?", help="built-in name (thesis-2-3 ... thesis-4-3; see --list) or a TOML file")
     st.add_argument("--list", action="store_true", help="list the built-in studies")
     st.add_argument("--out", help="output folder (default out/<study>); rerunning skips finished cases")
-    st.add_argument("--method", choices=["linear", "thesis", "ramp", "continuation"],
+    st.add_argument("--method", choices=["linear", "thesis", "ramp", "continuation", "semi-active"],
                     help="override the study's analysis method (built-in studies: thesis)")
     st.add_argument("--workers", type=int, help="local worker processes (default: one per core; 1 = in-process)")
     st.add_argument("--scheduler", help="Dask scheduler address, or 'local' to start a LocalCluster")
@@ -328,6 +463,24 @@ def build_parser() -> argparse.ArgumentParser:
     bf.add_argument("--json", action="store_true", help="print one JSON object")
     bf.add_argument("--plot", metavar="FILE", help="write the bifurcation diagram (PNG)")
     bf.set_defaults(func=cmd_bifurcation)
+
+    sc = sub.add_parser("schedule-stiffness", help="optimal k_px schedules through nlpsol/IPOPT (time or speed)")
+    sc.add_argument("problem", choices=["time", "speed"], help="time: k_px(t) per wheelset; speed: k_px(V_op)")
+    sc.add_argument("--model", default="vehicle", help="model name (default vehicle)")
+    sc.add_argument("--set", action="append", metavar="NAME=VALUE",
+                    help="override a parameter or input (SI units); k_py defaults to 5.84e5 N/m")
+    sc.add_argument("--speed", type=float, default=30.0, help="time problem: forward speed in m/s (default 30)")
+    sc.add_argument("--horizon", type=float, default=2.0, help="time problem: horizon in s (default 2)")
+    sc.add_argument("--control-dt", type=float, default=0.1, help="time problem: control interval in s (0.1)")
+    sc.add_argument("--k-lo", type=float, default=2.85e5, help="soft k_px in N/m (default 2.85e5)")
+    sc.add_argument("--k-hi", type=float, default=2.85e6, help="stiff k_px in N/m (default 2.85e6)")
+    sc.add_argument("--max-iter", type=int, default=60, help="IPOPT iteration limit (default 60)")
+    sc.add_argument("--speeds", type=float, nargs="+", default=[20.0, 30.0, 40.0, 50.0],
+                    help="speed problem: operating speeds in m/s")
+    sc.add_argument("--margin", type=float, default=1.2, help="speed problem: onset >= margin x V_op (1.2)")
+    sc.add_argument("--json", action="store_true", help="print one JSON object")
+    sc.add_argument("--plot", metavar="FILE", help="write a figure (PNG)")
+    sc.set_defaults(func=cmd_schedule)
 
     t = sub.add_parser("table", help="linear critical-speed grid of a thesis stiffness table beside the thesis")
     t.add_argument("table", choices=["2-4", "3-3", "4-3"], help="thesis table number")

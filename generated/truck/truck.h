@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 5f9ac73c31726f0419bda96c367927e9d0aae46a0cb8855913eb9e1526ce4480 */
+/* railhunt generated model "truck" -- source sha256: db23e8e25aa0ae722076830d5122e9697415630a816cd6a5f99cb86deee243e7 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 6ef6a4cf08ec6956225a8fd6f085a5b38219159036ab5041ec5a5b80a4e2102d */
+/* railhunt generated model "vehicle" -- source sha256: 5dbbe21323724e6828e5afe7ba0444f8bb5caedc3777ec12fd4a51b9870d077f */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 013f16a73802f8d1094e5c83f98b87913bbeef0947e2f1a3d93198f604fa1578 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: f91a494cfb02965751496be37fe73e019929b176c82096dddd90d6f64cabe15e */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

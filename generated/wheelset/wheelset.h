@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 6a6ab6e6fa0db5e88ec0329ffa221e8bdebe5a3f7b82e5da26de53212faa657c */
+/* railhunt generated model "wheelset" -- source sha256: 20bc60f3a72d974e26e409b3678ab40b2cc5fed004caba7438ed013e9618511f */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: e9d7b39e24e715b17746d84e345d38d58e10d4aa1f8c0661d0338ccbbee1ae0e
+ * source sha256: 5979fef3dc88da5459f5a4b30e93d9da88d0e9f559ef9c16e71a3a5c689a06cb
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w, psi_w, yd_w, psid_w, y_rail_L, y_rail_R
@@ -4421,4 +4421,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int *sz_arg,
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "e9d7b39e24e715b17746d84e345d38d58e10d4aa1f8c0661d0338ccbbee1ae0e"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "5979fef3dc88da5459f5a4b30e93d9da88d0e9f559ef9c16e71a3a5c689a06cb"; }

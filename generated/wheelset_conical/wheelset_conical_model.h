@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: e9d7b39e24e715b17746d84e345d38d58e10d4aa1f8c0661d0338ccbbee1ae0e */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 5979fef3dc88da5459f5a4b30e93d9da88d0e9f559ef9c16e71a3a5c689a06cb */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

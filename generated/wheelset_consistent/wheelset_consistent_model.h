@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: c10c44530e33e8c9da0e7924c7fa41bbf01454f792c7bd629a22584938da5b3c */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 477097a0df0f260c2c7b4419ad63905bb4267ece57b20523cad3f92e0e348782 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6
