@@ -1,6 +1,5 @@
 """The derived wheelset equations against the thesis's own (hand transcription in thesis_reference.py)."""
 
-import casadi as ca
 import numpy as np
 import pytest
 import thesis_reference as ref
@@ -22,39 +21,27 @@ def test_thesis_set_equals_thesis_equations(ws, regime):
             np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-9 * np.max(np.abs(want)))
 
 
-def _derived_function(opts, model="wheelset"):
-    """CasADi rhs and parameter names of a model derived with ``opts`` (the sympy graph is dropped at once:
-    keeping it alive makes every later garbage collection crawl through millions of objects)."""
-    import gc
-
-    from modelgen.emit import build_sx
-    from modelgen.topology import MODELS
-
-    spec = MODELS[model](opts)
-    x, u, p, xdot, outs, pnames = build_sx(spec)
-    del spec
-    gc.collect()
-    return ca.Function("f", [x, u, p], [xdot]), pnames
-
-
 @pytest.fixture(scope="module")
-def consistent_fn():
-    from modelgen.options import CONSISTENT
+def consistent_ws():
+    """The generated ``wheelset_consistent`` (derived with the ``consistent`` set; CI's ``regenerate-model
+    --check`` proves it is what the current sources derive, and test_compiled_vm_and_sympy_agree that generated
+    code equals the sympy expressions), so this test need not re-derive it (75 s)."""
+    from solvers import load_model
 
-    return _derived_function(CONSISTENT)
+    return load_model("wheelset_consistent")
 
 
 @pytest.mark.parametrize("regime", list(REGIME_INDEX))
-def test_consistent_differs_exactly_by_named_terms(ws, consistent_fn, regime):
+def test_consistent_differs_exactly_by_named_terms(ws, consistent_ws, regime):
     """consistent = thesis + text-form yaw terms (-phi*sum M_CY, all M_CZ) + adhesion mu*F_N, nothing else."""
-    f, pn = consistent_fn
+    m = consistent_ws
     rng = np.random.default_rng(2)
     P = ref_params(ws)
     P["mu"] = ref.DEFAULTS["mu"]
-    pv = np.array([P[n] for n in pn])
+    pv = m.parameters({n: P[n] for n in m.params if n in P})
     variant = {"text_yaw": True, "adhesion": "normal_force"}
     for x in regime_states(rng)[regime]:
-        got = np.array(f(x, ws.u_default, pv)).ravel()
+        got = m.rhs(x, ws.u_default, pv)
         want = ref.rhs(x, P, variant)
         np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-9 * np.max(np.abs(want)))
         # and the named terms are not zero: the sets really differ here
