@@ -15,7 +15,7 @@ re-simulated with the full nonlinear model (time-series input) to verify it.
 
 **Speed schedule**.  For operating speeds V_op on a grid, the smallest uniform k_px (optionally k_py) such that
 the linear onset speed is at least ``margin`` x V_op: minimise log k subject to the largest real part of the
-eigenvalues of the centred-equilibrium Jacobian being <= -``sigma_min`` (1/s) at speeds up to margin x V_op,
+eigenvalues of the centred-equilibrium Jacobian being <= -``sigma_min`` (1/s) at speeds from 0.75 to 1 x margin x V_op,
 with the exact eigenvalue sensitivity d sigma / d k = Re(w^H (dA/dk) v) / (w^H v) as the constraint gradient.
 Every point is verified by the critical-speed calculator.
 """
@@ -96,46 +96,54 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     xdot = f(x, u, ca.DM(p))
     iac = names.index("yd_c") if "yd_c" in names else None
     quad = xdot[iac] ** 2 if iac is not None else ca.MX(0)
-    F = ca.integrator("interval", "cvodes", {"x": x, "p": w, "ode": xdot, "quad": quad}, 0.0, control_dt_s,
-                      {"abstol": 1e-8, "reltol": 1e-5, "max_num_steps": 100000})
     # scaled nodes z = (x - x*)/d (1 mm, 1 mrad, 10 mm/s, rails 10 um) keep the NLP rows O(1)
     d = np.array([1e-5 if nm.startswith("y_rail") else (1e-2 if nm.startswith(("yd", "psid", "phid")) else 1e-3)
                   for nm in names])
-    Z = ca.MX.sym("Z", n, nc + 1)
-    W = ca.MX.sym("W", m, nc)
-    Xn = ca.repmat(ca.DM(xe), 1, nc + 1) + ca.diag(ca.DM(d)) @ Z
-    Fm = F.map(nc, "thread", threads)  # the intervals are independent: integrate them in parallel
-    res = Fm(x0=Xn[:, :nc], p=W)
-    g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ (res["xf"] - Xn[:, 1:]))]
-    lbg, ubg = [np.zeros(n * nc)], [np.zeros(n * nc)]
-    yfc = float(p[model.params["y_fc"].index])
     dx0 = np.asarray(x0, dtype=float) - xe
-    n_end = max(1, int(round(0.3 / control_dt_s)))
-    for i in range(1, m + 1):
-        iy, ipsi = names.index(f"y_w{i}"), names.index(f"psi_w{i}")
-        irl, irr = names.index(f"y_rail_L{i}"), names.index(f"y_rail_R{i}")
-        # tread regime at the nodes: each wheel's excursion towards its flange below y_FC (eq 2.44)
-        g += [ca.vec(Xn[iy, 1:] - Xn[irl, 1:]) / yfc, ca.vec(Xn[irr, 1:] - Xn[iy, 1:]) / yfc]
-        lbg += [-np.inf * np.ones(nc)] * 2
-        ubg += [np.ones(nc)] * 2
-        ay = max(abs(dx0[iy]), abs(dx0[names.index("y_w1")])) / d[iy]
-        apsi = max(abs(dx0[ipsi]), abs(dx0[names.index("psi_w1")])) / d[ipsi]
-        # decayed: lateral displacement and yaw inside the bound at the nodes of the last ~0.3 s (about half a
-        # hunting period, so a bound at one node cannot be met by passing through zero)
-        last = list(range(max(1, nc + 1 - n_end), nc + 1))
-        g += [ca.vec(Z[iy, last]), ca.vec(Z[ipsi, last])]
-        lbg += [-decay_fraction * ay * np.ones(len(last)), -decay_fraction * apsi * np.ones(len(last))]
-        ubg += [decay_fraction * ay * np.ones(len(last)), decay_fraction * apsi * np.ones(len(last))]
-    use = control_dt_s * ca.sum1(ca.sum2(W))
-    ride = ca.sum2(res["qf"])
-    obj = use + ride_weight * ride
-    vars_ = ca.vertcat(ca.vec(Z), ca.vec(W))
-    nlp = {"x": vars_, "f": obj, "g": ca.vertcat(*g)}
-    opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": max_iter,
-            "ipopt.tol": 1e-6, "ipopt.acceptable_tol": 1e-4, "ipopt.max_cpu_time": max_cpu_s,
-            "ipopt.hessian_approximation": "limited-memory"}
-    opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
-    solver = ca.nlpsol("time_schedule", "ipopt", nlp, opts)
+
+    def build(tight: bool):
+        # CVODES can fail its error test at the centre plate's friction band edge (T0/C0 ~ 0.3 mrad/s, a stick
+        # mode with a ~1e-5 s time constant) at some iterate; the retry integrates 100x tighter, staggered
+        o = {"abstol": 1e-8, "reltol": 1e-5, "max_num_steps": 100000, "disable_internal_warnings": True}
+        if tight:
+            o.update(abstol=1e-10, reltol=1e-7, sensitivity_method="staggered", fsens_err_con=False)
+        F = ca.integrator("interval", "cvodes", {"x": x, "p": w, "ode": xdot, "quad": quad}, 0.0, control_dt_s, o)
+        Z = ca.MX.sym("Z", n, nc + 1)
+        W = ca.MX.sym("W", m, nc)
+        Xn = ca.repmat(ca.DM(xe), 1, nc + 1) + ca.diag(ca.DM(d)) @ Z
+        Fm = F.map(nc, "thread", threads)  # the intervals are independent: integrate them in parallel
+        res = Fm(x0=Xn[:, :nc], p=W)
+        g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ (res["xf"] - Xn[:, 1:]))]
+        lbg, ubg = [np.zeros(n * nc)], [np.zeros(n * nc)]
+        yfc = float(p[model.params["y_fc"].index])
+        n_end = max(1, int(round(0.3 / control_dt_s)))
+        for i in range(1, m + 1):
+            iy, ipsi = names.index(f"y_w{i}"), names.index(f"psi_w{i}")
+            irl, irr = names.index(f"y_rail_L{i}"), names.index(f"y_rail_R{i}")
+            # tread regime at the nodes: each wheel's excursion towards its flange below y_FC (eq 2.44)
+            g += [ca.vec(Xn[iy, 1:] - Xn[irl, 1:]) / yfc, ca.vec(Xn[irr, 1:] - Xn[iy, 1:]) / yfc]
+            lbg += [-np.inf * np.ones(nc)] * 2
+            ubg += [np.ones(nc)] * 2
+            ay = max(abs(dx0[iy]), abs(dx0[names.index("y_w1")])) / d[iy]
+            apsi = max(abs(dx0[ipsi]), abs(dx0[names.index("psi_w1")])) / d[ipsi]
+            # decayed: lateral displacement and yaw inside the bound at the nodes of the last ~0.3 s (about half a
+            # hunting period, so a bound at one node cannot be met by passing through zero)
+            last = list(range(max(1, nc + 1 - n_end), nc + 1))
+            g += [ca.vec(Z[iy, last]), ca.vec(Z[ipsi, last])]
+            lbg += [-decay_fraction * ay * np.ones(len(last)), -decay_fraction * apsi * np.ones(len(last))]
+            ubg += [decay_fraction * ay * np.ones(len(last)), decay_fraction * apsi * np.ones(len(last))]
+        use = control_dt_s * ca.sum1(ca.sum2(W))
+        ride = ca.sum2(res["qf"])
+        obj = use + ride_weight * ride
+        vars_ = ca.vertcat(ca.vec(Z), ca.vec(W))
+        nlp = {"x": vars_, "f": obj, "g": ca.vertcat(*g)}
+        opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": max_iter,
+                "ipopt.tol": 1e-6, "ipopt.acceptable_tol": 1e-4, "ipopt.max_cpu_time": max_cpu_s,
+                "ipopt.hessian_approximation": "limited-memory"}
+        opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
+        solver = ca.nlpsol("time_schedule", "ipopt", nlp, opts)
+        return solver, lbg, ubg
+
     from .simulate import simulate
 
     if warm_law is not None:
@@ -156,16 +164,25 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     lbx = np.concatenate([np.full(n * (nc + 1), -np.inf), np.zeros(m * nc)])
     ubx = np.concatenate([np.full(n * (nc + 1), np.inf), np.ones(m * nc)])
     lbx[:n] = ubx[:n] = dx0 / d
-    sol = solver(x0=np.concatenate([z0.ravel(order="F"), w0.ravel(order="F")]), lbx=lbx, ubx=ubx,
-                 lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
-    st = solver.stats()
+    start = np.concatenate([z0.ravel(order="F"), w0.ravel(order="F")])
+    for tight in (False, True):
+        solver, lbg, ubg = build(tight)
+        try:
+            sol = solver(x0=start, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+            st = solver.stats()
+        except RuntimeError as e:   # an evaluation error IPOPT could not recover from (also after the retry)
+            sol, st = {"x": start, "f": np.nan}, {"return_status": f"Evaluation_Error: {str(e)[-200:]}"}
+        if st.get("success") or not st.get("return_status", "").startswith(("Invalid_Number", "Evaluation_Error")):
+            break
+        start = np.array(sol["x"]).ravel()   # the iterate where the integration failed
     xs = np.array(sol["x"]).ravel()
     Zv = xs[: n * (nc + 1)].reshape((n, nc + 1), order="F")
     Wv = xs[n * (nc + 1):].reshape((m, nc), order="F")
     k = (k_lo + scale * Wv).T
     t_ctrl = control_dt_s * np.arange(nc)
     pred = {"t": control_dt_s * np.arange(nc + 1), "y_w1": Zv[names.index("y_w1")] * d[0] + xe[0]}
-    return TimeSchedule(st.get("return_status", "unknown"), bool(st.get("success", False)),
+    status = st.get("return_status", "unknown") + (" (after a retry with 100x tighter integration)" if tight else "")
+    return TimeSchedule(status, bool(st.get("success", False)),
                         float(p[model.params["V"].index]), t_ctrl, k, float(control_dt_s * Wv.sum()),
                         float(sol["f"]), time.perf_counter() - t0, pred)
 
@@ -266,7 +283,10 @@ def speed_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speeds_mps, marg
     z0 = np.log10(k_min)
     for V in speeds_mps:
         req = margin * float(V)
-        checks = np.linspace(max(1.0, 0.3 * req), req, n_check)
+        # hunting, once begun, persists above its onset, so checks from 0.75 req to req guard the onset; lower
+        # speeds are left out on purpose: the soft vehicle's bounded low-speed interval (MODEL_NOTES.md; ~7 m/s
+        # at k_px 2.85e5..6.5e5 N/m) is reported by critical_speeds but is not hunting and must not set k_px
+        checks = np.linspace(0.75 * req, req, n_check)
         g = _Stability("stab", model, np.asarray(p, float), np.asarray(u0, float), idx, checks)
         z = ca.MX.sym("z")
         nlp = {"x": z, "f": z, "g": g(z)}

@@ -4,7 +4,9 @@ A law that is soft while the motion is small leaves the linearisation at the cen
 vehicle, so every controlled case reports two speeds:
 
 * the **onset speed**: the lowest speed at which a tiny disturbance (the thesis's disturbance scaled to
-  ``tiny_m`` of leading-wheelset lateral displacement) is not decaying -- the centre has lost stability;
+  ``tiny_m`` of leading-wheelset lateral displacement) is not decaying -- the centre has lost stability
+  (decaying: the last quarter's largest |y_w1 - y*| is below 0.995 x the third quarter's, or below 1e-5 x
+  the scale, *and* not above the initial displacement);
 * the **flange-hunting speed**: the lowest speed at which the motion from the thesis's full disturbance
   (6.35 mm) still reaches flange contact (excursion > y_FC) in the last quarter of the run;
 
@@ -55,7 +57,12 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
     b1, b2 = y[2 * n:3 * n].max(), y[3 * n:].max()
     yfc = q[model.params["y_fc"].index]
     flange = bool(_excursions(model, r.x[3 * n:]).max() > yfc)
-    growing = flange or not (b2 < 0.995 * b1 or b2 < 1e-5 * scale)
+    # decaying: the module rule of nonlinear.py, and still inside the initial disturbance.  The second condition
+    # matters for laws that are soft below a threshold: from a tiny disturbance the unstable centre lets the
+    # motion grow until the law acts, and the bounded motion there may wax and wane (b2 < b1) -- it has left the
+    # centre all the same, so it is not decaying
+    a0 = abs(x0[0] - xe[0])
+    growing = flange or not ((b2 < 0.995 * b1 or b2 < 1e-5 * scale) and b2 <= a0)
     return Run(V, growing, flange, float(b2), m.fraction_stiff, m.switches_per_s, m.peak_carbody_accel_mps2,
                m.decay_time_s)
 

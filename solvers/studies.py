@@ -119,7 +119,7 @@ def load_study(name_or_file: str) -> Study:
 
 
 #: Bumped when an analysis method changes its answer, so stored cases of the old method are not reused.
-ANALYSIS_VERSION = 2
+ANALYSIS_VERSION = 3
 
 
 def case_key(model_hash: str, settings: dict, method: str, options: dict | None = None) -> str:

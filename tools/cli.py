@@ -200,12 +200,22 @@ def _report_semi_active(st, rows, out, wall_s: float) -> int:
     def f(v, scale=1.0, unit=""):
         return "-" if v is None or v != v else f"{scale * v:.2f}{unit}"
 
-    print(f"  {'law':13s} {'threshold':>10s} {'onset':>8s} {'flange':>8s} {'amplitude':>10s} {'stiff':>6s}")
+    import numpy as np
+
+    def yardstick(frac):
+        # the passive onset at the same fraction of time stiff (the trade-off curve, interpolated)
+        if frac is None or frac == "" or frac != frac:
+            return None
+        return float(np.interp(frac, [t["fraction_stiff"] for t in trade], [t["onset_speed_mps"] for t in trade]))
+
+    print(f"  {'law':13s} {'threshold':>10s} {'onset':>8s} {'flange':>8s} {'amplitude':>10s} {'stiff':>6s} "
+          f"{'passive at same stiff share':>28s}")
     for row in rows:
         thr = row["threshold_rad"] if row["threshold_rad"] != "" else row["threshold_m"]
         print(f"  {row['law']:13s} {thr!s:>10s} {f(row['onset_speed_mps']):>8s} "
               f"{f(row['flange_hunting_speed_mps']):>8s} {f(row['bounded_amplitude_m'], 1e3, ' mm'):>10s} "
-              f"{f(row['fraction_stiff']):>6s}" + (f"  ERROR {row['error']}" if row["error"] else ""))
+              f"{f(row['fraction_stiff']):>6s} {f(yardstick(row['fraction_stiff'])):>28s}"
+              + (f"  ERROR {row['error']}" if row["error"] else ""))
     print("  passive trade-off (fraction stiff -> linear onset m/s): "
           + ", ".join(f"{t['fraction_stiff']:.2f}->{f(t['onset_speed_mps'])}" for t in trade))
     return 1 if failed else 0
