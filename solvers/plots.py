@@ -157,18 +157,25 @@ def semi_active_figure(rows: list[dict], tradeoff: list[dict], path: str) -> Non
     axs[0].grid(True)
     f = [t["fraction_stiff"] for t in tradeoff]
     axs[1].plot(f, [t["onset_speed_mps"] for t in tradeoff], "k-", lw=2, label="passive constant k_px (linear onset)")
-    markers = {"relative_yaw": "o", "lateral": "^", "yaw_work": "D"}
+    style = {"relative_yaw": ("o", "C0", "eq 5.2"), "lateral": ("^", "C1", "eq 5.1"),
+             "yaw_work": ("D", "C2", "yaw work")}
     for r in rows:
-        if r["law"] in markers and r["fraction_stiff"] is not None and r["fraction_stiff"] == r["fraction_stiff"]:
-            lab = f"{r['law']} {r['threshold_rad'] or r['threshold_m']}"
-            axs[1].plot(r["fraction_stiff"], r["onset_speed_mps"] or np.nan, markers[r["law"]], mfc="none",
-                        label=f"{lab}: onset")
-            axs[1].plot(r["fraction_stiff"], r["flange_hunting_speed_mps"] or np.nan, markers[r["law"]],
-                        label=f"{lab}: flange hunting")
+        frac = r["fraction_stiff"]
+        if r["law"] not in style or frac is None or frac != frac:
+            continue
+        mk, col, short = style[r["law"]]
+        thr = r["threshold_rad"] if r["threshold_rad"] not in ("", None) else r["threshold_m"]
+        unit = " mm" if r["law"] == "lateral" else " mrad"
+        axs[1].plot(frac, r["onset_speed_mps"] or np.nan, mk, color=col, mfc="none")
+        axs[1].plot(frac, r["flange_hunting_speed_mps"] or np.nan, mk, color=col)
+        axs[1].annotate(f"{short} {1e3 * float(thr):g}{unit}", (frac, r["flange_hunting_speed_mps"] or np.nan),
+                        fontsize=6, xytext=(4, 2), textcoords="offset points")
+    for mk, col, short in style.values():
+        axs[1].plot([], [], mk, color=col, label=f"{short}: flange hunting (open: onset)")
     axs[1].set_xlabel("fraction of time stiff (-)")
     axs[1].set_ylabel("speed (m/s)")
     axs[1].set_title("yardstick: laws against the passive trade-off")
-    axs[1].legend(fontsize=5, ncol=2)
+    axs[1].legend(fontsize=7, loc="lower right")
     axs[1].grid(True)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
