@@ -42,3 +42,23 @@ def test_branch_agrees_with_a_long_simulation(ws, branch):
     r = simulate(ws, p, x0=x0, t_end=30.0, inputs=u)
     amp_sim = np.abs(r.state("y_w")[-2000:]).max()
     assert amp_sim == pytest.approx(q.amplitude_m, rel=0.05)
+
+
+def test_bifurcation_command_reports_both_speeds_and_the_hopf_type(capsys):
+    """Constant-conicity wheelset: creep saturation makes the Hopf subcritical; the branch reaches the flange
+    without a fold, so the command takes the nonlinear speed from the ramp method and says so."""
+    import json
+
+    from solvers import load_model
+    from solvers.critical import critical_speeds
+    from tools.cli import main
+
+    assert main(["bifurcation", "--model", "wheelset_conical", "--points", "6", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    m = load_model("wheelset_conical")
+    vc = critical_speeds(m, m.p_default, m.u_default).critical_speed_mps
+    assert out["linear_critical_speed_mps"] == pytest.approx(vc, rel=1e-6)
+    assert out["hopf"] == "subcritical" and out["folds_mps"] == []
+    assert all(q["speed_mps"] < vc and not q["stable"] for q in out["branch"])   # unstable, bending back
+    assert out["nonlinear_method"].startswith("ramp")
+    assert 0.9 * vc < out["nonlinear_critical_speed_mps"] < vc

@@ -364,10 +364,21 @@ def cmd_bifurcation(args) -> int:
         from solvers.plots import bifurcation_diagram
 
         bifurcation_diagram(b, args.plot)
+    nl, how = b.nonlinear_critical_speed_mps, "continuation (lowest stable limit cycle on the branch)"
+    if nl is None and b.hopf == "subcritical" and not b.folds_mps and b.hopf_speed_mps:
+        # the unstable branch runs into the flange without a fold; the shooting does not cross contact-regime
+        # switches, so the stable large-amplitude cycle is found by the ramp method (as studies do)
+        from solvers.nonlinear import ramp_method
+
+        print("subcritical branch reached the flange without a fold: ramp method for the nonlinear speed ...",
+              file=sys.stderr)
+        r = ramp_method(m, p, u, v_start=1.3 * b.hopf_speed_mps)
+        nl, how = r.critical_speed_mps, f"ramp method ({r.status})"
     out = {
         "model": m.name,
         "linear_critical_speed_mps": b.hopf_speed_mps,
-        "nonlinear_critical_speed_mps": b.nonlinear_critical_speed_mps,
+        "nonlinear_critical_speed_mps": nl,
+        "nonlinear_method": how,
         "hopf": b.hopf,
         "folds_mps": b.folds_mps,
         "status": b.status,
@@ -379,9 +390,8 @@ def cmd_bifurcation(args) -> int:
     if args.json:
         print(json.dumps(out, indent=2))
         return 0
-    nl = b.nonlinear_critical_speed_mps
     print(f"{m.name}: linear critical speed (Hopf) {b.hopf_speed_mps:.3f} m/s, {b.hopf}; nonlinear critical speed "
-          f"(lowest stable limit cycle on the branch) {'-' if nl is None else f'{nl:.3f} m/s'}; {b.status}")
+          f"{'-' if nl is None else f'{nl:.3f} m/s'} by {how}; branch: {b.status}")
     for q in b.points:
         print(f"  V = {q.speed_mps:8.3f} m/s  amplitude {1e3 * q.amplitude_m:6.3f} mm  period {q.period_s:.4f} s  "
               f"{'stable' if q.stable else 'unstable'}")
