@@ -108,6 +108,8 @@ def test_optimal_time_schedule_decays_on_the_full_model_using_less_than_eq_5_2()
     decaying = [r for r in eq52 if r["decayed"]]
     assert decaying, "eq 5.2 with threshold 0 (always stiff) must decay"
     assert opt["stiffness_use_s"] <= min(r["stiffness_use_s"] for r in decaying)
+    # and it is a real saving over the always-stiff law (threshold 0), not a tie
+    assert opt["stiffness_use_s"] < 0.75 * eq52[0]["stiffness_use_s"]
 
 
 def test_ipopt_iteration_limit_is_a_result_not_a_crash():
