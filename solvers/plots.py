@@ -142,6 +142,7 @@ def semi_active_figure(rows: list[dict], tradeoff: list[dict], path: str) -> Non
     yardstick -- the passive trade-off curve (linear onset vs constant k_px, plotted against the fraction of
     time stiff it corresponds to) with every law placed at its measured fraction of time stiff."""
     fig, axs = plt.subplots(1, 2, figsize=(12, 4.6))
+    rows = [r for r in rows if r.get("target", "k_px") == "k_px"]   # the yardstick is a k_px curve
     yaw = [r for r in rows if r["law"] == "relative_yaw"]
     th = [1e3 * float(r["threshold_rad"]) for r in yaw]
     for key, style, label in (("onset_speed_mps", "o-", "onset (centre unstable)"),

@@ -70,13 +70,15 @@ BUILTIN["thesis-5-2"] = {
     "cases": [{"law": "relative_yaw", "threshold": t} for t in THRESHOLDS_5_2]
     + [{"law": "lateral", "threshold": t} for t in (0.002, 0.005)]
     + [{"law": "yaw_work", "threshold": t} for t in (0.0, 0.001)]
-    + [{"law": "passive_lo", "threshold": 0.0}, {"law": "passive_hi", "threshold": 0.0}],
+    + [{"law": "passive_lo", "threshold": 0.0}, {"law": "passive_hi", "threshold": 0.0}]
+    # sec 5.2.2's last paragraph: k_py x 10 above the yaw threshold instead, k_px held at 2.85e5 N/m
+    + [{"law": "relative_yaw", "threshold": 0.003, "target": "k_py", "k_lo": 5.84e5, "k_hi": 5.84e6, "k_px": 2.85e5}],
 }
 _register_builtins()
 BUILTIN = dict(sorted(BUILTIN.items(), key=lambda kv: [int(n) for n in kv[0].split("-")[1:]]))
 METHODS = ("linear", "thesis", "ramp", "continuation", "semi-active")
 #: Settings of a semi-active case that belong to the law, not to the model (SI units).
-LAW_KEYS = ("law", "threshold", "hysteresis", "min_dwell_s", "k_lo", "k_hi")
+LAW_KEYS = ("law", "threshold", "hysteresis", "min_dwell_s", "k_lo", "k_hi", "target")
 
 
 @dataclass
@@ -196,7 +198,7 @@ def _semi_active_case(m, settings: dict, options: dict) -> dict:
         u[idx] = k_lo if kind == "passive_lo" else k_hi
         law = None
     else:
-        law = SwitchingLaw(kind, **{k: float(v) for k, v in law_set.items()})
+        law = SwitchingLaw(kind, **{k: (v if k == "target" else float(v)) for k, v in law_set.items()})
     out = law_speeds(m, p, u, law, tol_rel=options.get("tol_rel", 0.02),
                      amplitude_speed_mps=options.get("amplitude_speed_mps", 30.0))
     out["law"] = kind
@@ -285,7 +287,8 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
                "error": rec.get("error", "")}
         if method == "semi-active":
             th = c.get("threshold")
-            row = {"law": c.get("law"), "threshold_rad": th if c.get("law") in ("relative_yaw", "yaw_work") else "",
+            row = {"law": c.get("law"), "target": c.get("target", "k_px"),
+                   "threshold_rad": th if c.get("law") in ("relative_yaw", "yaw_work") else "",
                    "threshold_m": th if c.get("law") == "lateral" else "",
                    **{k: rec.get(k) for k in ("onset_speed_mps", "flange_hunting_speed_mps", "bounded_amplitude_m",
                                               "amplitude_speed_mps", "fraction_stiff", "switches_per_s",

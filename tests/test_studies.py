@@ -70,3 +70,34 @@ def test_dask_local_cluster_gives_the_same_table_as_the_process_pool(tmp_path):
     dask = run_study(st, tmp_path / "dask", workers=2, scheduler="local")
     assert dask == pool and all(r["critical_speed_mps"] > 0 for r in pool)
     assert (tmp_path / "dask/results.csv").read_text() == (tmp_path / "pool/results.csv").read_text()
+
+
+def test_thesis_5_2_cases_and_result_columns(tmp_path, monkeypatch):
+    """The built-in control study covers the thesis's thresholds 0..6 mrad, eq 5.1, the yaw-work law, both passive
+    ends and the k_py variant, and writes the columns the thesis's Table 5-2 comparison needs (the analysis
+    itself is stubbed here: it is tested in test_control.py)."""
+    st = load_study("thesis-5-2")
+    cases = st.cases()
+    yaw = [c["threshold"] for c in cases if c["law"] == "relative_yaw" and c.get("target", "k_px") == "k_px"]
+    assert yaw == [0.0, 0.001, 0.002, 0.003, 0.004, 0.005, 0.006]
+    assert {c["law"] for c in cases} == {"relative_yaw", "lateral", "yaw_work", "passive_lo", "passive_hi"}
+    assert st.fixed["k_lo"] == 2.85e5 and st.fixed["k_hi"] == 2.85e6 and st.fixed["k_py"] == 5.84e5
+    seen = []
+
+    def fake(model, settings, method, options):
+        seen.append(settings)
+        return {"onset_speed_mps": 20.0, "flange_hunting_speed_mps": 20.0 + 1e4 * settings["threshold"],
+                "bounded_amplitude_m": 1e-3, "amplitude_speed_mps": 30.0, "fraction_stiff": 0.1,
+                "switches_per_s": 10.0, "peak_carbody_accel_mps2": 0.3, "decay_time_s": None,
+                "critical_speed_mps": 20.0}
+
+    monkeypatch.setattr(studies, "run_case", fake)
+    rows = run_study(st, tmp_path, workers=1)
+    assert len(rows) == len(cases) == len(seen)
+    header = (tmp_path / "results.csv").read_text().splitlines()[0].split(",")
+    for col in ("law", "target", "threshold_rad", "threshold_m", "onset_speed_mps", "flange_hunting_speed_mps",
+                "bounded_amplitude_m", "amplitude_speed_mps"):
+        assert col in header
+    lat = [r for r in rows if r["law"] == "lateral"]
+    assert [r["threshold_m"] for r in lat] == [0.002, 0.005] and all(r["threshold_rad"] == "" for r in lat)
+    assert all(s["k_py"] == 5.84e5 for s in seen if s.get("target") != "k_py")

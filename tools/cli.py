@@ -212,9 +212,11 @@ def _report_semi_active(st, rows, out, wall_s: float) -> int:
           f"{'passive at same stiff share':>28s}")
     for row in rows:
         thr = row["threshold_rad"] if row["threshold_rad"] != "" else row["threshold_m"]
-        print(f"  {row['law']:13s} {thr!s:>10s} {f(row['onset_speed_mps']):>8s} "
+        on_kpx = row.get("target", "k_px") == "k_px"
+        name = row["law"] if on_kpx else f"{row['law']} ({row['target']})"
+        print(f"  {name:13s} {thr!s:>10s} {f(row['onset_speed_mps']):>8s} "
               f"{f(row['flange_hunting_speed_mps']):>8s} {f(row['bounded_amplitude_m'], 1e3, ' mm'):>10s} "
-              f"{f(row['fraction_stiff']):>6s} {f(yardstick(row['fraction_stiff'])):>28s}"
+              f"{f(row['fraction_stiff']):>6s} {f(yardstick(row['fraction_stiff']) if on_kpx else None):>28s}"
               + (f"  ERROR {row['error']}" if row["error"] else ""))
     print("  passive trade-off (fraction stiff -> linear onset m/s): "
           + ", ".join(f"{t['fraction_stiff']:.2f}->{f(t['onset_speed_mps'])}" for t in trade))
