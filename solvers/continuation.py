@@ -203,3 +203,21 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     stable = [q.speed_mps for q in branch.points if q.stable]
     branch.nonlinear_critical_speed_mps = min(stable) if stable else None
     return branch
+
+
+def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, v_linear: float,
+                    rate_mps2: float = 0.05) -> tuple[float | None, str, str]:
+    """The nonlinear critical speed (m/s) from a branch, the method that gave it ("continuation" or "ramp")
+    and that method's status.
+
+    A supercritical branch, or one that folds, gives it directly (lowest stable cycle).  A subcritical branch
+    that runs into the flange without a fold does not: the shooting carries no saltation terms across the
+    contact-regime switch, so the stable large-amplitude cycle is found by the ramp method from 1.3 x
+    ``v_linear`` (m/s) at ``rate_mps2`` (m/s^2) instead."""
+    if branch.hopf == "supercritical" or branch.folds_mps:
+        return branch.nonlinear_critical_speed_mps, "continuation", branch.status
+    from .nonlinear import ramp_method
+
+    r = ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2)
+    return r.critical_speed_mps, "ramp", r.status
+

@@ -210,6 +210,11 @@ class Model:
     def parameter_dict(self, p: np.ndarray) -> dict:
         return {n: float(p[i]) for i, n in enumerate(self.param_names)}
 
+    def input_indices(self, base: str) -> list[int]:
+        """Positions of every wheelset's copy of input ``base`` (``k_px`` -> k_px1, k_px2, ...; the single
+        wheelset's own ``k_px``), in axle order."""
+        return [i for i, n in enumerate(self.input_names) if n.rstrip("0123456789") == base]
+
     def check_state(self, x, what: str = "state") -> np.ndarray:
         x = np.asarray(x, dtype=float).ravel()
         if x.size != self.nx:

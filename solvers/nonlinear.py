@@ -38,6 +38,17 @@ def run_length_s(model: Model) -> float:
     return THESIS_RUN_S.get(model.name.split("_")[0], 20.0)
 
 
+def quarter_peaks(y: np.ndarray) -> tuple[float, float]:
+    """B1, B2: the largest |y - y*| in the third and in the fourth quarter of a run (the module's rule)."""
+    q = len(y) // 4
+    return float(y[2 * q:3 * q].max()), float(y[3 * q:].max())
+
+
+def shrinking(b1: float, b2: float, floor_m: float, decay_ratio: float = 0.995) -> bool:
+    """The module's decay test on the quarter peaks: still shrinking (B2 < ratio x B1) or already negligible."""
+    return b2 < decay_ratio * b1 or b2 < floor_m
+
+
 @dataclass
 class Classification:
     speed_mps: float
@@ -75,10 +86,10 @@ def classify(model: Model, p: np.ndarray, u: np.ndarray | None = None, t_end: fl
     q = len(y) // 4
     if q < 2 * n_w:
         raise ValueError(f"t_end = {t_end} s is too short: a quarter of the run must hold two {window_s} s windows")
-    b1, b2 = float(y[2 * q:3 * q].max()), float(y[3 * q:].max())
+    b1, b2 = quarter_peaks(y)
     # at the flange the peaks are irregular (impacts), so reaching it in the last quarter is hunting outright
     at_flange = "y_fc" in model.params and b2 >= p[model.params["y_fc"].index]
-    decaying = not at_flange and (b2 < decay_ratio * b1 or b2 < floor_m)
+    decaying = not at_flange and shrinking(b1, b2, floor_m, decay_ratio)
     return Classification(V, "decaying" if decaying else "sustained", amps, b2, r.x[-1].copy())
 
 

@@ -32,10 +32,6 @@ from .model import Model
 from .stability import equilibrium
 
 
-def _index(model: Model, prefix: str) -> list[int]:
-    return [i for i, n in enumerate(model.input_names) if n.rstrip("0123456789") == prefix]
-
-
 def affine_jacobians(model: Model, p: np.ndarray, u0: np.ndarray, idx: list[int], k_lo: float):
     """x*, A_0 = df/dx at k = k_lo and A_i = d(df/dx)/dk_i (1/(N/m) per entry) for the inputs ``idx``."""
     u = np.asarray(u0, dtype=float).copy()
@@ -78,7 +74,7 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     import time
 
     t0 = time.perf_counter()
-    idx = _index(model, "k_px")
+    idx = model.input_indices("k_px")
     n, m = model.nx, len(idx)
     nc = int(round(horizon_s / control_dt_s))
     u_lo = np.asarray(u0, dtype=float).copy()
@@ -189,7 +185,7 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
 
 def schedule_inputs(model: Model, u0: np.ndarray, sched: TimeSchedule, t_end: float):
     """The schedule as a (t, U) time series for ``simulate`` (k_lo after the horizon)."""
-    idx = _index(model, "k_px")
+    idx = model.input_indices("k_px")
     U = np.tile(np.asarray(u0, dtype=float), (len(sched.t_control_s) + 1, 1))
     U[:-1, idx] = sched.k_px
     U[-1, idx] = sched.k_px.min()
@@ -199,7 +195,7 @@ def schedule_inputs(model: Model, u0: np.ndarray, sched: TimeSchedule, t_end: fl
 
 def stiffness_use_s(model: Model, result, k_lo: float, k_hi: float) -> float:
     """int sum_i (k_px,i - k_lo)/(k_hi - k_lo) dt (s) of a simulation result (inputs held per interval)."""
-    idx = _index(model, "k_px")
+    idx = model.input_indices("k_px")
     dt = np.diff(result.t)
     return float(((result.u[:-1, idx] - k_lo) / (k_hi - k_lo)).sum(axis=1) @ dt)
 
@@ -278,7 +274,7 @@ def speed_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speeds_mps, marg
     """Smallest uniform k_px (N/m) keeping the linear onset >= margin x V_op for each V_op (m/s)."""
     from .critical import critical_speeds
 
-    idx = _index(model, "k_px")
+    idx = model.input_indices("k_px")
     out = []
     z0 = np.log10(k_min)
     for V in speeds_mps:
@@ -315,7 +311,7 @@ def away_share(model: Model, result, k_lo: float) -> float:
     from zero (s ds/dt > 0): 1 = stiffens only on the way out (the yaw-work law), 0.5 = phase-blind."""
     from .control import _axle_signals
 
-    idx = _index(model, "k_px")
+    idx = model.input_indices("k_px")
     num = den = 0.0
     for a, i in zip(_axle_signals(model), idx, strict=True):
         s = result.x[:, a["psi"]] - (result.x[:, a["psi_f"]] if a["psi_f"] is not None else 0.0)
@@ -334,7 +330,7 @@ def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray,
     from .simulate import simulate
 
     u_lo = np.asarray(u0, dtype=float).copy()
-    u_lo[_index(model, "k_px")] = k_lo
+    u_lo[model.input_indices("k_px")] = k_lo
     xe = equilibrium(model, p, u_lo)
     runs = []
     if schedule is not None:

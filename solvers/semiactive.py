@@ -22,7 +22,7 @@ import numpy as np
 
 from .control import SwitchingLaw, controller, metrics
 from .model import Model
-from .nonlinear import run_length_s
+from .nonlinear import quarter_peaks, run_length_s, shrinking
 from .simulate import _excursions, simulate
 from .stability import equilibrium
 
@@ -54,7 +54,7 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
     m = metrics(model, r, ctrl, xe)
     y = np.abs(r.x[:, 0] - xe[0])
     n = len(y) // 4
-    b1, b2 = y[2 * n:3 * n].max(), y[3 * n:].max()
+    b1, b2 = quarter_peaks(y)
     yfc = q[model.params["y_fc"].index]
     flange = bool(_excursions(model, r.x[3 * n:]).max() > yfc)
     # decaying: the module rule of nonlinear.py, and still inside the initial disturbance.  The second condition
@@ -62,7 +62,7 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
     # motion grow until the law acts, and the bounded motion there may wax and wane (b2 < b1) -- it has left the
     # centre all the same, so it is not decaying
     a0 = abs(x0[0] - xe[0])
-    growing = flange or not ((b2 < 0.995 * b1 or b2 < 1e-5 * scale) and b2 <= a0)
+    growing = flange or not (shrinking(b1, b2, 1e-5 * scale) and b2 <= a0)
     return Run(V, growing, flange, float(b2), m.fraction_stiff, m.switches_per_s, m.peak_carbody_accel_mps2,
                m.decay_time_s)
 
@@ -107,7 +107,7 @@ def passive_tradeoff(model: Model, p: np.ndarray, u0: np.ndarray, k_lo: float, k
     from .critical import critical_speeds
 
     out = []
-    idx = [i for i, nme in enumerate(model.input_names) if nme.rstrip("0123456789") == target]
+    idx = model.input_indices(target)
     for f in np.linspace(0.0, 1.0, n):
         u = np.asarray(u0, dtype=float).copy()
         u[idx] = k_lo + f * (k_hi - k_lo)

@@ -133,7 +133,7 @@ def case_key(model_hash: str, settings: dict, method: str, options: dict | None 
 def run_case(model_name: str, settings: dict, method: str, options: dict) -> dict:
     """One case, in any process: load the generated model by name and compute its critical speed (m/s)."""
     from . import load_model
-    from .continuation import continue_orbits
+    from .continuation import continue_orbits, nonlinear_speed
     from .critical import critical_speeds
     from .nonlinear import ramp_method, thesis_method
 
@@ -164,15 +164,10 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
                             amplitude0=options.get("amplitude0", 3e-4))
         out["hopf"] = b.hopf
         out["folds_mps"] = b.folds_mps
-        if b.hopf == "supercritical" or b.folds_mps:
-            out["critical_speed_mps"] = b.nonlinear_critical_speed_mps
-            out["nonlinear_status"] = f"continuation: {b.status}"
-        else:
-            # the unstable branch reached the flange without a fold: the shooting does not cross contact-regime
-            # switches, so the large-amplitude stable cycle is found by the ramp method instead
-            r = ramp_method(m, p, u, v_start=1.3 * vc, rate_mps2=options.get("rate_mps2", 0.05))
-            out["critical_speed_mps"] = r.critical_speed_mps
-            out["nonlinear_status"] = f"continuation: subcritical up to the flange; ramp: {r.status}"
+        v_nl, how, status = nonlinear_speed(m, p, u, b, vc, rate_mps2=options.get("rate_mps2", 0.05))
+        out["critical_speed_mps"] = v_nl
+        out["nonlinear_status"] = (f"continuation: {status}" if how == "continuation"
+                                   else f"continuation: subcritical up to the flange; ramp: {status}")
     return out
 
 
@@ -180,7 +175,7 @@ def _expand(m, settings: dict) -> dict:
     """k_px / k_py without an axle number set that input on every wheelset (k_px1, k_px2, ...)."""
     expanded = {}
     for k, v in settings.items():
-        axles = [n for n in m.input_names if n.rstrip("0123456789") == k and n != k]
+        axles = [m.input_names[i] for i in m.input_indices(k) if m.input_names[i] != k]
         expanded.update({n: v for n in axles} if axles else {k: v})
     return expanded
 
@@ -194,8 +189,7 @@ def _semi_active_case(m, settings: dict, options: dict) -> dict:
     kind = law_set.pop("law")
     k_lo, k_hi = law_set.get("k_lo", 2.85e5), law_set.get("k_hi", 2.85e6)
     if kind.startswith("passive"):
-        idx = [i for i, n in enumerate(m.input_names) if n.startswith("k_px")]
-        u[idx] = k_lo if kind == "passive_lo" else k_hi
+        u[m.input_indices("k_px")] = k_lo if kind == "passive_lo" else k_hi
         law = None
     else:
         law = SwitchingLaw(kind, **{k: (v if k == "target" else float(v)) for k, v in law_set.items()})

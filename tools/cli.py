@@ -176,6 +176,8 @@ def _report_semi_active(st, rows, out, wall_s: float) -> int:
     """thesis-5-2 style report: the threshold table, the passive yardstick and the 35 m/s case (Figs 5-1/5-2)."""
     import json as _json
 
+    import numpy as np
+
     from solvers import load_model
     from solvers.control import SwitchingLaw, controller
     from solvers.plots import semi_active_figure, simulation_figures
@@ -184,7 +186,7 @@ def _report_semi_active(st, rows, out, wall_s: float) -> int:
 
     m = load_model(st.model)
     fixed = st.fixed
-    u, p = m.split_settings({n: fixed["k_py"] for n in m.input_names if n.startswith("k_py")})
+    u, p = m.split_settings({m.input_names[i]: fixed["k_py"] for i in m.input_indices("k_py")})
     trade = passive_tradeoff(m, p, u, fixed["k_lo"], fixed["k_hi"])
     (out / "passive_tradeoff.json").write_text(_json.dumps(trade, indent=1))
     semi_active_figure(rows, trade, str(out / "semi_active.png"))
@@ -199,8 +201,6 @@ def _report_semi_active(st, rows, out, wall_s: float) -> int:
 
     def f(v, scale=1.0, unit=""):
         return "-" if v is None or v != v else f"{scale * v:.2f}{unit}"
-
-    import numpy as np
 
     def yardstick(frac):
         # the passive onset at the same fraction of time stiff (the trade-off curve, interpolated)
@@ -231,9 +231,8 @@ def cmd_schedule(args) -> int:
 
     m = load_model(args.model)
     u, p = m.split_settings(_settings(args.set))
-    ipy = [i for i, n in enumerate(m.input_names) if n.startswith("k_py")]
     if not any(k.startswith("k_py") for k in _settings(args.set)):
-        u[ipy] = 5.84e5
+        u[m.input_indices("k_py")] = 5.84e5
     if args.problem == "speed":
         from solvers.schedule import speed_schedule
 
@@ -357,7 +356,7 @@ def cmd_study(args) -> int:
 
 def cmd_bifurcation(args) -> int:
     from solvers import load_model
-    from solvers.continuation import continue_orbits
+    from solvers.continuation import continue_orbits, nonlinear_speed
 
     m = load_model(args.model)
     u, p = m.split_settings(_settings(args.set))
@@ -367,15 +366,13 @@ def cmd_bifurcation(args) -> int:
 
         bifurcation_diagram(b, args.plot)
     nl, how = b.nonlinear_critical_speed_mps, "continuation (lowest stable limit cycle on the branch)"
-    if nl is None and b.hopf == "subcritical" and not b.folds_mps and b.hopf_speed_mps:
-        # the unstable branch runs into the flange without a fold; the shooting does not cross contact-regime
-        # switches, so the stable large-amplitude cycle is found by the ramp method (as studies do)
-        from solvers.nonlinear import ramp_method
-
-        print("subcritical branch reached the flange without a fold: ramp method for the nonlinear speed ...",
-              file=sys.stderr)
-        r = ramp_method(m, p, u, v_start=1.3 * b.hopf_speed_mps)
-        nl, how = r.critical_speed_mps, f"ramp method ({r.status})"
+    if b.hopf_speed_mps:
+        if b.hopf != "supercritical" and not b.folds_mps:
+            print("subcritical branch reached the flange without a fold: ramp method for the nonlinear speed ...",
+                  file=sys.stderr)
+        nl, method, status = nonlinear_speed(m, p, u, b, b.hopf_speed_mps)
+        if method == "ramp":
+            how = f"ramp method ({status})"
     out = {
         "model": m.name,
         "linear_critical_speed_mps": b.hopf_speed_mps,
