@@ -264,7 +264,7 @@ def check_setup(s: Setup) -> None:
         raise ValueError(f"gauge_reference must be 'depth' or 'first', not {s.gauge_reference!r}")
 
 
-def _effective(w: _Wheel, psi: float):
+def effective_wheel(w: _Wheel, psi: float):
     """The yawed wheel's contact curve in the wheelset frame before roll: x, Y', Z' (m)."""
     sa = np.clip(-w.drdU * math.tan(psi), -0.99, 0.99)
     ca = np.sqrt(1.0 - sa * sa)
@@ -285,7 +285,7 @@ def _solve(p: Pair, y: float):
     """(psi, phi, h, per side (x, Y, Z of the wheel points, rail heights there))."""
     s = p.setup
     psi = s.yaw_per_m * y
-    eff = {side: _effective(p.wheels[side], psi) for side in ("left", "right")}
+    eff = {side: effective_wheel(p.wheels[side], psi) for side in ("left", "right")}
 
     def placed(side, phi, every=1):
         x, Yp, Zp = (a[::every] for a in eff[side])

@@ -535,6 +535,10 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("--plot", metavar="FILE", help="write a figure (PNG, PDF, SVG)")
     sc.set_defaults(func=cmd_schedule)
 
+    from railhunt.tools.profile_cmd import add_parsers as add_profile_commands
+
+    add_profile_commands(sub)
+
     t = sub.add_parser("table", help="linear critical-speed grid of a thesis stiffness table beside the thesis")
     t.add_argument("table", choices=["2-4", "3-3", "4-3"], help="thesis table number")
     t.add_argument("--v-max", type=speed, default=200.0, help="highest speed of the scan, m/s (default 200)")
