@@ -378,16 +378,16 @@ def _loads(points: list[ContactPoint], s: Setup) -> None:
     cos = [math.cos(c.angle_rad) for c in points]
 
     def force(d):
-        return [((max(d - c.gap_m, 0.0) * ck) / st[2]) ** 1.5 for c, ck, st in zip(points, cos, stiff)]
+        return [((max(d - c.gap_m, 0.0) * ck) / st[2]) ** 1.5 for c, ck, st in zip(points, cos, stiff, strict=True)]
 
     def vertical(d):
-        return sum(n * ck for n, ck in zip(force(d), cos)) - s.load_n
+        return sum(n * ck for n, ck in zip(force(d), cos, strict=True)) - s.load_n
 
     hi = 1e-5
     while vertical(hi) < 0:
         hi *= 2
     d = brentq(vertical, 0.0, hi, xtol=1e-13)
-    for c, n, (A, B, _) in zip(points, force(d), stiff):
+    for c, n, (A, B, _) in zip(points, force(d), stiff, strict=True):
         c.normal_force_n = float(n)
         if n > 0 and c.hertzian:
             e = hertz.ellipse(A, B, n, s.young_pa, s.poisson)
@@ -449,7 +449,7 @@ def events(p: Pair, steps: list[Step], refine: bool = True) -> list[Event]:
     second patch appears or goes; located to 1e-6 m by bisection when ``refine``."""
     out = []
     for side in ("left", "right"):
-        for s0, s1 in zip(steps, steps[1:]):
+        for s0, s1 in zip(steps[:-1], steps[1:], strict=True):
             a, b = first_point(s0, side).y_wheel_m, first_point(s1, side).y_wheel_m
             n0, n1 = len(getattr(s0, side)), len(getattr(s1, side))
             kinds = []

@@ -59,7 +59,7 @@ def contact_geometry_figure(p: cg.Pair, steps: list[cg.Step], events: list[cg.Ev
     two = [(s.y_m * 1e3, math.degrees(c.angle_rad)) for s in steps for side in ("left", "right")
            for c in getattr(s, side) if len(getattr(s, side)) > 1]
     if two:
-        a.plot(*zip(*two), "o", mfc="none", color="m", ms=5, label="patch of a two-point contact")
+        a.plot(*zip(*two, strict=True), "o", mfc="none", color="m", ms=5, label="patch of a two-point contact")
     a.set_xlabel("wheelset lateral displacement y (mm)")
     a.set_ylabel("contact angle δ (degrees)")
     a.set_title("contact angle (first contact point)")
@@ -96,7 +96,7 @@ def conicity_figure(y: np.ndarray, dr: np.ndarray, results, at_3mm: float | None
     a1.grid(True, lw=0.4)
     a2.plot(y * 1e3, dr * 1e3, "b-", lw=1.2, label="Δr(y)")
     if at_3mm is not None:
-        a2.plot(y * 1e3, 2 * at_3mm * y * 1e3, "r--", lw=0.8, label=f"2 tan γe(3 mm) y")
+        a2.plot(y * 1e3, 2 * at_3mm * y * 1e3, "r--", lw=0.8, label="2 tan γe(3 mm) y")
     a2.set_xlabel("wheelset lateral displacement y (mm)")
     a2.set_ylabel("rolling-radius difference Δr (mm)")
     a2.set_title("rolling-radius difference")

@@ -138,7 +138,7 @@ def _case(args) -> dict:
             raise InputError(f"--case {path}: key {k}: {e}") from None
         if k in ("wheel", "wheel_left", "wheel_right", "rail", "rail_left", "rail_right") and not (
                 v in _shipped_names() or Path(v).is_absolute()):
-            v = str((path.parent / v)) if (path.parent / v).is_file() else v
+            v = str(path.parent / v) if (path.parent / v).is_file() else v
         out[k] = v
     return out
 
