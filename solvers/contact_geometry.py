@@ -353,17 +353,26 @@ def _minima(gap: np.ndarray, window: int) -> list[int]:
 
 def _point(p: Pair, side: str, i: int, x, Y, Z, zr, gmin: float) -> ContactPoint:
     w, rail = p.wheels[side], p.rails[side]
+    gap = Z - zr
+    t = 0.0
+    if 0 < i < len(gap) - 1:  # the minimum between the dense points, by the parabola through three of them
+        den = gap[i - 1] - 2.0 * gap[i] + gap[i + 1]
+        if den > 0:
+            t = float(np.clip(0.5 * (gap[i - 1] - gap[i + 1]) / den, -0.5, 0.5))
+    j = i + (1 if t > 0 else -1)
+    at = (lambda arr: float(arr[i] + abs(t) * (arr[j] - arr[i]))) if t else (lambda arr: float(arr[i]))  # noqa: E731
+    Yc = at(Y)
     j0, j1 = max(i - 2, 0), min(i + 2, len(Y) - 1)
     slope = (Z[j1] - Z[j0]) / (Y[j1] - Y[j0])
     angle = math.atan(slope) if side == "right" else math.atan(-slope)
-    k = int(np.clip(np.searchsorted(rail.Y, Y[i]), 1, len(rail.Y) - 1))
-    f = (Y[i] - rail.Y[k - 1]) / (rail.Y[k] - rail.Y[k - 1])
+    k = int(np.clip(np.searchsorted(rail.Y, Yc), 1, len(rail.Y) - 1))
+    f = (Yc - rail.Y[k - 1]) / (rail.Y[k] - rail.Y[k - 1])
     yf = rail.y_file[k - 1] + f * (rail.y_file[k] - rail.y_file[k - 1])
     zf = rail.z_file[k - 1] + f * (rail.z_file[k] - rail.z_file[k - 1])
     kr = rail.kappa[k - 1] + f * (rail.kappa[k] - rail.kappa[k - 1])
-    r = float(w.r[i])
-    return ContactPoint(float(Y[i]), float(zr[i]), float(x[i]), float(yf), float(zf), float(w.y_file[i]), r,
-                        angle, float(Z[i] - zr[i] - gmin), float(w.kappa[i]), math.cos(angle) / r, float(kr))
+    r = at(w.r)
+    return ContactPoint(Yc, at(zr), at(x), float(yf), float(zf), at(w.y_file), r, angle,
+                        max(at(gap) - gmin, 0.0), at(w.kappa), math.cos(angle) / r, float(kr))
 
 
 def _loads(points: list[ContactPoint], s: Setup) -> None:
@@ -408,6 +417,9 @@ def step(p: Pair, y: float, h_ref: float = 0.0) -> Step:
         gmin = float(np.min(gap))
         cands = [i for i in _minima(gap, window) if gap[i] - gmin < 1e-3]
         pts = [_point(p, side, i, x, Y, Z, zr, gmin) for i in cands]
+        g0 = min(c.gap_m for c in pts)
+        for c in pts:  # gaps relative to the first contact point, located between the dense points
+            c.gap_m -= g0
         _loads(pts, p.setup)
         first = min(pts, key=lambda c: c.gap_m)
         loaded = sorted([c for c in pts if c.normal_force_n > 0 or c is first], key=lambda c: c.y_track_m)
