@@ -18,9 +18,9 @@ import casadi as ca
 import sympy as sp
 
 from . import registry
-from .contact import REGIMES, WheelsetState, regime_conditions, regime_expressions
+from .contact import REGIMES, WheelsetState, regime_conditions, regime_expressions, tabulated_regime_outputs
 from .options import Options
-from .profiles import PROFILES
+from .profiles import profile_object
 from .structure import AxleLayout
 from .suspension import PlanarBody, primary_suspension
 from .topology import Signal, _select, parameter_symbols
@@ -152,13 +152,15 @@ def _wheelset_balances(xdot: dict, q, w: dict, Fw, Mw, p: dict, opts: Options) -
         xdot[q[5]] = (w["F_rail_R"] - p["k_rail"] * q[5]) / p["c_rail"]
 
 
-def _shared_contact(p: dict, profile_name: str, opts: Options):
+def _shared_contact(p: dict, profile_name, opts: Options):
     """One wheelset's contact (every regime), shared by all axles: (state symbols, expressions, conditions)."""
     st = WheelsetState(*sp.symbols("y_w psi_w yd_w psid_w y_rail_L y_rail_R", real=True))
-    profile = PROFILES[profile_name]
+    profile = profile_object(profile_name)
     contact = regime_expressions(st, p, profile, opts)
     for r in contact.values():
         r["regime"] = sp.Integer(REGIMES.index([k for k, v in contact.items() if v is r][0]))
+        if profile.name == "tabulated":
+            r["regime"] = tabulated_regime_outputs(st, profile)["regime"]
         r["YQ_L"] = r["Y_L"] / r["Q_L"]
         r["YQ_R"] = r["Y_R"] / r["Q_R"]
     return st, contact, regime_conditions(st, p, profile)
@@ -174,7 +176,7 @@ def _mirror(n_states: int, axle_states: list[list[int]]) -> dict:
 
 
 def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: Options,
-                   profile_name: str = "new_wheel", rigid_track: bool = False) -> AssemblySpec:
+                   profile_name="new_wheel", rigid_track: bool = False) -> AssemblySpec:
     """Wheelsets suspended from the carbody itself (a two-axle wagon without bogies).
 
     The carbody has lateral and yaw motion; each wheelset's primary suspension (the spring-dampers of eqs
@@ -239,7 +241,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
         axle_layout=layout, kind="vehicle")
 
 
-def assemble(topo: Topology, opts: Options, profile_name: str = "new_wheel") -> AssemblySpec:
+def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> AssemblySpec:
     p = parameter_symbols()
     states: list[Signal] = []
     syms: list[sp.Symbol] = []

@@ -51,11 +51,13 @@ class WheelsetState:
                 self.yr_l: -self.yr_r, self.yr_r: -self.yr_l}
 
 
-def _patch_kinematics(side: int, R, de, st: WheelsetState, phi, phid, p, opts: Options):
+def _patch_kinematics(side: int, R, de, st: WheelsetState, phi, phid, p, opts: Options, a=None):
     """Creepages (xi_x, xi_y, xi_sp) and geometry (normal, tangent, moment arm) of one patch.
 
-    R and de (effective angle) are plain symbols here; the profile is substituted by the caller.
+    R, de (effective angle) and a (lateral distance of the patch from the wheelset centre, default the parameter a)
+    are plain symbols here; the profile is substituted by the caller.
     """
+    a = p["a"] if a is None else a
     psi, psid, yd, V = st.psi, st.psid, st.yd, p["V"]
     alpha = sp.Symbol("alpha")
     small = [psi, phi, psid, phid, yd, alpha]
@@ -72,7 +74,7 @@ def _patch_kinematics(side: int, R, de, st: WheelsetState, phi, phid, p, opts: O
 
     theta_d = V / p["r0"] if opts.pitch_rate == "nominal" else sp.Symbol("theta_dot")
     omega = psid * ez + phid * yaw_x + theta_d * j1
-    r_mat = side * p["a"] * j1 - R * k1 + R * alpha * i1
+    r_mat = side * a * j1 - R * k1 + R * alpha * i1
     v_rel = sp.Matrix([V, yd, 0]) + cross(omega, r_mat)
     v_rel = truncate_matrix(v_rel, small).subs(alpha, alpha_c)
     v_rel = truncate_matrix(v_rel, small)
@@ -91,7 +93,7 @@ def _patch_kinematics(side: int, R, de, st: WheelsetState, phi, phid, p, opts: O
     if opts.roll_in_moment_arms:
         arm = r_mat
     else:
-        arm = side * p["a"] * jy + R * (sp.sin(alpha) * iy - sp.cos(alpha) * ez)
+        arm = side * a * jy + R * (sp.sin(alpha) * iy - sp.cos(alpha) * ez)
         arm = small_angle_trig(arm, (alpha,))
     arm = truncate_matrix(arm.subs(alpha, alpha_c), [psi, phi, alpha])
     return (xi_x, xi_y, xi_sp), n, t, arm
@@ -134,8 +136,13 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     a = p["a"]
     u_l = y - st.yr_l
     u_r = st.yr_r - y
-    left = profile.patches(wheel_regime, u_l, p)
-    right = profile.patches("tread", u_r, p)
+    tabulated = hasattr(profile, "roll_radius")
+    if tabulated:
+        left = profile.patches(wheel_regime, u_l, p, side="left")
+        right = profile.patches("tread", u_r, p, side="right")
+    else:
+        left = profile.patches(wheel_regime, u_l, p)
+        right = profile.patches("tread", u_r, p)
     patches = [(+1, pt, u_l) for pt in left] + [(-1, pt, u_r) for pt in right]
 
     # Roll angle and rate (eqs 2.1, 2.2): the first patch of a wheel carries its radius (the tread in two-point
@@ -147,13 +154,18 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
             return sp.diff(pt.radius, u)
         raise ValueError(f"unknown roll_rate_slope {opts.roll_rate_slope!r}")
 
-    phi_expr = (left[0].radius - right[0].radius) / (2 * a)
-    phid_expr = (slope(left[-1], u_l) + slope(right[-1], u_r)) * yd / (2 * a)
+    if tabulated:  # each wheel's centre height over its rail (continuous across contact jumps)
+        phi_expr = (profile.roll_radius(u_l, p, "left") - profile.roll_radius(u_r, p, "right")) / (2 * a)
+        phid_expr = (profile.roll_slope(u_l, p, "left") + profile.roll_slope(u_r, p, "right")) * yd / (2 * a)
+    else:
+        phi_expr = (left[0].radius - right[0].radius) / (2 * a)
+        phid_expr = (slope(left[-1], u_l) + slope(right[-1], u_r)) * yd / (2 * a)
     phi, phid = sp.Symbol("phi_w"), sp.Symbol("phid_w")
 
     n_p = len(patches)
     Rs = sp.symbols(f"R_0:{n_p}")
     Ds = sp.symbols(f"de_0:{n_p}")
+    As = [sp.Symbol(f"A_{k}") if pt.lateral is not None else None for k, (_, pt, _) in enumerate(patches)]
     FN = sp.symbols(f"FN_0:{n_p}")
     # creep force components (track frame) and spin moment components of each patch, as symbols
     Cx = sp.symbols(f"Cx_0:{n_p}")
@@ -173,7 +185,7 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     vert_sum = 0
     lat = []
     for k, (side, _pt, _u) in enumerate(patches):
-        xis, n, t, arm = _patch_kinematics(side, Rs[k], Ds[k], st, phi, phid, p, opts)
+        xis, n, t, arm = _patch_kinematics(side, Rs[k], Ds[k], st, phi, phid, p, opts, As[k])
         kin.append((xis, n, t))
         F = FN[k] * n + sp.Matrix([Cx[k], Cy[k], Cz[k]])
         Mspin = sp.Matrix([0, My[k], Mz[k]])
@@ -189,21 +201,33 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     if wheel_regime == "two_point":
         left_lat = sum(lat[k] for k, (side, _, _) in enumerate(patches) if side > 0)
         eqs.append(sp.Eq(-left_lat, p["c_rail"] * yd + p["k_rail"] * (y - yfc_sign * p["y_fc"])))
-    sol = _solve_linear(eqs, FN)
+    if tabulated:
+        # each patch carries its tabulated share of its wheel's normal load: two unknowns, the wheels' loads
+        wheel_fn = {+1: sp.Symbol("FN_wheel_L"), -1: sp.Symbol("FN_wheel_R")}
+        shares = {FN[k]: pt.share * wheel_fn[side] for k, (side, pt, _) in enumerate(patches)}
+        wsol = _solve_linear([sp.Eq(e.lhs.xreplace(shares), e.rhs) for e in eqs], list(wheel_fn.values()))
+        sol = {FN[k]: shares[FN[k]].xreplace(wsol) for k in range(n_p)}
+    else:
+        sol = _solve_linear(eqs, FN)
 
     geo = {}
     for k, (side, pt, _u) in enumerate(patches):
         geo[Rs[k]] = pt.radius
         geo[Ds[k]] = pt.angle + side * phi
+        if As[k] is not None:
+            geo[As[k]] = pt.lateral
 
     def creep_components(k, scale):
         (xi_x, xi_y, xi_sp), n, t = kin[k]
-        f11, f12, f22, f33 = _coefficients(patches[k][1].kind, p)
-        if opts.creep_load_scaling:
+        pt = patches[k][1]
+        f11, f12, f22, f33 = pt.creep if pt.creep is not None else _coefficients(pt.kind, p)
+        if opts.creep_load_scaling and pt.creep is None:
             f11, f12, f22, f33 = creep.load_scaled_coefficients(f11, f12, f22, f33, fn0[k], p["F_N_star"])
         fx, fy, mz = creep.kalker_linear(xi_x, xi_y, xi_sp, f11, f12, f22, f33)
         if scale is not None:
-            eps = creep.vermeulen_johnson_factor(fx, fy, scale[k])
+            # a tabulated patch can carry nothing (outside its branch): keep the saturation finite and smooth there
+            eps = creep.vermeulen_johnson_factor(fx, fy, sp.Max(scale[k], 1) if tabulated else scale[k],
+                                                 floor_n=1e-3 if tabulated else None)
             fx, fy, mz = eps * fx, eps * fy, eps * mz
         vec = fx * sp.Matrix([1, 0, 0]) + fy * t
         mvec = mz * n
@@ -212,6 +236,12 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     fn0 = None
     if opts.adhesion_limit == "constant":
         limits = [p["muN"]] * n_p
+    elif opts.adhesion_limit == "normal_force" and tabulated:
+        # mu times the patch's tabulated share of the wheel's static load: the one fixed-point step through the
+        # normal balance couples every patch's limit to every patch's creep force, which grows as n_patch^3 in
+        # the symbolic derivation of a multi-branch table
+        q_static = (p["N_axle"] + p["m_w"] * p["g"]) / 2
+        limits = [p["mu"] * pt.share * q_static for _, pt, _ in patches]
     elif opts.adhesion_limit == "normal_force":
         raw = {}
         for k in range(n_p):
@@ -261,9 +291,10 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     for k, (side, pt, _u) in enumerate(patches):
         slot = ("L" if side > 0 else "R") + ("T" if pt.kind == "tread" else "F")
         n, t = kin[k][1], kin[k][2]
-        out[f"FN_{slot}"] = finish(FN[k])
-        out[f"FCX_{slot}"] = finish(Cx[k])
-        out[f"FCY_{slot}"] = finish(Cy[k])
+        # a tabulated wheel can have several patches of one kind: their forces add up in its slot
+        out[f"FN_{slot}"] = out[f"FN_{slot}"] + finish(FN[k])
+        out[f"FCX_{slot}"] = out[f"FCX_{slot}"] + finish(Cx[k])
+        out[f"FCY_{slot}"] = out[f"FCY_{slot}"] + finish(Cy[k])
         fz = finish(FN[k] * n[2] + Cz[k])
         fyk = finish(lat[k])
         if side > 0:
@@ -329,6 +360,24 @@ def regime_expressions(st: WheelsetState, p, profile, opts: Options) -> dict[str
         res["right_two_point"] = mirror(base, st)
         res["right_flange"] = mirror(res["left_flange"], st)
     return res
+
+
+def tabulated_regime_outputs(st: WheelsetState, profile) -> dict:
+    """Regime outputs of a tabulated profile (it has one set of equations; the outputs report where its flange
+    branches carry load): per wheel 0 tread, 1 two-point (a flange branch touches), 2 flange (flange branches carry
+    half the load or more); the pair coded as eq 2.44's regimes."""
+    yfc = profile.flange_clearance()
+    full = yfc + profile.two_point_band()
+    out = {}
+    for w, u in (("L", st.y - st.yr_l), ("R", st.yr_r - st.y)):
+        if yfc == float("inf"):
+            out[f"regime_{w}"] = sp.Integer(0)
+        else:
+            out[f"regime_{w}"] = sp.Piecewise((2, u > full), (1, u > yfc), (0, True))
+    out["regime"] = sp.Piecewise((4, sp.Eq(out["regime_R"], 2)), (3, sp.Eq(out["regime_R"], 1)),
+                                 (2, sp.Eq(out["regime_L"], 2)), (1, sp.Eq(out["regime_L"], 1)), (0, True)) \
+        if yfc != float("inf") else sp.Integer(0)
+    return out
 
 
 def regime_conditions(st: WheelsetState, p, profile):

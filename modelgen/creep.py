@@ -13,14 +13,16 @@ def kalker_linear(xi_x, xi_y, xi_sp, f11, f12, f22, f33):
     return fx, fy, mz
 
 
-def vermeulen_johnson_factor(fx, fy, limit):
+def vermeulen_johnson_factor(fx, fy, limit, floor_n=None):
     """Saturation coefficient epsilon of eq 2.10 with beta = |(fx, fy)| / limit.
 
     Written as 1 - beta/3 + beta^2/27 below beta = 3 (the thesis's (1/beta)(beta - beta^2/3 + beta^3/27)
     without the division), so that it is finite and smooth at beta = 0 where the spin creepage of the
-    centred wheelset already makes it slightly below 1.
+    centred wheelset already makes it slightly below 1.  ``floor_n`` (N) keeps |(fx, fy)| away from 0 for patches
+    that can carry no force.
     """
-    beta = sp.sqrt(fx**2 + fy**2) / limit
+    # floor_n (N): added in quadrature so that a patch with no creep force has a finite derivative
+    beta = sp.sqrt(fx**2 + fy**2 + (floor_n**2 if floor_n else 0)) / limit
     return sp.Piecewise((1 - beta / 3 + beta**2 / 27, beta < 3), (1 / beta, True))
 
 

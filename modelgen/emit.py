@@ -7,6 +7,7 @@ command line pins PYTHONHASHSEED) and atomic (everything is written to a tempora
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -27,6 +28,7 @@ from .assembly import Topology, assemble, assemble_wagon, build_functions
 from .options import Options, option_set
 from .spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
 from .structure import structure_block
+from .tabulated import INTERPOLANTS
 from .topology import ModelSpec, wheelset_model
 
 GENERATOR_VERSION = "0.1.0"
@@ -57,24 +59,45 @@ def resolve(model: str | VehicleSpec) -> VehicleSpec:
 
 
 def options_of(spec: VehicleSpec, opts: Options | None = None) -> Options:
-    """The derivation options: ``opts`` if given, else the spec's named option set."""
-    return opts if opts is not None else option_set(spec.options)
+    """The derivation options: ``opts`` if given, else the spec's named option set; the spec's ``[derivation]``
+    overrides on top of either."""
+    from dataclasses import replace
+
+    base = opts if opts is not None else option_set(spec.options)
+    return replace(base, **dict(spec.derivation)) if spec.derivation else base
+
+
+def profile_of(spec: VehicleSpec):
+    """The spec's profile: a closed form's name, or the tabulated pair's profile object (built once)."""
+    if spec.contact_pair is None:
+        return spec.profile
+    return _tabulated(spec.contact_pair, spec.folder, tuple(sorted(spec.values.items())))
+
+
+@functools.lru_cache(maxsize=8)
+def _tabulated(pair, folder: str, values: tuple):
+    from .profiles import Tabulated
+    from .tabulated import build
+
+    p = {n: registry.default(n, dict(values)) for n in ("lambda_", "r0", "y_fc", "y_fctol", "a")}
+    return Tabulated(build(pair, p, folder))
 
 
 def derive(spec: VehicleSpec, opts: Options):
     """The symbolic model of a spec: a ``ModelSpec`` (single wheelset) or an ``AssemblySpec`` (trucks)."""
     rigid = spec.track == "rigid"
+    profile = profile_of(spec)
     if spec.layout == "single_wheelset":
-        return wheelset_model(spec.name, opts, spec.profile, rigid)
+        return wheelset_model(spec.name, opts, profile, rigid)
     if spec.layout == "wagon":
-        return assemble_wagon(spec.name, spec.description, spec.trucks[0][1], opts, spec.profile, rigid)
+        return assemble_wagon(spec.name, spec.description, spec.trucks[0][1], opts, profile, rigid)
     scoped = frozenset(k for k in spec.values if "@" in k and k.partition("@")[0] not in registry.INPUTS)
     axle_sets = {a for _, a in spec.trucks}
     topo = Topology(spec.name, spec.description, tuple(x for x, _ in spec.trucks),
                     axles=spec.trucks[0][1], carbody_free=spec.carbody_free,
                     truck_axles=() if len(axle_sets) == 1 else tuple(a for _, a in spec.trucks), scoped=scoped,
                     rigid_track=rigid, bump_stops=spec.bump_stops, bolster=spec.bolster)
-    return assemble(topo, opts, spec.profile)
+    return assemble(topo, opts, profile)
 
 
 def derivative_function(model: str, funcs: dict[str, ca.Function]) -> ca.Function:
@@ -100,6 +123,12 @@ class CasadiPrinter(PythonCodePrinter):
 
     def _print_Function(self, expr):
         name = expr.func.__name__
+        if name.startswith("tab_"):  # a tabulated-contact interpolant (modelgen/tabulated.py) or its derivative
+            table = "tabd" if name.endswith("_d") else "tab"
+            key = name[:-2] if name.endswith("_d") else name
+            if key not in INTERPOLANTS:
+                raise NotImplementedError(f"interpolant {key} is not registered")
+            return f"{table}[{key!r}]({', '.join(self._print(a) for a in expr.args)})"
         if name == "Abs":
             name = "fabs"
         if name not in self._ca_funcs:
@@ -108,6 +137,18 @@ class CasadiPrinter(PythonCodePrinter):
 
     _print_sin = _print_cos = _print_tan = _print_atan = _print_exp = _print_log = _print_Function
     _print_asin = _print_acos = _print_tanh = _print_atan2 = _print_Abs = _print_Function
+
+    def _print_Max(self, expr):
+        out = self._print(expr.args[0])
+        for a in expr.args[1:]:
+            out = f"ca.fmax({out}, {self._print(a)})"
+        return out
+
+    def _print_Min(self, expr):
+        out = self._print(expr.args[0])
+        for a in expr.args[1:]:
+            out = f"ca.fmin({out}, {self._print(a)})"
+        return out
 
     def _print_Pow(self, expr, rational=False):
         b, e = expr.args
@@ -193,7 +234,8 @@ def casadi_source(exprs: list, inputs: dict[str, list[sp.Symbol]], func_name: st
 def sx_from_sympy(exprs: list, inputs: dict[str, list[sp.Symbol]], *vectors) -> list:
     """SX expressions of ``exprs`` with the symbol groups of ``inputs`` bound to the SX ``vectors``."""
     src = casadi_source(list(exprs), inputs)
-    ns: dict = {}
+    ns: dict = {"tab": {k: f for k, (f, _) in INTERPOLANTS.items()},
+                "tabd": {k: d for k, (_, d) in INTERPOLANTS.items()}}
     exec(compile(src, "<casadi-build>", "exec"), ns)  # noqa: S102 - our own generated source
     return ns["build"](ca, *vectors)
 
@@ -272,8 +314,13 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
         funcs = make_functions(model, x, u, p, xdot, outs)
         out_signals = [s for s, _ in spec.outputs]
     timing["casadi_s"] = time.perf_counter() - t0
+    flange = None
+    if vspec.contact_pair is not None:
+        prof = profile_of(vspec)
+        fc = prof.flange_clearance()
+        flange = (fc, prof.two_point_band()) if fc != float("inf") else (None, None)
     structure = structure_block([s.name for s in spec.states], [s.name for s in spec.inputs],
-                                [s.name for s in out_signals], list(pnames), spec.axle_layout, spec.kind)
+                                [s.name for s in out_signals], list(pnames), spec.axle_layout, spec.kind, flange)
     log(f"  built CasADi functions in {timing['casadi_s']:.2f} s")
 
     t0 = time.perf_counter()

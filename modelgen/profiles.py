@@ -30,11 +30,18 @@ FLANGE_FLANK_TAN = sp.Rational(2748, 1000)    # tan(70 deg) used by the code bey
 
 @dataclass(frozen=True)
 class Patch:
-    """One contact patch on one wheel: kind is "tread" or "flange"; radius and angle are sympy expressions of u."""
+    """One contact patch on one wheel: kind is "tread" or "flange"; radius and angle are sympy expressions of u.
+
+    A tabulated profile's patches also carry their share of the wheel's normal load, their lateral distance from
+    the wheelset centre (else the parameter a) and their creep coefficients f11, f12, f22, f33 (else the
+    parameters of their kind)."""
 
     kind: str
     radius: sp.Expr
     angle: sp.Expr
+    share: sp.Expr | None = None
+    lateral: sp.Expr | None = None
+    creep: tuple | None = None
 
 
 class ConstantConicity:
@@ -77,4 +84,71 @@ class ConicalFlangeSpring(ConstantConicity):
         return super().patches("tread", u, p)
 
 
+class Tabulated:
+    """A profile pair as tables (modelgen/tabulated.py): one regime, every branch of each wheel a patch carrying
+    its share of the wheel's load; the roll radius of each wheel is its tabulated centre height."""
+
+    name = "tabulated"
+    regimes = ("tread",)
+
+    def __init__(self, tables: dict):
+        from .tabulated import LOAD_EXPONENTS, interpolant
+
+        self.tables = tables
+        self._fns = {}
+        for side, t in tables.items():
+            d = t.digest[:8]
+            fns = {"rise": interpolant(f"rise{d}", t.u, t.roll_rise), "branches": []}
+            for k, b in enumerate(t.branches):
+                tag = f"{d}b{k}"
+                fns["branches"].append({
+                    "kind": b.kind,
+                    "radius": interpolant(f"R{tag}", t.u, b.radius - t.radius0),
+                    "angle": interpolant(f"d{tag}", t.u, b.angle),
+                    "lateral": interpolant(f"a{tag}", t.u, b.lateral),
+                    "share": interpolant(f"w{tag}", t.u, b.share),
+                    "creep": None if b.creep is None else tuple(interpolant(f"f{j}{tag}", t.u, f)
+                                                                for j, f in enumerate(b.creep)),
+                })
+            self._fns[side] = fns
+        self.load_exponents = LOAD_EXPONENTS
+
+    def _side(self, u):
+        # the contact expressions are derived for the left wheel and mirrored; a symmetric pair has one table
+        return "left"
+
+    def patches(self, regime: str, u, p, side: str = "left") -> list[Patch]:
+        if regime != "tread":
+            raise ValueError(f"a tabulated profile has one regime, not {regime!r}")
+        out = []
+        for b in self._fns[side]["branches"]:
+            share = b["share"](u)
+            if b["creep"] is not None:
+                creep = tuple(sp.Max(f(u), 0) for f in b["creep"])
+            else:
+                sfx = "t" if b["kind"] == "tread" else "f"
+                # (a floor of 1e-18 keeps the fractional power differentiable where the branch carries nothing)
+                creep = tuple(p[f"{c}_{sfx}"] * sp.Max(share, sp.Float(1e-18)) ** sp.nsimplify(e)
+                              for c, e in zip(("f11", "f12", "f22", "f33"), self.load_exponents, strict=True))
+            out.append(Patch(b["kind"], p["r0"] + b["radius"](u), b["angle"](u), share, b["lateral"](u), creep))
+        return out
+
+    def roll_radius(self, u, p, side: str = "left"):
+        return p["r0"] + self._fns[side]["rise"](u)
+
+    def roll_slope(self, u, p, side: str = "left"):
+        return sp.Function(self._fns[side]["rise"].__name__ + "_d")(u)
+
+    def flange_clearance(self) -> float:
+        return min(t.flange_clearance for t in self.tables.values())
+
+    def two_point_band(self) -> float:
+        return max(min(t.flange_full for t in self.tables.values()) - self.flange_clearance(), 0.0)
+
+
 PROFILES = {"new_wheel": NewWheel(), "conical": ConstantConicity(), "conical_flange": ConicalFlangeSpring()}
+
+
+def profile_object(profile):
+    """A profile object from its name (the closed forms) or the object itself (a tabulated pair)."""
+    return PROFILES[profile] if isinstance(profile, str) else profile

@@ -34,9 +34,9 @@ LAYOUTS = ("single_wheelset", "trucks", "wagon")
 PROFILES = ("new_wheel", "conical", "conical_flange")
 #: Flexible rails (eq 2.36, the thesis's) or rigid ones; the new wheel's flange contact needs the moving rail.
 TRACKS = ("flexible", "rigid")
-KEYS = {"name": str, "description": str, "extends": str, "layout": str, "profile": str, "options": str,
+KEYS = {"name": str, "description": str, "extends": str, "layout": str, "profile": (str, dict), "options": str,
         "carbody": dict, "trucks": list, "axles": list, "track": str, "bump_stops": bool, "bolster": bool,
-        "values": dict}
+        "values": dict, "derivation": dict}
 TRUCK_KEYS = {"x": (int, float), "axles": list}
 CARBODY_KEYS = {"free": bool}
 MAX_AXLES_PER_TRUCK = 6
@@ -62,6 +62,12 @@ class VehicleSpec:
     track: str = "flexible"
     bump_stops: bool = False
     bolster: bool = True
+    #: the profile pair of a tabulated profile (modelgen/tabulated.py PairSpec), else None
+    contact_pair: object = None
+    #: derivation options overriding the named option set, as sorted (name, value) pairs
+    derivation: tuple = ()
+    #: folder of the spec file, for profile files named relative to it (not hashed: the content is)
+    folder: str = ""
 
     @property
     def n_wheelsets(self) -> int:
@@ -140,7 +146,8 @@ def load_spec(path: str | Path) -> VehicleSpec:
             raise _err(src, k, "unknown key" + (f"; did you mean {', '.join(close)}?" if close else "")
                        + f" (known: {', '.join(KEYS)})")
         if not isinstance(v, KEYS[k]):
-            raise _err(src, k, f"must be a {KEYS[k].__name__}, got {v!r}")
+            kinds = KEYS[k] if isinstance(KEYS[k], tuple) else (KEYS[k],)
+            raise _err(src, k, f"must be a {' or '.join(t.__name__ for t in kinds)}, got {v!r}")
     if "name" not in data:
         raise _err(src, "name", "missing (the model's name, e.g. name = \"my_vehicle\")")
     name = data["name"]
@@ -150,12 +157,32 @@ def load_spec(path: str | Path) -> VehicleSpec:
     if layout not in LAYOUTS:
         raise _err(src, "layout", f"{layout!r}: choose {' or '.join(LAYOUTS)}")
     profile = data.get("profile", "new_wheel")
-    if profile not in PROFILES:
-        raise _err(src, "profile", f"{profile!r}: choose one of {', '.join(PROFILES)}")
+    pair = None
+    if isinstance(profile, dict):
+        from .tabulated import check_files, check_pair
+
+        pair = check_pair(src, profile, lambda key, why: _err(src, key, why))
+        check_files(pair, str(path.parent), lambda key, why: _err(src, key, why))
+        profile = "tabulated"
+    elif profile not in PROFILES:
+        raise _err(src, "profile", f"{profile!r}: choose one of {', '.join(PROFILES)}, or a table naming a wheel and "
+                                   f"a rail profile (docs/spec.md)")
+    derivation = data.get("derivation", {})
+    from dataclasses import fields as _fields
+
+    from .options import Options
+
+    valid = {f.name: f for f in _fields(Options)}
+    for k, v in derivation.items():
+        if k not in valid:
+            raise _err(src, f"derivation.{k}", f"unknown derivation option (known: {', '.join(sorted(valid))})")
+        default = getattr(Options(), k)
+        if type(v) is not type(default):
+            raise _err(src, f"derivation.{k}", f"must be a {type(default).__name__} like the default {default!r}")
     track = data.get("track", "flexible")
     if track not in TRACKS:
         raise _err(src, "track", f"{track!r}: choose {' or '.join(TRACKS)}")
-    if track == "rigid" and profile == "new_wheel":
+    if track == "rigid" and (profile == "new_wheel" or (pair is not None and pair.get("closed_form") == "new_wheel")):
         raise _err(src, "track", "rigid track needs a profile without two-point contact (profile = \"conical\"): "
                                  "the new wheel's flange contact moves the rail (eq 2.36)")
     options = data.get("options", "thesis")
@@ -229,11 +256,12 @@ def load_spec(path: str | Path) -> VehicleSpec:
     if bump and layout != "trucks":
         raise _err(src, "bump_stops", f"bump stops sit between truck frames and the carbody; the {layout} layout "
                                       f"has no truck")
+    extra = dict(contact_pair=pair, derivation=tuple(sorted(derivation.items())), folder=str(path.parent))
     spec = VehicleSpec(name, data.get("description", name), layout, profile, options, free, tuple(trucks), {},
-                       src, hashlib.sha256("\n".join(texts).encode()).hexdigest(), track, bump, bolster)
+                       src, hashlib.sha256("\n".join(texts).encode()).hexdigest(), track, bump, bolster, **extra)
     values = _check_values(spec, data.get("values", {}), src)
     spec = VehicleSpec(spec.name, spec.description, layout, profile, options, free, tuple(trucks), values, src,
-                       spec.text_sha256, track, bump, bolster)
+                       spec.text_sha256, track, bump, bolster, **extra)
     _check_restoring(spec, src)
     return spec
 
@@ -291,5 +319,11 @@ def _check_restoring(spec: VehicleSpec, src: str) -> None:
 
 
 def spec_hash_blob(spec: VehicleSpec) -> bytes:
-    """What of a spec enters the model's source hash: its resolved content, not where the file lives."""
-    return json.dumps({"text": spec.text_sha256, "values": spec.values}, sort_keys=True).encode()
+    """What of a spec enters the model's source hash: its resolved content (and the content of the profile files
+    and contact-geometry code a tabulated profile is built from), not where the files live."""
+    blob = {"text": spec.text_sha256, "values": spec.values}
+    if spec.contact_pair is not None:
+        from .tabulated import source_digest
+
+        blob["contact"] = source_digest(spec.contact_pair, spec.folder)
+    return json.dumps(blob, sort_keys=True).encode()

@@ -34,9 +34,10 @@ def _body(name, kind, label, coords: dict, rates: dict, states: list[str]) -> di
 
 
 def structure_block(states: list[str], inputs: list[str], outputs: list[str], params: list[str],
-                    axles: list[AxleLayout], kind: str) -> dict:
+                    axles: list[AxleLayout], kind: str, flange: tuple | None = None) -> dict:
     """The structure of a model whose states, inputs and outputs follow the generator's naming (``y_w1``,
-    ``k_px1``, ``regime_w1``, ...).  ``kind`` ("wheelset", "truck", "vehicle") chooses the thesis run length."""
+    ``k_px1``, ``regime_w1``, ...).  ``kind`` ("wheelset", "truck", "vehicle") chooses the thesis run length;
+    ``flange`` (flange clearance, two-point band; m) replaces the parameters y_fc, y_fctol of a tabulated profile."""
     bodies, wheelsets = [], []
     trucks = []
     for k, ax in enumerate(axles):
@@ -69,8 +70,8 @@ def structure_block(states: list[str], inputs: list[str], outputs: list[str], pa
             "regime_output": out("regime"),
             "outputs": {r: out(r) for r in ("Y_L", "Q_L", "Y_R", "Q_R", "YQ_L", "YQ_R") if out(r) is not None},
             "inputs": {r: i for r in ("k_px", "k_py") if (i := _index(inputs, f"{r}{t}")) is not None},
-            "flange_clearance": "y_fc" if "y_fc" in params else None,
-            "two_point_band": "y_fctol" if "y_fctol" in params else None,
+            "flange_clearance": flange[0] if flange else ("y_fc" if "y_fc" in params else None),
+            "two_point_band": flange[1] if flange else ("y_fctol" if "y_fctol" in params else None),
         })
     for j, ft in enumerate(trucks):
         bodies.append(_body(f"f{j + 1}", "truck_frame", f"truck frame {j + 1}", {"y": f"y_f{ft}", "psi": f"psi_f{ft}"},

@@ -13,9 +13,9 @@ import sympy as sp
 
 from . import registry
 from .bodies import wheelset_balances
-from .contact import REGIMES, SLOTS, WheelsetState, regime_conditions, regime_expressions
+from .contact import REGIMES, SLOTS, WheelsetState, regime_conditions, regime_expressions, tabulated_regime_outputs
 from .options import Options
-from .profiles import PROFILES
+from .profiles import profile_object
 from .structure import AxleLayout
 from .suspension import GROUND, PlanarBody, primary_suspension
 
@@ -66,7 +66,7 @@ def _select(conds, per_regime: dict, key: str):
     return sp.Piecewise(*pieces)
 
 
-def wheelset_model(name: str, opts: Options, profile_name: str, rigid_track: bool = False) -> ModelSpec:
+def wheelset_model(name: str, opts: Options, profile_name, rigid_track: bool = False) -> ModelSpec:
     """Single wheelset on a fixed truck frame (thesis chapter 2), states of eq 2.45.
 
     ``rigid_track``: the rails do not move (their states and eq 2.36 are dropped, y_rail = 0 in the contact);
@@ -75,7 +75,8 @@ def wheelset_model(name: str, opts: Options, profile_name: str, rigid_track: boo
     y, psi, yd, psid, yrl, yrr = sp.symbols("y_w psi_w yd_w psid_w y_rail_L y_rail_R", real=True)
     k_px, k_py = sp.symbols("k_px k_py", real=True)
     st = WheelsetState(y, psi, yd, psid, yrl, yrr)
-    profile = PROFILES[profile_name]
+    profile = profile_object(profile_name)
+    profile_name = profile.name
     per_regime = regime_expressions(st, p, profile, opts)
     conds = regime_conditions(st, p, profile)
 
@@ -93,6 +94,8 @@ def wheelset_model(name: str, opts: Options, profile_name: str, rigid_track: boo
         rr["regime"] = sp.Integer(REGIMES.index(r))
         rr["regime_L"] = sp.Integer(wheel_code[r][0])
         rr["regime_R"] = sp.Integer(wheel_code[r][1])
+        if profile_name == "tabulated":
+            rr.update(tabulated_regime_outputs(st, profile))
         rr["YQ_L"] = rr["Y_L"] / rr["Q_L"]
         rr["YQ_R"] = rr["Y_R"] / rr["Q_R"]
     outs: list[tuple[Signal, sp.Expr]] = [
@@ -145,7 +148,8 @@ def wheelset_model(name: str, opts: Options, profile_name: str, rigid_track: boo
     return ModelSpec(
         name=name,
         description=("single wheelset on a fixed frame, thesis chapter 2 ("
-                     + ("new wheel with flange" if profile_name == "new_wheel" else "constant conicity, no flange")
+                     + {"new_wheel": "new wheel with flange", "tabulated": "tabulated wheel/rail contact"}.get(
+                         profile_name, "constant conicity, no flange")
                      + ")"),
         options=opts,
         profile=profile_name,

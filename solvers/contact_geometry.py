@@ -117,6 +117,10 @@ class Step:
     delta_r_m: float
     left: list[ContactPoint] = field(default_factory=list)
     right: list[ContactPoint] = field(default_factory=list)
+    #: rise of each wheel's centre (m) relative to y = 0: equal to lift_m for a rolling wheelset, each wheel's
+    #: own when the wheels are lowered separately (roll = False)
+    lift_left_m: float = 0.0
+    lift_right_m: float = 0.0
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -238,13 +242,18 @@ class Pair:
     setup: Setup
     rails: dict
     wheels: dict
+    #: the same wheel profile on both wheels and the same rail on both rails
+    symmetric: bool = False
 
 
 def pair(wheel_left: Profile, wheel_right: Profile, rail_left: Profile, rail_right: Profile,
          setup: Setup) -> Pair:
     check_setup(setup)
+    same = all(np.array_equal(a.y, b.y) and np.array_equal(a.z, b.z) and a.inclination == b.inclination
+               for a, b in ((wheel_left, wheel_right), (rail_left, rail_right)))
     return Pair(setup, {"left": place_rail(rail_left, setup, "left"), "right": place_rail(rail_right, setup, "right")},
-                {"left": place_wheel(wheel_left, setup, "left"), "right": place_wheel(wheel_right, setup, "right")})
+                {"left": place_wheel(wheel_left, setup, "left"), "right": place_wheel(wheel_right, setup, "right")},
+                same)
 
 
 def check_setup(s: Setup) -> None:
@@ -406,8 +415,9 @@ def _loads(points: list[ContactPoint], s: Setup) -> None:
             c.f11_n, c.f22_n, c.f23_nm, c.f33_nm2 = kc.f11, kc.f22, kc.f23, kc.f33
 
 
-def step(p: Pair, y: float, h_ref: float = 0.0) -> Step:
-    """The contact state at lateral displacement y (m)."""
+def step(p: Pair, y: float, h_ref: dict | None = None) -> Step:
+    """The contact state at lateral displacement y (m); lifts relative to the heights ``h_ref`` (m, per side)."""
+    h_ref = h_ref or {"left": 0.0, "right": 0.0}
     psi, phi, h, out = _solve(p, y)
     window = max(int(MINIMUM_WINDOW_M / DENSE_SPACING_M), 1)
     sides = {}
@@ -425,7 +435,9 @@ def step(p: Pair, y: float, h_ref: float = 0.0) -> Step:
         loaded = sorted([c for c in pts if c.normal_force_n > 0 or c is first], key=lambda c: c.y_track_m)
         sides[side] = (loaded, first)
     dr = sides["right"][1].radius_m - sides["left"][1].radius_m
-    return Step(y, psi, phi, 0.5 * (h["left"] + h["right"]) - h_ref, dr, sides["left"][0], sides["right"][0])
+    lift = {side: h[side] - h_ref[side] for side in h}
+    return Step(y, psi, phi, 0.5 * (lift["left"] + lift["right"]), dr, sides["left"][0], sides["right"][0],
+                lift["left"], lift["right"])
 
 
 def first_point(st: Step, side: str) -> ContactPoint:
@@ -435,8 +447,7 @@ def first_point(st: Step, side: str) -> ContactPoint:
 
 def table(p: Pair, ys: np.ndarray, progress=None) -> list[Step]:
     """Contact states at the lateral displacements ``ys`` (m, increasing); lift relative to y = 0."""
-    _, _, h0, _ = _solve(p, 0.0)
-    h_ref = 0.5 * (h0["left"] + h0["right"])
+    _, _, h_ref, _ = _solve(p, 0.0)
     out = []
     for k, y in enumerate(ys):
         out.append(step(p, float(y), h_ref))

@@ -231,6 +231,8 @@ class Model:
         """Flange clearance (m) of the first wheelset with a flange; inf for flangeless profiles."""
         p = self.p_default if p is None else p
         for w in self.structure.wheelsets:
+            if isinstance(w.flange_clearance, (int, float)) and not isinstance(w.flange_clearance, bool):
+                return float(w.flange_clearance)
             if w.flange_clearance:
                 return float(p[self.params[w.flange_clearance].index])
         return float("inf")
@@ -239,6 +241,8 @@ class Model:
         """Width (m) of the two-point band beyond the flange clearance; 0 without one."""
         p = self.p_default if p is None else p
         for w in self.structure.wheelsets:
+            if isinstance(w.two_point_band, (int, float)) and not isinstance(w.two_point_band, bool):
+                return float(w.two_point_band)
             if w.two_point_band:
                 return float(p[self.params[w.two_point_band].index])
         return 0.0

@@ -297,6 +297,22 @@ def _orient(path: Path, pts: np.ndarray, kind: str) -> tuple[np.ndarray, list[st
     return pts, notes
 
 
+def parse_inclination(text: str) -> float:
+    """A rail inclination: '1:40', '1/40' or a tangent such as 0.025 (0 for upright rails), tan 0 to 0.1."""
+    t = str(text).strip()
+    try:
+        if ":" in t or "/" in t:
+            a, b = (float(s) for s in t.replace("/", ":").split(":"))
+            v = a / b
+        else:
+            v = float(t)
+    except (ValueError, ZeroDivisionError):
+        raise ValueError(f"{text!r} is not an inclination; give 1:40, 1:20, 0.025 or 0") from None
+    if not (math.isfinite(v) and 0.0 <= v <= 0.1):
+        raise ValueError(f"{text} is out of range; allowed tan 0 to 0.1 (upright to 1:10)")
+    return v
+
+
 def describe(p: Profile) -> str:
     """One line: what was read."""
     return (f"{p.kind} {p.name}: {len(p.y)} points, y {p.y[0] * 1e3:.1f} to {p.y[-1] * 1e3:.1f} mm"

@@ -37,8 +37,8 @@ class Wheelset:
     regime_output: int | None         # output index of the contact regime (eq 2.44)
     outputs: dict[str, int]           # role ("Y_L", "Q_L", "Y_R", "Q_R", "YQ_L", "YQ_R") -> output index
     inputs: dict[str, int]            # role ("k_px", "k_py") -> input index
-    flange_clearance: str | None      # parameter names
-    two_point_band: str | None
+    flange_clearance: str | float | None  # a parameter name, or the value (m) of a tabulated profile
+    two_point_band: str | float | None
 
 
 @dataclass(frozen=True)

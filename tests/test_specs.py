@@ -100,6 +100,21 @@ BAD = [
     ("wagon-with-trucks", 'extends = "vehicle"\nname = "v"\nlayout = "wagon"\n', "a wagon has no trucks"),
     ("wagon-one-axle", 'name = "v"\nlayout = "wagon"\naxles = [0.0]\n', "at least two axles"),
     ("wagon-per-body", 'extends = "wagon_2axle"\nname = "v"\n[values]\n"c_px@w1" = 1.0\n', "per-body values need"),
+    ("profile-table-key", 'extends = "wheelset"\nname = "v"\nprofile = { wheel = "S1002", rail = "UIC60", '
+     'gage = 1.4 }\n', "profile.gage: unknown key"),
+    ("profile-table-no-rail", 'extends = "wheelset"\nname = "v"\nprofile = { wheel = "S1002" }\n', "profile.rail"),
+    ("profile-table-creep", 'extends = "wheelset"\nname = "v"\nprofile = { wheel = "S1002", rail = "UIC60", '
+     'creep = "polach" }\n', "profile.creep"),
+    ("profile-table-range", 'extends = "wheelset"\nname = "v"\nprofile = { wheel = "S1002", rail = "UIC60", '
+     'gauge = 3.0 }\n', "profile.gauge"),
+    ("profile-table-inclination", 'extends = "wheelset"\nname = "v"\nprofile = { wheel = "S1002", rail = "UIC60", '
+     'inclination = "1:0" }\n', "profile.inclination"),
+    ("profile-table-missing-file", 'extends = "wheelset"\nname = "v"\nprofile = { wheel = "nowhere.prw", '
+     'rail = "UIC60" }\n', "profile.wheel"),
+    ("derivation-unknown", 'extends = "wheelset"\nname = "v"\n[derivation]\ngravity = "none"\n',
+     "derivation.gravity"),
+    ("derivation-type", 'extends = "wheelset"\nname = "v"\n[derivation]\nsmall_angles = "yes"\n',
+     "derivation.small_angles"),
 ]
 
 

@@ -25,18 +25,12 @@ CASES = SHIPPED / "cases"
 
 def inclination(text: str) -> float:
     """--inclination: '1:40', '1/40' or a tangent such as 0.025 (0 for upright rails)."""
-    t = str(text).strip()
+    from railhunt.solvers.profile_io import parse_inclination
+
     try:
-        if ":" in t or "/" in t:
-            a, b = (float(s) for s in t.replace("/", ":").split(":"))
-            v = a / b
-        else:
-            v = float(t)
-    except (ValueError, ZeroDivisionError):
-        raise argparse.ArgumentTypeError(f"{text!r} is not an inclination; give 1:40, 1:20, 0.025 or 0") from None
-    if not (math.isfinite(v) and 0.0 <= v <= 0.1):
-        raise argparse.ArgumentTypeError(f"{text} is out of range; allowed tan 0 to 0.1 (upright to 1:10)")
-    return v
+        return parse_inclination(text)
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
 
 
 #: (dest, argparse kwargs): the options of both commands; a case file uses the dest names as keys.
@@ -255,8 +249,8 @@ def cmd_contact_geometry(args) -> int:
                           "steps": [s.as_dict() for s in steps], "events": [asdict(e) for e in ev]}, indent=1))
         return 0
     print(title)
-    print(f"{'y':>7} {'yaw':>6} {'roll':>7} {'lift':>6} {'dr':>7} | right: {'y_w':>6} {'y_r':>6} {'r':>8} "
-          f"{'delta':>6} {'a':>5} {'b':>5} n | left: {'y_w':>6} {'y_r':>6} {'r':>8} {'delta':>6} n")
+    print(f"{'y':>7} {'yaw':>6} {'roll':>7} {'lift':>6} {'dr':>7} | right: {'wheel':>6} {'rail':>6} {'r':>8} "
+          f"{'delta':>6} {'a':>5} {'b':>5} n | left: {'wheel':>6} {'rail':>6} {'r':>8} {'delta':>6} n")
     print(f"{'mm':>7} {'mrad':>6} {'mrad':>7} {'mm':>6} {'mm':>7} |        {'mm':>6} {'mm':>6} {'mm':>8} "
           f"{'deg':>6} {'mm':>5} {'mm':>5}   |       {'mm':>6} {'mm':>6} {'mm':>8} {'deg':>6}")
     for s in steps:

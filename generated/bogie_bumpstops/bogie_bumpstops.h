@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: afa04dfb1989caacb366ca1056ba9d41efc9a30b7d66620accd1c16f7faec3a5 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 0011856e5ac1c8fdb627c26ed676af6f0778c3c49ac68dafe956355de3d6f401 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: afa04dfb1989caacb366ca1056ba9d41efc9a30b7d66620accd1c16f7faec3a5 */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 0011856e5ac1c8fdb627c26ed676af6f0778c3c49ac68dafe956355de3d6f401 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 520b89aae2df8d0c9b0650dafceaa74e351eb45e178fa75c953e959ea862e064 */
+/* Named indices of railhunt model "truck" -- source sha256: 896c13d75700984e2af7f1130b758434233de724634e9954f036442774c08c50 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: b0a95accf5ae52351aa1e5c5e85ba2d3771f81fc01dbe2c5949b098d400d602e */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: c0395a2966c1b3356517a3f585a2a2d680d2aae4d891c9f5bdd0a5b9b6efeb52 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 7dc4bdfea01d26a597fca98641a234df91c4a630efab3e4e02618df44158c4e7 */
+/* railhunt generated model "vehicle" -- source sha256: 3cecf9029bbd4e107ad3b97ff58bbd70f713730bb39574d5f33c47c92e44a8ba */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

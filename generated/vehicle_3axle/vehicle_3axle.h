@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 6f2ebe597e3b5ef7bb656958a5e49fe8cc3f8bbea18c2f4f402bb9ea5f951552 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 053e4db11a313475ec66fcd32ea01b8c9e6feacc0ca315d346177a8d240ea8d2 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 6f2ebe597e3b5ef7bb656958a5e49fe8cc3f8bbea18c2f4f402bb9ea5f951552 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 053e4db11a313475ec66fcd32ea01b8c9e6feacc0ca315d346177a8d240ea8d2 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 3d59976697847cb9520fb071e5db6eabcb0524645108d3075b89bad24384a850 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 1efd70a1a9f731b759a17f2de1f99854cc011c9ebf0973d9ee8e96eb8cd73458 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

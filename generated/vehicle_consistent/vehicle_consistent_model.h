@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: eba4a9239d8dbfc14b353150521e77da2f3c19ab99c4cfe1098d192b32ff1b2f */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 6198572d29bbd4de01f839741d53e21e4bba24360b64661614e53fb83e3ae874 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

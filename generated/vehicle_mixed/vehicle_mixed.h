@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 4837d542d8413f33057bce99754cedfa677304616b49dd46927258f75acd274f */
+/* railhunt generated model "vehicle_mixed" -- source sha256: ded9ed725372c523094af1511ddc08c3ae6059456ab53eed3511aebd3b166e6c */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

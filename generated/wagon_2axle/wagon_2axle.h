@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: f80f24efb39d9212c3e7fa2bdc6f3128e2e60fe1ed4aebb8d15a7e52c9e03998 */
+/* railhunt generated model "wagon_2axle" -- source sha256: e54d310b3bdec587a9e7c5f25df6d2c14aa0146eb80b768941f415d5825a5c3e */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: 8b6b258b08ab45f6a0ebbf56aee3985cc30280dd3ec76a592bfcd861359e7c96
+ * source sha256: b0b9bee7dd9a258d4b728344812f79fce0d49253961861549832ab7c103d8164
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -25415,4 +25415,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_work_bytes(casadi_int *sz_arg, casadi_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "8b6b258b08ab45f6a0ebbf56aee3985cc30280dd3ec76a592bfcd861359e7c96"; }
+const char* railhunt_wheelset_source_hash(void) { return "b0b9bee7dd9a258d4b728344812f79fce0d49253961861549832ab7c103d8164"; }

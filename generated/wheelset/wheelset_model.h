@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 8b6b258b08ab45f6a0ebbf56aee3985cc30280dd3ec76a592bfcd861359e7c96 */
+/* Named indices of railhunt model "wheelset" -- source sha256: b0b9bee7dd9a258d4b728344812f79fce0d49253961861549832ab7c103d8164 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

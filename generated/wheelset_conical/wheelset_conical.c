@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: cbdc3da41f56f3c2a8f766e8d014687374da9bc85d6b54a32f022f427faa3f98
+ * source sha256: d7453f3baa8d047705df423f8dd933a7190e41ab785dac309ef5769969f00da5
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4421,4 +4421,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int *sz_arg,
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "cbdc3da41f56f3c2a8f766e8d014687374da9bc85d6b54a32f022f427faa3f98"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "d7453f3baa8d047705df423f8dd933a7190e41ab785dac309ef5769969f00da5"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: cbdc3da41f56f3c2a8f766e8d014687374da9bc85d6b54a32f022f427faa3f98 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: d7453f3baa8d047705df423f8dd933a7190e41ab785dac309ef5769969f00da5 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 776c276291cb850e75229a2dfce0e845eb17939ea4860e2e17dab61bd1f55637
+ * source sha256: 21425dbde58c50279ac2ec4c6c5c720dc5efa390e334ab277b8894271cd06375
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -3201,4 +3201,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "776c276291cb850e75229a2dfce0e845eb17939ea4860e2e17dab61bd1f55637"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "21425dbde58c50279ac2ec4c6c5c720dc5efa390e334ab277b8894271cd06375"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 776c276291cb850e75229a2dfce0e845eb17939ea4860e2e17dab61bd1f55637 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 21425dbde58c50279ac2ec4c6c5c720dc5efa390e334ab277b8894271cd06375 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: c12647ae69c113bc132edb0b4323b49ce0fe723a0db7ffccf60b2cabdae14a5e
+ * source sha256: 343bfcdf01b29888ba983c0a03ce288c7dfb1e768f788d7768712afb9f62f26c
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -32867,4 +32867,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "c12647ae69c113bc132edb0b4323b49ce0fe723a0db7ffccf60b2cabdae14a5e"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "343bfcdf01b29888ba983c0a03ce288c7dfb1e768f788d7768712afb9f62f26c"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: c12647ae69c113bc132edb0b4323b49ce0fe723a0db7ffccf60b2cabdae14a5e */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 343bfcdf01b29888ba983c0a03ce288c7dfb1e768f788d7768712afb9f62f26c */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

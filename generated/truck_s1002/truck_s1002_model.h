@@ -1,0 +1,81 @@
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 23234f2b2ab976aa3c620640ec7e8f208b49fbbb3956fe1c50f7e2aca151ff3c */
+#ifndef RAILHUNT_TRUCK_S1002_MODEL_H
+#define RAILHUNT_TRUCK_S1002_MODEL_H
+#define RAILHUNT_TRUCK_S1002_NX 18
+#define RAILHUNT_TRUCK_S1002_NU 4
+#define RAILHUNT_TRUCK_S1002_NP 25
+/* states */
+#define RAILHUNT_TRUCK_S1002_X_Y_W1 0  /* wheelset 1 lateral displacement [m] */
+#define RAILHUNT_TRUCK_S1002_X_PSI_W1 1  /* wheelset 1 yaw angle [rad] */
+#define RAILHUNT_TRUCK_S1002_X_YD_W1 2  /* wheelset 1 lateral velocity [m/s] */
+#define RAILHUNT_TRUCK_S1002_X_PSID_W1 3  /* wheelset 1 yaw rate [rad/s] */
+#define RAILHUNT_TRUCK_S1002_X_Y_RAIL_L1 4  /* left rail displacement under wheelset 1 [m] */
+#define RAILHUNT_TRUCK_S1002_X_Y_RAIL_R1 5  /* right rail displacement under wheelset 1 [m] */
+#define RAILHUNT_TRUCK_S1002_X_Y_W2 6  /* wheelset 2 lateral displacement [m] */
+#define RAILHUNT_TRUCK_S1002_X_PSI_W2 7  /* wheelset 2 yaw angle [rad] */
+#define RAILHUNT_TRUCK_S1002_X_YD_W2 8  /* wheelset 2 lateral velocity [m/s] */
+#define RAILHUNT_TRUCK_S1002_X_PSID_W2 9  /* wheelset 2 yaw rate [rad/s] */
+#define RAILHUNT_TRUCK_S1002_X_Y_RAIL_L2 10  /* left rail displacement under wheelset 2 [m] */
+#define RAILHUNT_TRUCK_S1002_X_Y_RAIL_R2 11  /* right rail displacement under wheelset 2 [m] */
+#define RAILHUNT_TRUCK_S1002_X_Y_F 12  /* truck frame  lateral displacement (bolster moves with it) [m] */
+#define RAILHUNT_TRUCK_S1002_X_PSI_F 13  /* truck frame  yaw angle [rad] */
+#define RAILHUNT_TRUCK_S1002_X_YD_F 14  /* truck frame  lateral velocity [m/s] */
+#define RAILHUNT_TRUCK_S1002_X_PSID_F 15  /* truck frame  yaw rate [rad/s] */
+#define RAILHUNT_TRUCK_S1002_X_PSI_B 16  /* bolster  yaw angle [rad] */
+#define RAILHUNT_TRUCK_S1002_X_PSID_B 17  /* bolster  yaw rate [rad/s] */
+/* inputs */
+#define RAILHUNT_TRUCK_S1002_U_K_PX1 0  /* primary longitudinal stiffness per spring, wheelset 1 [N/m] */
+#define RAILHUNT_TRUCK_S1002_U_K_PX2 1  /* primary longitudinal stiffness per spring, wheelset 2 [N/m] */
+#define RAILHUNT_TRUCK_S1002_U_K_PY1 2  /* primary lateral stiffness per spring, wheelset 1 [N/m] */
+#define RAILHUNT_TRUCK_S1002_U_K_PY2 3  /* primary lateral stiffness per spring, wheelset 2 [N/m] */
+/* parameters */
+#define RAILHUNT_TRUCK_S1002_P_V 0  /* forward speed [m/s], default 20.0 */
+#define RAILHUNT_TRUCK_S1002_P_G 1  /* acceleration due to gravity [m/s^2], default 9.81 */
+#define RAILHUNT_TRUCK_S1002_P_MU 2  /* wheel/rail coefficient of friction [1], default 0.15 */
+#define RAILHUNT_TRUCK_S1002_P_N_AXLE 3  /* vertical axle load carried by the wheelset [N], default 100000.0 */
+#define RAILHUNT_TRUCK_S1002_P_R0 4  /* centred rolling radius [m], default 0.3556 */
+#define RAILHUNT_TRUCK_S1002_P_A 5  /* half track gauge (contact point lateral distance) [m], default 0.75 */
+#define RAILHUNT_TRUCK_S1002_P_D_P 6  /* half lateral spacing of the primary longitudinal springs [m], default 0.61 */
+#define RAILHUNT_TRUCK_S1002_P_B 7  /* half wheelbase of the truck [m], default 1.295 */
+#define RAILHUNT_TRUCK_S1002_P_M_W 8  /* wheelset mass [kg], default 1751.0 */
+#define RAILHUNT_TRUCK_S1002_P_I_WY 9  /* wheelset pitch moment of inertia [kg m^2], default 130.0 */
+#define RAILHUNT_TRUCK_S1002_P_I_WZ 10  /* wheelset yaw moment of inertia [kg m^2], default 761.0 */
+#define RAILHUNT_TRUCK_S1002_P_M_F 11  /* truck frame mass [kg], default 4041.0 */
+#define RAILHUNT_TRUCK_S1002_P_M_B 12  /* bolster mass [kg], default 365.0 */
+#define RAILHUNT_TRUCK_S1002_P_I_FZ 13  /* truck frame yaw moment of inertia [kg m^2], default 3371.0 */
+#define RAILHUNT_TRUCK_S1002_P_I_BZ 14  /* bolster yaw moment of inertia [kg m^2], default 337.0 */
+#define RAILHUNT_TRUCK_S1002_P_K_RAIL 15  /* effective lateral rail stiffness [N/m], default 146000000.0 */
+#define RAILHUNT_TRUCK_S1002_P_C_RAIL 16  /* effective lateral rail damping [N s/m], default 146000.0 */
+#define RAILHUNT_TRUCK_S1002_P_C_PX 17  /* primary longitudinal damping (per damper) [N s/m], default 8376.9 */
+#define RAILHUNT_TRUCK_S1002_P_C_PY 18  /* primary lateral damping (per damper) [N s/m], default 9048.2 */
+#define RAILHUNT_TRUCK_S1002_P_K_SY 19  /* secondary lateral stiffness (per side) [N/m], default 350000.0 */
+#define RAILHUNT_TRUCK_S1002_P_C_SY 20  /* secondary lateral damping (per side) [N s/m], default 17500.0 */
+#define RAILHUNT_TRUCK_S1002_P_K_SPSI 21  /* secondary torsional (yaw) stiffness [N m/rad], default 380000000.0 */
+#define RAILHUNT_TRUCK_S1002_P_C_SPSI 22  /* secondary torsional (yaw) damping [N m s/rad], default 25000000.0 */
+#define RAILHUNT_TRUCK_S1002_P_T_0 23  /* centre-plate breakaway torque [N m], default 10168.0 */
+#define RAILHUNT_TRUCK_S1002_P_C_0 24  /* centre-plate viscous yaw damping of the Coulomb band [N m s/rad], default 35000000.0 */
+/* outputs */
+#define RAILHUNT_TRUCK_S1002_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_FN_LF_W1 2  /* FN_LF of wheelset 1 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_FN_RT_W1 3  /* FN_RT of wheelset 1 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_FN_RF_W1 4  /* FN_RF of wheelset 1 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_Y_L_W1 5  /* Y_L of wheelset 1 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_Q_L_W1 6  /* Q_L of wheelset 1 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_Y_R_W1 7  /* Y_R of wheelset 1 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_Q_R_W1 8  /* Q_R of wheelset 1 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_REGIME_W2 11  /* regime of wheelset 2 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_FN_LT_W2 12  /* FN_LT of wheelset 2 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_FN_LF_W2 13  /* FN_LF of wheelset 2 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_FN_RT_W2 14  /* FN_RT of wheelset 2 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_FN_RF_W2 15  /* FN_RF of wheelset 2 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_Y_L_W2 16  /* Y_L of wheelset 2 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_Q_L_W2 17  /* Q_L of wheelset 2 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_Y_R_W2 18  /* Y_R of wheelset 2 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_Q_R_W2 19  /* Q_R of wheelset 2 [N] */
+#define RAILHUNT_TRUCK_S1002_Y_YQ_L_W2 20  /* YQ_L of wheelset 2 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_YQ_R_W2 21  /* YQ_R of wheelset 2 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_T_COUL1 22  /* centre-plate torque on bolster 1 (eq 3.8) [N m] */
+#endif

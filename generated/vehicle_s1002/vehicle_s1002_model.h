@@ -1,0 +1,140 @@
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: f5a165e004cbb57ffefa0c09bbfd82b2b5d58429ff65e47020ffeb2ff0e9d032 */
+#ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
+#define RAILHUNT_VEHICLE_S1002_MODEL_H
+#define RAILHUNT_VEHICLE_S1002_NX 42
+#define RAILHUNT_VEHICLE_S1002_NU 8
+#define RAILHUNT_VEHICLE_S1002_NP 33
+/* states */
+#define RAILHUNT_VEHICLE_S1002_X_Y_W1 0  /* wheelset 1 lateral displacement [m] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_W1 1  /* wheelset 1 yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_YD_W1 2  /* wheelset 1 lateral velocity [m/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_W1 3  /* wheelset 1 yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_RAIL_L1 4  /* left rail displacement under wheelset 1 [m] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_RAIL_R1 5  /* right rail displacement under wheelset 1 [m] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_W2 6  /* wheelset 2 lateral displacement [m] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_W2 7  /* wheelset 2 yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_YD_W2 8  /* wheelset 2 lateral velocity [m/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_W2 9  /* wheelset 2 yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_RAIL_L2 10  /* left rail displacement under wheelset 2 [m] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_RAIL_R2 11  /* right rail displacement under wheelset 2 [m] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_F1 12  /* truck frame 1 lateral displacement (bolster moves with it) [m] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_F1 13  /* truck frame 1 yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_YD_F1 14  /* truck frame 1 lateral velocity [m/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_F1 15  /* truck frame 1 yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_B1 16  /* bolster 1 yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_B1 17  /* bolster 1 yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_W3 18  /* wheelset 3 lateral displacement [m] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_W3 19  /* wheelset 3 yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_YD_W3 20  /* wheelset 3 lateral velocity [m/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_W3 21  /* wheelset 3 yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_RAIL_L3 22  /* left rail displacement under wheelset 3 [m] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_RAIL_R3 23  /* right rail displacement under wheelset 3 [m] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_W4 24  /* wheelset 4 lateral displacement [m] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_W4 25  /* wheelset 4 yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_YD_W4 26  /* wheelset 4 lateral velocity [m/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_W4 27  /* wheelset 4 yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_RAIL_L4 28  /* left rail displacement under wheelset 4 [m] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_RAIL_R4 29  /* right rail displacement under wheelset 4 [m] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_F2 30  /* truck frame 2 lateral displacement (bolster moves with it) [m] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_F2 31  /* truck frame 2 yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_YD_F2 32  /* truck frame 2 lateral velocity [m/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_F2 33  /* truck frame 2 yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_B2 34  /* bolster 2 yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_B2 35  /* bolster 2 yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_Y_C 36  /* carbody lateral displacement [m] */
+#define RAILHUNT_VEHICLE_S1002_X_PSI_C 37  /* carbody yaw angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_PHI_C 38  /* carbody roll angle [rad] */
+#define RAILHUNT_VEHICLE_S1002_X_YD_C 39  /* carbody lateral velocity [m/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PSID_C 40  /* carbody yaw rate [rad/s] */
+#define RAILHUNT_VEHICLE_S1002_X_PHID_C 41  /* carbody roll rate [rad/s] */
+/* inputs */
+#define RAILHUNT_VEHICLE_S1002_U_K_PX1 0  /* primary longitudinal stiffness per spring, wheelset 1 [N/m] */
+#define RAILHUNT_VEHICLE_S1002_U_K_PX2 1  /* primary longitudinal stiffness per spring, wheelset 2 [N/m] */
+#define RAILHUNT_VEHICLE_S1002_U_K_PX3 2  /* primary longitudinal stiffness per spring, wheelset 3 [N/m] */
+#define RAILHUNT_VEHICLE_S1002_U_K_PX4 3  /* primary longitudinal stiffness per spring, wheelset 4 [N/m] */
+#define RAILHUNT_VEHICLE_S1002_U_K_PY1 4  /* primary lateral stiffness per spring, wheelset 1 [N/m] */
+#define RAILHUNT_VEHICLE_S1002_U_K_PY2 5  /* primary lateral stiffness per spring, wheelset 2 [N/m] */
+#define RAILHUNT_VEHICLE_S1002_U_K_PY3 6  /* primary lateral stiffness per spring, wheelset 3 [N/m] */
+#define RAILHUNT_VEHICLE_S1002_U_K_PY4 7  /* primary lateral stiffness per spring, wheelset 4 [N/m] */
+/* parameters */
+#define RAILHUNT_VEHICLE_S1002_P_V 0  /* forward speed [m/s], default 20.0 */
+#define RAILHUNT_VEHICLE_S1002_P_G 1  /* acceleration due to gravity [m/s^2], default 9.81 */
+#define RAILHUNT_VEHICLE_S1002_P_MU 2  /* wheel/rail coefficient of friction [1], default 0.15 */
+#define RAILHUNT_VEHICLE_S1002_P_N_AXLE 3  /* vertical axle load carried by the wheelset [N], default 100000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_R0 4  /* centred rolling radius [m], default 0.3556 */
+#define RAILHUNT_VEHICLE_S1002_P_A 5  /* half track gauge (contact point lateral distance) [m], default 0.75 */
+#define RAILHUNT_VEHICLE_S1002_P_D_P 6  /* half lateral spacing of the primary longitudinal springs [m], default 0.61 */
+#define RAILHUNT_VEHICLE_S1002_P_B 7  /* half wheelbase of the truck [m], default 1.295 */
+#define RAILHUNT_VEHICLE_S1002_P_D_S 8  /* half lateral spacing of the secondary vertical springs [m], default 1.13 */
+#define RAILHUNT_VEHICLE_S1002_P_H_CS 9  /* height of the carbody centre of mass above the secondary lateral suspension [m], default 0.88 */
+#define RAILHUNT_VEHICLE_S1002_P_L_S 10  /* longitudinal distance from carbody centre of mass to truck centre [m], default 7.239 */
+#define RAILHUNT_VEHICLE_S1002_P_M_W 11  /* wheelset mass [kg], default 1751.0 */
+#define RAILHUNT_VEHICLE_S1002_P_I_WY 12  /* wheelset pitch moment of inertia [kg m^2], default 130.0 */
+#define RAILHUNT_VEHICLE_S1002_P_I_WZ 13  /* wheelset yaw moment of inertia [kg m^2], default 761.0 */
+#define RAILHUNT_VEHICLE_S1002_P_M_F 14  /* truck frame mass [kg], default 4041.0 */
+#define RAILHUNT_VEHICLE_S1002_P_M_B 15  /* bolster mass [kg], default 365.0 */
+#define RAILHUNT_VEHICLE_S1002_P_I_FZ 16  /* truck frame yaw moment of inertia [kg m^2], default 3371.0 */
+#define RAILHUNT_VEHICLE_S1002_P_I_BZ 17  /* bolster yaw moment of inertia [kg m^2], default 337.0 */
+#define RAILHUNT_VEHICLE_S1002_P_M_C 18  /* carbody mass [kg], default 31900.0 */
+#define RAILHUNT_VEHICLE_S1002_P_I_CZ 19  /* carbody yaw moment of inertia [kg m^2], default 2414000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_I_CX 20  /* carbody roll moment of inertia [kg m^2], default 118500.0 */
+#define RAILHUNT_VEHICLE_S1002_P_K_RAIL 21  /* effective lateral rail stiffness [N/m], default 146000000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_C_RAIL 22  /* effective lateral rail damping [N s/m], default 146000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_C_PX 23  /* primary longitudinal damping (per damper) [N s/m], default 8376.9 */
+#define RAILHUNT_VEHICLE_S1002_P_C_PY 24  /* primary lateral damping (per damper) [N s/m], default 9048.2 */
+#define RAILHUNT_VEHICLE_S1002_P_K_SY 25  /* secondary lateral stiffness (per side) [N/m], default 350000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_C_SY 26  /* secondary lateral damping (per side) [N s/m], default 17500.0 */
+#define RAILHUNT_VEHICLE_S1002_P_K_SPSI 27  /* secondary torsional (yaw) stiffness [N m/rad], default 380000000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_C_SPSI 28  /* secondary torsional (yaw) damping [N m s/rad], default 25000000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_K_SZ 29  /* secondary vertical stiffness (per side) [N/m], default 380000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_C_SZ 30  /* secondary vertical damping (per side) [N s/m], default 25000.0 */
+#define RAILHUNT_VEHICLE_S1002_P_T_0 31  /* centre-plate breakaway torque [N m], default 10168.0 */
+#define RAILHUNT_VEHICLE_S1002_P_C_0 32  /* centre-plate viscous yaw damping of the Coulomb band [N m s/rad], default 35000000.0 */
+/* outputs */
+#define RAILHUNT_VEHICLE_S1002_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_LF_W1 2  /* FN_LF of wheelset 1 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_RT_W1 3  /* FN_RT of wheelset 1 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_RF_W1 4  /* FN_RF of wheelset 1 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Y_L_W1 5  /* Y_L of wheelset 1 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Q_L_W1 6  /* Q_L of wheelset 1 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Y_R_W1 7  /* Y_R of wheelset 1 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Q_R_W1 8  /* Q_R of wheelset 1 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_REGIME_W2 11  /* regime of wheelset 2 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_LT_W2 12  /* FN_LT of wheelset 2 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_LF_W2 13  /* FN_LF of wheelset 2 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_RT_W2 14  /* FN_RT of wheelset 2 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_RF_W2 15  /* FN_RF of wheelset 2 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Y_L_W2 16  /* Y_L of wheelset 2 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Q_L_W2 17  /* Q_L of wheelset 2 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Y_R_W2 18  /* Y_R of wheelset 2 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Q_R_W2 19  /* Q_R of wheelset 2 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_YQ_L_W2 20  /* YQ_L of wheelset 2 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_YQ_R_W2 21  /* YQ_R of wheelset 2 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_REGIME_W3 22  /* regime of wheelset 3 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_LT_W3 23  /* FN_LT of wheelset 3 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_LF_W3 24  /* FN_LF of wheelset 3 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_RT_W3 25  /* FN_RT of wheelset 3 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_RF_W3 26  /* FN_RF of wheelset 3 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Y_L_W3 27  /* Y_L of wheelset 3 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Q_L_W3 28  /* Q_L of wheelset 3 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Y_R_W3 29  /* Y_R of wheelset 3 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Q_R_W3 30  /* Q_R of wheelset 3 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_YQ_L_W3 31  /* YQ_L of wheelset 3 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_YQ_R_W3 32  /* YQ_R of wheelset 3 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_REGIME_W4 33  /* regime of wheelset 4 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_LT_W4 34  /* FN_LT of wheelset 4 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_LF_W4 35  /* FN_LF of wheelset 4 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_RT_W4 36  /* FN_RT of wheelset 4 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_FN_RF_W4 37  /* FN_RF of wheelset 4 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Y_L_W4 38  /* Y_L of wheelset 4 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Q_L_W4 39  /* Q_L of wheelset 4 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Y_R_W4 40  /* Y_R of wheelset 4 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_Q_R_W4 41  /* Q_R of wheelset 4 [N] */
+#define RAILHUNT_VEHICLE_S1002_Y_YQ_L_W4 42  /* YQ_L of wheelset 4 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_YQ_R_W4 43  /* YQ_R of wheelset 4 [1] */
+#define RAILHUNT_VEHICLE_S1002_Y_T_COUL1 44  /* centre-plate torque on bolster 1 (eq 3.8) [N m] */
+#define RAILHUNT_VEHICLE_S1002_Y_T_COUL2 45  /* centre-plate torque on bolster 2 (eq 3.8) [N m] */
+#endif

@@ -1,0 +1,39 @@
+/* railhunt generated model "wheelset_new_table" -- source sha256: 27fc359189d853a47248466f3ae288d3dca88fd8ed9e6b7dceee90f676f0a897 */
+#ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
+#define RAILHUNT_WHEELSET_NEW_TABLE_H
+#include "wheelset_new_table_model.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* rhs(x[6], u[2], p[23]) */
+int wheelset_new_table_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_new_table_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_x(x[6], u[2], p[23]) */
+int wheelset_new_table_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_new_table_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_u(x[6], u[2], p[23]) */
+int wheelset_new_table_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_new_table_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* jac_p(x[6], u[2], p[23]) */
+int wheelset_new_table_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_new_table_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/* outputs(x[6], u[2], p[23]) */
+int wheelset_new_table_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int wheelset_new_table_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+const char* railhunt_wheelset_new_table_source_hash(void);
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,367 @@
+"""Tabulated contact: a wheel/rail profile pair (or a closed-form profile sampled) as functions of the wheel's
+excursion u towards its flange, entering the generated model as CasADi B-spline interpolants.
+
+The table is the rigid-profile contact search of ``solvers/contact_geometry.py`` with each wheel lowered onto its
+own rail (no roll), so that each wheel's contact depends on its own excursion u only, as the thesis's profile
+functions R(u), delta(u) do: u = y for the right wheel of the table, u = -y for the left one.
+
+Every contact point the search reports (a gap minimum that carries load) is followed across u as a **branch**;
+a contact jump is a branch ending and another beginning, and two-point contact is two branches at once, so that
+jumps stay jumps (separate contact points) instead of being smoothed.  Each branch k carries, as functions of u:
+
+* its rolling radius R_k (m), contact angle delta_k (rad), lateral distance a_k (m) from the wheelset centre;
+* its share w_k of the wheel's normal load (the elastic split of the search at the table's wheel load;
+  the shares add up to 1 at every u, and so do their splines, which are linear in the data);
+* its creep coefficients (thesis naming of eq 2.9: f11 lateral, f12 lateral/spin, f22 spin, f33 longitudinal),
+  from Kalker's table for its Hertz ellipse at its load (``creep = "kalker"``), or the thesis's tread/flange
+  parameters scaled with the share by the exponents of eq 2.8 (``creep = "parameters"``).
+
+Outside its range a branch's share and creep coefficients are zero and its geometry is continued (linearly for
+0.5 mm, then constant), so the splines stay smooth where the branch carries nothing.  The wheel's roll radius
+(the height of its centre above its rail, continuous across jumps) gives the wheelset roll of eq 2.1.
+
+Interpolants are registered by the sha256 of their data, so that a derivation is deterministic and equal tables
+share one function.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+import sympy as sp
+
+#: Registered interpolants: sympy function name -> (CasADi Function, its derivative Function).
+INTERPOLANTS: dict[str, tuple[ca.Function, ca.Function]] = {}
+
+KEYS = {"wheel": str, "rail": str, "wheel_left": str, "wheel_right": str, "rail_left": str, "rail_right": str,
+        "wheel_unit": str, "rail_unit": str, "inclination": (str, float, int), "gauge": (float, int),
+        "gauge_depth": (float, int), "gauge_point": str, "back_to_back": (float, int), "inner_face": (float, int),
+        "radius": (float, int), "load": (float, int), "young": (float, int), "poisson": (float, int),
+        "creep": str, "creep_factor": (float, int), "u_max": (float, int), "u_step": (float, int),
+        "closed_form": str}
+CREEP_MODES = ("kalker", "parameters")
+CLOSED_FORMS = ("new_wheel", "conical")
+#: eq 2.8's load exponents of f11, f12, f22, f33 (thesis naming)
+LOAD_EXPONENTS = (2.0 / 3.0, 1.0, 4.0 / 3.0, 1.0)
+#: Branch points further apart than this on the wheel (m), plus BRANCH_RATE times the step in u, are separate.
+BRANCH_GAP_M = 1.0e-3
+BRANCH_RATE = 10.0
+EXTEND_M = 5e-4
+FLANGE_ANGLE_RAD = math.radians(30.0)
+
+
+def interpolant(tag: str, u: np.ndarray, values: np.ndarray):
+    """A sympy function ``f(u)`` standing for the cubic B-spline through (u, values); registered for the printer."""
+    data = np.ascontiguousarray(np.concatenate([u, values]), dtype=float)
+    name = f"tab_{tag}_{hashlib.sha256(data.tobytes()).hexdigest()[:12]}"
+    if name not in INTERPOLANTS:
+        f = ca.interpolant(name, "bspline", [u.tolist()], values.tolist())
+        x = ca.SX.sym("u")
+        df = ca.Function(f"{name}_d", [x], [ca.jacobian(f(x), x)])
+        INTERPOLANTS[name] = (f, df)
+    return sp.Function(name)
+
+
+@dataclass(frozen=True)
+class Branch:
+    """One contact point's track across u (arrays on the table's u grid; see module docstring)."""
+
+    kind: str              # "tread" or "flange" (its largest contact angle above 30 degrees)
+    radius: np.ndarray     # m
+    angle: np.ndarray      # rad
+    lateral: np.ndarray    # m
+    share: np.ndarray      # -
+    creep: tuple[np.ndarray, ...] | None  # f11, f12, f22, f33 (thesis naming), or None for "parameters"
+    first: int = 0
+    last: int = 0
+
+
+@dataclass(frozen=True)
+class WheelTable:
+    """One wheel's contact as functions of its excursion u (m) towards its flange."""
+
+    u: np.ndarray
+    roll_rise: np.ndarray          # m, its centre's rise above its rail relative to u = 0
+    radius0: float                 # m, rolling radius of its first contact point at u = 0
+    branches: tuple[Branch, ...]
+    flange_clearance: float        # m, first u (> 0) where a flange branch carries load
+    flange_full: float             # m, first u (> 0) where flange branches carry half the load
+    digest: str = field(default="")
+
+
+# -- building ----------------------------------------------------------------------------------------------------
+
+def _extend(values: np.ndarray, first: int, last: int, u: np.ndarray) -> np.ndarray:
+    out = values.copy()
+    du = u[1] - u[0]
+    n_lin = max(int(round(EXTEND_M / du)), 1)
+    if first > 0:
+        slope = (values[min(first + 1, last)] - values[first]) / du if last > first else 0.0
+        for j in range(first - 1, -1, -1):
+            k = min(first - j, n_lin)
+            out[j] = values[first] - slope * k * du
+    if last < len(u) - 1:
+        slope = (values[last] - values[max(last - 1, first)]) / du if last > first else 0.0
+        for j in range(last + 1, len(u)):
+            k = min(j - last, n_lin)
+            out[j] = values[last] + slope * k * du
+    return out
+
+
+def track_branches(u: np.ndarray, points: list[list], creep: str) -> list[Branch]:
+    """Follow the contact points (per u, ContactPoint lists) as branches (module docstring)."""
+    du = float(u[1] - u[0])
+    tol = BRANCH_GAP_M + BRANCH_RATE * du
+    tracks: list[dict] = []
+    active: list[int] = []
+    for j, pts in enumerate(points):
+        pairs = sorted((abs(pt.y_wheel_m - tracks[b]["yw"][-1]), b, i) for b in active for i, pt in enumerate(pts))
+        used_b, used_i, nxt = set(), set(), []
+        for d, b, i in pairs:
+            if d > tol or b in used_b or i in used_i:
+                continue
+            used_b.add(b)
+            used_i.add(i)
+            tracks[b]["idx"].append(j)
+            tracks[b]["yw"].append(pts[i].y_wheel_m)
+            tracks[b]["pts"].append(pts[i])
+            nxt.append(b)
+        for i, pt in enumerate(pts):
+            if i not in used_i:
+                tracks.append({"idx": [j], "yw": [pt.y_wheel_m], "pts": [pt]})
+                nxt.append(len(tracks) - 1)
+        active = nxt
+    n = len(u)
+    out = []
+    for t in tracks:
+        first, last = t["idx"][0], t["idx"][-1]
+        if last - first < 1:
+            continue  # a point seen at one step only carries no resolvable load
+        totals = {}
+        for j, pt in zip(t["idx"], t["pts"], strict=True):
+            totals[j] = pt
+        geo = {k: np.zeros(n) for k in ("radius", "angle", "lateral")}
+        share = np.zeros(n)
+        fs = [np.zeros(n) for _ in range(4)]
+        for j, pt in totals.items():
+            geo["radius"][j] = pt.radius_m
+            geo["angle"][j] = pt.angle_rad
+            geo["lateral"][j] = pt.lateral
+            share[j] = pt.share
+            if creep == "kalker" and pt.f11_n is not None:
+                # thesis naming: f11 lateral, f12 lateral/spin, f22 spin, f33 longitudinal
+                for k, v in enumerate((pt.f22_n, pt.f23_nm, pt.f33_nm2, pt.f11_n)):
+                    fs[k][j] = v
+        kind = "flange" if np.max(np.abs(geo["angle"][first:last + 1])) > FLANGE_ANGLE_RAD else "tread"
+        out.append(Branch(kind, _extend(geo["radius"], first, last, u), _extend(geo["angle"], first, last, u),
+                          _extend(geo["lateral"], first, last, u), share, tuple(fs) if creep == "kalker" else None,
+                          first, last))
+    return out
+
+
+def _annotate(step_points, y: float, side: str):
+    """Lateral distance from the wheelset centre and load share of each point of one wheel at one step."""
+    total = sum(c.normal_force_n for c in step_points)
+    for c in step_points:
+        c.lateral = abs(c.y_track_m - y)
+        c.share = c.normal_force_n / total if total > 0 else 1.0 / len(step_points)
+    return step_points
+
+
+def _wheel_tables(pair, u: np.ndarray, creep: str, creep_factor: float) -> dict[str, WheelTable]:
+    from railhunt.solvers import contact_geometry as cg
+
+    ys = u.copy()
+    steps = cg.table(pair, ys)
+    out = {}
+    s = pair.setup
+    symmetric = pair.symmetric and s.radius_left_m == s.radius_right_m
+    for side in (("right",) if symmetric else ("left", "right")):
+        order = range(len(ys)) if side == "right" else range(len(ys) - 1, -1, -1)
+        pts, rise = [], []
+        for j in order:
+            s = steps[j]
+            pts.append(_annotate(getattr(s, side), s.y_m, side))
+            rise.append(s.lift_right_m if side == "right" else s.lift_left_m)
+        i0 = int(np.argmin(np.abs(u)))
+        r0 = min(pts[i0], key=lambda c: c.gap_m).radius_m
+        branches = track_branches(u, pts, creep)
+        if creep == "kalker" and creep_factor != 1.0:
+            branches = [Branch(b.kind, b.radius, b.angle, b.lateral, b.share,
+                               tuple(creep_factor * f for f in b.creep), b.first, b.last) for b in branches]
+        out[side] = _finish(u, np.array(rise), r0, branches)
+    if symmetric:  # mirror images: one table (and one set of interpolants) serves both wheels
+        out["left"] = out["right"]
+    return out
+
+
+def _finish(u, rise, r0, branches) -> WheelTable:
+    flange = [b for b in branches if b.kind == "flange"]
+    fl_share = np.sum([b.share for b in flange], axis=0) if flange else np.zeros_like(u)
+    pos = u > 0
+    touch = np.flatnonzero(pos & (fl_share > 1e-3))
+    full = np.flatnonzero(pos & (fl_share > 0.5))
+    yfc = float(u[touch[0]]) if touch.size else float("inf")
+    yfull = float(u[full[0]]) if full.size else float("inf")
+    h = hashlib.sha256()
+    for a in [u, rise] + [x for b in branches for x in (b.radius, b.angle, b.lateral, b.share) + (b.creep or ())]:
+        h.update(np.ascontiguousarray(a, dtype=float).tobytes())
+    return WheelTable(u, rise, r0, tuple(branches), yfc, yfull, h.hexdigest())
+
+
+def closed_form_table(name: str, u: np.ndarray, p: dict) -> WheelTable:
+    """The thesis's profile ``name`` sampled (thesis 2.1, `rolling_radius.m`): the new wheel's tread and flange as two
+    branches sharing the load linearly across the two-point band y_FC .. y_FC + y_FCTOL; the cone as one."""
+    from .profiles import FLANGE_CURVATURE, FLANGE_RADIUS_SLOPE, FLANGE_SLOPE_RATE
+
+    lam, r0, yfc, tol, a = (float(p[k]) for k in ("lambda_", "r0", "y_fc", "y_fctol", "a"))
+    n = len(u)
+    tread = Branch("tread", r0 + lam * u, np.full(n, math.atan(lam)), np.full(n, a), np.ones(n), None, 0, n - 1)
+    if name == "conical":
+        return _finish(u, lam * u, r0, [tread])
+    if name != "new_wheel":
+        raise ValueError(f"closed_form must be one of {', '.join(CLOSED_FORMS)}, not {name!r}")
+    r_fc = r0 + lam * yfc
+    d = u - yfc
+    band = r_fc + float(FLANGE_CURVATURE) * d**2
+    flank = r_fc + float(FLANGE_CURVATURE) * tol**2 + float(FLANGE_RADIUS_SLOPE) * (d - tol)
+    r_f = np.where(d <= tol, band, flank)
+    r_f = np.where(d < 0, r_fc, r_f)
+    tan_f = np.where(d <= tol, lam + float(FLANGE_SLOPE_RATE) * np.maximum(d, 0.0), 2.748)
+    w_f = np.clip(d / tol, 0.0, 1.0)
+    tread = Branch("tread", r0 + lam * u, np.full(n, math.atan(lam)), np.full(n, a), 1.0 - w_f, None, 0, n - 1)
+    flange = Branch("flange", r_f, np.arctan(tan_f), np.full(n, a), w_f, None, 0, n - 1)
+    # the wheel rides on its tread until the flange takes the whole load (knife-edge rail)
+    rise = np.where(d <= tol, lam * u, r_f - r0)
+    return _finish(u, rise, r0, [tread, flange])
+
+
+# -- the spec's profile table -------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PairSpec:
+    """A spec's ``[profile]`` table, checked (lengths m, forces N, moduli Pa)."""
+
+    values: tuple
+
+    def get(self, key, default=None):
+        return dict(self.values).get(key, default)
+
+
+def check_pair(src: str, raw: dict, err) -> PairSpec:
+    """Check a spec's ``[profile]`` table; ``err(key, why)`` makes the spec error."""
+    for k, v in raw.items():
+        if k not in KEYS:
+            raise err(f"profile.{k}", f"unknown key (known: {', '.join(KEYS)})")
+        if isinstance(v, bool) or not isinstance(v, KEYS[k]):
+            raise err(f"profile.{k}", f"must be {'a name or file' if KEYS[k] is str else 'a number'}, got {v!r}")
+    closed = raw.get("closed_form")
+    if closed is not None and closed not in CLOSED_FORMS:
+        raise err("profile.closed_form", f"{closed!r}: choose {' or '.join(CLOSED_FORMS)}")
+    if closed is None and not (raw.get("wheel") or (raw.get("wheel_left") and raw.get("wheel_right"))):
+        raise err("profile.wheel", "missing: name the wheel profile (a shipped name such as S1002 or a file)")
+    if closed is None and not (raw.get("rail") or (raw.get("rail_left") and raw.get("rail_right"))):
+        raise err("profile.rail", "missing: name the rail profile (a shipped name such as UIC60 or a file)")
+    creep = raw.get("creep", "kalker" if closed is None else "parameters")
+    if creep not in CREEP_MODES:
+        raise err("profile.creep", f"{creep!r}: choose {' or '.join(CREEP_MODES)}")
+    ranges = {"gauge": (1.0, 1.7, "m"), "gauge_depth": (0.0, 0.03, "m"), "back_to_back": (0.8, 1.7, "m"),
+              "inner_face": (0.0, 0.15, "m"), "radius": (0.2, 0.8, "m"), "load": (1.0, 5e5, "N"),
+              "young": (1e9, 1e12, "Pa"), "poisson": (0.0, 0.5, "-"), "creep_factor": (0.0, 1.0, "-"),
+              "u_max": (0.002, 0.03, "m"), "u_step": (1e-5, 5e-4, "m")}
+    for k, (lo, hi, unit) in ranges.items():
+        if k in raw and not lo <= float(raw[k]) <= hi:
+            raise err(f"profile.{k}", f"{raw[k]} {unit} is outside [{lo:g}, {hi:g}] {unit}")
+    if "creep_factor" in raw and float(raw["creep_factor"]) <= 0:
+        raise err("profile.creep_factor", "must be positive (a reduction of Kalker's coefficients, 0-1)")
+    out = dict(raw)
+    out["creep"] = creep
+    if "inclination" in out:
+        from railhunt.solvers.profile_io import parse_inclination
+
+        try:
+            out["inclination"] = parse_inclination(str(out["inclination"]))
+        except ValueError as e:
+            raise err("profile.inclination", str(e)) from None
+    return PairSpec(tuple(sorted(out.items())))
+
+
+def _profile_path(pair: PairSpec, kind: str, side: str, base_dir):
+    from pathlib import Path
+
+    from railhunt.solvers import profile_io as pio
+
+    src = pair.get(f"{kind}_{side}") or pair.get(kind)
+    if src in pio.catalogue():
+        return src
+    path = Path(src)
+    if base_dir and not path.is_absolute():
+        path = Path(base_dir) / path
+    return str(path)
+
+
+def check_files(pair: PairSpec, base_dir, err) -> None:
+    """Read every profile the pair names (before anything is derived); a bad one is the spec error of its key."""
+    if pair.get("closed_form"):
+        return
+    from railhunt.solvers import profile_io as pio
+
+    for kind in ("wheel", "rail"):
+        for side in ("left", "right"):
+            key = f"{kind}_{side}" if pair.get(f"{kind}_{side}") else kind
+            try:
+                pio.load(_profile_path(pair, kind, side, base_dir), kind, unit=pair.get(f"{kind}_unit"))
+            except pio.ProfileError as e:
+                raise err(f"profile.{key}", str(e)) from None
+
+
+def source_digest(pair: PairSpec, base_dir) -> str:
+    """sha256 of what a tabulated profile is computed from: the pair's values, the profile files' bytes and the
+    contact-geometry code (so a changed file or search regenerates the model)."""
+    from pathlib import Path
+
+    from railhunt.solvers import contact_geometry, hertz, kalker, profile_io
+
+    h = hashlib.sha256(repr(pair.values).encode())
+    if not pair.get("closed_form"):
+        for kind in ("wheel", "rail"):
+            for side in ("left", "right"):
+                src = _profile_path(pair, kind, side, base_dir)
+                entry = profile_io.catalogue().get(src)
+                path = profile_io.SHIPPED / entry["file"] if entry else Path(src)
+                h.update(path.read_bytes() if path.is_file() else b"missing")
+        for mod in (contact_geometry, hertz, kalker, profile_io):
+            h.update(Path(mod.__file__).read_bytes())
+    return h.hexdigest()
+
+
+def build(pair: PairSpec, p: dict, base_dir=None) -> dict[str, WheelTable]:
+    """The left and right wheel tables of a spec's profile table; ``p`` the parameter defaults (closed forms)."""
+    u_max = float(pair.get("u_max", 0.012))
+    du = float(pair.get("u_step", 5e-5))
+    n = int(round(u_max / du))
+    u = np.linspace(-n * du, n * du, 2 * n + 1)
+    closed = pair.get("closed_form")
+    if closed:
+        t = closed_form_table(closed, u, p)
+        return {"left": t, "right": t}
+    from railhunt.solvers import contact_geometry as cg
+    from railhunt.solvers import profile_io as pio
+
+    def prof(kind, side):
+        return pio.load(_profile_path(pair, kind, side, base_dir), kind, unit=pair.get(f"{kind}_unit"))
+
+    r = float(pair.get("radius", p["r0"]))
+    setup = cg.Setup(gauge_m=float(pair.get("gauge", 1.435)), gauge_depth_m=float(pair.get("gauge_depth", 0.014)),
+                     gauge_reference=pair.get("gauge_point", "depth"),
+                     back_to_back_m=float(pair.get("back_to_back", 1.360)),
+                     inner_face_m=float(pair.get("inner_face", 0.070)), radius_left_m=r, radius_right_m=r,
+                     inclination=float(pair.get("inclination", 1.0 / 40.0)), roll=False,
+                     load_n=float(pair.get("load", 1e4)), young_pa=float(pair.get("young", 2.1e11)),
+                     poisson=float(pair.get("poisson", 0.28)))
+    pr = cg.pair(prof("wheel", "left"), prof("wheel", "right"), prof("rail", "left"), prof("rail", "right"), setup)
+    return _wheel_tables(pr, u, pair.get("creep", "kalker"), float(pair.get("creep_factor", 1.0)))
