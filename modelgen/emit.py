@@ -123,12 +123,19 @@ class CasadiPrinter(PythonCodePrinter):
 
     def _print_Function(self, expr):
         name = expr.func.__name__
-        if name.startswith("tab_"):  # a tabulated-contact interpolant (modelgen/tabulated.py) or its derivative
-            table = "tabd" if name.endswith("_d") else "tab"
-            key = name[:-2] if name.endswith("_d") else name
+        if name.startswith("tab_"):  # a component of a tabulated-contact spline (modelgen/tabulated.py) or of its
+            key, _, j = name.rpartition("__")  # derivative; each call is made once per argument (``pending``)
+            table = "tabd" if key.endswith("_d") else "tab"
+            key = key[:-2] if key.endswith("_d") else key
             if key not in INTERPOLANTS:
                 raise NotImplementedError(f"interpolant {key} is not registered")
-            return f"{table}[{key!r}]({', '.join(self._print(a) for a in expr.args)})"
+            arg = ", ".join(self._print(a) for a in expr.args)
+            calls = self.__dict__.setdefault("calls", {})
+            var = calls.get((table, key, arg))
+            if var is None:
+                var = calls[(table, key, arg)] = f"_tv{len(calls)}"
+                self.__dict__.setdefault("pending", []).append(f"    {var} = {table}[{key!r}]({arg})")
+            return f"{var}[{int(j)}]"
         if name == "Abs":
             name = "fabs"
         if name not in self._ca_funcs:
@@ -225,9 +232,17 @@ def casadi_source(exprs: list, inputs: dict[str, list[sp.Symbol]], func_name: st
     for vec, syms in inputs.items():
         for i, s in enumerate(syms):
             lines.append(f"    {s.name} = {vec}[{i}]")
+    def flush():  # spline calls met while printing a line are made just before it
+        lines.extend(pr.__dict__.get("pending", []))
+        pr.__dict__["pending"] = []
+
     for s, e in repl:
-        lines.append(f"    {s.name} = {pr.doprint(e)}")
-    lines.append("    return [" + ", ".join(pr.doprint(e) for e in reduced) + "]")
+        text = pr.doprint(e)
+        flush()
+        lines.append(f"    {s.name} = {text}")
+    ret = [pr.doprint(e) for e in reduced]
+    flush()
+    lines.append("    return [" + ", ".join(ret) + "]")
     return "\n".join(lines) + "\n"
 
 

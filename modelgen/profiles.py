@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import sympy as sp
 
 #: Profile constants of the new wheel (appendix `rolling_radius.m`, `contact_angle.m`).
@@ -97,18 +98,17 @@ class Tabulated:
         self.tables = tables
         self._fns = {}
         for side, t in tables.items():
-            d = t.digest[:8]
-            fns = {"rise": interpolant(f"rise{d}", t.u, t.roll_rise), "branches": []}
-            for k, b in enumerate(t.branches):
-                tag = f"{d}b{k}"
+            # every tabulated quantity of one wheel in one vector spline: column 0 the roll rise, then per
+            # branch radius, angle, lateral position, share and (Kalker) four creep coefficients
+            cols = [t.roll_rise]
+            for b in t.branches:
+                cols += [b.radius - t.radius0, b.angle, b.lateral, b.share] + list(b.creep or ())
+            comps = iter(interpolant(f"w{t.digest[:8]}", t.u, np.column_stack(cols)))
+            fns = {"rise": next(comps), "branches": []}
+            for b in t.branches:
                 fns["branches"].append({
-                    "kind": b.kind,
-                    "radius": interpolant(f"R{tag}", t.u, b.radius - t.radius0),
-                    "angle": interpolant(f"d{tag}", t.u, b.angle),
-                    "lateral": interpolant(f"a{tag}", t.u, b.lateral),
-                    "share": interpolant(f"w{tag}", t.u, b.share),
-                    "creep": None if b.creep is None else tuple(interpolant(f"f{j}{tag}", t.u, f)
-                                                                for j, f in enumerate(b.creep)),
+                    "kind": b.kind, "radius": next(comps), "angle": next(comps), "lateral": next(comps),
+                    "share": next(comps), "creep": None if b.creep is None else tuple(next(comps) for _ in range(4)),
                 })
             self._fns[side] = fns
         self.load_exponents = LOAD_EXPONENTS
@@ -137,7 +137,8 @@ class Tabulated:
         return p["r0"] + self._fns[side]["rise"](u)
 
     def roll_slope(self, u, p, side: str = "left"):
-        return sp.Function(self._fns[side]["rise"].__name__ + "_d")(u)
+        name, _, j = self._fns[side]["rise"].__name__.rpartition("__")
+        return sp.Function(f"{name}_d__{j}")(u)
 
     def flange_clearance(self) -> float:
         return min(t.flange_clearance for t in self.tables.values())

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: 23234f2b2ab976aa3c620640ec7e8f208b49fbbb3956fe1c50f7e2aca151ff3c */
+/* railhunt generated model "truck_s1002" -- source sha256: dc6b5cb9423dbd48e8c46f42e6bbeeb68cf1ee454c416ea1eb5ea8b6c8b236e3 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: f5a165e004cbb57ffefa0c09bbfd82b2b5d58429ff65e47020ffeb2ff0e9d032 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: fb5477317afd3f40cf97f2d8d6331eac9d9b723bf68d25c79ec2b9985a31640c */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 4cfeee55183c06f00b6cd829e2d04c64ef9790bbd0ec8e1eb7262021f2c3f457 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: c19c00e677dc6d89f9e653c7c0865b5d3b195b097aeb8d0a9b53608b7701a939 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 27fc359189d853a47248466f3ae288d3dca88fd8ed9e6b7dceee90f676f0a897 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: a4f527f1e2e1aadb9167cb6b953b70e74c015810d00622cab3c783c1fa773740 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

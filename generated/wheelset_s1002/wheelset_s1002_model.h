@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: ee5203814b5e49885b041e7b72691b0dc2a5b19184c78c33952f18e548955e64 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 00890210c6ab1c4ceafb175ef87ac38b9b237700910e16821de1ffb6f860f211 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
