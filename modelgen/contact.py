@@ -226,8 +226,14 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
         fx, fy, mz = creep.kalker_linear(xi_x, xi_y, xi_sp, f11, f12, f22, f33)
         if scale is not None:
             # a tabulated patch can carry nothing (outside its branch): keep the saturation finite and smooth there
-            eps = creep.vermeulen_johnson_factor(fx, fy, sp.Max(scale[k], 1) if tabulated else scale[k],
-                                                 floor_n=1e-3 if tabulated else None)
+            lim = sp.Max(scale[k], 1) if tabulated else scale[k]
+            floor = 1e-3 if tabulated else None
+            if opts.creep_law == "polach":
+                eps = creep.polach_factor(fx, fy, lim, p["k_A"], p["k_S"], floor_n=floor)
+            elif opts.creep_law == "vermeulen_johnson":
+                eps = creep.vermeulen_johnson_factor(fx, fy, lim, floor_n=floor)
+            else:
+                raise ValueError(f"unknown creep_law {opts.creep_law!r}")
             fx, fy, mz = eps * fx, eps * fy, eps * mz
         vec = fx * sp.Matrix([1, 0, 0]) + fy * t
         mvec = mz * n

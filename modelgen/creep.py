@@ -26,6 +26,23 @@ def vermeulen_johnson_factor(fx, fy, limit, floor_n=None):
     return sp.Piecewise((1 - beta / 3 + beta**2 / 27, beta < 3), (1 / beta, True))
 
 
+def polach_factor(fx, fy, limit, k_a, k_s, floor_n=None):
+    """Saturation factor F / |F_Kalker| of Polach's method (Polach, *A fast wheel-rail forces calculation computer
+    code*, Vehicle System Dynamics Suppl. 33 (1999) 728-739; *Creep forces in simulations of traction vehicles
+    running on adhesion limit*, Wear 258 (2005) 992-1000) applied to the resultant of Kalker's linear forces:
+
+        F = 2 mu N / pi (k_A e / (1 + (k_A e)^2) + atan(k_S e)),   e = pi |F_Kalker| / (4 mu N),
+
+    (Polach's gradient of the tangential stress, e = 2/3 C pi a^2 b s / (mu N), written with Kalker's creep force
+    G a b c_jj s = F_Kalker), so that F -> (k_A + k_S) / 2 F_Kalker at small creepage and F -> mu N at large.
+    ``limit`` is mu N (N); the factor's removable singularity at e = 0 is taken by its series."""
+    f_lin = sp.sqrt(fx**2 + fy**2 + (floor_n**2 if floor_n else 0))
+    e = sp.pi * f_lin / (4 * limit)
+    x = k_s * e
+    atan_over = sp.Piecewise((k_s * (1 - x**2 / 3 + x**4 / 5), x < sp.Float(1e-3)), (sp.atan(x) / e, True))
+    return k_a / (2 * (1 + (k_a * e) ** 2)) + atan_over / 2
+
+
 def load_scaled_coefficients(f11, f12, f22, f33, fn, fn_star):
     """Creep coefficients at the patch load F_N from their values at F_N* (eq 2.8)."""
     q = fn / fn_star

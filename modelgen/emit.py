@@ -145,6 +145,9 @@ class CasadiPrinter(PythonCodePrinter):
     _print_sin = _print_cos = _print_tan = _print_atan = _print_exp = _print_log = _print_Function
     _print_asin = _print_acos = _print_tanh = _print_atan2 = _print_Abs = _print_Function
 
+    def _print_Pi(self, expr):
+        return repr(float(expr))
+
     def _print_Max(self, expr):
         out = self._print(expr.args[0])
         for a in expr.args[1:]:

@@ -42,6 +42,10 @@ class Options:
     #: with F_N from the normal balance evaluated with the unsaturated creep forces (one fixed-point step; the
     #: thesis notes the exact coupling needs iteration).
     adhesion_limit: str = "constant"
+    #: Creep-force saturation: "vermeulen_johnson" (eqs 2.10, 2.11, the thesis's) or "polach" (Polach 2005:
+    #: F = 2 mu N / pi (k_A e / (1 + (k_A e)^2) + atan(k_S e)) on the resultant of Kalker's linear forces, with the
+    #: stress gradient e = pi |F_Kalker| / (4 mu N); the spin moment scaled alike).
+    creep_law: str = "vermeulen_johnson"
     #: Scale the creep coefficients with the patch load (eq 2.8); the code keeps them constant.
     creep_load_scaling: bool = False
     #: Project patch spin moments on the wheelset's rolled yaw axis: adds -phi * sum(M_CY) (text eq 2.19).

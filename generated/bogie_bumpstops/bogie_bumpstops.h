@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 0011856e5ac1c8fdb627c26ed676af6f0778c3c49ac68dafe956355de3d6f401 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: c69d6a9ddf972ba60e69de17cd7185d5e104bdc6f979372c0f3bdd0d2c3af763 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 896c13d75700984e2af7f1130b758434233de724634e9954f036442774c08c50 */
+/* Named indices of railhunt model "truck" -- source sha256: 47d7985c0c228edb776a498d17a2476e7425d7b15b6bfa983e8507dde4366dfd */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: c0395a2966c1b3356517a3f585a2a2d680d2aae4d891c9f5bdd0a5b9b6efeb52 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 6380ebde7fd1abd115846b888f8b47c252c8fbd767dc0c71438e16a59bd2e3b7 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: dc6b5cb9423dbd48e8c46f42e6bbeeb68cf1ee454c416ea1eb5ea8b6c8b236e3 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: dc8c54261a5d0f3e43752cadc5b9c639ad5aa238ff60214d4a5d61d746024454 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

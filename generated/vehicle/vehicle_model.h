@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 3cecf9029bbd4e107ad3b97ff58bbd70f713730bb39574d5f33c47c92e44a8ba */
+/* Named indices of railhunt model "vehicle" -- source sha256: 8b4a6fc11ad1a15575f87cdc75a2870379b62153cbc3a5fa6457a49ebce07450 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 053e4db11a313475ec66fcd32ea01b8c9e6feacc0ca315d346177a8d240ea8d2 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: ba8261fb20374d829a1ae3a69e805a2962509a492817ebbbbb93145765182da6 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 1efd70a1a9f731b759a17f2de1f99854cc011c9ebf0973d9ee8e96eb8cd73458 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 4a4c432cb642624bc8ee060ce7671b416bb6a89b12798b3ff6aef0913ab8de36 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 6198572d29bbd4de01f839741d53e21e4bba24360b64661614e53fb83e3ae874 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: ec7a609340281986c199635dfca7436b84bb22a64923a864d12076662470bd3e */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: ded9ed725372c523094af1511ddc08c3ae6059456ab53eed3511aebd3b166e6c */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 6da786b2ba2c99a062b7c097a32b349701b5c63a0834e591bbdb8dfd52ade23c */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

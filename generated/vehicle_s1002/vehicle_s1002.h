@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: fb5477317afd3f40cf97f2d8d6331eac9d9b723bf68d25c79ec2b9985a31640c */
+/* railhunt generated model "vehicle_s1002" -- source sha256: e57f6b09a791a9ac4461027494e377449cac6a2b48dbdb014d27020cb8b05873 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: e54d310b3bdec587a9e7c5f25df6d2c14aa0146eb80b768941f415d5825a5c3e */
+/* railhunt generated model "wagon_2axle" -- source sha256: 9d6ae1f76159fc4d188b5a4f36655219435b18a2044916e476547c3227f7fc30 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: b0b9bee7dd9a258d4b728344812f79fce0d49253961861549832ab7c103d8164 */
+/* railhunt generated model "wheelset" -- source sha256: 62b9d91c9240dc25076d148b70e69ab43b999816f162685c5f78c2274901456f */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

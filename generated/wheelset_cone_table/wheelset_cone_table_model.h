@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: c19c00e677dc6d89f9e653c7c0865b5d3b195b097aeb8d0a9b53608b7701a939 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: c7a575e67ebf81faa98db9bd4e9a49da92b0deacbe8f8c072650f7091e15b918 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

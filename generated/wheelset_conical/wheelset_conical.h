@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: d7453f3baa8d047705df423f8dd933a7190e41ab785dac309ef5769969f00da5 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 9f016c384931f8bd2f97f29c20145cc5a390be147226b64c19e5cadd26b19d59 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

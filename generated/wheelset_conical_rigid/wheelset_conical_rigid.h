@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 21425dbde58c50279ac2ec4c6c5c720dc5efa390e334ab277b8894271cd06375 */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 0cbde7b750b8e8a2aab8016290793cd5e625e9df4702a195dacd908add7fd079 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

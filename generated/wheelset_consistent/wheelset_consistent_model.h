@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 343bfcdf01b29888ba983c0a03ce288c7dfb1e768f788d7768712afb9f62f26c */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: b0d4751a2ba06bb2a47b93c497c1f52d17ccc5235f20f548e4a588d45f95a2cf */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

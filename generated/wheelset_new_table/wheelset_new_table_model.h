@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: a4f527f1e2e1aadb9167cb6b953b70e74c015810d00622cab3c783c1fa773740 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 972eda9ba5a03a556fb0c2e49b694aab61f7dddf1a0d9d6e3e3b95950c1209de */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

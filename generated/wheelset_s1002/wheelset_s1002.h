@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 00890210c6ab1c4ceafb175ef87ac38b9b237700910e16821de1ffb6f860f211 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: d90236acf67d75948e62a47289fc43e7fc2f5ccec7ced6b9193de461b77c957c */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
