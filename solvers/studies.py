@@ -165,7 +165,8 @@ def _check_schema(data: dict, origin: str) -> None:
         _check_value(f"set.{k}", v)
     cases = data.get("cases")
     if cases is not None:
-        if not isinstance(cases, list) or not cases or not all(isinstance(c, dict) and c for c in cases):
+        # an empty table is one case with the model's own settings
+        if not isinstance(cases, list) or not cases or not all(isinstance(c, dict) for c in cases):
             raise StudyError(f"study {origin}: cases must be a non-empty list of tables of settings")
         for i, c in enumerate(cases):
             for k, v in c.items():

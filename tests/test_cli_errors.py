@@ -114,6 +114,12 @@ CASES = [
     ("conicity-amplitudes", ["conicity", "--wheel", "S1002", "--rail", "UIC60", "--amplitude-min", "0.005",
                              "--amplitude-max", "0.002"], {}, "--amplitude-min"),
     ("conicity-plot", ["conicity", "--wheel", "S1002", "--rail", "UIC60", "--plot", "c.doc"], {}, "--plot"),
+    ("profile-study-key", ["study", "p.toml"], {"p.toml": 'model = "wheelset_s1002"\n[profile_grid]\n'
+                                                           'inclinaton = ["1:40"]\n'}, "profile_grid.inclinaton"),
+    ("profile-study-model", ["study", "p.toml"], {"p.toml": 'model = "nomodel"\n[profile_grid]\n'
+                                                             'inclination = ["1:40"]\n'}, "model"),
+    ("profile-study-value", ["study", "p.toml"], {"p.toml": 'model = "wheelset_s1002"\n[profile_grid]\n'
+                                                             'gauge = [3.0]\n'}, "profile.gauge"),
     ("no-command", [], {}, "COMMAND"),
     ("unknown-command", ["hunt"], {}, "hunt"),
 ]

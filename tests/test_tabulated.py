@@ -104,3 +104,26 @@ def test_new_wheel_table_keeps_the_thesis_method_speeds(tmp_path):
                        for r in run_study(st, tmp_path / model, workers=2, method="thesis")}
     for key, v in rows["wheelset"].items():
         assert rows["wheelset_new_table"][key] == pytest.approx(v, rel=0.02), key
+
+
+@pytest.mark.slow
+def test_profile_study_regenerates_each_setting_and_the_shipped_one_agrees(tmp_path, monkeypatch, capsys):
+    """A [profile_grid] study generates one model per profile setting; the setting of the shipped wheelset_s1002
+    gives its critical speed, and a wider gauge moves the contact to the flatter tread (a different speed)."""
+    import csv
+
+    from railhunt.tools.cli import main
+
+    f = tmp_path / "s.toml"
+    f.write_text('model = "wheelset_s1002"\nmethod = "linear"\n[profile_grid]\ngauge = [1.435, 1.440]\n')
+    monkeypatch.chdir(tmp_path)
+    assert main(["study", str(f), "--out", str(tmp_path / "out")]) == 0
+    rows = list(csv.DictReader(open(tmp_path / "out" / "results.csv")))
+    by_gauge = {float(r["profile_gauge"]): float(r["critical_speed_mps"]) for r in rows}
+    m = load_model("wheelset_s1002")
+    vc = critical_speeds(m, m.p_default, m.u_default).critical_speed_mps
+    assert by_gauge[1.435] == pytest.approx(vc, rel=1e-6)
+    assert abs(by_gauge[1.44] / vc - 1) > 0.05
+    # a rerun finds the variants up to date and every case stored
+    assert main(["study", str(f), "--out", str(tmp_path / "out")]) == 0
+    assert "generating" not in capsys.readouterr().err.split("cases on")[-1]

@@ -287,6 +287,10 @@ def cmd_study(args) -> int:
         return 0
     if args.scheduler and args.workers and args.scheduler != "local":
         raise InputError("--workers applies to the local pool or --scheduler local, not to a remote scheduler")
+    from railhunt.tools.profile_study import has_profile_grid, run_profile_study
+
+    if has_profile_grid(args.study):  # each profile setting is a model of its own
+        return run_profile_study(args)
     st = load_study(args.study, method=args.method)
     out = val.out_folder(args.out or f"out/{st.name}")
 
