@@ -125,5 +125,6 @@ def test_profile_study_regenerates_each_setting_and_the_shipped_one_agrees(tmp_p
     assert by_gauge[1.435] == pytest.approx(vc, rel=1e-6)
     assert abs(by_gauge[1.44] / vc - 1) > 0.05
     # a rerun finds the variants up to date and every case stored
+    capsys.readouterr()
     assert main(["study", str(f), "--out", str(tmp_path / "out")]) == 0
-    assert "generating" not in capsys.readouterr().err.split("cases on")[-1]
+    assert "generating" not in capsys.readouterr().err
