@@ -128,3 +128,20 @@ def test_profile_study_regenerates_each_setting_and_the_shipped_one_agrees(tmp_p
     capsys.readouterr()
     assert main(["study", str(f), "--out", str(tmp_path / "out")]) == 0
     assert "generating" not in capsys.readouterr().err
+
+
+def test_commands_run_on_a_tabulated_model(tmp_path, capsys):
+    import json
+
+    from railhunt.tools.cli import main
+
+    assert main(["demo", "--model", "wheelset_s1002", "--no-vehicle"]) == 0
+    assert main(["critical-speed", "--model", "vehicle_s1002", "--json"]) == 0
+    capsys.readouterr()
+    assert main(["simulate", "--model", "wheelset_s1002", "--speed", "50", "--t-end", "2", "--out",
+                 str(tmp_path / "sim")]) == 0
+    assert (tmp_path / "sim" / "simulation.csv").is_file()
+    capsys.readouterr()
+    assert main(["parameters", "--model", "wheelset_s1002", "--json"]) == 0
+    names = {p["name"] for p in json.loads(capsys.readouterr().out)["parameters"]}
+    assert {"a", "mu", "r0"} <= names and "lambda_" not in names   # the table replaces the conicity
