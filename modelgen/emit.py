@@ -336,7 +336,9 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
     if vspec.contact_pair is not None:
         prof = profile_of(vspec)
         fc = prof.flange_clearance()
-        flange = (fc, prof.two_point_band()) if fc != float("inf") else (None, None)
+        climb = prof.derailment_excursion()
+        flange = ((fc, prof.two_point_band(), climb if climb != float("inf") else None) if fc != float("inf")
+                  else (None, None, None))
     structure = structure_block([s.name for s in spec.states], [s.name for s in spec.inputs],
                                 [s.name for s in out_signals], list(pnames), spec.axle_layout, spec.kind, flange)
     log(f"  built CasADi functions in {timing['casadi_s']:.2f} s")

@@ -143,6 +143,10 @@ class Tabulated:
     def flange_clearance(self) -> float:
         return min(t.flange_clearance for t in self.tables.values())
 
+    def derailment_excursion(self) -> float:
+        """Excursion (m) of the flange's steepest loaded contact: beyond it the wheel climbs its flange."""
+        return min(t.climb for t in self.tables.values())
+
     def two_point_band(self) -> float:
         return max(min(t.flange_full for t in self.tables.values()) - self.flange_clearance(), 0.0)
 

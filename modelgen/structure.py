@@ -72,6 +72,7 @@ def structure_block(states: list[str], inputs: list[str], outputs: list[str], pa
             "inputs": {r: i for r in ("k_px", "k_py") if (i := _index(inputs, f"{r}{t}")) is not None},
             "flange_clearance": flange[0] if flange else ("y_fc" if "y_fc" in params else None),
             "two_point_band": flange[1] if flange else ("y_fctol" if "y_fctol" in params else None),
+            **({"derailment_excursion": flange[2]} if flange else {}),
         })
     for j, ft in enumerate(trucks):
         bodies.append(_body(f"f{j + 1}", "truck_frame", f"truck frame {j + 1}", {"y": f"y_f{ft}", "psi": f"psi_f{ft}"},

@@ -93,6 +93,7 @@ class WheelTable:
     branches: tuple[Branch, ...]
     flange_clearance: float        # m, first u (> 0) where a flange branch carries load
     flange_full: float             # m, first u (> 0) where flange branches carry half the load
+    climb: float = float("inf")    # m, u of the flange's steepest loaded contact: beyond it the wheel climbs
     digest: str = field(default="")
 
 
@@ -210,10 +211,18 @@ def _finish(u, rise, r0, branches) -> WheelTable:
     full = np.flatnonzero(pos & (fl_share > 0.5))
     yfc = float(u[touch[0]]) if touch.size else float("inf")
     yfull = float(u[full[0]]) if full.size else float("inf")
+    climb = float("inf")
+    steep = -1.0
+    for b in flange:
+        on = pos & (b.share > 0.05)
+        if on.any():
+            j = int(np.argmax(np.where(on, b.angle, -np.inf)))
+            if b.angle[j] > steep and j < len(u) - 1:
+                steep, climb = float(b.angle[j]), float(u[j])
     h = hashlib.sha256()
     for a in [u, rise] + [x for b in branches for x in (b.radius, b.angle, b.lateral, b.share) + (b.creep or ())]:
         h.update(np.ascontiguousarray(a, dtype=float).tobytes())
-    return WheelTable(u, rise, r0, tuple(branches), yfc, yfull, h.hexdigest())
+    return WheelTable(u, rise, r0, tuple(branches), yfc, yfull, climb, h.hexdigest())
 
 
 def closed_form_table(name: str, u: np.ndarray, p: dict) -> WheelTable:

@@ -249,7 +249,11 @@ class Model:
 
     def derailment_excursion(self, p: np.ndarray | None = None) -> float:
         """Wheel excursion (m) beyond which the model no longer describes the wheel on its rail: the end of the
-        new wheel's flange region (y_FC + y_FCTOL, eq 2.44); inf for profiles whose flange is a spring or absent."""
+        new wheel's flange region (y_FC + y_FCTOL, eq 2.44), a tabulated profile's flange-climbing excursion (its
+        steepest flange contact); inf for profiles whose flange is a spring or absent."""
+        for w in self.structure.wheelsets:
+            if w.derailment_excursion is not None:
+                return float(w.derailment_excursion)
         band = self.two_point_band(p)
         return self.flange_clearance(p) + band if band > 0 else float("inf")
 

@@ -39,6 +39,7 @@ class Wheelset:
     inputs: dict[str, int]            # role ("k_px", "k_py") -> input index
     flange_clearance: str | float | None  # a parameter name, or the value (m) of a tabulated profile
     two_point_band: str | float | None
+    derailment_excursion: float | None = None  # m, a tabulated profile's flange-climbing excursion
 
 
 @dataclass(frozen=True)

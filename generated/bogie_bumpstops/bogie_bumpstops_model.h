@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: c69d6a9ddf972ba60e69de17cd7185d5e104bdc6f979372c0f3bdd0d2c3af763 */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: b2d73eec00d24aaeb0f700a94aecf61ce7272c67025d496108ae67a38bd72eea */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

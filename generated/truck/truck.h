@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 47d7985c0c228edb776a498d17a2476e7425d7b15b6bfa983e8507dde4366dfd */
+/* railhunt generated model "truck" -- source sha256: 94ae20100d26a627e502a02324955003a00143df66374608a23a95de58bfdbf8 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

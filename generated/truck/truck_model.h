@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 47d7985c0c228edb776a498d17a2476e7425d7b15b6bfa983e8507dde4366dfd */
+/* Named indices of railhunt model "truck" -- source sha256: 94ae20100d26a627e502a02324955003a00143df66374608a23a95de58bfdbf8 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

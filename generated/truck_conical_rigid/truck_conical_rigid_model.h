@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 6380ebde7fd1abd115846b888f8b47c252c8fbd767dc0c71438e16a59bd2e3b7 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: c6072614ec3ffedd88b3b87c95c40ca00bc2ec7b3d9a9227fa4527ce7f35061a */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_s1002" -- do not edit; rebuild with `railhunt regenerate-model truck_s1002`.
- * source sha256: dc8c54261a5d0f3e43752cadc5b9c639ad5aa238ff60214d4a5d61d746024454
+ * source sha256: e34160fe6f7aee25a6e212aa96f699030ec085f0e0ad4ea448c296658b79ccd9
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_s1002_rhs, truck_s1002_jac_x, truck_s1002_jac_u, truck_s1002_jac_p, truck_s1002_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -33946,4 +33946,4 @@ CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_work_bytes(casadi_int *sz_arg, casa
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_s1002_source_hash(void) { return "dc8c54261a5d0f3e43752cadc5b9c639ad5aa238ff60214d4a5d61d746024454"; }
+const char* railhunt_truck_s1002_source_hash(void) { return "e34160fe6f7aee25a6e212aa96f699030ec085f0e0ad4ea448c296658b79ccd9"; }

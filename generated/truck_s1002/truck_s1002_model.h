@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: dc8c54261a5d0f3e43752cadc5b9c639ad5aa238ff60214d4a5d61d746024454 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: e34160fe6f7aee25a6e212aa96f699030ec085f0e0ad4ea448c296658b79ccd9 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

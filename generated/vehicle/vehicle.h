@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 8b4a6fc11ad1a15575f87cdc75a2870379b62153cbc3a5fa6457a49ebce07450 */
+/* railhunt generated model "vehicle" -- source sha256: 861d86bc50062bb8288fa2837c72715cc4987cdce7e2c262d1d192472eaf525f */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: ba8261fb20374d829a1ae3a69e805a2962509a492817ebbbbb93145765182da6 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 566f603811ece240b8cdcdbc4912ab7d69594f69ae03e811f0112d7dea3349d9 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 4a4c432cb642624bc8ee060ce7671b416bb6a89b12798b3ff6aef0913ab8de36 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 333ea09cee22631580228324fa461c5bd46e023013ad117606c318b0c5631da5 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: ec7a609340281986c199635dfca7436b84bb22a64923a864d12076662470bd3e */
+/* railhunt generated model "vehicle_consistent" -- source sha256: 897dfa08039a05653db8b1e951aca87c16366ebe5a411d55f169f6e642a0703d */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 6da786b2ba2c99a062b7c097a32b349701b5c63a0834e591bbdb8dfd52ade23c */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 8f7128842a732af9081c3e4fa8bf6a1a56d7ec7bd2da16d61bfe42fcb8c7c29e */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

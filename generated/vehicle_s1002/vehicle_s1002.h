@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: e57f6b09a791a9ac4461027494e377449cac6a2b48dbdb014d27020cb8b05873 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: befa855cf4f0589c68eb32454bb65e462d960fb17f4464fddbad05ef169abcac */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 9d6ae1f76159fc4d188b5a4f36655219435b18a2044916e476547c3227f7fc30 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 4a7c9686639192a4075e8c342575599cde0add8a4eb968ac9b89befb9c6ba892 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 62b9d91c9240dc25076d148b70e69ab43b999816f162685c5f78c2274901456f */
+/* Named indices of railhunt model "wheelset" -- source sha256: de9ead46a5ea64bb2df5f876b4fe5d3d471c0f9bd1e874307bed24e018106790 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

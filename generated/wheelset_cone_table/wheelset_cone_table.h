@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: c7a575e67ebf81faa98db9bd4e9a49da92b0deacbe8f8c072650f7091e15b918 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 4fdd2c033090c7b1718a9810b62ed47f1f0b16bbdbc943059ba7ac620d38de54 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 9f016c384931f8bd2f97f29c20145cc5a390be147226b64c19e5cadd26b19d59 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 926b4ca85f08a8a9cf0b56dd2340ff92310b2f6b051d5848c857245c608b177d */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

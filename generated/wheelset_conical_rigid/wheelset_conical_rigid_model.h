@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 0cbde7b750b8e8a2aab8016290793cd5e625e9df4702a195dacd908add7fd079 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 9b0479bb3d39a775fb8386e0db515e4873ca5acba0423dac7529c85f607da755 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: b0d4751a2ba06bb2a47b93c497c1f52d17ccc5235f20f548e4a588d45f95a2cf */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: ed7a0c8a2248eaf1957fcad31800ecbf47f1d7b31ef1ccdb937411a7cbeb857f */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

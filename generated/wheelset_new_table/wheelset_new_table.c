@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: 972eda9ba5a03a556fb0c2e49b694aab61f7dddf1a0d9d6e3e3b95950c1209de
+ * source sha256: a2225e315d36b28d142172aa92dd5d6822bfaf3a7df205855644ae6bb0e21da4
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -12604,4 +12604,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "972eda9ba5a03a556fb0c2e49b694aab61f7dddf1a0d9d6e3e3b95950c1209de"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "a2225e315d36b28d142172aa92dd5d6822bfaf3a7df205855644ae6bb0e21da4"; }

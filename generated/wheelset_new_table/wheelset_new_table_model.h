@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 972eda9ba5a03a556fb0c2e49b694aab61f7dddf1a0d9d6e3e3b95950c1209de */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: a2225e315d36b28d142172aa92dd5d6822bfaf3a7df205855644ae6bb0e21da4 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

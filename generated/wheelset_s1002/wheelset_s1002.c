@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: d90236acf67d75948e62a47289fc43e7fc2f5ccec7ced6b9193de461b77c957c
+ * source sha256: d8c2479900a978dca3398410c88d3da51737b0b4c1cd607b595d05d4adab3cc2
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -27182,4 +27182,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_work_bytes(casadi_int *sz_arg, c
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "d90236acf67d75948e62a47289fc43e7fc2f5ccec7ced6b9193de461b77c957c"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "d8c2479900a978dca3398410c88d3da51737b0b4c1cd607b595d05d4adab3cc2"; }

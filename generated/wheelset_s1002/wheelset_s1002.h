@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: d90236acf67d75948e62a47289fc43e7fc2f5ccec7ced6b9193de461b77c957c */
+/* railhunt generated model "wheelset_s1002" -- source sha256: d8c2479900a978dca3398410c88d3da51737b0b4c1cd607b595d05d4adab3cc2 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
