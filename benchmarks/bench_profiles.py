@@ -76,9 +76,12 @@ def main() -> None:
             dt = time.perf_counter() - t0
         print()
         print(f"Table 4-3 grid by the thesis method on vehicle_s1002: {len(rows)} cells in {dt:.0f} s")
+        def fmt(v):
+            return "-" if v is None else f"{v:.2f}"
+
         for row in rows:
-            print(f"  k_px {row['k_px']:.3g} k_py {row['k_py']:.3g}: {row['critical_speed_mps']:.2f} m/s "
-                  f"(linear {row.get('linear_critical_speed_mps', float('nan')):.2f})")
+            print(f"  k_px {row['k_px']:.3g} k_py {row['k_py']:.3g}: {fmt(row['critical_speed_mps'])} m/s "
+                  f"(linear {fmt(row.get('linear_critical_speed_mps'))}) {row.get('status') or ''}")
 
 
 if __name__ == "__main__":
