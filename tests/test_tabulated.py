@@ -145,3 +145,28 @@ def test_commands_run_on_a_tabulated_model(tmp_path, capsys):
     assert main(["parameters", "--model", "wheelset_s1002", "--json"]) == 0
     names = {p["name"] for p in json.loads(capsys.readouterr().out)["parameters"]}
     assert {"a", "mu", "r0"} <= names and "lambda_" not in names   # the table replaces the conicity
+
+
+@pytest.mark.slow
+def test_new_wheel_table_keeps_the_vehicle_thesis_method_speeds(tmp_path, monkeypatch):
+    """Table 4-3 cells by the thesis method on the thesis vehicle and on the same vehicle with its new wheel given
+    as a table (generated here): within 2 %."""
+    from railhunt.solvers.studies import load_study, run_study
+    from railhunt.tools.cli import main
+
+    spec = tmp_path / "vehicle_new_table.toml"
+    spec.write_text('extends = "vehicle"\nname = "vehicle_new_table"\nprofile = { closed_form = "new_wheel" }\n')
+    models = tmp_path / "models"
+    assert main(["regenerate-model", "--spec", str(spec), "--models-dir", str(models)]) == 0
+    monkeypatch.setenv("RAILHUNT_MODELS", str(models))
+    base = load_study("thesis-4-3", method="thesis")
+    cells = {"k_px": [9.12e5], "k_py": [5.84e4, 5.84e5]}
+    rows = {}
+    for model in ("vehicle", "vehicle_new_table"):
+        st = dataclasses.replace(base, model=model, grid=cells, name=f"t-{model}", thesis=None)
+        rows[model] = {(r["k_px"], r["k_py"]): (r["critical_speed_mps"], r["linear_critical_speed_mps"])
+                       for r in run_study(st, tmp_path / model, workers=2, method="thesis")}
+    for key, (v, lin) in rows["vehicle"].items():
+        v_tab, lin_tab = rows["vehicle_new_table"][key]
+        assert lin_tab == pytest.approx(lin, rel=5e-3), key
+        assert v_tab == pytest.approx(v, rel=0.02), key
