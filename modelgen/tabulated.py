@@ -50,6 +50,10 @@ LOAD_EXPONENTS = (2.0 / 3.0, 1.0, 4.0 / 3.0, 1.0)
 #: Branch points further apart than this on the wheel (m), plus BRANCH_RATE times the step in u, are separate.
 BRANCH_GAP_M = 1.0e-3
 BRANCH_RATE = 10.0
+#: Contact points of one step closer than this on the wheel (m) are one conformal patch: on a nearly conformal
+#: pair the gap has several shallow minima a millimetre or two apart that share the load and trade it back and
+#: forth (R-UIC519-A on S-UIC519-A); one patch at their load-weighted mean stands for them.
+CLUSTER_M = 3.0e-3
 EXTEND_M = 5e-4
 FLANGE_ANGLE_RAD = math.radians(30.0)
 
@@ -167,8 +171,40 @@ def track_branches(u: np.ndarray, points: list[list], creep: str) -> list[Branch
     return out
 
 
+def _cluster(points: list) -> list:
+    """Merge the points of one step closer than CLUSTER_M on the wheel into one patch: load-weighted position,
+    radius, angle and lateral position, summed load and creep coefficients (parallel patches)."""
+    import copy
+
+    pts = sorted(points, key=lambda c: c.y_wheel_m)
+    groups = [[pts[0]]]
+    for c in pts[1:]:
+        if c.y_wheel_m - groups[-1][-1].y_wheel_m < CLUSTER_M:
+            groups[-1].append(c)
+        else:
+            groups.append([c])
+    out = []
+    for g in groups:
+        if len(g) == 1:
+            out.append(g[0])
+            continue
+        n = sum(c.normal_force_n for c in g)
+        w = [c.normal_force_n / n if n > 0 else 1.0 / len(g) for c in g]
+        m = copy.copy(min(g, key=lambda c: c.gap_m))
+        for attr in ("y_wheel_m", "y_track_m", "radius_m", "angle_rad"):
+            setattr(m, attr, sum(wi * getattr(c, attr) for wi, c in zip(w, g, strict=True)))
+        m.normal_force_n = n
+        for attr in ("f11_n", "f22_n", "f23_nm", "f33_nm2"):
+            vals = [getattr(c, attr) for c in g if getattr(c, attr) is not None]
+            setattr(m, attr, sum(vals) if vals else None)
+        out.append(m)
+    return out
+
+
 def _annotate(step_points, y: float, side: str):
-    """Lateral distance from the wheelset centre and load share of each point of one wheel at one step."""
+    """One wheel's points at one step, close ones merged (``_cluster``), with their lateral distance from the
+    wheelset centre and their share of the wheel's load."""
+    step_points = _cluster(step_points)
     total = sum(c.normal_force_n for c in step_points)
     for c in step_points:
         c.lateral = abs(c.y_track_m - y)
@@ -204,8 +240,10 @@ def _wheel_tables(pair, u: np.ndarray, creep: str, creep_factor: float) -> dict[
 
 
 def _finish(u, rise, r0, branches) -> WheelTable:
+    # the load carried at contact angles above 30 degrees, per u (a branch can run from the tread onto the flange)
+    fl_share = np.sum([b.share * (np.abs(b.angle) > FLANGE_ANGLE_RAD) for b in branches], axis=0) \
+        if branches else np.zeros_like(u)
     flange = [b for b in branches if b.kind == "flange"]
-    fl_share = np.sum([b.share for b in flange], axis=0) if flange else np.zeros_like(u)
     pos = u > 0
     touch = np.flatnonzero(pos & (fl_share > 1e-3))
     full = np.flatnonzero(pos & (fl_share > 0.5))
@@ -214,7 +252,7 @@ def _finish(u, rise, r0, branches) -> WheelTable:
     climb = float("inf")
     steep = -1.0
     for b in flange:
-        on = pos & (b.share > 0.05)
+        on = pos & (b.share > 0.05) & (np.abs(b.angle) > FLANGE_ANGLE_RAD)
         if on.any():
             j = int(np.argmax(np.where(on, b.angle, -np.inf)))
             if b.angle[j] > steep and j < len(u) - 1:

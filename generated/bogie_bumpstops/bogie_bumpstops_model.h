@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: b2d73eec00d24aaeb0f700a94aecf61ce7272c67025d496108ae67a38bd72eea */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: fdca34117e44eca5474fa8b56a365b36760dc177f9e134f121ad6b8330253755 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

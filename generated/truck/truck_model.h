@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 94ae20100d26a627e502a02324955003a00143df66374608a23a95de58bfdbf8 */
+/* Named indices of railhunt model "truck" -- source sha256: 2ca552c02b8ab53c9131e40bfcad7b743eea64e907b7ee6d97db26c2cf8bd8fc */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: c6072614ec3ffedd88b3b87c95c40ca00bc2ec7b3d9a9227fa4527ce7f35061a */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 6fcbea56c67b1921f25cf8c39533f46ba54ed5ea9e6fe2ae72540c79dc8d5e8e */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

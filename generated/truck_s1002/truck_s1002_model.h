@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: e34160fe6f7aee25a6e212aa96f699030ec085f0e0ad4ea448c296658b79ccd9 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: fd96db58dcf83a073be99b6a1924a54e61bef3bf2ba6cb50cf3de00f44ecf932 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 861d86bc50062bb8288fa2837c72715cc4987cdce7e2c262d1d192472eaf525f */
+/* railhunt generated model "vehicle" -- source sha256: b292c4eb4313d1b9fd517f2a63059ddb0fd3df28f41b2cf1b109c37ed247fe56 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

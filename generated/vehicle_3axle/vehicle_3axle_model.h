@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 566f603811ece240b8cdcdbc4912ab7d69594f69ae03e811f0112d7dea3349d9 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 67d17bdd62e07bc441a8fcc1c77e4c9cb87f59e107057ef1b35fd0a42d5fd7bb */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

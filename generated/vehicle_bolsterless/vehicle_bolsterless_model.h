@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 333ea09cee22631580228324fa461c5bd46e023013ad117606c318b0c5631da5 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: e6e4461106c779f658af6fc4a593687ff709270cf68323502f1a6a283ae9ece3 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 897dfa08039a05653db8b1e951aca87c16366ebe5a411d55f169f6e642a0703d */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: fc944f7e2bd1061577d0523bcc5aaacac944fbd297bb9e2475c81d225857199e */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 8f7128842a732af9081c3e4fa8bf6a1a56d7ec7bd2da16d61bfe42fcb8c7c29e */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 13a54dfd4804eefab15f9f5199e53bd49ddf2ad25158c0e82c77c69e0e8e4d4d */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: befa855cf4f0589c68eb32454bb65e462d960fb17f4464fddbad05ef169abcac */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 71c76f181b817ec03cf72b543a9fa704efd532dfac8e6a7171145859e3d9151e */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 4a7c9686639192a4075e8c342575599cde0add8a4eb968ac9b89befb9c6ba892 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 9ed5619ac9b304c6bb777a13df63834be6616c1e915a1321413354ac5aba3bd9 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

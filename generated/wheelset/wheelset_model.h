@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: de9ead46a5ea64bb2df5f876b4fe5d3d471c0f9bd1e874307bed24e018106790 */
+/* Named indices of railhunt model "wheelset" -- source sha256: cb53d8da7e7cdf60e1718580de25325171f57725c12bbe4a90d7b3ab6c76fbcf */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

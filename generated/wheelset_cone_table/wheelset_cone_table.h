@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: 4fdd2c033090c7b1718a9810b62ed47f1f0b16bbdbc943059ba7ac620d38de54 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: fb2c9cd659cfc879028eb269d267fd89ca1882251de2d10637d5e31b1624e652 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

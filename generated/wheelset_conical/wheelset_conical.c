@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: 926b4ca85f08a8a9cf0b56dd2340ff92310b2f6b051d5848c857245c608b177d
+ * source sha256: 28235d75f4e833cce9a8f80e22f81a74369ea394b7ffaae94ac7eaf0b1f2a35f
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4421,4 +4421,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int *sz_arg,
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "926b4ca85f08a8a9cf0b56dd2340ff92310b2f6b051d5848c857245c608b177d"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "28235d75f4e833cce9a8f80e22f81a74369ea394b7ffaae94ac7eaf0b1f2a35f"; }

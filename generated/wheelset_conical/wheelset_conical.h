@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 926b4ca85f08a8a9cf0b56dd2340ff92310b2f6b051d5848c857245c608b177d */
+/* railhunt generated model "wheelset_conical" -- source sha256: 28235d75f4e833cce9a8f80e22f81a74369ea394b7ffaae94ac7eaf0b1f2a35f */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 9b0479bb3d39a775fb8386e0db515e4873ca5acba0423dac7529c85f607da755
+ * source sha256: d717ef26a6f6b9e31fdb9ee169c8520aa0059603b4ba4dd43b2583a7dcda9fdf
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -3201,4 +3201,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "9b0479bb3d39a775fb8386e0db515e4873ca5acba0423dac7529c85f607da755"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "d717ef26a6f6b9e31fdb9ee169c8520aa0059603b4ba4dd43b2583a7dcda9fdf"; }

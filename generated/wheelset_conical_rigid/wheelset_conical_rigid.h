@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 9b0479bb3d39a775fb8386e0db515e4873ca5acba0423dac7529c85f607da755 */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: d717ef26a6f6b9e31fdb9ee169c8520aa0059603b4ba4dd43b2583a7dcda9fdf */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

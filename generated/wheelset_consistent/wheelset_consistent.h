@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: ed7a0c8a2248eaf1957fcad31800ecbf47f1d7b31ef1ccdb937411a7cbeb857f */
+/* railhunt generated model "wheelset_consistent" -- source sha256: ab97231543b5b6e720cd753b7adea327b156c5ec4dda19ff8c5c2eb7dc26c780 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

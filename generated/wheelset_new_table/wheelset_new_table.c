@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: a2225e315d36b28d142172aa92dd5d6822bfaf3a7df205855644ae6bb0e21da4
+ * source sha256: 83e6326577a71d80276760f68db06b80f284876746c793918031d06f9dbdf2ed
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -11908,7 +11908,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a04?a05:0);
   a06=(!a04);
   a07=(!a04);
-  a08=8.0500000000000016e-03;
+  a08=8.2000000000000024e-03;
   a08=(a08<a03);
   a07=(a07?a08:0);
   a09=3.;
@@ -11922,7 +11922,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a14=(a12?a13:0);
   a15=(!a12);
   a16=(!a12);
-  a17=-8.0500000000000016e-03;
+  a17=-8.2000000000000024e-03;
   a17=(a11<a17);
   a16=(a16?a17:0);
   a18=1.;
@@ -12604,4 +12604,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "a2225e315d36b28d142172aa92dd5d6822bfaf3a7df205855644ae6bb0e21da4"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "83e6326577a71d80276760f68db06b80f284876746c793918031d06f9dbdf2ed"; }

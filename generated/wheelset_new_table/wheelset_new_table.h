@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: a2225e315d36b28d142172aa92dd5d6822bfaf3a7df205855644ae6bb0e21da4 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 83e6326577a71d80276760f68db06b80f284876746c793918031d06f9dbdf2ed */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

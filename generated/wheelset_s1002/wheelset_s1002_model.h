@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: d8c2479900a978dca3398410c88d3da51737b0b4c1cd607b595d05d4adab3cc2 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 26a6f0014172f680e82b90b3ec0ca3a8d9c64526f1157d6741fc4939c0631938 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
