@@ -50,8 +50,10 @@ def _analyse(args):
     vc = lin.critical_speed_mps
     vn = None
     if nonlinear and vc is not None:
-        r = thesis_method(m, m.p_default, m.u_default, guess=vc)
-        vn = r.critical_speed_mps
+        try:
+            vn = thesis_method(m, m.p_default, m.u_default, guess=vc).critical_speed_mps
+        except Exception as e:  # noqa: BLE001 - reported in the table, the other models go on
+            vn = f"failed ({type(e).__name__})"
     return name, vc, vn
 
 
@@ -101,7 +103,7 @@ def main() -> None:
     def cell(v):
         vc, vn = v
         a = "-" if vc is None else f"{vc:.2f}"
-        b = "-" if vn is None else f"{vn:.2f}"
+        b = "-" if vn is None else vn if isinstance(vn, str) else f"{vn:.2f}"
         return f"{a} / {b}"
 
     print(f"| thesis new wheel (closed form, 1:8 tread) | 0.125 | 0.125 | {cell(res['wheelset'])} | "

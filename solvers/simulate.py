@@ -48,6 +48,10 @@ class IntegrationError(RuntimeError):
         super().__init__(f"{message} at t = {t:.6f} s; state: {detail}")
         self.t = t
         self.x = x
+        self._args = (message, t, x, names)
+
+    def __reduce__(self):  # picklable, so that a study's worker process can report it
+        return (type(self), self._args)
 
 
 @dataclass

@@ -120,3 +120,16 @@ def test_cli_simulate_writes_data_and_figures(tmp_path):
               "rail_displacements.png"):
         assert (tmp_path / f).stat().st_size > 0
     assert main(["simulate", "--speed", "0"]) == 2
+
+
+def test_integration_error_survives_a_process_boundary():
+    """A worker of a study raises it; the pool pickles it back to the parent."""
+    import pickle
+
+    import numpy as np
+
+    from railhunt.solvers.simulate import IntegrationError
+
+    e = IntegrationError("CVODES failed", 1.5, np.array([1e-3, 2e-3]), ["y_a", "y_b"])
+    back = pickle.loads(pickle.dumps(e))
+    assert str(back) == str(e) and back.t == 1.5 and np.array_equal(back.x, e.x)
