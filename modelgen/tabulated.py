@@ -54,6 +54,11 @@ BRANCH_RATE = 10.0
 #: pair the gap has several shallow minima a millimetre or two apart that share the load and trade it back and
 #: forth (R-UIC519-A on S-UIC519-A); one patch at their load-weighted mean stands for them.
 CLUSTER_M = 3.0e-3
+#: Width (standard deviation, grid steps) of the Gaussian that spreads a branch's load share and creep coefficients
+#: before the spline: a jump hands the load over within one step of the table, and a cubic spline through that
+#: step rings (shares of -0.08 measured on R-UIC519-B, a negative normal force); spread over about 0.1 mm, the
+#: hand-over is resolved and the shares still add up to 1 (the smoothing is linear).  The geometry is not smoothed.
+SHARE_SMOOTHING_STEPS = 1.0
 EXTEND_M = 5e-4
 FLANGE_ANGLE_RAD = math.radians(30.0)
 
@@ -145,6 +150,11 @@ def track_branches(u: np.ndarray, points: list[list], creep: str) -> list[Branch
         active = nxt
     n = len(u)
     out = []
+    from scipy.ndimage import gaussian_filter1d
+
+    def spread(a):
+        return gaussian_filter1d(a, SHARE_SMOOTHING_STEPS, mode="nearest") if SHARE_SMOOTHING_STEPS else a
+
     for t in tracks:
         first, last = t["idx"][0], t["idx"][-1]
         if last - first < 1:
@@ -166,8 +176,8 @@ def track_branches(u: np.ndarray, points: list[list], creep: str) -> list[Branch
                     fs[k][j] = v
         kind = "flange" if np.max(np.abs(geo["angle"][first:last + 1])) > FLANGE_ANGLE_RAD else "tread"
         out.append(Branch(kind, _extend(geo["radius"], first, last, u), _extend(geo["angle"], first, last, u),
-                          _extend(geo["lateral"], first, last, u), share, tuple(fs) if creep == "kalker" else None,
-                          first, last))
+                          _extend(geo["lateral"], first, last, u), spread(share),
+                          tuple(spread(f) for f in fs) if creep == "kalker" else None, first, last))
     return out
 
 

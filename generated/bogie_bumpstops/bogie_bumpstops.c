@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: fdca34117e44eca5474fa8b56a365b36760dc177f9e134f121ad6b8330253755
+ * source sha256: 43ccd12b0ddf7dc43f0b5c89341a727c87ee83415cc6d2a223849edf22d93b35
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -12792,4 +12792,4 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "fdca34117e44eca5474fa8b56a365b36760dc177f9e134f121ad6b8330253755"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "43ccd12b0ddf7dc43f0b5c89341a727c87ee83415cc6d2a223849edf22d93b35"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: fdca34117e44eca5474fa8b56a365b36760dc177f9e134f121ad6b8330253755 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 43ccd12b0ddf7dc43f0b5c89341a727c87ee83415cc6d2a223849edf22d93b35 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck" -- do not edit; rebuild with `railhunt regenerate-model truck`.
- * source sha256: 2ca552c02b8ab53c9131e40bfcad7b743eea64e907b7ee6d97db26c2cf8bd8fc
+ * source sha256: 11fdc50e45015f2f6daeda66c7a0ded28f35625da1b03e0c90e7af02aa0d5150
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_rhs, truck_jac_x, truck_jac_u, truck_jac_p, truck_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -25178,4 +25178,4 @@ CASADI_SYMBOL_EXPORT int jac_truck_rhs_work_bytes(casadi_int *sz_arg, casadi_int
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_source_hash(void) { return "2ca552c02b8ab53c9131e40bfcad7b743eea64e907b7ee6d97db26c2cf8bd8fc"; }
+const char* railhunt_truck_source_hash(void) { return "11fdc50e45015f2f6daeda66c7a0ded28f35625da1b03e0c90e7af02aa0d5150"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 2ca552c02b8ab53c9131e40bfcad7b743eea64e907b7ee6d97db26c2cf8bd8fc */
+/* Named indices of railhunt model "truck" -- source sha256: 11fdc50e45015f2f6daeda66c7a0ded28f35625da1b03e0c90e7af02aa0d5150 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model truck_conical_rigid`.
- * source sha256: 6fcbea56c67b1921f25cf8c39533f46ba54ed5ea9e6fe2ae72540c79dc8d5e8e
+ * source sha256: 9d80df7f0b19f850a9693b09261eeb7460fc653242b48e58c73f06066835679b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_conical_rigid_rhs, truck_conical_rigid_jac_x, truck_conical_rigid_jac_u, truck_conical_rigid_jac_p, truck_conical_rigid_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -5648,4 +5648,4 @@ CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_conical_rigid_source_hash(void) { return "6fcbea56c67b1921f25cf8c39533f46ba54ed5ea9e6fe2ae72540c79dc8d5e8e"; }
+const char* railhunt_truck_conical_rigid_source_hash(void) { return "9d80df7f0b19f850a9693b09261eeb7460fc653242b48e58c73f06066835679b"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 6fcbea56c67b1921f25cf8c39533f46ba54ed5ea9e6fe2ae72540c79dc8d5e8e */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 9d80df7f0b19f850a9693b09261eeb7460fc653242b48e58c73f06066835679b */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: fd96db58dcf83a073be99b6a1924a54e61bef3bf2ba6cb50cf3de00f44ecf932 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: ae2f22dfe7c587febee2d2428b02aa58c37627cf3f861e55d3fcff66ce0fbcb1 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

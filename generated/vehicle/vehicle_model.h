@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: b292c4eb4313d1b9fd517f2a63059ddb0fd3df28f41b2cf1b109c37ed247fe56 */
+/* Named indices of railhunt model "vehicle" -- source sha256: aae157b5c793fbc2c656c277281ce8d6c78ac1521998a9777e6295c69dd54a16 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

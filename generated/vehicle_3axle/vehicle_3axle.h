@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 67d17bdd62e07bc441a8fcc1c77e4c9cb87f59e107057ef1b35fd0a42d5fd7bb */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 416abee064bc0911640f21168fc5c4132515e9ca3bc32b6f55390007630db31b */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

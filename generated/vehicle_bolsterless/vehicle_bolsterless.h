@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: e6e4461106c779f658af6fc4a593687ff709270cf68323502f1a6a283ae9ece3 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: b4ebcf0fc7e11b608fb229faf36ef82306137fe4e36b12d9e826d557b2f16214 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

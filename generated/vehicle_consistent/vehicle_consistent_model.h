@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: fc944f7e2bd1061577d0523bcc5aaacac944fbd297bb9e2475c81d225857199e */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 2ee7098e7ac4b563548d1bf8cb83acc1f9b8c417b64adbecd6117c007cb6a7c0 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 13a54dfd4804eefab15f9f5199e53bd49ddf2ad25158c0e82c77c69e0e8e4d4d */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 638bf94f29ef5d5e99446f6bd3ae28488a640e4fe3669b084017f50a63dd67cb */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 71c76f181b817ec03cf72b543a9fa704efd532dfac8e6a7171145859e3d9151e */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: bd8dd52bb3b072651f3f2d0cd74ebf8159b5285aea8222b8ad53fe90b23a8a4d */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

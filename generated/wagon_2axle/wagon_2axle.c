@@ -1,5 +1,5 @@
 /* railhunt generated model "wagon_2axle" -- do not edit; rebuild with `railhunt regenerate-model wagon_2axle`.
- * source sha256: 9ed5619ac9b304c6bb777a13df63834be6616c1e915a1321413354ac5aba3bd9
+ * source sha256: 3243a8128c63e075f506df656a1dc1f15a1206b640fc0f63f13b69deeebcf51b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wagon_2axle_rhs, wagon_2axle_jac_x, wagon_2axle_jac_u, wagon_2axle_jac_p, wagon_2axle_outputs
  * states (16): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_c, psi_c, yd_c, psid_c
@@ -24723,4 +24723,4 @@ CASADI_SYMBOL_EXPORT int jac_wagon_2axle_rhs_work_bytes(casadi_int *sz_arg, casa
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wagon_2axle_source_hash(void) { return "9ed5619ac9b304c6bb777a13df63834be6616c1e915a1321413354ac5aba3bd9"; }
+const char* railhunt_wagon_2axle_source_hash(void) { return "3243a8128c63e075f506df656a1dc1f15a1206b640fc0f63f13b69deeebcf51b"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 9ed5619ac9b304c6bb777a13df63834be6616c1e915a1321413354ac5aba3bd9 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 3243a8128c63e075f506df656a1dc1f15a1206b640fc0f63f13b69deeebcf51b */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: cb53d8da7e7cdf60e1718580de25325171f57725c12bbe4a90d7b3ab6c76fbcf
+ * source sha256: 8c9be9d495476610b2e93d1bca8a769f923ee74e1ea4078b587b748af2580f64
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -25415,4 +25415,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_work_bytes(casadi_int *sz_arg, casadi_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "cb53d8da7e7cdf60e1718580de25325171f57725c12bbe4a90d7b3ab6c76fbcf"; }
+const char* railhunt_wheelset_source_hash(void) { return "8c9be9d495476610b2e93d1bca8a769f923ee74e1ea4078b587b748af2580f64"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: cb53d8da7e7cdf60e1718580de25325171f57725c12bbe4a90d7b3ab6c76fbcf */
+/* railhunt generated model "wheelset" -- source sha256: 8c9be9d495476610b2e93d1bca8a769f923ee74e1ea4078b587b748af2580f64 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

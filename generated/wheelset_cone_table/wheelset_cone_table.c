@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: fb2c9cd659cfc879028eb269d267fd89ca1882251de2d10637d5e31b1624e652
+ * source sha256: 613a5b61cf6f9845703313824fbb42d748f026a00b55d0dacc900c5edcf843bd
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -8089,4 +8089,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "fb2c9cd659cfc879028eb269d267fd89ca1882251de2d10637d5e31b1624e652"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "613a5b61cf6f9845703313824fbb42d748f026a00b55d0dacc900c5edcf843bd"; }

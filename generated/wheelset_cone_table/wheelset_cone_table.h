@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: fb2c9cd659cfc879028eb269d267fd89ca1882251de2d10637d5e31b1624e652 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 613a5b61cf6f9845703313824fbb42d748f026a00b55d0dacc900c5edcf843bd */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

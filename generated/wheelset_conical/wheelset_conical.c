@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: 28235d75f4e833cce9a8f80e22f81a74369ea394b7ffaae94ac7eaf0b1f2a35f
+ * source sha256: 1dee4c790585643e7120de0dbc9adf0b8f9f3bf0eb6a3ce4104813e1a1f93a65
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4421,4 +4421,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int *sz_arg,
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "28235d75f4e833cce9a8f80e22f81a74369ea394b7ffaae94ac7eaf0b1f2a35f"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "1dee4c790585643e7120de0dbc9adf0b8f9f3bf0eb6a3ce4104813e1a1f93a65"; }

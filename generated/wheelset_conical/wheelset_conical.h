@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 28235d75f4e833cce9a8f80e22f81a74369ea394b7ffaae94ac7eaf0b1f2a35f */
+/* railhunt generated model "wheelset_conical" -- source sha256: 1dee4c790585643e7120de0dbc9adf0b8f9f3bf0eb6a3ce4104813e1a1f93a65 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

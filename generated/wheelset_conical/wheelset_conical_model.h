@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 28235d75f4e833cce9a8f80e22f81a74369ea394b7ffaae94ac7eaf0b1f2a35f */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 1dee4c790585643e7120de0dbc9adf0b8f9f3bf0eb6a3ce4104813e1a1f93a65 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

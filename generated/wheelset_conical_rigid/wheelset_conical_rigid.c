@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: d717ef26a6f6b9e31fdb9ee169c8520aa0059603b4ba4dd43b2583a7dcda9fdf
+ * source sha256: 2a69dd6ec04c12b6af7443893555aee3dfbc6240e7f601a585dd885cc208bb7f
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -3201,4 +3201,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "d717ef26a6f6b9e31fdb9ee169c8520aa0059603b4ba4dd43b2583a7dcda9fdf"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "2a69dd6ec04c12b6af7443893555aee3dfbc6240e7f601a585dd885cc208bb7f"; }

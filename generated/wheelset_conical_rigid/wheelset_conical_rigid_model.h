@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: d717ef26a6f6b9e31fdb9ee169c8520aa0059603b4ba4dd43b2583a7dcda9fdf */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 2a69dd6ec04c12b6af7443893555aee3dfbc6240e7f601a585dd885cc208bb7f */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

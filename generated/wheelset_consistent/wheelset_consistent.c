@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: ab97231543b5b6e720cd753b7adea327b156c5ec4dda19ff8c5c2eb7dc26c780
+ * source sha256: 347dc8fa8b4a8dcd85ff7953f2c06a74f869e4c41390a02e16091f29632531b9
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -32867,4 +32867,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "ab97231543b5b6e720cd753b7adea327b156c5ec4dda19ff8c5c2eb7dc26c780"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "347dc8fa8b4a8dcd85ff7953f2c06a74f869e4c41390a02e16091f29632531b9"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: ab97231543b5b6e720cd753b7adea327b156c5ec4dda19ff8c5c2eb7dc26c780 */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 347dc8fa8b4a8dcd85ff7953f2c06a74f869e4c41390a02e16091f29632531b9 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: 83e6326577a71d80276760f68db06b80f284876746c793918031d06f9dbdf2ed
+ * source sha256: bf32352ab88ed20aa3233cc039941b1dfbab469475235faa92e14adb1de89634
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -12604,4 +12604,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "83e6326577a71d80276760f68db06b80f284876746c793918031d06f9dbdf2ed"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "bf32352ab88ed20aa3233cc039941b1dfbab469475235faa92e14adb1de89634"; }

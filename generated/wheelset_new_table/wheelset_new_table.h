@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 83e6326577a71d80276760f68db06b80f284876746c793918031d06f9dbdf2ed */
+/* railhunt generated model "wheelset_new_table" -- source sha256: bf32352ab88ed20aa3233cc039941b1dfbab469475235faa92e14adb1de89634 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

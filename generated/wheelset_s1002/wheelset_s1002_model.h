@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 26a6f0014172f680e82b90b3ec0ca3a8d9c64526f1157d6741fc4939c0631938 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: de01b170d1d81d8d120cb746ac7fdaa2c66b4aa7c41ac07e9cf85fcfa932b63e */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
