@@ -224,13 +224,18 @@ def load_study(name_or_file: str, method: str | None = None) -> Study:
         except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
             raise StudyError(f"study file {path} is not valid TOML: {e}") from None
         origin = str(path)
+    return study_from_data(data, origin, Path(name_or_file).stem, method)
+
+
+def study_from_data(data: dict, origin: str, default_name: str, method: str | None = None) -> Study:
+    """A study from its table (a file's content), checked as ``load_study`` checks a file."""
     _check_schema(data, origin)
     if method is not None and method not in METHODS:
         raise StudyError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
     thesis = data.get("thesis", {}).get("values")
     grid = data.get("grid") or {k: sorted({c[k] for c in data["cases"] if k in c}, key=str)
                                 for k in dict.fromkeys(k for c in data["cases"] for k in c)}
-    st = Study(data.get("name", Path(name_or_file).stem), data["model"], method or data.get("method", "linear"),
+    st = Study(data.get("name", default_name), data["model"], method or data.get("method", "linear"),
                data.get("set", {}), grid, thesis, data.get("title", ""), data.get("options", {}), data.get("cases"))
     if st.thesis is not None and len(st.thesis) != len(st.cases()):
         raise StudyError(f"thesis.values has {len(st.thesis)} entries for {len(st.cases())} cases")

@@ -101,16 +101,14 @@ def run_profile_study(args) -> int:
             print(f"  generating profile variant {k + 1}/{len(specs)}: {vname} ({_s})", file=sys.stderr)
             emit.regenerate(str(f), None, target_root=models, log=lambda _: None)
     os.environ["RAILHUNT_MODELS"] = str(models)
-    from railhunt.solvers.studies import load_study, run_study
+    from railhunt.solvers.studies import run_study, study_from_data
 
     merged, keys = [], list(variants[0])
     for vname, _f, s in specs:
         sub = dict(data, model=vname, name=f"{name}-{vname}")
         if "grid" not in sub and "cases" not in sub:
             sub["cases"] = [{}]  # the model's own settings
-        sub_file = out / "specs" / f"study-{vname}.toml"
-        sub_file.write_text(_toml(sub))
-        st = load_study(str(sub_file), method=args.method)
+        st = study_from_data(sub, origin, sub["name"], method=args.method)
         rows = run_study(st, out / vname, workers=args.workers, method=args.method)
         for r in rows:
             merged.append({**{f"profile_{k}": v for k, v in s.items()}, "model": vname, **r})
@@ -122,19 +120,6 @@ def run_profile_study(args) -> int:
               f"{'-' if vc is None else f'{vc:.2f}'} m/s ({r.get('method')})  [{r['model']}]")
     print(f"{name}: {len(merged)} cases on {len(specs)} profile variants -> {out / 'results.csv'}")
     return 1 if any(r.get("error") for r in merged) else 0
-
-
-def _toml(d: dict) -> str:
-    lines, tables = [], []
-    for k, v in d.items():
-        if isinstance(v, dict):
-            tables.append((k, v))
-        else:
-            lines.append(f"{k} = {json.dumps(v)}")
-    for k, v in tables:
-        lines.append(f"[{k}]")
-        lines += [f"{kk} = {json.dumps(vv)}" for kk, vv in v.items()]
-    return "\n".join(lines) + "\n"
 
 
 def _write(path: Path, rows: list[dict]) -> None:
