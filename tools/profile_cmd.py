@@ -228,7 +228,7 @@ def cmd_contact_geometry(args) -> int:
     from railhunt.solvers import contact_geometry as cg
 
     val.figure_file(args.plot)
-    csv_path = _csv_file(args.csv)
+    csv_path = val.output_file(args.csv, "--csv", (".csv",))
     o = resolve(args)
     ys = _displacements(o)
     p, prof = _pair(o)
@@ -268,17 +268,6 @@ def cmd_contact_geometry(args) -> int:
         if f:
             print(f"wrote {f}")
     return 0
-
-
-def _csv_file(path: str | None):
-    if path is None:
-        return None
-    p = Path(path)
-    if p.suffix.lower() != ".csv":
-        raise InputError(f"--csv {path}: give a .csv file name")
-    if not p.parent.is_dir():
-        raise InputError(f"--csv {path}: folder {p.parent} does not exist")
-    return p
 
 
 CSV_COLUMNS = [("y_m", "y_m"), ("yaw_rad", "yaw_rad"), ("roll_rad", "roll_rad"), ("lift_m", "lift_m"),

@@ -127,12 +127,17 @@ def out_folder(path: str | None, option: str = "--out") -> Path | None:
 
 def figure_file(path: str | None, option: str = "--plot") -> Path | None:
     """A figure file: its folder must exist and be writable, the suffix a format matplotlib writes."""
+    return output_file(path, option, FIGURE_SUFFIXES, "figure format")
+
+
+def output_file(path: str | None, option: str, suffixes: tuple[str, ...], what: str = "file type") -> Path | None:
+    """An output file: its folder must exist and be writable, its suffix one of ``suffixes``."""
     if path is None:
         return None
     p = Path(path)
-    if p.suffix.lower() not in FIGURE_SUFFIXES:
-        raise InputError(f"{option} {path}: unknown figure format {p.suffix or '(none)'!r}; use one of "
-                         f"{', '.join(FIGURE_SUFFIXES)}")
+    if p.suffix.lower() not in suffixes:
+        raise InputError(f"{option} {path}: unknown {what} {p.suffix or '(none)'!r}; use one of "
+                         f"{', '.join(suffixes)}")
     if p.is_dir():
         raise InputError(f"{option} {path}: is a folder; give a file name such as {p / 'figure.png'}")
     folder = p.parent
