@@ -79,8 +79,15 @@ class RigidBody:
     phid: sp.Expr = sp.Integer(0)
 
 
-def centre_plate_torque(rel_rate, T0, C0):
-    """Coulomb-viscous centre-plate torque on the bolster (eq 3.8): viscous band |rate| < T0/C0, then +-T0."""
+def centre_plate_torque(rel_rate, T0, C0, law: str = "coulomb"):
+    """Centre-plate torque on the bolster (N m) at the relative yaw rate ``rel_rate`` (rad/s).
+
+    "coulomb": Coulomb-viscous, eq 3.8 (viscous band |rate| < T0/C0, then +-T0).  "tanh": T0 tanh(C0 rate / T0),
+    the usual regularisation of a friction law (same slope at zero, same asymptote), smooth for optimisers."""
+    if law == "tanh":
+        return T0 * sp.tanh(C0 * rel_rate / T0)
+    if law != "coulomb":
+        raise ValueError(f"option centre_plate must be 'coulomb' or 'tanh', not {law!r}")
     return sp.Piecewise((T0, rel_rate >= T0 / C0), (-T0, rel_rate <= -T0 / C0), (C0 * rel_rate, True))
 
 
@@ -373,7 +380,8 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
             f_on_frame = (-f_on_car).subs({car.phi: 0, car.phid: 0})
             f_car_lat = f_on_car.subs({car.psi: 0, car.psid: 0})
             f_car_yaw = f_on_car.subs({car.y: 0, car.yd: 0, car.phi: 0, car.phid: 0})
-        T = centre_plate_torque(fr.psid - psidB, pb("T_0", fb), pb("C_0", fb)) if topo.bolster else sp.Integer(0)
+        T = (centre_plate_torque(fr.psid - psidB, pb("T_0", fb), pb("C_0", fb), opts.centre_plate) if topo.bolster
+             else sp.Integer(0))
         forces[f"T_COUL{j + 1}"] = T
         if topo.bump_stops:
             # a dead band of +-d_bs in the frame's lateral motion relative to the carbody, then k_bs: equal and

@@ -16,6 +16,7 @@ import shutil
 import tempfile
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import casadi as ca
@@ -37,7 +38,7 @@ TEMPLATES = ROOT / "templates"
 GENERATED = ROOT / "generated"
 #: The files of a generated model folder (``{m}`` = model name).
 ARTIFACTS = ("manifest.json", "{m}.c", "{m}.h", "{m}_model.h", "rhs.casadi", "jac_x.casadi", "jac_u.casadi",
-             "jac_p.casadi", "outputs.casadi")
+             "jac_p.casadi", "outputs.casadi", "rhs_smooth.casadi")
 FUNCTIONS = ("rhs", "jac_x", "jac_u", "jac_p", "outputs")
 
 
@@ -98,6 +99,20 @@ def derive(spec: VehicleSpec, opts: Options):
                     truck_axles=() if len(axle_sets) == 1 else tuple(a for _, a in spec.trucks), scoped=scoped,
                     rigid_track=rigid, bump_stops=spec.bump_stops, bolster=spec.bolster)
     return assemble(topo, opts, profile)
+
+
+def smooth_rhs(vspec: VehicleSpec, opts: Options, spec, funcs: dict[str, ca.Function]):
+    """``<model>_rhs_smooth``: the right-hand side with its friction kinks regularised (serialized only, for
+    optimisers that need second derivatives), and what was regularised.  The centre plate of eq 3.8 becomes
+    T_0 tanh(C_0 rate / T_0) (Options.centre_plate); a model without one gets its ``rhs`` unchanged."""
+    regularised = {}
+    rhs = funcs["rhs"]
+    if any(k.startswith("T_COUL") for k in getattr(spec, "forces", {})) and opts.centre_plate != "tanh":
+        smooth_opts = replace(opts, centre_plate="tanh")
+        rhs = build_functions(derive(vspec, smooth_opts), sx_from_sympy)[0]["rhs"]
+        regularised["centre_plate"] = "T_0 tanh(C_0 rate / T_0)"
+    ins = [ca.MX.sym(n, rhs.sparsity_in(i)) for i, n in enumerate(("x", "u", "p"))]
+    return ca.Function(f"{vspec.name}_rhs_smooth", ins, [rhs(*ins)], ["x", "u", "p"], ["xdot"]), regularised
 
 
 def derivative_function(model: str, funcs: dict[str, ca.Function]) -> ca.Function:
@@ -331,6 +346,7 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
         x, u, p, xdot, outs, pnames = build_sx(spec)
         funcs = make_functions(model, x, u, p, xdot, outs)
         out_signals = [s for s, _ in spec.outputs]
+    smooth, regularised = smooth_rhs(vspec, opts, spec, funcs)
     timing["casadi_s"] = time.perf_counter() - t0
     flange = None
     if vspec.contact_pair is not None:
@@ -381,6 +397,7 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
     (outdir / f"{model}_model.h").write_text(env.get_template("model_indices.h.j2").render(**ctx))
     for name in FUNCTIONS:
         funcs[name].save(str(outdir / f"{name}.casadi"))
+    smooth.save(str(outdir / "rhs_smooth.casadi"))
     timing["emit_s"] = time.perf_counter() - t0
     ops = {name: int(funcs[name].n_instructions()) for name in FUNCTIONS}
     files = {name: hashlib.sha256((outdir / name).read_bytes()).hexdigest()
@@ -397,6 +414,7 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
         c_sha256=hashlib.sha256(c_text.encode()).hexdigest(),
         c_bytes=len(c_text.encode()),
         instructions=ops,
+        smooth_rhs={"file": "rhs_smooth.casadi", "regularised": regularised},
         **ctx,
     )
     json.loads(manifest)  # a broken template must not write a broken manifest

@@ -66,6 +66,11 @@ class Options:
     #: Bolster yaw balance: "bolster" uses the bolster moment M_SUSPZB (eq 3.11 and the vehicle code); "frame"
     #: reproduces the single-truck code's `ydot18 = 1/Ibz*Msuspzf` (the frame's moment), a bug of that program.
     truck_bolster_moment: str = "bolster"
+    #: Centre-plate friction torque: "coulomb" is eq 3.8 (viscous band |rate| < T_0/C_0, then +-T_0, a kink at
+    #: the band edges); "tanh" is the regularised T_0 tanh(C_0 rate / T_0), with the same viscous slope at zero
+    #: and the same breakaway asymptote.  Every generated model's ``rhs_smooth`` is derived with "tanh", for
+    #: optimisers that need a twice-differentiable right-hand side (their answers are verified on ``rhs``).
+    centre_plate: str = "coulomb"
 
     def to_dict(self) -> dict:
         return asdict(self)

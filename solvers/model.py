@@ -257,6 +257,22 @@ class Model:
         band = self.two_point_band(p)
         return self.flange_clearance(p) + band if band > 0 else float("inf")
 
+    def smooth_rhs(self) -> ca.Function:
+        """The serialized right-hand side with the friction kinks regularised (manifest ``smooth_rhs``: which
+        elements and how), xdot = f(x, u, p) like ``rhs``; for optimisers needing second derivatives, whose
+        answers are then verified on the exact model."""
+        if not hasattr(self, "_smooth"):
+            entry = self.manifest.get("smooth_rhs")
+            if not entry:
+                raise ModelError(f"model {self.name} has no smooth right-hand side; run "
+                                 f"`railhunt regenerate-model {self.name}`")
+            path = self.verify_file(entry["file"])
+            try:
+                self._smooth = ca.Function.load(str(path))
+            except RuntimeError as e:
+                raise ModelError(f"serialized function rhs_smooth of {self.name} cannot be read: {e}") from None
+        return self._smooth
+
     def _vm_functions(self) -> dict[str, ca.Function]:
         """The serialized (differentiable) CasADi functions, for analyses that need derivatives of Jacobians."""
         if self.backend == "vm":

@@ -2,12 +2,19 @@
 
 **Time schedule** (thesis section 5.4's question: the best path for raising the stiffness).  At a speed above
 the passive onset, k_px of every wheelset is piecewise constant on a control grid within [k_lo, k_hi] (N/m).
-The optimiser uses the full generated model by direct multiple shooting: one CVODES integration per control
-interval on the serialized model functions, with exact first derivatives from CVODES forward sensitivities
-(IPOPT with a limited-memory Hessian).  A linearised model is not good enough here: the centre-plate Coulomb
-friction slips at yaw rates above T_0/C_0 = 0.3 mrad/s, far below hunting rates, so the locked-bolster
-linearisation mispredicts the motion even at 0.3 mm amplitude (measured).  The contact is kept in the tread
-regime at the nodes by constraint.  Objective: stiffness use
+The optimiser uses the full nonlinear model, not a linearisation: the centre-plate Coulomb friction slips at
+yaw rates above T_0/C_0 = 0.3 mrad/s, far below hunting rates, so the locked-bolster linearisation mispredicts
+the motion even at 0.3 mm amplitude (measured).  Two transcriptions:
+
+* ``collocation`` (default): Radau IIA direct collocation (solvers/collocation.py, 3 points per 0.02 s) of the
+  model's smooth right-hand side, in which the centre plate's kinked law (eq 3.8) is T_0 tanh(C_0 r / T_0)
+  (``Model.smooth_rhs``); IPOPT with the exact Hessian.  On the full vehicle this converges where shooting on
+  the exact model does not: the band edge of eq 3.8 is a kink in the dynamics that makes CVODES's forward
+  sensitivities fail and leaves IPOPT without a usable derivative there (benchmarks/RESULTS.md).
+* ``shooting``: direct multiple shooting, one CVODES integration of the exact rhs per control interval with
+  exact first derivatives from forward sensitivities (IPOPT with a limited-memory Hessian).
+
+The contact is kept in the tread regime at the nodes by constraint.  Objective: stiffness use
 int sum_i (k_i - k_lo)/(k_hi - k_lo) dt (s) plus ``ride_weight`` times int (a_c / 1 m s^-2)^2 dt (carbody
 lateral acceleration); constraints: every wheel excursion below y_FC and every wheelset's lateral displacement
 and yaw below ``decay_fraction`` of their initial values over the last 0.3 s of the horizon.  The answer is then
@@ -28,6 +35,7 @@ import casadi as ca
 import numpy as np
 import scipy.linalg as sla
 
+from .collocation import defects, point_times, radau
 from .interrupt import requested as interrupt_requested
 from .interrupt import reraise_interrupt
 from .model import Model
@@ -62,19 +70,69 @@ class TimeSchedule:
     objective: float
     wall_time_s: float
     predicted: dict = field(default_factory=dict)   # node trajectory (t s, leading wheelset lateral m)
+    method: str = "collocation"       # "collocation" (smooth rhs) or "shooting" (exact rhs)
+    iterations: int = 0
+
+
+def _state_scale(model: Model) -> np.ndarray:
+    """Node scaling (1 mm, 1 mrad, 10 mm/s; rails 10 um) that keeps the NLP's rows O(1)."""
+    d = np.full(model.nx, 1e-3)
+    for b in model.structure.bodies:
+        for k in b.rates.values():
+            d[k] = 1e-2
+        if b.kind == "rail":
+            for k in b.coordinates.values():
+                d[k] = 1e-5
+    return d
+
+
+def _node_constraints(model: Model, p: np.ndarray, Xn, Zn, t_nodes: np.ndarray, dx0: np.ndarray, d: np.ndarray,
+                      horizon_s: float, decay_fraction: float, decay_stride: int = 1,
+                      decay_offset: int = 0):
+    """Tread regime at every node (each wheel's excursion towards its flange below y_FC, eq 2.44) and decay:
+    every wheelset's lateral displacement and yaw within ``decay_fraction`` of the initial ones at the nodes of
+    the last 0.3 s (about half a hunting period, so that a bound at one node cannot be met by passing through
+    zero).  ``Xn`` are the node states, ``Zn`` the scaled ones, ``t_nodes`` their times (s); the decay is checked
+at the nodes k with k mod ``decay_stride`` = ``decay_offset``."""
+    yfc = model.flange_clearance(p)
+    lead = model.structure.wheelsets[0]
+    late = [k for k, t in enumerate(t_nodes)
+            if k > 0 and k % decay_stride == decay_offset % decay_stride and t >= horizon_s - 0.3 - 1e-9]
+    rest = list(range(1, len(t_nodes)))
+    g, lbg, ubg = [], [], []
+    for axle in model.structure.wheelsets:
+        iy, ipsi = axle.lateral, axle.yaw
+        g += [ca.vec(Xn[iy, rest] - Xn[axle.rail_left, rest]) / yfc,
+              ca.vec(Xn[axle.rail_right, rest] - Xn[iy, rest]) / yfc]
+        lbg += [-np.inf * np.ones(len(rest))] * 2
+        ubg += [np.ones(len(rest))] * 2
+        ay = max(abs(dx0[iy]), abs(dx0[lead.lateral])) / d[iy]
+        apsi = max(abs(dx0[ipsi]), abs(dx0[lead.yaw])) / d[ipsi]
+        g += [ca.vec(Zn[iy, late]), ca.vec(Zn[ipsi, late])]
+        lbg += [-decay_fraction * ay * np.ones(len(late)), -decay_fraction * apsi * np.ones(len(late))]
+        ubg += [decay_fraction * ay * np.ones(len(late)), decay_fraction * apsi * np.ones(len(late))]
+    return g, lbg, ubg
 
 
 def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, k_lo: float = 2.85e5,
                           k_hi: float = 2.85e6, horizon_s: float = 2.0, control_dt_s: float = 0.1,
-                          ride_weight: float = 1.0, decay_fraction: float = 0.1, max_iter: int = 200,
+                          ride_weight: float = 1.0, decay_fraction: float = 0.1, max_iter: int = 500,
                           max_cpu_s: float = 600.0, ipopt_options: dict | None = None, warm_law=None,
-                          threads: int = 2) -> TimeSchedule:
+                          threads: int = 2, method: str = "collocation",
+                          collocation_dt_s: float = 0.02, degree: int = 3,
+                          plate_band_factor: float = 1.0, switch_weight: float = 0.0) -> TimeSchedule:
     """Solve the time-schedule NLP (module docstring) from ``x0`` at the speed in ``p``; stiffness in N/m.
 
-    ``warm_law`` (a SwitchingLaw) starts IPOPT from that law's simulated trajectory and stiffness pattern;
-    without it, from the half-stiff passive trajectory."""
+    ``method``: "collocation" (default) transcribes the model's smooth right-hand side (``Model.smooth_rhs``:
+    the centre plate regularised) by Radau IIA collocation on a ``collocation_dt_s`` (s) grid of ``degree``
+    points, with IPOPT's exact Hessian; "shooting" integrates the exact rhs with CVODES per control interval
+    (first derivatives by forward sensitivities, limited-memory Hessian).  Either answer is an input schedule
+    that ``compare_on_case`` re-simulates on the exact model.  ``warm_law`` (a SwitchingLaw) starts IPOPT from
+    that law's simulated trajectory and stiffness pattern; without it, from the half-stiff passive trajectory."""
     import time
 
+    if method not in ("collocation", "shooting"):
+        raise ValueError(f"method must be 'collocation' or 'shooting', not {method!r}")
     t0 = time.perf_counter()
     idx = model.input_indices("k_px")
     n, m = model.nx, len(idx)
@@ -83,71 +141,81 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     u_lo[idx] = k_lo
     xe = equilibrium(model, p, u_lo)
     scale = k_hi - k_lo
-    # the serialized (twice differentiable) model functions: CVODES forward sensitivities need d(jac)/dx
-    f = model._vm_functions()["rhs"]
-    x = ca.MX.sym("x", n)
-    w = ca.MX.sym("w", m)
-    u = ca.MX(ca.DM(u_lo))
-    for j, i in enumerate(idx):
-        u[i] = k_lo + scale * w[j]
-    xdot = f(x, u, ca.DM(p))
+    d = _state_scale(model)
+    dx0 = np.asarray(x0, dtype=float) - xe
     structure = model.structure
     car = structure.carbody
     iac = car.rates.get("y") if car is not None else None
-    quad = xdot[iac] ** 2 if iac is not None else ca.MX(0)
-    # scaled nodes z = (x - x*)/d (1 mm, 1 mrad, 10 mm/s, rails 10 um) keep the NLP rows O(1)
-    d = np.full(n, 1e-3)
-    for b in structure.bodies:
-        for k in b.rates.values():
-            d[k] = 1e-2
-        if b.kind == "rail":
-            for k in b.coordinates.values():
-                d[k] = 1e-5
-    dx0 = np.asarray(x0, dtype=float) - xe
+    if method == "collocation":
+        per = int(round(control_dt_s / collocation_dt_s))
+        if per < 1 or abs(per * collocation_dt_s - control_dt_s) > 1e-9 * control_dt_s:
+            raise ValueError(f"the control interval {control_dt_s:g} s must be a whole number of collocation "
+                             f"intervals of {collocation_dt_s:g} s")
+        rad = radau(degree)
+        n_int = nc * per
+        t_nodes = point_times(rad, collocation_dt_s, n_int)
+    else:
+        t_nodes = control_dt_s * np.arange(nc + 1)
+    n_nodes = len(t_nodes)
 
     def build(tight: bool):
-        # CVODES can fail its error test at the centre plate's friction band edge (T0/C0 ~ 0.3 mrad/s, a stick
-        # mode with a ~1e-5 s time constant) at some iterate; the retry integrates 100x tighter, staggered
-        o = {"abstol": 1e-8, "reltol": 1e-5, "max_num_steps": 100000, "disable_internal_warnings": True}
-        if tight:
-            o.update(abstol=1e-10, reltol=1e-7, sensitivity_method="staggered", fsens_err_con=False)
-        F = ca.integrator("interval", "cvodes", {"x": x, "p": w, "ode": xdot, "quad": quad}, 0.0, control_dt_s, o)
-        Z = ca.MX.sym("Z", n, nc + 1)
+        Z = ca.MX.sym("Z", n, n_nodes)
         W = ca.MX.sym("W", m, nc)
-        Xn = ca.repmat(ca.DM(xe), 1, nc + 1) + ca.diag(ca.DM(d)) @ Z
-        Fm = F.map(nc, "thread", threads)  # the intervals are independent: integrate them in parallel
-        res = Fm(x0=Xn[:, :nc], p=W)
-        g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ (res["xf"] - Xn[:, 1:]))]
-        lbg, ubg = [np.zeros(n * nc)], [np.zeros(n * nc)]
-        yfc = model.flange_clearance(p)
-        n_end = max(1, int(round(0.3 / control_dt_s)))
-        lead = structure.wheelsets[0]
-        for axle in structure.wheelsets:
-            iy, ipsi = axle.lateral, axle.yaw
-            irl, irr = axle.rail_left, axle.rail_right
-            # tread regime at the nodes: each wheel's excursion towards its flange below y_FC (eq 2.44)
-            g += [ca.vec(Xn[iy, 1:] - Xn[irl, 1:]) / yfc, ca.vec(Xn[irr, 1:] - Xn[iy, 1:]) / yfc]
-            lbg += [-np.inf * np.ones(nc)] * 2
-            ubg += [np.ones(nc)] * 2
-            ay = max(abs(dx0[iy]), abs(dx0[lead.lateral])) / d[iy]
-            apsi = max(abs(dx0[ipsi]), abs(dx0[lead.yaw])) / d[ipsi]
-            # decayed: lateral displacement and yaw inside the bound at the nodes of the last ~0.3 s (about half a
-            # hunting period, so a bound at one node cannot be met by passing through zero)
-            last = list(range(max(1, nc + 1 - n_end), nc + 1))
-            g += [ca.vec(Z[iy, last]), ca.vec(Z[ipsi, last])]
-            lbg += [-decay_fraction * ay * np.ones(len(last)), -decay_fraction * apsi * np.ones(len(last))]
-            ubg += [decay_fraction * ay * np.ones(len(last)), decay_fraction * apsi * np.ones(len(last))]
-        use = control_dt_s * ca.sum1(ca.sum2(W))
-        ride = ca.sum2(res["qf"])
-        obj = use + ride_weight * ride
-        vars_ = ca.vertcat(ca.vec(Z), ca.vec(W))
-        nlp = {"x": vars_, "f": obj, "g": ca.vertcat(*g)}
+        Xn = ca.repmat(ca.DM(xe), 1, n_nodes) + ca.diag(ca.DM(d)) @ Z
         opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": max_iter,
-                "ipopt.tol": 1e-6, "ipopt.acceptable_tol": 1e-4, "ipopt.max_cpu_time": max_cpu_s,
-                "ipopt.hessian_approximation": "limited-memory"}
+                "ipopt.tol": 1e-6, "ipopt.acceptable_tol": 1e-4, "ipopt.max_cpu_time": max_cpu_s}
+        if method == "collocation":
+            f = model.smooth_rhs()
+            # the input of every collocation point: its control interval's stiffness
+            Wp = ca.horzcat(*[W[:, (k // per)] for k in range(n_int) for _ in range(degree)])
+            U = ca.MX(ca.repmat(ca.DM(u_lo), 1, n_int * degree))
+            for j, i in enumerate(idx):
+                U[i, :] = k_lo + scale * Wp[j, :]
+            # serial: the evaluations are ~1 % of the solve (MUMPS dominates); threads only add overhead
+            ps = np.asarray(p, dtype=float).copy()
+            for name, par in model.params.items():
+                if name.partition("@")[0] == "C_0":
+                    ps[par.index] /= plate_band_factor
+            F = f.map(n_int * degree, "serial")(Xn[:, 1:], U, ca.repmat(ca.DM(ps), 1, n_int * degree))
+            g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ r) for r in defects(rad, Xn, F, collocation_dt_s, n_int)]
+            lbg = [np.zeros(n * n_int)] * degree
+            ubg = [np.zeros(n * n_int)] * degree
+            ride = (collocation_dt_s * ca.sum2(ca.repmat(ca.DM(rad.b).T, 1, n_int) * F[iac, :] ** 2)
+                    if iac is not None else ca.MX(0))
+            # exact Hessian (the smooth rhs is twice differentiable); the adaptive barrier update and AMD
+            # ordering cut IPOPT's iterations and MUMPS's factorisation time on this banded KKT system (measured)
+            opts.update({"ipopt.mu_strategy": "adaptive", "ipopt.mumps_pivot_order": 0})
+        else:
+            f = model._vm_functions()["rhs"]  # twice differentiable: CVODES forward sensitivities need d(jac)/dx
+            x = ca.MX.sym("x", n)
+            w = ca.MX.sym("w", m)
+            u = ca.MX(ca.DM(u_lo))
+            for j, i in enumerate(idx):
+                u[i] = k_lo + scale * w[j]
+            xdot = f(x, u, ca.DM(p))
+            quad = xdot[iac] ** 2 if iac is not None else ca.MX(0)
+            # CVODES can fail its error test at the centre plate's friction band edge (T0/C0 ~ 0.3 mrad/s, a stick
+            # mode with a ~1e-5 s time constant) at some iterate; the retry integrates 100x tighter, staggered
+            o = {"abstol": 1e-8, "reltol": 1e-5, "max_num_steps": 100000, "disable_internal_warnings": True}
+            if tight:
+                o.update(abstol=1e-10, reltol=1e-7, sensitivity_method="staggered", fsens_err_con=False)
+            Fi = ca.integrator("interval", "cvodes", {"x": x, "p": w, "ode": xdot, "quad": quad}, 0.0,
+                               control_dt_s, o)
+            res = Fi.map(nc, "thread", threads)(x0=Xn[:, :nc], p=W)  # independent intervals, in parallel
+            g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ (res["xf"] - Xn[:, 1:]))]
+            lbg, ubg = [np.zeros(n * nc)], [np.zeros(n * nc)]
+            ride = ca.sum2(res["qf"])
+            opts["ipopt.hessian_approximation"] = "limited-memory"
+        # collocation: the decay at one point per interval, the first Radau point; checked at the interval ends
+        # or at every point instead, IPOPT stalled on the vehicle at 30 m/s (500 iterations, measured)
+        gn, lbn, ubn = _node_constraints(model, p, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction,
+                                         *((degree, 1) if method == "collocation" else (1, 0)))
+        obj = control_dt_s * ca.sum1(ca.sum2(W)) + ride_weight * ride
+        if nc > 1 and switch_weight > 0:
+            obj += switch_weight * control_dt_s * ca.sumsqr(W[:, 1:] - W[:, :-1])
+        nlp = {"x": ca.vertcat(ca.vec(Z), ca.vec(W)), "f": obj, "g": ca.vertcat(*(g + gn))}
         opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
-        solver = ca.nlpsol("time_schedule", "ipopt", nlp, opts)
-        return solver, lbg, ubg
+        return ca.nlpsol("time_schedule", "ipopt", nlp, opts), lbg + lbn, ubg + ubn
 
     from .simulate import simulate
 
@@ -156,21 +224,21 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
 
         ctrl = controller(model, warm_law, u_lo)
         guess = simulate(model, p, x0=x0, t_end=horizon_s, control=ctrl, stop_on_derailment=False)
-        per = int(round(control_dt_s / (guess.t[1] - guess.t[0])))
-        z0 = ((guess.x[::per][: nc + 1] - xe) / d).T
-        w0 = np.clip((guess.u[:-1, idx] - k_lo) / scale, 0, 1)[: nc * per].reshape(nc, per, m).mean(axis=1).T
+        per_out = int(round(control_dt_s / (guess.t[1] - guess.t[0])))
+        w0 = np.clip((guess.u[:-1, idx] - k_lo) / scale, 0, 1)[: nc * per_out].reshape(nc, per_out, m).mean(axis=1).T
     else:
         half = u_lo.copy()
         half[idx] += 0.5 * scale
-        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=half, dt_out=control_dt_s,
+        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=half, dt_out=min(control_dt_s, 0.005),
                          stop_on_derailment=False)
-        z0 = ((guess.x - xe) / d).T
         w0 = 0.5 * np.ones((m, nc))
-    lbx = np.concatenate([np.full(n * (nc + 1), -np.inf), np.zeros(m * nc)])
-    ubx = np.concatenate([np.full(n * (nc + 1), np.inf), np.ones(m * nc)])
+    xg = np.array([np.interp(t_nodes, guess.t, guess.x[:, k]) for k in range(n)])
+    z0 = (xg - xe[:, None]) / d[:, None]
+    lbx = np.concatenate([np.full(n * n_nodes, -np.inf), np.zeros(m * nc)])
+    ubx = np.concatenate([np.full(n * n_nodes, np.inf), np.ones(m * nc)])
     lbx[:n] = ubx[:n] = dx0 / d
     start = np.concatenate([z0.ravel(order="F"), w0.ravel(order="F")])
-    for tight in (False, True):
+    for tight in (False, True) if method == "shooting" else (False,):
         solver, lbg, ubg = build(tight)
         try:
             sol = solver(x0=start, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
@@ -184,16 +252,16 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
             break
         start = np.array(sol["x"]).ravel()   # the iterate where the integration failed
     xs = np.array(sol["x"]).ravel()
-    Zv = xs[: n * (nc + 1)].reshape((n, nc + 1), order="F")
-    Wv = xs[n * (nc + 1):].reshape((m, nc), order="F")
+    Zv = xs[: n * n_nodes].reshape((n, n_nodes), order="F")
+    Wv = xs[n * n_nodes:].reshape((m, nc), order="F")
     k = (k_lo + scale * Wv).T
     t_ctrl = control_dt_s * np.arange(nc)
-    il = model.structure.wheelsets[0].lateral
-    pred = {"t": control_dt_s * np.arange(nc + 1), "lead_lateral_m": Zv[il] * d[il] + xe[il]}
+    il = structure.wheelsets[0].lateral
+    pred = {"t": t_nodes, "lead_lateral_m": Zv[il] * d[il] + xe[il]}
     status = st.get("return_status", "unknown") + (" (after a retry with 100x tighter integration)" if tight else "")
     return TimeSchedule(status, bool(st.get("success", False)),
                         float(p[model.params["V"].index]), t_ctrl, k, float(control_dt_s * Wv.sum()),
-                        float(sol["f"]), time.perf_counter() - t0, pred)
+                        float(sol["f"]), time.perf_counter() - t0, pred, method, int(st.get("iter_count", 0)))
 
 
 def schedule_inputs(model: Model, u0: np.ndarray, sched: TimeSchedule, t_end: float):
@@ -338,7 +406,10 @@ def away_share(model: Model, result, k_lo: float) -> float:
 def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, t_end: float, k_lo: float,
                     k_hi: float, schedule: TimeSchedule | None = None, laws=()) -> list[dict]:
     """Full-model runs of the schedule and of each law from ``x0`` over ``t_end`` s: stiffness use (s), peak
-    carbody lateral acceleration (m/s^2), decay time (s), end amplitude of y_w1 (m), share stiff on the way out."""
+    carbody lateral acceleration (m/s^2), decay time (s), end amplitude of y_w1 (m), share stiff on the way out.
+
+    With a schedule, the passive yardstick runs too: a constant k_px = k_lo + s (k_hi - k_lo) on every wheelset
+    with the schedule's share s = use / (t_end n_wheelsets), the same stiffness use spent without switching."""
     from .control import controller, metrics
     from .simulate import simulate
 
@@ -349,6 +420,12 @@ def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray,
     if schedule is not None:
         runs.append(("optimal schedule", None, simulate(model, p, x0=x0, t_end=t_end,
                                                         inputs=schedule_inputs(model, u_lo, schedule, t_end))))
+        share = float(np.clip(stiffness_use_s(model, runs[0][2], k_lo, k_hi)
+                              / (t_end * len(model.input_indices("k_px"))), 0.0, 1.0))
+        passive = u_lo.copy()
+        passive[model.input_indices("k_px")] = k_lo + share * (k_hi - k_lo)
+        runs.append((f"passive, same share ({share:.2f})", None,
+                     simulate(model, p, x0=x0, t_end=t_end, inputs=passive)))
     for law in laws:
         c = controller(model, law, u_lo)
         runs.append((f"{law.kind} {law.label.split(' ', 1)[1]}", c, simulate(model, p, x0=x0, t_end=t_end,

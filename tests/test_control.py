@@ -104,11 +104,11 @@ def test_optimal_time_schedule_decays_on_the_full_model_using_less_than_eq_5_2()
     p = m.parameters({"V": 30.0})
     x0 = m.initial_state()
     sched = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, horizon_s=2.0, control_dt_s=0.1, max_iter=25,
-                                  warm_law=SwitchingLaw("relative_yaw", K_LO, K_HI, threshold=5e-4))
+                                  method="shooting", warm_law=SwitchingLaw("relative_yaw", K_LO, K_HI, threshold=5e-4))
     assert sched.status in ("Solve_Succeeded", "Solved_To_Acceptable_Level", "Maximum_Iterations_Exceeded")
     laws = [SwitchingLaw("relative_yaw", K_LO, K_HI, threshold=t) for t in (0.0, 0.001, 0.002, 0.003)]
     rows = compare_on_case(m, p, u0, x0, 2.0, K_LO, K_HI, sched, laws)
-    opt, eq52 = rows[0], rows[1:]
+    opt, eq52 = rows[0], rows[2:]   # rows[1]: the passive yardstick
     assert opt["decayed"] and opt["max_excursion_m"] < float(p[m.params["y_fc"].index])
     decaying = [r for r in eq52 if r["decayed"]]
     assert decaying, "eq 5.2 with threshold 0 (always stiff) must decay"

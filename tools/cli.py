@@ -531,8 +531,16 @@ def build_parser() -> argparse.ArgumentParser:
                     help="time problem: control interval in s, (0, horizon] (default 0.1)")
     sc.add_argument("--k-lo", type=stiffness, default=2.85e5, help="soft k_px in N/m (default 2.85e5)")
     sc.add_argument("--k-hi", type=stiffness, default=2.85e6, help="stiff k_px in N/m (default 2.85e6)")
-    sc.add_argument("--max-iter", type=number("", 1, 10000, integer=True), default=60,
-                    help="IPOPT iteration limit, 1-10000 (default 60)")
+    sc.add_argument("--max-iter", type=number("", 1, 10000, integer=True), default=500,
+                    help="IPOPT iteration limit, 1-10000 (default 500)")
+    sc.add_argument("--max-cpu", type=number("s", 1.0, 1e5), default=600.0,
+                    help="time problem: IPOPT CPU-time limit in s, [1, 1e5] (default 600)")
+    sc.add_argument("--method", choices=["collocation", "shooting"], default="collocation",
+                    help="time problem: Radau collocation of the smooth model (centre plate regularised; default) "
+                         "or multiple shooting with CVODES on the exact model")
+    sc.add_argument("--collocation-dt", type=number("s", 1e-3, 0.1), default=0.02,
+                    help="time problem, collocation: interval in s, [0.001, 0.1], dividing --control-dt "
+                         "(default 0.02)")
     sc.add_argument("--speeds", type=speed, nargs="+", default=[20.0, 30.0, 40.0, 50.0],
                     help="speed problem: operating speeds in m/s")
     sc.add_argument("--margin", type=number("", 1.0, 5.0), default=1.2,

@@ -33,6 +33,10 @@ def cmd_schedule(args) -> int:
                 raise InputError(f"--model {m.name} has no track inputs; regenerate it")
         if args.control_dt > args.horizon:
             raise InputError(f"--control-dt {args.control_dt:g} s must not exceed --horizon {args.horizon:g} s")
+        per = args.control_dt / args.collocation_dt
+        if args.problem == "time" and args.method == "collocation" and abs(per - round(per)) > 1e-9 * per:
+            raise InputError(f"--collocation-dt {args.collocation_dt:g} s must divide --control-dt "
+                             f"{args.control_dt:g} s into whole intervals")
     else:
         for v in args.speeds:
             val.speed(m, v, "--speeds")
@@ -77,23 +81,28 @@ def cmd_schedule(args) -> int:
     q[m.params["V"].index] = args.speed
     x0 = m.initial_state()
     t0 = time.perf_counter()
-    print(f"time schedule of {m.name} at {args.speed:g} m/s over {args.horizon:g} s (IPOPT, multiple shooting) ...",
+    how = (f"Radau collocation every {args.collocation_dt:g} s of the smooth model" if args.method == "collocation"
+           else "multiple shooting on the exact model")
+    print(f"time schedule of {m.name} at {args.speed:g} m/s over {args.horizon:g} s (IPOPT, {how}) ...",
           file=sys.stderr)
     sched = optimal_time_schedule(m, q, u, x0, k_lo=args.k_lo, k_hi=args.k_hi, horizon_s=args.horizon,
-                                  control_dt_s=args.control_dt, max_iter=args.max_iter,
+                                  control_dt_s=args.control_dt, max_iter=args.max_iter, max_cpu_s=args.max_cpu,
+                                  method=args.method, collocation_dt_s=args.collocation_dt,
                                   warm_law=SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=5e-4))
     laws = [SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=t) for t in (0.0, 0.001, 0.003)] + [
         SwitchingLaw("yaw_work", args.k_lo, args.k_hi)]
     rows = compare_on_case(m, q, u, x0, args.horizon, args.k_lo, args.k_hi, sched, laws)
     wall = time.perf_counter() - t0
     clean = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
-    data = {"problem": "time", "model": m.name, "speed_mps": args.speed, "ipopt_status": sched.status,
-            "success": sched.success, "solve_time_s": sched.wall_time_s, "wall_time_s": wall,
+    data = {"problem": "time", "model": m.name, "speed_mps": args.speed, "method": sched.method,
+            "ipopt_status": sched.status, "success": sched.success, "ipopt_iterations": sched.iterations,
+            "solve_time_s": sched.wall_time_s, "wall_time_s": wall,
             "t_control_s": sched.t_control_s.tolist(), "k_px": sched.k_px.tolist(), "comparison": clean}
     if args.json:
         print(json.dumps(data, indent=1))
     else:
-        print(f"IPOPT: {sched.status} in {sched.wall_time_s:.1f} s; stiffness use {sched.stiffness_use_s:.3f} s "
+        print(f"IPOPT ({sched.method}): {sched.status} after {sched.iterations} iterations in "
+              f"{sched.wall_time_s:.1f} s; stiffness use {sched.stiffness_use_s:.3f} s "
               f"(sum over wheelsets of the time at k_hi-equivalent)")
         print(f"  {'run (full model)':28s} {'use s':>7s} {'peak a_c':>9s} {'decay s':>8s} {'end mm':>7s} "
               f"{'away':>5s}")

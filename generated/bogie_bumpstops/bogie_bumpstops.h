@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 516c9a00ed6d5d716feee174e55a8888d8deacb95e6f9d449dfcccb91c089ad1 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: b117a7d36e2c0d170008a2e89f07189299c31c08113e13af9c30345fe99c1ded */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

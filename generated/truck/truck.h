@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: fcbbb4a0153d6ef88e72883ca3d05019ab26e92cb3f1912925e7b4784155f382 */
+/* railhunt generated model "truck" -- source sha256: 1018d2e3ecea86a3d7cac41d539d22c59dd2f8e74f56738cc24f29ab13ef413a */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 20f94d7f71f29c3afe0e1a8284a464f8df070046a9d0c67004efe779654cbfdd */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 46aaa9a43bc7941442f3822ca2a0e5bf15c6df70a29ee22c0fcd6b2a7787861a */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

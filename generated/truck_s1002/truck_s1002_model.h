@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 7a11fa64d167dc9785a9eaeb3b33eab0639c0f17162eb0fe46a67fa8a4081bfd */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: df6f46a7c981adbd9897677edf30f850447fd5473ac6f781705331e05c8b4d56 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: f87c604e78631caa64b79af654854da3e8039b209db45e1e80085ea7c73468b0 */
+/* Named indices of railhunt model "vehicle" -- source sha256: 6fa3e2d216b3f5f720e26873b75c89295e8b41d4d9d8de080ba9ef1ea64f5ddd */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

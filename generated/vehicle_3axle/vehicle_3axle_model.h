@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 1af9e25cb4e79a9c894b8782e4f4373646d04e413ec6e3be6d4aa6e96d8ee654 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 64e7efa78335214e508cc941f8ae1c74b6e0f4d74a51d12fd9e16e696f27e7e6 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

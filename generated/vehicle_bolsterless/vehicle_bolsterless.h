@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: 449f487fb232a620ae806e2c5151caf044f361f5a9ee00cbf396db6f439fe005 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 68f764dd4fd8725b11dbc5b7e3dd0a98de9bd6c04ee3abdf042bd5a39d93d435 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 999761d258238838dc558d87f853067f2e1282ae828a357d9af1b9d1fd963c7e */
+/* railhunt generated model "vehicle_consistent" -- source sha256: 25935c6a95c44b17c22547922b88e5ae201d93a785b3f48b747bb82ab1fa6bb6 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

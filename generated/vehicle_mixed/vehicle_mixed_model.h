@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 0921cbefa8cab7544d84c74ac4db323035a651fb8d1922d158343d5ea2ee5340 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 867a913b13c65518d967688a29e88d83667bc489d765d2f5d647d76c8cdc5867 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 6b5b171bedc2751f4893ccd55d3cf8f749d55a64d5cdf4b07e352a90ea22c948 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 1b6829b131eae18276229c0c584cb2cd457b78da9f2be6424a2d81ebf3a0b90b */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

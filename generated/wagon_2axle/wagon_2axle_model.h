@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: cd45d1cb6887fd7d2ad6a49e70f9a91a2791b2bbdf2a975892b62d022c5457c0 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: dd14d8302f592ccda2cf5e93628ba105791aea84f9b71f2360a74df3e61f7697 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 7788d09e5b83b62d978e90735806715f78ae83f89665e1af5c5391e8c9069521 */
+/* Named indices of railhunt model "wheelset" -- source sha256: be53a1d5dcf83a40f2adfa61479005ee71edb53ded97274c77bb2e20c46775a7 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: d72a2283d4ce1e1dc52b239077a8a20ab6099305de7ec12beb1dba5181f68fa2 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 59b6d1a72fb4b75896ebfd9b4e32b5bef3cdd1ce73dd8e1a55c1ab2de447f3d7 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

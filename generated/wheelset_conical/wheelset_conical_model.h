@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 088cb0f4f6a2461bf5388211ba150cd3c018043bba35843a80bfd0c8249270f6 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 3e280c0a3898741dbb98d604f0a1e1ecb4fb4d4db7374a4ac34d6a88cf6078d0 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

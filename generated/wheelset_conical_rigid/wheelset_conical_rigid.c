@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 2544ddb315f5494e1a40933550e1282dae9511d23dab7a59020ec267cd6532d2
+ * source sha256: 485c504c5e88b172e844699f18a4c229ec19c64fed2e65b1932fda345486b9c3
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4035,4 +4035,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "2544ddb315f5494e1a40933550e1282dae9511d23dab7a59020ec267cd6532d2"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "485c504c5e88b172e844699f18a4c229ec19c64fed2e65b1932fda345486b9c3"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 2544ddb315f5494e1a40933550e1282dae9511d23dab7a59020ec267cd6532d2 */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 485c504c5e88b172e844699f18a4c229ec19c64fed2e65b1932fda345486b9c3 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 1a11fff479e3dbea0377366a37a45ccbbe8372077c142ac2f1f1dcc0a32fa6c8 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 3293bc787cc2d38132cb127bf2b17d63f625f1f2f09dfb68c0e61b791d6cc83b */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: f8f878d2771e1def1f64dcc1caf87b5b91030fedc7c37b2c0826aa8fa861c112 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: f96a47ea199cae6361619158c6e5548f83625893658563ad3fb01626a58e7734 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 5a48085c8974901abd6ee08fe5022f04cf37ec017133273efa17d2490ef035d1 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 26ed9592b1683a6e6e72f9fbd8244da228ec20f11dd643d748e4cd452a9b0b8b */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6

@@ -1,0 +1,64 @@
+"""Benchmark (not a test): the optimal time schedule of k_px on the full vehicle (issue 14, step 2).
+
+The thesis vehicle at V (default 30 m/s) from its thesis initial disturbance, 2 s horizon, 20 x 4 controls,
+k_px in [2.85e5, 2.85e6] N/m.  Reports per speed: IPOPT status, iterations and wall time of the collocation
+transcription (smooth rhs, exact Hessian), the re-simulation on the exact model (decayed?, end amplitude), and
+the passive yardstick with the same share of stiffness.  Baseline in the same process: the multiple-shooting
+transcription on the exact model for a few IPOPT iterations (wall time per iteration).
+
+Usage: python benchmarks/bench_schedule.py [--speeds 25 30 40 ...] [--shooting-iter N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import time
+
+from railhunt.solvers import load_model
+from railhunt.solvers.control import SwitchingLaw
+from railhunt.solvers.critical import critical_speeds
+from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule
+from railhunt.solvers.tables import uniform_inputs
+
+K_LO, K_HI = 2.85e5, 2.85e6
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--speeds", type=float, nargs="+", default=[30.0], help="speeds in m/s")
+    ap.add_argument("--shooting-iter", type=int, default=5, help="IPOPT iterations of the shooting baseline")
+    a = ap.parse_args()
+    m = load_model("vehicle")
+    u0 = uniform_inputs(m, K_LO, 5.84e5)
+    x0 = m.initial_state()
+    print(f"machine: {platform.machine()} python {platform.python_version()}")
+    if a.shooting_iter > 0:
+        p = m.parameters({"V": a.speeds[0]})
+        s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, method="shooting", max_iter=a.shooting_iter)
+        base = s.wall_time_s / max(s.iterations, 1)
+        print(f"baseline shooting at {a.speeds[0]:g} m/s: {s.iterations} iterations in {s.wall_time_s:.1f} s "
+              f"({base:.2f} s per iteration), {s.status}")
+    else:
+        base = None
+    print("V m/s | status | iterations | solve s | s/iteration (ratio to shooting) | use s | re-sim decayed | "
+          "end mm | passive same share: share, decayed, linear onset m/s")
+    for V in a.speeds:
+        p = m.parameters({"V": V})
+        t0 = time.perf_counter()
+        s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI)
+        rows = compare_on_case(m, p, u0, x0, 2.0, K_LO, K_HI, s, [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)])
+        opt, passive = rows[0], rows[1]
+        share = (opt["stiffness_use_s"] / (2.0 * len(m.input_indices("k_px"))))
+        u = u0.copy()
+        u[m.input_indices("k_px")] = K_LO + share * (K_HI - K_LO)
+        onset = critical_speeds(m, p, u, v_max=150.0).critical_speed_mps
+        per = s.wall_time_s / max(s.iterations, 1)
+        ratio = f" ({base / per:.0f}x faster)" if base else ""
+        print(f"{V:g} | {s.status} | {s.iterations} | {s.wall_time_s:.1f} | {per:.2f}{ratio} | "
+              f"{opt['stiffness_use_s']:.3f} | {opt['decayed']} | {1e3 * opt['end_amplitude_m']:.3f} | "
+              f"{share:.2f}, {passive['decayed']}, {onset} ({time.perf_counter() - t0:.0f} s in all)", flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,112 @@
+"""Radau collocation, the smooth right-hand side, and the collocation time schedule on the full vehicle."""
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from railhunt.solvers import load_model
+from railhunt.solvers.collocation import defects, point_times, radau
+from railhunt.solvers.control import SwitchingLaw
+from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule
+from railhunt.solvers.stability import equilibrium
+from railhunt.solvers.tables import uniform_inputs
+
+K_LO, K_HI = 2.85e5, 2.85e6
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 4])
+def test_radau_coefficients_differentiate_and_integrate_polynomials_exactly(degree):
+    r = radau(degree)
+    for k in range(degree + 1):  # the collocation polynomial has degree d: C differentiates t^k exactly
+        assert np.allclose(r.tau ** k @ r.C, k * r.tau ** max(k - 1, 0) * (k > 0), atol=1e-12)
+    for k in range(2 * degree - 1):  # Radau quadrature is exact to degree 2d - 2
+        assert abs(r.b @ r.tau[1:] ** k - 1.0 / (k + 1)) < 1e-12
+    assert r.tau[-1] == pytest.approx(1.0)
+
+
+def test_collocation_of_a_stiff_linear_system_converges_at_order_2d_minus_1():
+    """x' = A x with a slow oscillation and a fast decay (time constant 1e-5 s, as the centre plate's band):
+    the error at t = 1 s falls as h^5 for d = 3, and the fast mode needs no small steps (L-stability)."""
+    A = np.array([[0.0, 1.0, 0.0], [-(2 * np.pi) ** 2, 0.0, 0.0], [0.0, 0.0, -1e5]])
+    x0 = np.array([1.0, 0.0, 1.0])
+    exact = np.array([np.cos(2 * np.pi), -2 * np.pi * np.sin(2 * np.pi), 0.0])
+    errs = []
+    for n_int in (10, 20):
+        r = radau(3)
+        h = 1.0 / n_int
+        X = ca.MX.sym("X", 3, 1 + 3 * n_int)
+        res = ca.vertcat(*[ca.vec(e) for e in defects(r, X, ca.DM(A) @ X[:, 1:], h, n_int)], X[:, 0] - x0)
+        J = ca.Function("J", [X], [ca.jacobian(res, X), res])
+        Jv, r0 = J(np.zeros(X.shape))
+        sol = np.linalg.solve(np.array(Jv), -np.array(r0).ravel()).reshape(X.shape, order="F")
+        assert len(point_times(r, h, n_int)) == X.shape[1]
+        errs.append(np.abs(sol[:, -1] - exact).max())
+    assert errs[1] < 1e-4 and 20 < errs[0] / errs[1] < 45   # 2^5 = 32
+
+
+def _relative_rate_state(m, x, rate):
+    """x with every frame's yaw rate set to ``rate`` (rad/s) and the bolsters still: the centre plates' relative
+    rate is ``rate``."""
+    x = x.copy()
+    for b in m.structure.bodies:
+        if b.kind == "truck_frame":
+            x[b.rates["psi"]] = rate
+        if b.kind == "bolster":
+            x[b.rates["psi"]] = 0.0
+    return x
+
+
+def test_smooth_rhs_is_the_exact_rhs_with_the_centre_plate_as_T0_tanh_C0_r_over_T0():
+    m = load_model("truck")
+    p, u = m.p_default, uniform_inputs(m, K_LO, 5.84e5)
+    T0, C0 = (float(p[m.params[k].index]) for k in ("T_0", "C_0"))
+    I_bz = float(p[m.params["I_bz"].index])
+    bol = [b for b in m.structure.bodies if b.kind == "bolster"]
+    assert bol and m.manifest["smooth_rhs"]["regularised"]
+    rng = np.random.default_rng(3)
+    x = m.initial_state() + 1e-4 * rng.standard_normal(m.nx)
+    for rate in (0.3 * T0 / C0, -0.8 * T0 / C0, 2.0 * T0 / C0, 50 * T0 / C0):
+        xs = _relative_rate_state(m, x, rate)
+        exact = m.rhs(xs, u, p)
+        smooth = np.array(m.smooth_rhs()(xs, u, p)).ravel()
+        coulomb = C0 * rate if abs(rate) < T0 / C0 else np.sign(rate) * T0
+        dT = T0 * np.tanh(C0 * rate / T0) - coulomb
+        rows = [b.rates["psi"] for b in m.structure.bodies if b.kind in ("bolster", "truck_frame")]
+        others = np.delete(np.arange(m.nx), rows)
+        assert np.allclose(smooth[others], exact[others], rtol=1e-12, atol=1e-12)
+        got = (smooth - exact)[bol[0].rates["psi"]] * I_bz
+        assert abs(abs(got) - abs(dT)) <= 1e-9 * T0
+    # far outside the band both laws are +-T0
+    xs = _relative_rate_state(m, x, 50 * T0 / C0)
+    assert np.allclose(np.array(m.smooth_rhs()(xs, u, p)).ravel(), m.rhs(xs, u, p), rtol=1e-9, atol=1e-12)
+
+
+def test_smooth_rhs_of_a_model_without_friction_elements_is_its_rhs():
+    m = load_model("wheelset")
+    assert m.manifest["smooth_rhs"]["regularised"] == {}
+    x = m.initial_state()
+    assert np.array_equal(np.array(m.smooth_rhs()(x, m.u_default, m.p_default)).ravel(), m.rhs(x))
+
+
+@pytest.mark.slow
+def test_vehicle_time_schedule_converges_and_its_re_simulation_on_the_exact_model_decays():
+    """Issue 14's case: the thesis vehicle at 30 m/s, 2 s horizon, 20 x 4 controls, from the thesis disturbance."""
+    m = load_model("vehicle")
+    u0 = uniform_inputs(m, K_LO, 5.84e5)
+    p = m.parameters({"V": 30.0})
+    x0 = m.initial_state()
+    sched = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, max_cpu_s=300.0)
+    assert sched.status in ("Solve_Succeeded", "Solved_To_Acceptable_Level"), sched.status
+    rows = compare_on_case(m, p, u0, x0, 2.0, K_LO, K_HI, sched,
+                           [SwitchingLaw("relative_yaw", K_LO, K_HI, threshold=0.0)])
+    opt, _passive, stiff = rows
+    assert opt["status"] == "completed" and opt["decayed"]
+    assert opt["max_excursion_m"] < m.flange_clearance(p)
+    assert opt["stiffness_use_s"] < 0.75 * stiff["stiffness_use_s"]   # a real saving over always stiff
+    # the optimiser's trajectory (regularised centre plate, collocation) is the exact model's re-simulation to
+    # within 10 % of the initial disturbance
+    lead = m.structure.wheelsets[0].lateral
+    res = opt["_result"]
+    y_sim = np.interp(sched.predicted["t"], res.t, res.x[:, lead])
+    y0 = abs(x0[lead] - equilibrium(m, p, u0)[lead])
+    assert np.max(np.abs(y_sim - sched.predicted["lead_lateral_m"])) < 0.1 * y0
