@@ -97,7 +97,7 @@ at the nodes k with k mod ``decay_stride`` = ``decay_offset``."""
     yfc = model.flange_clearance(p)
     lead = model.structure.wheelsets[0]
     late = [k for k, t in enumerate(t_nodes)
-            if k > 0 and k % decay_stride == decay_offset % decay_stride and t >= horizon_s - 0.3 - 1e-9]
+            if k > 0 and k % decay_stride == decay_offset % decay_stride and t > horizon_s - 0.3 + 1e-9]
     rest = list(range(1, len(t_nodes)))
     g, lbg, ubg = [], [], []
     for axle in model.structure.wheelsets:
