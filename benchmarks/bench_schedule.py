@@ -28,6 +28,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--speeds", type=float, nargs="+", default=[30.0], help="speeds in m/s")
     ap.add_argument("--shooting-iter", type=int, default=5, help="IPOPT iterations of the shooting baseline")
+    ap.add_argument("--max-cpu", type=float, default=180.0, help="IPOPT CPU-time limit per speed in s")
     a = ap.parse_args()
     m = load_model("vehicle")
     u0 = uniform_inputs(m, K_LO, 5.84e5)
@@ -46,7 +47,7 @@ def main() -> None:
     for V in a.speeds:
         p = m.parameters({"V": V})
         t0 = time.perf_counter()
-        s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI)
+        s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, max_cpu_s=a.max_cpu)
         rows = compare_on_case(m, p, u0, x0, 2.0, K_LO, K_HI, s, [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)])
         opt, passive = rows[0], rows[1]
         share = (opt["stiffness_use_s"] / (2.0 * len(m.input_indices("k_px"))))
