@@ -128,7 +128,10 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     points, with IPOPT's exact Hessian; "shooting" integrates the exact rhs with CVODES per control interval
     (first derivatives by forward sensitivities, limited-memory Hessian).  Either answer is an input schedule
     that ``compare_on_case`` re-simulates on the exact model.  ``warm_law`` (a SwitchingLaw) starts IPOPT from
-    that law's simulated trajectory and stiffness pattern; without it, from the half-stiff passive trajectory."""
+    that law's simulated trajectory and stiffness pattern; without it, from the half-stiff passive trajectory.
+    ``plate_band_factor`` widens the regularised centre plate's viscous band (C_0 divided by it in the smooth
+    rhs; collocation only); ``switch_weight`` adds ``switch_weight`` dt sum (w_k+1 - w_k)^2 to the objective
+    (w the stiffness share, 0..1).  Both default to off: neither helped convergence (benchmarks/RESULTS.md)."""
     import time
 
     if method not in ("collocation", "shooting"):
