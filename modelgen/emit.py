@@ -101,13 +101,14 @@ def derive(spec: VehicleSpec, opts: Options):
     return assemble(topo, opts, profile)
 
 
-def smooth_rhs(vspec: VehicleSpec, opts: Options, spec, funcs: dict[str, ca.Function]):
+def smooth_rhs(vspec: VehicleSpec, opts: Options, funcs: dict[str, ca.Function]):
     """``<model>_rhs_smooth``: the right-hand side with its friction kinks regularised (serialized only, for
     optimisers that need second derivatives), and what was regularised.  The centre plate of eq 3.8 becomes
     T_0 tanh(C_0 rate / T_0) (Options.centre_plate); a model without one gets its ``rhs`` unchanged."""
     regularised = {}
     rhs = funcs["rhs"]
-    if any(k.startswith("T_COUL") for k in getattr(spec, "forces", {})) and opts.centre_plate != "tanh":
+    # centre plates exist only on the bolsters of a trucks layout (a bolsterless truck's T_COUL force is zero)
+    if vspec.layout == "trucks" and vspec.bolster and opts.centre_plate != "tanh":
         smooth_opts = replace(opts, centre_plate="tanh")
         rhs = build_functions(derive(vspec, smooth_opts), sx_from_sympy)[0]["rhs"]
         regularised["centre_plate"] = "T_0 tanh(C_0 rate / T_0)"
@@ -346,7 +347,7 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
         x, u, p, xdot, outs, pnames = build_sx(spec)
         funcs = make_functions(model, x, u, p, xdot, outs)
         out_signals = [s for s, _ in spec.outputs]
-    smooth, regularised = smooth_rhs(vspec, opts, spec, funcs)
+    smooth, regularised = smooth_rhs(vspec, opts, funcs)
     timing["casadi_s"] = time.perf_counter() - t0
     flange = None
     if vspec.contact_pair is not None:

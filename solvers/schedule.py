@@ -87,17 +87,15 @@ def _state_scale(model: Model) -> np.ndarray:
 
 
 def _node_constraints(model: Model, p: np.ndarray, Xn, Zn, t_nodes: np.ndarray, dx0: np.ndarray, d: np.ndarray,
-                      horizon_s: float, decay_fraction: float, decay_stride: int = 1,
-                      decay_offset: int = 0):
+                      horizon_s: float, decay_fraction: float, decay_nodes: range):
     """Tread regime at every node (each wheel's excursion towards its flange below y_FC, eq 2.44) and decay:
     every wheelset's lateral displacement and yaw within ``decay_fraction`` of the initial ones at the nodes of
     the last 0.3 s (about half a hunting period, so that a bound at one node cannot be met by passing through
     zero).  ``Xn`` are the node states, ``Zn`` the scaled ones, ``t_nodes`` their times (s); the decay is checked
-at the nodes k with k mod ``decay_stride`` = ``decay_offset``."""
+    at those of ``decay_nodes`` that lie in the last 0.3 s."""
     yfc = model.flange_clearance(p)
     lead = model.structure.wheelsets[0]
-    late = [k for k, t in enumerate(t_nodes)
-            if k > 0 and k % decay_stride == decay_offset % decay_stride and t > horizon_s - 0.3 + 1e-9]
+    late = [k for k in decay_nodes if t_nodes[k] > horizon_s - 0.3 + 1e-9]
     rest = list(range(1, len(t_nodes)))
     g, lbg, ubg = [], [], []
     for axle in model.structure.wheelsets:
@@ -174,11 +172,11 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
             U = ca.MX(ca.repmat(ca.DM(u_lo), 1, n_int * degree))
             for j, i in enumerate(idx):
                 U[i, :] = k_lo + scale * Wp[j, :]
-            # serial: the evaluations are ~1 % of the solve (MUMPS dominates); threads only add overhead
             ps = np.asarray(p, dtype=float).copy()
             for name, par in model.params.items():
                 if name.partition("@")[0] == "C_0":
                     ps[par.index] /= plate_band_factor
+            # serial: the evaluations are ~1 % of the solve (MUMPS dominates); threads only add overhead
             F = f.map(n_int * degree, "serial")(Xn[:, 1:], U, ca.repmat(ca.DM(ps), 1, n_int * degree))
             g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ r) for r in defects(rad, Xn, F, collocation_dt_s, n_int)]
             lbg = [np.zeros(n * n_int)] * degree
@@ -211,8 +209,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
             opts["ipopt.hessian_approximation"] = "limited-memory"
         # collocation: the decay at one point per interval, the first Radau point; checked at the interval ends
         # or at every point instead, IPOPT stalled on the vehicle at 30 m/s (500 iterations, measured)
-        gn, lbn, ubn = _node_constraints(model, p, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction,
-                                         *((degree, 1) if method == "collocation" else (1, 0)))
+        decay_nodes = range(1, n_nodes, degree) if method == "collocation" else range(1, n_nodes)
+        gn, lbn, ubn = _node_constraints(model, p, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction, decay_nodes)
         obj = control_dt_s * ca.sum1(ca.sum2(W)) + ride_weight * ride
         if nc > 1 and switch_weight > 0:
             obj += switch_weight * control_dt_s * ca.sumsqr(W[:, 1:] - W[:, :-1])

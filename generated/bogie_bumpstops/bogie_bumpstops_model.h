@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: b117a7d36e2c0d170008a2e89f07189299c31c08113e13af9c30345fe99c1ded */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: a38fa8845d634459a0a0eddc2dce513f2884ef5c90c231994d5d6d2012ce35a0 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

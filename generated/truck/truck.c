@@ -1,5 +1,5 @@
 /* railhunt generated model "truck" -- do not edit; rebuild with `railhunt regenerate-model truck`.
- * source sha256: 1018d2e3ecea86a3d7cac41d539d22c59dd2f8e74f56738cc24f29ab13ef413a
+ * source sha256: 6be70653dc6835d2e45fc4f6a49c60f190707f7bc59a043261424862b49f195b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_rhs, truck_jac_x, truck_jac_u, truck_jac_p, truck_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -26105,4 +26105,4 @@ CASADI_SYMBOL_EXPORT int jac_truck_rhs_work_bytes(casadi_int *sz_arg, casadi_int
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_source_hash(void) { return "1018d2e3ecea86a3d7cac41d539d22c59dd2f8e74f56738cc24f29ab13ef413a"; }
+const char* railhunt_truck_source_hash(void) { return "6be70653dc6835d2e45fc4f6a49c60f190707f7bc59a043261424862b49f195b"; }

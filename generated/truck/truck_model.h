@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 1018d2e3ecea86a3d7cac41d539d22c59dd2f8e74f56738cc24f29ab13ef413a */
+/* Named indices of railhunt model "truck" -- source sha256: 6be70653dc6835d2e45fc4f6a49c60f190707f7bc59a043261424862b49f195b */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

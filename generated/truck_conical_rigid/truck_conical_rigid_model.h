@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 46aaa9a43bc7941442f3822ca2a0e5bf15c6df70a29ee22c0fcd6b2a7787861a */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 0ef6838c9e2c98f95f32d28ab380fbf94a54bb7344a5d9d896cd396f61e98e42 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: df6f46a7c981adbd9897677edf30f850447fd5473ac6f781705331e05c8b4d56 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: f50c8d6848acd7e7eae28651029bd8b2078b0d83598d8384bc7b556ff2759e89 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 6fa3e2d216b3f5f720e26873b75c89295e8b41d4d9d8de080ba9ef1ea64f5ddd */
+/* Named indices of railhunt model "vehicle" -- source sha256: 82454d2c0024d1f64aef8e433b712fdd9d1fc979f3fb3ecadf5f73ea39776617 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 64e7efa78335214e508cc941f8ae1c74b6e0f4d74a51d12fd9e16e696f27e7e6 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 75c88325f8e4845d68a58af5fd917cf49c50a1784d75e3c927ae9884a93fe0f1 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 68f764dd4fd8725b11dbc5b7e3dd0a98de9bd6c04ee3abdf042bd5a39d93d435 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: d54485d8d7fc29ff106741feedd6762643aa6db787543e4ad5033c571774dccc */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 25935c6a95c44b17c22547922b88e5ae201d93a785b3f48b747bb82ab1fa6bb6 */
+/* railhunt generated model "vehicle_consistent" -- source sha256: 8caf532354b38eaa378bfaf0623ec330b3f02180e95648aedb4b87864de393cd */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 867a913b13c65518d967688a29e88d83667bc489d765d2f5d647d76c8cdc5867 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 6389a192cfe8a57e30473fe2ffb9ca943103199021f57cf1700d98489150f132 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 1b6829b131eae18276229c0c584cb2cd457b78da9f2be6424a2d81ebf3a0b90b */
+/* railhunt generated model "vehicle_s1002" -- source sha256: a062c3140ed7a65927648bae718bb593e475cc8ec9270e84d3d339fab6ec7483 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

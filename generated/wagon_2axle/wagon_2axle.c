@@ -1,5 +1,5 @@
 /* railhunt generated model "wagon_2axle" -- do not edit; rebuild with `railhunt regenerate-model wagon_2axle`.
- * source sha256: dd14d8302f592ccda2cf5e93628ba105791aea84f9b71f2360a74df3e61f7697
+ * source sha256: 5c7f97d4b074d7ac96a7a1db4a4394e5ea3bdf3d1fe6cd59e7cf410891492439
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wagon_2axle_rhs, wagon_2axle_jac_x, wagon_2axle_jac_u, wagon_2axle_jac_p, wagon_2axle_outputs
  * states (16): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_c, psi_c, yd_c, psid_c
@@ -25654,4 +25654,4 @@ CASADI_SYMBOL_EXPORT int jac_wagon_2axle_rhs_work_bytes(casadi_int *sz_arg, casa
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wagon_2axle_source_hash(void) { return "dd14d8302f592ccda2cf5e93628ba105791aea84f9b71f2360a74df3e61f7697"; }
+const char* railhunt_wagon_2axle_source_hash(void) { return "5c7f97d4b074d7ac96a7a1db4a4394e5ea3bdf3d1fe6cd59e7cf410891492439"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: dd14d8302f592ccda2cf5e93628ba105791aea84f9b71f2360a74df3e61f7697 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 5c7f97d4b074d7ac96a7a1db4a4394e5ea3bdf3d1fe6cd59e7cf410891492439 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: be53a1d5dcf83a40f2adfa61479005ee71edb53ded97274c77bb2e20c46775a7
+ * source sha256: 5850d7bb9684b07714bfe6e2305bca8f8e143b722f1ca588948decc19d898649
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -27629,4 +27629,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_work_bytes(casadi_int *sz_arg, casadi_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "be53a1d5dcf83a40f2adfa61479005ee71edb53ded97274c77bb2e20c46775a7"; }
+const char* railhunt_wheelset_source_hash(void) { return "5850d7bb9684b07714bfe6e2305bca8f8e143b722f1ca588948decc19d898649"; }

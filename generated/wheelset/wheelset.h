@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: be53a1d5dcf83a40f2adfa61479005ee71edb53ded97274c77bb2e20c46775a7 */
+/* railhunt generated model "wheelset" -- source sha256: 5850d7bb9684b07714bfe6e2305bca8f8e143b722f1ca588948decc19d898649 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: 59b6d1a72fb4b75896ebfd9b4e32b5bef3cdd1ce73dd8e1a55c1ab2de447f3d7
+ * source sha256: 2c7775ce5cdf0f29dea7010e69a5b0f67a365c1f7a59e63df408cfaa91c77355
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -9609,4 +9609,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "59b6d1a72fb4b75896ebfd9b4e32b5bef3cdd1ce73dd8e1a55c1ab2de447f3d7"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "2c7775ce5cdf0f29dea7010e69a5b0f67a365c1f7a59e63df408cfaa91c77355"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: 59b6d1a72fb4b75896ebfd9b4e32b5bef3cdd1ce73dd8e1a55c1ab2de447f3d7 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 2c7775ce5cdf0f29dea7010e69a5b0f67a365c1f7a59e63df408cfaa91c77355 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: 3e280c0a3898741dbb98d604f0a1e1ecb4fb4d4db7374a4ac34d6a88cf6078d0
+ * source sha256: 3e1428410c5b771286bd3cef43fe0316836d3f722ad1d1df3d20c003fcd01bba
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4841,4 +4841,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int *sz_arg,
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "3e280c0a3898741dbb98d604f0a1e1ecb4fb4d4db7374a4ac34d6a88cf6078d0"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "3e1428410c5b771286bd3cef43fe0316836d3f722ad1d1df3d20c003fcd01bba"; }

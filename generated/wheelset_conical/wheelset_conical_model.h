@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 3e280c0a3898741dbb98d604f0a1e1ecb4fb4d4db7374a4ac34d6a88cf6078d0 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 3e1428410c5b771286bd3cef43fe0316836d3f722ad1d1df3d20c003fcd01bba */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 485c504c5e88b172e844699f18a4c229ec19c64fed2e65b1932fda345486b9c3 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: f53ce329a2da86bbff46a9cafb316015abde5ab189589e3a58b2e0b7e9531f8e */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

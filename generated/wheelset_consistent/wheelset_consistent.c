@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: 3293bc787cc2d38132cb127bf2b17d63f625f1f2f09dfb68c0e61b791d6cc83b
+ * source sha256: dd70c79666528c4c160049e9befcef316116765121fba2a9f075877938ef1c63
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -36186,4 +36186,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "3293bc787cc2d38132cb127bf2b17d63f625f1f2f09dfb68c0e61b791d6cc83b"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "dd70c79666528c4c160049e9befcef316116765121fba2a9f075877938ef1c63"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 3293bc787cc2d38132cb127bf2b17d63f625f1f2f09dfb68c0e61b791d6cc83b */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: dd70c79666528c4c160049e9befcef316116765121fba2a9f075877938ef1c63 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

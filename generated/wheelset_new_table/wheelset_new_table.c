@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: f96a47ea199cae6361619158c6e5548f83625893658563ad3fb01626a58e7734
+ * source sha256: 14f8a5b924f86fe86f8f45b9b3850e621680202e9fdefa1bab00349c38f834f4
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -15199,4 +15199,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "f96a47ea199cae6361619158c6e5548f83625893658563ad3fb01626a58e7734"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "14f8a5b924f86fe86f8f45b9b3850e621680202e9fdefa1bab00349c38f834f4"; }

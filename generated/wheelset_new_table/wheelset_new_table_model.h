@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: f96a47ea199cae6361619158c6e5548f83625893658563ad3fb01626a58e7734 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 14f8a5b924f86fe86f8f45b9b3850e621680202e9fdefa1bab00349c38f834f4 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

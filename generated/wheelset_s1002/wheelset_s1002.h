@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 26ed9592b1683a6e6e72f9fbd8244da228ec20f11dd643d748e4cd452a9b0b8b */
+/* railhunt generated model "wheelset_s1002" -- source sha256: e0dc0d2adcd42d589cde9632da2e094c388f164350a6e491e74dcb3067ef7919 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
