@@ -90,11 +90,12 @@ def test_vehicle_suspension_forces_equal_eqs_4_1_to_4_13(vehicle_spec):
         assert same(f[f"M_SUSPXC{j}"], Fc * hcs - 2 * ksz * ds**2 * phC - 2 * csz * ds**2 * phdC)  # 4.12, 4.13
 
 
-@pytest.mark.slow
 def test_consistent_secondary_forces_are_reciprocal():
     from railhunt.modelgen.options import CONSISTENT
 
-    f = assemble(TOPOLOGIES["vehicle"], CONSISTENT).forces
+    # the suspension forces do not depend on the wheel profile: the conical one derives in 1 s, the new wheel's
+    # consistent contact in 30 s
+    f = assemble(TOPOLOGIES["vehicle"], CONSISTENT, profile_name="conical").forces
     ksy, csy = S("k_sy", "c_sy")
     yF, ydF = S("y_f1", "yd_f1")
     # the secondary lateral force on frame 1 is minus the one on the carbody

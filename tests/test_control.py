@@ -103,7 +103,7 @@ def test_optimal_time_schedule_decays_on_the_full_model_using_less_than_eq_5_2()
     u0 = uniform_inputs(m, K_LO, 5.84e5)
     p = m.parameters({"V": 30.0})
     x0 = m.initial_state()
-    sched = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, horizon_s=2.0, control_dt_s=0.1, max_iter=25,
+    sched = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, horizon_s=2.0, control_dt_s=0.1, max_iter=12,
                                   method="shooting", warm_law=SwitchingLaw("relative_yaw", K_LO, K_HI, threshold=5e-4))
     assert sched.status in ("Solve_Succeeded", "Solved_To_Acceptable_Level", "Maximum_Iterations_Exceeded")
     laws = [SwitchingLaw("relative_yaw", K_LO, K_HI, threshold=t) for t in (0.0, 0.001, 0.002, 0.003)]

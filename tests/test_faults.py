@@ -108,7 +108,8 @@ def _records(out: Path) -> list[dict]:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("workers, sig", [("2", signal.SIGINT), ("1", signal.SIGINT), ("1", signal.SIGTERM)])
+# the pool with Ctrl-C and the serial path with SIGTERM: both signals reach the same handler in either path
+@pytest.mark.parametrize("workers, sig", [("2", signal.SIGINT), ("1", signal.SIGTERM)])
 def test_interrupted_study_stops_promptly_and_resumes_to_one_record_per_case(tmp_path, workers, sig):
     f = tmp_path / "s.toml"
     f.write_text(SLOW_STUDY)
