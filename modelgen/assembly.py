@@ -18,7 +18,16 @@ import casadi as ca
 import sympy as sp
 
 from . import registry
-from .contact import REGIMES, WheelsetState, regime_conditions, regime_expressions, tabulated_regime_outputs
+from .contact import (
+    RATE_SYMBOLS,
+    REGIMES,
+    WheelsetState,
+    regime_conditions,
+    regime_expressions,
+    sliding_layers,
+    sliding_rates,
+    tabulated_regime_outputs,
+)
 from .options import Options
 from .profiles import profile_object
 from .structure import AxleLayout
@@ -114,6 +123,12 @@ class AssemblySpec:
     axle_layout: list[AxleLayout] = field(default_factory=list)
     kind: str = "truck"
     tracks: list[BodyTrack] = field(default_factory=list)  # wheelsets first, in axle order
+    #: eq 2.44 by the excursions alone, and the layers below y_FC where the sliding-mode rule can change it
+    #: (``contact.sliding_layers``); empty when the conditions carry no such rule
+    excursion_conditions: list = field(default_factory=list)
+    sliding_layers: list = field(default_factory=list)
+    #: [(placeholder, value)] of the tread-contact excursion rates in the conditions (``contact.RATE_SYMBOLS``)
+    sliding_rates: list = field(default_factory=list)
 
     def track_block(self) -> list[dict]:
         return manifest_block(self.tracks, [s.name for s in self.inputs], self.param_symbols)
@@ -179,7 +194,10 @@ def _shared_contact(p: dict, profile_name, opts: Options):
             r["regime"] = tabulated_regime_outputs(st, profile)["regime"]
         r["YQ_L"] = r["Y_L"] / r["Q_L"]
         r["YQ_R"] = r["Y_R"] / r["Q_R"]
-    return st, contact, regime_conditions(st, p, profile)
+    layers = [layer for _, layer, _ in sliding_layers(st, p, profile, opts, contact["tread"])]
+    return (st, contact, regime_conditions(st, p, profile, opts, contact["tread"]),
+            {"excursion_conditions": regime_conditions(st, p, profile) if layers else [], "sliding_layers": layers,
+             "sliding_rates": sliding_rates(st, p, profile, opts, contact["tread"])})
 
 
 def _track_inputs(tracks: list[BodyTrack]) -> tuple[list[Signal], list[sp.Symbol]]:
@@ -257,7 +275,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     xdot[psiC] = psidC
     xdot[ydC] = (-p["m_c"] * p["g"] * sum(phis) / n + F_c + unbalanced_force(p["m_c"], tracks[-1], p)) / p["m_c"]
     xdot[psidC] = M_c / p["I_cz"]
-    st, contact, conditions = _shared_contact(p, profile_name, opts)
+    st, contact, conditions, rule = _shared_contact(p, profile_name, opts)
     x0 = [0.0] * len(syms)
     for a, idx in enumerate(axle_states):  # the thesis's disturbance on the leading axle, 3 mm on the others
         x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if a == 0 else 0.003), 0.001, 0.01
@@ -266,7 +284,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
         name=name, description=description, options=opts, states=states, inputs=inputs + t_sig, state_symbols=syms,
         input_symbols=k_px + k_py + t_syms, param_symbols=p, tracks=tracks, body_rhs=[xdot[s] for s in syms],
         w_symbols=w_syms,
-        axle_states=axle_states, contact=contact, contact_state=st, contact_conditions=conditions,
+        axle_states=axle_states, contact=contact, contact_state=st, contact_conditions=conditions, **rule,
         extra_outputs=[], forces=forces, initial_states={"thesis": x0}, mirror=_mirror(len(syms), axle_states),
         axle_layout=layout, kind="vehicle")
 
@@ -427,7 +445,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         xdot[car.phid] = car_Mx / p["I_cx"]
 
     body_rhs = [xdot[s] for s in syms]
-    st, contact, conditions = _shared_contact(p, profile_name, opts)
+    st, contact, conditions, rule = _shared_contact(p, profile_name, opts)
     extra = [(Signal(f"T_coul{j + 1}", "N m", f"centre-plate torque on bolster {j + 1} (eq 3.8)"),
               forces[f"T_COUL{j + 1}"]) for j in range(len(topo.trucks))] if topo.bolster else []
 
@@ -446,7 +464,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         name=topo.name, description=topo.description, options=opts, states=states, inputs=inputs + t_sig,
         state_symbols=syms, input_symbols=k_px + k_py + t_syms, param_symbols=p, body_rhs=body_rhs, w_symbols=w_syms,
         tracks=tracks,
-        axle_states=axle_states, contact=contact, contact_state=st, contact_conditions=conditions,
+        axle_states=axle_states, contact=contact, contact_state=st, contact_conditions=conditions, **rule,
         extra_outputs=extra, forces=forces, initial_states={"thesis": x0}, mirror=_mirror(len(syms), axle_states),
         axle_layout=layout,
         kind="vehicle" if topo.carbody_free else "truck",
@@ -469,9 +487,7 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
     q = ca.SX.sym("q", 8)
     pc = ca.SX.sym("p", len(psyms))
     order = [r for r, _ in spec.contact_conditions]  # right_flange, right_two_point, left_flange, left_two_point, tread
-    cond_vals = sx_from_sympy([sp.Piecewise(*[(sp.Integer(k), c) for k, (_, c) in enumerate(spec.contact_conditions)])],
-                              {"q": qsyms, "p": psyms}, q, pc)
-    regime_fn = ca.Function(f"{name}_contact_regime", [q, pc], [cond_vals[0]], ["q", "p"], ["k"])
+
     branches = {kind: [] for kind in ("w", "jq", "jp")}
     for r in order:
         vals = sx_from_sympy([spec.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc)
@@ -479,14 +495,45 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
         branches["w"].append(ca.Function(f"{name}_contact_{r}", [q, pc], [w_r]))
         branches["jq"].append(ca.Function(f"{name}_contact_{r}_jq", [q, pc], [ca.densify(ca.jacobian(w_r, q))]))
         branches["jp"].append(ca.Function(f"{name}_contact_{r}_jp", [q, pc], [ca.densify(ca.jacobian(w_r, pc))]))
+    # the sliding rule's rates (tread contact), bound to the placeholders of the conditions: from the tread
+    # branch's rail forces (eq 2.36), not converted from sympy a second time
+    rsyms = [s for s, _ in spec.sliding_rates]
+    rates = ca.SX(0, 1)
+    if rsyms:
+        w_tread = branches["w"][order.index("tread")](q, pc)
+        tread = [w_tread[CONTACT_OUTPUTS.index(k)] for k in ("F_rail_L", "F_rail_R")]
+        k_r, c_r = (pc[pnames.index(k)] for k in ("k_rail", "c_rail"))
+        rate = {RATE_SYMBOLS["left_two_point"]: q[2] - (tread[0] - k_r * (q[4] - q[6])) / c_r,
+                RATE_SYMBOLS["right_two_point"]: (tread[1] - k_r * (q[5] - q[7])) / c_r - q[2]}
+        rates = ca.vertcat(*[rate[s] for s in rsyms])
+
+    def with_rates(exprs):
+        return sx_from_sympy(exprs, {"q": qsyms, "p": psyms, "r": rsyms}, q, pc, rates)
+
+    def index_fn(fname, conds):
+        k = with_rates([sp.Piecewise(*[(sp.Integer(j), c) for j, (_, c) in enumerate(conds)])])[0]
+        return ca.Function(fname, [q, pc], [k], ["q", "p"], ["k"])
+
+    regime_fn = index_fn(f"{name}_contact_regime", spec.contact_conditions)
+    if spec.sliding_layers:
+        # the sliding-mode rule needs the tread contact's rail force, but only inside the thin layers about y_FC;
+        # elsewhere it is eq 2.44 by the excursions, so that a call outside them evaluates no contact twice
+        inside = sx_from_sympy([sp.Piecewise((sp.Integer(1), sp.Or(*spec.sliding_layers)), (sp.Integer(0), True))],
+                               {"q": qsyms, "p": psyms}, q, pc)[0]
+        pick = ca.Function.conditional(f"{name}_contact_regime_rule",
+                                       [index_fn(f"{name}_contact_regime_excursion", spec.excursion_conditions)],
+                                       regime_fn)
+        qm, pm = ca.MX.sym("q", 8), ca.MX.sym("p", len(psyms))
+        in_layer = ca.Function(f"{name}_contact_in_layer", [q, pc], [inside])
+        regime_fn = ca.Function(f"{name}_contact_regime_sliding", [qm, pm], [pick(in_layer(qm, pm), qm, pm)],
+                                ["q", "p"], ["k"])
     if len(order) == 1:  # a profile with one regime (the cone): no switch to build
         switch = {kind: (lambda k, q, p, f=fs[0]: f(q, p)) for kind, fs in branches.items()}
     else:
         switch = {kind: ca.Function.conditional(f"{name}_contact_{kind}", fs[:-1], fs[-1])
                   for kind, fs in branches.items()}
     r_exprs = [_select(spec.contact_conditions, spec.contact, k) for k in AXLE_REPORT]
-    Wr = ca.Function(f"{name}_contact_report", [q, pc], [ca.vertcat(*sx_from_sympy(r_exprs, {"q": qsyms, "p": psyms},
-                                                                                    q, pc))], ["q", "p"], ["y"])
+    Wr = ca.Function(f"{name}_contact_report", [q, pc], [ca.vertcat(*with_rates(r_exprs))], ["q", "p"], ["y"])
 
     def W(qi, pi):
         return switch["w"](regime_fn(qi, pi), qi, pi)

@@ -399,8 +399,46 @@ def tabulated_regime_outputs(st: WheelsetState, profile) -> dict:
     return out
 
 
-def regime_conditions(st: WheelsetState, p, profile):
-    """Conditions of eq 2.44 in the order of `wheelset.m`: [(regime, condition)], the last is 'otherwise'."""
+def sliding_layers(st: WheelsetState, p, profile, opts: Options | None, tread: dict | None) -> list:
+    """The sliding-mode rule at the two-point boundary (``Options.two_point_entry``): per wheel
+    [(two-point regime, layer condition, rate of the excursion in tread contact (m/s))]; empty for the printed
+    eq 2.44, for profiles without two-point contact, or without the tread regime's expressions."""
+    if opts is None:
+        return []
+    if opts.two_point_entry not in ("sliding", "excursion"):
+        raise ValueError(f"option two_point_entry must be 'sliding' or 'excursion', not {opts.two_point_entry!r}")
+    if not 0 < opts.sliding_layer_m < 1e-4:
+        raise ValueError(f"option sliding_layer_m must be in (0, 1e-4) m, not {opts.sliding_layer_m!r}")
+    if opts.two_point_entry != "sliding" or "two_point" not in profile.regimes or tread is None:
+        return []
+    u_l, u_r = st.y - st.yr_l, st.yr_r - st.y
+    yfc, d = p["y_fc"], sp.Float(opts.sliding_layer_m)
+    # eq 2.36 with the tread contact's rail force: how fast each wheel approaches its flange from the tread
+    rate_l = st.yd - (tread["F_rail_L"] - p["k_rail"] * (st.yr_l - st.rest_l)) / p["c_rail"]
+    rate_r = (tread["F_rail_R"] - p["k_rail"] * (st.yr_r - st.rest_r)) / p["c_rail"] - st.yd
+    # the layer straddles y_FC: a sliding motion approaches y_FC asymptotically (eq 2.36 with u_dot = -k/c (u -
+    # y_FC)), from either side within an integrator's error, and must be able to leave from either side
+    return [("left_two_point", sp.And(u_l > yfc - d, u_l <= yfc + d), rate_l),
+            ("right_two_point", sp.And(u_r > yfc - d, u_r <= yfc + d), rate_r)]
+
+
+#: Placeholders for the tread-contact excursion rates in the sliding rule's conditions: the rates are large
+#: expressions, which sympy's Piecewise would otherwise canonicalise in every condition (minutes for the
+#: consistent contact); the code generator binds them to their values (``sliding_rates``).
+RATE_SYMBOLS = {"left_two_point": sp.Symbol("rate_tread_L", real=True),
+                "right_two_point": sp.Symbol("rate_tread_R", real=True)}
+
+
+def sliding_rates(st: WheelsetState, p, profile, opts: Options | None, tread: dict | None) -> list:
+    """[(placeholder, its value)] for the conditions of ``regime_conditions`` (empty without the rule)."""
+    return [(RATE_SYMBOLS[r], rate) for r, _, rate in sliding_layers(st, p, profile, opts, tread)]
+
+
+def regime_conditions(st: WheelsetState, p, profile, opts: Options | None = None, tread: dict | None = None):
+    """Conditions of eq 2.44 in the order of `wheelset.m`: [(regime, condition)], the last is 'otherwise'.
+
+    With ``opts`` and the tread regime's expressions ``tread``, the two-point conditions carry the sliding-mode
+    rule of ``sliding_layers``, with the rates as the placeholders of ``RATE_SYMBOLS``."""
     u_l = st.y - st.yr_l
     u_r = st.yr_r - st.y
     if "flange_spring" in profile.regimes:
@@ -408,10 +446,13 @@ def regime_conditions(st: WheelsetState, p, profile):
     if "two_point" not in profile.regimes:
         return [("tread", sp.true)]
     yfc, tol = p["y_fc"], p["y_fctol"]
+    layers = sliding_layers(st, p, profile, opts, tread)
+    top = sp.Float(opts.sliding_layer_m) if layers else sp.Integer(0)
+    held = {r: sp.And(layer, RATE_SYMBOLS[r] > 0) for r, layer, _ in layers}
     return [
         ("right_flange", u_r > yfc + tol),
-        ("right_two_point", u_r > yfc),
+        ("right_two_point", sp.Or(u_r > yfc + top, held.get("right_two_point", sp.false))),
         ("left_flange", u_l > yfc + tol),
-        ("left_two_point", u_l > yfc),
+        ("left_two_point", sp.Or(u_l > yfc + top, held.get("left_two_point", sp.false))),
         ("tread", sp.true),
     ]

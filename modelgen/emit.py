@@ -104,14 +104,20 @@ def derive(spec: VehicleSpec, opts: Options):
 def smooth_rhs(vspec: VehicleSpec, opts: Options, funcs: dict[str, ca.Function]):
     """``<model>_rhs_smooth``: the right-hand side with its friction kinks regularised (serialized only, for
     optimisers that need second derivatives), and what was regularised.  The centre plate of eq 3.8 becomes
-    T_0 tanh(C_0 rate / T_0) (Options.centre_plate); a model without one gets its ``rhs`` unchanged."""
+    T_0 tanh(C_0 rate / T_0) (Options.centre_plate); a model without one gets its ``rhs`` unchanged.  A re-derived
+    twin also keeps eq 2.44's two-point switch as printed (Options.two_point_entry "excursion"): the sliding rule
+    serves an integrator's step control, while an optimiser's iterates cross the boundary anywhere, and its
+    answer is verified on ``rhs``, rule and all (measured: with the rule the vehicle's schedule at 30 m/s ran
+    into the CPU limit, without it IPOPT converges in 45 iterations)."""
     regularised = {}
     rhs = funcs["rhs"]
     # centre plates exist only on the bolsters of a trucks layout (a bolsterless truck's T_COUL force is zero)
     if vspec.layout == "trucks" and vspec.bolster and opts.centre_plate != "tanh":
-        smooth_opts = replace(opts, centre_plate="tanh")
+        smooth_opts = replace(opts, centre_plate="tanh", two_point_entry="excursion")
         rhs = build_functions(derive(vspec, smooth_opts), sx_from_sympy)[0]["rhs"]
         regularised["centre_plate"] = "T_0 tanh(C_0 rate / T_0)"
+        if opts.two_point_entry != "excursion":
+            regularised["two_point_entry"] = "excursion (eq 2.44 as printed, without the sliding rule)"
     ins = [ca.MX.sym(n, rhs.sparsity_in(i)) for i, n in enumerate(("x", "u", "p"))]
     return ca.Function(f"{vspec.name}_rhs_smooth", ins, [rhs(*ins)], ["x", "u", "p"], ["xdot"]), regularised
 
@@ -282,7 +288,14 @@ def build_sx(spec: ModelSpec):
     x = ca.SX.sym("x", len(spec.state_symbols))
     u = ca.SX.sym("u", len(spec.input_symbols))
     p = ca.SX.sym("p", len(psyms))
-    vals = sx_from_sympy(list(spec.rhs) + [e for _, e in spec.outputs], inputs, x, u, p)
+    held = getattr(spec, "placeholders", [])
+    # one conversion (one CSE) for the placeholders' values and everything that uses them, then the values are
+    # substituted for the placeholders in SX (the values share their subexpressions with the rest)
+    r = ca.SX.sym("r", len(held))
+    vals = sx_from_sympy([e for _, e in held] + list(spec.rhs) + [e for _, e in spec.outputs],
+                         {**inputs, "r": [s for s, _ in held]}, x, u, p, r)
+    if held:
+        vals = ca.substitute(vals[len(held):], [r], [ca.vertcat(*vals[: len(held)])])
     n = len(spec.rhs)
     return x, u, p, ca.vertcat(*vals[:n]), ca.vertcat(*vals[n:]), pnames
 

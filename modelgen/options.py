@@ -71,6 +71,18 @@ class Options:
     #: and the same breakaway asymptote.  Every generated model's ``rhs_smooth`` is derived with "tanh", for
     #: optimisers that need a twice-differentiable right-hand side (their answers are verified on ``rhs``).
     centre_plate: str = "coulomb"
+    #: Entering and leaving two-point contact.  In two-point contact the flanging rail moves with the wheel (eq
+    #: 2.36), which drives the excursion u back to y_FC, while on the tread below y_FC the wheel may be driven up
+    #: to it: trajectories slide along u = y_FC (a Filippov motion, MODEL_NOTES.md).  "excursion" is eq 2.44 as
+    #: printed (two-point whenever u > y_FC); "sliding" adds the sliding-mode rule: a wheel within
+    #: ``sliding_layer_m`` of y_FC stays in (or enters) two-point contact while its tread field would carry
+    #: it towards the flange, and leaves when that field points away.  On the boundary the two-point field is
+    #: tangent to it, so the sliding motion is the two-point field itself; the rule only stops an integrator
+    #: from chattering across the boundary (the solution it converges to is the same).
+    two_point_entry: str = "sliding"
+    #: Half-width of the sliding layer about y_FC (m): larger than an integrator's error in u, small against the
+    #: profile (1e-7 m is 0.1 um; the flange force it can shift is k_rail times that).
+    sliding_layer_m: float = 1e-7
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -13,7 +13,15 @@ import sympy as sp
 
 from . import registry
 from .bodies import wheelset_balances
-from .contact import REGIMES, SLOTS, WheelsetState, regime_conditions, regime_expressions, tabulated_regime_outputs
+from .contact import (
+    REGIMES,
+    SLOTS,
+    WheelsetState,
+    regime_conditions,
+    regime_expressions,
+    sliding_rates,
+    tabulated_regime_outputs,
+)
 from .options import Options
 from .profiles import profile_object
 from .structure import AxleLayout
@@ -47,6 +55,13 @@ class ModelSpec:
     axle_layout: list[AxleLayout] = field(default_factory=lambda: [AxleLayout("1", None, True)])
     kind: str = "wheelset"
     tracks: list[BodyTrack] = field(default_factory=list)
+    #: [(symbol, value)] standing in rhs and outputs for large shared subexpressions (the sliding rule's rates,
+    #: ``contact.RATE_SYMBOLS``); ``bound`` substitutes them
+    placeholders: list = field(default_factory=list)
+
+    def bound(self, e):
+        """``e`` with the placeholders replaced by their values."""
+        return sp.sympify(e).xreplace(dict(self.placeholders)) if self.placeholders else e
 
     def track_block(self) -> list[dict]:
         return manifest_block(self.tracks, [s.name for s in self.inputs], self.param_symbols)
@@ -96,9 +111,10 @@ def wheelset_model(name: str, opts: Options, profile_name, rigid_track: bool = F
     track = body_track("w1", "wheelset 1", 0, "wheelset", moving=False) if track_inputs else \
         BodyTrack("w1", "wheelset 1", sp.Integer(0), {})
     sub = on_track(st, track, p)
-    per_regime = {r: {k: sp.sympify(e).xreplace(sub) for k, e in v.items()}
-                  for r, v in regime_expressions(st, p, profile, opts).items()}
-    conds = [(r, c.xreplace(sub)) for r, c in regime_conditions(st, p, profile)]
+    raw = regime_expressions(st, p, profile, opts)
+    per_regime = {r: {k: sp.sympify(e).xreplace(sub) for k, e in v.items()} for r, v in raw.items()}
+    conds = [(r, sp.sympify(c).xreplace(sub)) for r, c in regime_conditions(st, p, profile, opts, raw["tread"])]
+    rates = [(s, sp.sympify(e).xreplace(sub)) for s, e in sliding_rates(st, p, profile, opts, raw["tread"])]
 
     ws = PlanarBody(y, psi, yd, psid)
     F_susp, M_susp, _, _ = primary_suspension(ws, GROUND, k_px, p["c_px"], k_py, p["c_py"], p["d_p"], 0)
@@ -191,6 +207,7 @@ def wheelset_model(name: str, opts: Options, profile_name, rigid_track: bool = F
         # S: negate lateral/yaw, exchange rails (index map with signs)
         mirror=mirror_map,
         tracks=[track],
+        placeholders=rates,
     )
 
 

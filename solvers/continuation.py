@@ -12,9 +12,12 @@ twice-differentiable functions).  Floquet multipliers are the eigenvalues of the
 d phi / d x0; the orbit is stable when all but the trivial multiplier lie inside the unit circle.  A fold is a
 sign change of dV/ds along the branch.
 
-Regime switches inside an orbit are handled by the integrator's error control; the sensitivities do not carry
-saltation terms across the switches, so Newton converges more slowly (and the multipliers are approximate) on
-orbits that touch the flange.  The tests use tread orbits.
+Orbits that touch the flange cross contact-regime switches: there the Jacobian is assembled segment by segment
+from CVODES sensitivities between the switches and the saltation matrices at them (``solvers/saltation.py``),
+so Newton converges and the multipliers are right through two-point and flange contact; on the two-point
+boundary the orbit follows the models' sliding motion (``modelgen`` option ``two_point_entry``).  A period
+doubling (a real multiplier through -1) and a torus (a complex pair through the unit circle) are reported
+between the two orbits they lie between.
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ import numpy as np
 from .critical import critical_speeds
 from .interrupt import reraise_interrupt
 from .model import Model
+from .saltation import PiecewiseFlow
 from .stability import equilibrium, modes
 
 
@@ -48,6 +52,8 @@ class Branch:
     hopf: str                       # "subcritical" | "supercritical"
     points: list[OrbitPoint] = field(default_factory=list)
     folds_mps: list[float] = field(default_factory=list)
+    #: secondary bifurcations: (speed m/s, "period_doubling" | "torus"), at the later of the two orbits
+    secondary: list[tuple[float, str]] = field(default_factory=list)
     nonlinear_critical_speed_mps: float | None = None
     status: str = ""
 
@@ -89,10 +95,17 @@ def _amplitude(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int
 def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None,
                     amplitude0: float = 2e-4, ds: float = 5e-4, n_points: int = 40, v_range=(1.0, 200.0),
                     max_amplitude: float | None = None, newton_tol: float = 1e-9, ds_max: float = 1.0,
-                    progress: Callable[[OrbitPoint, int, int], None] | None = None) -> Branch:
+                    progress: Callable[[OrbitPoint, int, int], None] | None = None,
+                    parametrisation: str = "arclength", da_max: float = 1e-3) -> Branch:
     """Follow the branch of limit cycles born at the (hunting) Hopf point; amplitudes in m, speeds in m/s.
 
-    ``progress(point, step, n_points)`` is called after every orbit found."""
+    ``progress(point, step, n_points)`` is called after every orbit found.  ``parametrisation``: "arclength"
+    (pseudo-arclength in (x0, T, V), steps ``ds`` up to ``ds_max``) or "amplitude" (natural continuation in the
+    leading wheelset's turning-point amplitude, steps up to ``da_max`` m): the latter is well posed where the
+    branch stands vertical in speed (a conical tread's family of cycles, on which pseudo-arclength steps
+    shrink to nothing) and through the flange, but cannot pass a fold in amplitude."""
+    if parametrisation not in ("arclength", "amplitude"):
+        raise ValueError(f"parametrisation must be 'arclength' or 'amplitude', not {parametrisation!r}")
     p = model.p_default.copy() if p is None else np.asarray(p, dtype=float).copy()
     u = model.u_default.copy() if u is None else np.asarray(u, dtype=float)
     lin = critical_speeds(model, p, u, n_grid=80, v_max=v_range[1])
@@ -103,10 +116,26 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     iv = model.params["V"].index
     lead = model.structure.wheelsets[0]
     iy, iyd = lead.lateral, lead.lateral_rate
-    if max_amplitude is None:
+    through = parametrisation == "amplitude"
+    if max_amplitude is None:  # through two-point contact: the band is 1 mm of rail deflection (146 kN) here
         y_fc = model.flange_clearance(p)
-        max_amplitude = y_fc if np.isfinite(y_fc) else 0.02
+        max_amplitude = (y_fc + (model.two_point_band(p) if through else 0.0)) if np.isfinite(y_fc) else 0.02
     sh = _Shooting(model, u, p)
+    # saltation matrices only on the way through the flange (a vehicle's monodromy across its 16 switches per
+    # period costs minutes); pseudo-arclength alone stops at the flange clearance, as before
+    switching = through and any(w.regime_output is not None for w in model.structure.wheelsets)
+    pw = PiecewiseFlow(model, u, p, rtol=1e-9, atol=1e-12) if switching else None
+
+    def flow_jacobian(z):
+        """phi(x0, T, V) and its Jacobian (n x (n+2)) with respect to (x0, T, V): CVODES sensitivities over the
+        whole period on a tread orbit, segment by segment with saltation matrices on one that switches."""
+        if pw is None or not pw.switches_on(z[:n], z[n], z[n + 1]):
+            xf, J = sh.jac(z)
+            return np.array(xf).ravel(), np.array(J)
+        s = pw.sensitivity(z[:n], z[n], z[n + 1])
+        q = p.copy()
+        q[iv] = z[n + 1]
+        return s.x_end, np.hstack([s.monodromy, model.rhs(s.x_end, u, q)[:, None], s.d_speed[:, None]])
 
     def eq_at(V):
         q = p.copy()
@@ -126,9 +155,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     z = np.concatenate([xe + amplitude0 * w, [2 * np.pi / abs(hop.eigenvalue.imag), Vh]])
 
     def residual(z, extra):
-        xf, J = sh.jac(z)
-        xf = np.array(xf).ravel()
-        J = np.array(J)
+        xf, J = flow_jacobian(z)
         F = np.concatenate([xf - z[:n], [z[iyd]]])
         DF = np.vstack([J - np.hstack([np.eye(n), np.zeros((n, 2))]), np.eye(n + 2)[iyd][None]])
         g, dg = extra(z)
@@ -136,17 +163,22 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
     stats = {"iterations": 0}
 
-    def newton(z, extra, it=25):
+    def newton(z, extra, it=25, guard=False):
         try:
-            return _newton(z, extra, it)
+            return _newton(z, extra, it, guard)
         except RuntimeError as e:  # CVODES failing on an iterate's orbit (stiff stick-slip, flange): no orbit
             reraise_interrupt(e)
             stats["integration_error"] = str(e).split("CVode returned")[-1].strip()[:80]
             return z, None, False
 
-    def _newton(z, extra, it):
+    def _newton(z, extra, it, guard):
+        r_prev = np.inf
         for k in range(it):
             R, DR, J = residual(z, extra)
+            r = float(np.linalg.norm(R))
+            if guard and k >= 2 and r > r_prev:   # diverging: give up early, the caller shortens the step
+                return z, J, False
+            r_prev = r
             dz = np.linalg.solve(DR, -R)
             z = z + dz
             # 1e-6 m/s on V: near the Hopf point the branch is flat in V and the shooting's integration noise
@@ -181,13 +213,28 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     branch.points.append(point(z, J))
     if progress:
         progress(branch.points[-1], 0, n_points)
+    step0 = 0
+    if parametrisation == "amplitude":
+        # amplitude steps up the (near-vertical) tread part of the branch; pseudo-arclength from the first orbit
+        # that switches contact regimes, where the branch bends in speed and may fold
+        def touches(zz):
+            return pw is not None and pw.switches_on(zz[:n], zz[n], zz[n + 1])
+
+        z, step0, go_on = _amplitude_steps(branch, z, n, iy, iv, amplitude0, max_amplitude, da_max, n_points,
+                                           v_range, eq_at, newton, point, stats, progress, touches,
+                                           model.flange_clearance(p))
+        if not go_on or step0 >= n_points:
+            branch.hopf = hopf_kind(branch.points, Vh)
+            stable = [q.speed_mps for q in branch.points if q.stable]
+            branch.nonlinear_critical_speed_mps = min(stable) if stable else None
+            return branch
     # tangent: null vector of the (n+1) x (n+2) Jacobian, oriented towards growing amplitude
     R, DR, J = residual(z, amp_cond)
     tan = np.linalg.svd(DR[:-1])[2][-1]
     if tan[iy] < 0:
         tan = -tan
     dir_v_prev = np.sign(tan[n + 1])
-    for step in range(n_points):
+    for step in range(step0, n_points):
         zp = z + ds * tan
 
         def arc(zz, zp=zp, tan=tan):
@@ -214,6 +261,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             progress(pt, step + 1, n_points)
         if np.sign(tan[n + 1]) != dir_v_prev and dir_v_prev != 0:
             branch.folds_mps.append(pt.speed_mps)
+        for kind in secondary_bifurcations(branch.points[-2].multipliers, pt.multipliers):
+            branch.secondary.append((pt.speed_mps, kind))
         dir_v_prev = np.sign(tan[n + 1])
         if pt.amplitude_m > max_amplitude or not (v_range[0] < pt.speed_mps < v_range[1]):
             branch.status = f"{len(branch.points)} orbits; stopped: left the range (amplitude or speed)"
@@ -224,6 +273,76 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     stable = [q.speed_mps for q in branch.points if q.stable]
     branch.nonlinear_critical_speed_mps = min(stable) if stable else None
     return branch
+
+
+def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_max, n_points, v_range, eq_at, newton, point,
+                     stats, progress, handover, a_flange=np.inf) -> tuple[np.ndarray, int, bool]:
+    """Natural continuation in the turning-point amplitude a = x0[y] - x*[y](V) (m) from the first orbit z, until
+    ``handover(z)`` says the orbit switches contact regimes (or the amplitude steps fail): then (last orbit, steps
+    taken, True) for pseudo-arclength to go on from; (.., False) when the branch left the range.  No step jumps
+    past ``a_flange`` (m, the flange clearance) by more than 10 um: beyond it the branch bends in speed."""
+    a, da = a0, min(da_max, max(a0, 1e-5))
+    z_prev = a_prev = None
+    for step in range(1, n_points + 1):
+        while True:
+            a_new = min(a + da, a_max, a_flange + 1e-5 if a < a_flange else np.inf)
+            zp = z if z_prev is None else z + (z - z_prev) * (a_new - a) / (a - a_prev)   # secant predictor
+
+            def cond(zz, a_new=a_new):
+                dg = np.zeros(n + 2)
+                dg[iy] = 1.0
+                return zz[iy] - eq_at(zz[n + 1])[iy] - a_new, dg
+
+            zn, J, ok = newton(zp, cond, it=15, guard=True)
+            if ok:
+                break
+            da *= 0.5
+            if da < 1e-7:
+                return z, step - 1, True
+        z_prev, a_prev, z, a = z, a, zn, a_new
+        if stats["iterations"] <= 3:
+            da = min(da_max, 1.5 * da)
+        pt = point(z, J)
+        branch.points.append(pt)
+        if progress:
+            progress(pt, step, n_points)
+        pts = branch.points
+        if len(pts) >= 3:
+            v0, v1, v2 = (q.speed_mps for q in pts[-3:])
+            if (v1 - v0) * (v2 - v1) < 0:   # V(a) has an extremum at the middle orbit: a fold in speed
+                branch.folds_mps.append(_vertex([q.amplitude_m for q in pts[-3:]], [v0, v1, v2]))
+        for kind in secondary_bifurcations(pts[-2].multipliers, pt.multipliers):
+            branch.secondary.append((pt.speed_mps, kind))
+        if a >= a_max or not (v_range[0] < pt.speed_mps < v_range[1]):
+            branch.status = f"{len(pts)} orbits; stopped: reached the amplitude limit or left the speed range"
+            return z, step, False
+        if a >= a_flange or handover(z):
+            return z, step, True
+    branch.status = f"{len(branch.points)} orbits in {n_points} amplitude steps"
+    return z, n_points, False
+
+
+def _vertex(a: list[float], v: list[float]) -> float:
+    """Extreme value (m/s) of the parabola through three (amplitude, speed) points."""
+    c = np.polyfit(np.asarray(a) - a[1], v, 2)
+    if c[0] == 0:
+        return float(v[1])
+    return float(np.polyval(c, -c[1] / (2 * c[0])))
+
+
+def _unstable_counts(mult: np.ndarray, tol: float = 1e-6) -> tuple[int, int]:
+    """(real multipliers below -1, complex multipliers outside the unit circle) among the nontrivial ones."""
+    nontriv = np.delete(mult, np.argmin(np.abs(mult - 1)))
+    real = np.abs(nontriv.imag) <= tol * np.maximum(1.0, np.abs(nontriv))
+    out = np.abs(nontriv) > 1 + tol
+    return int(np.sum(real & out & (nontriv.real < 0))), int(np.sum(~real & out))
+
+
+def secondary_bifurcations(before: np.ndarray, after: np.ndarray) -> list[str]:
+    """Secondary bifurcations between two orbits from their Floquet multipliers: "period_doubling" when a real
+    multiplier crosses -1, "torus" (Neimark-Sacker) when a complex pair crosses the unit circle."""
+    (pd0, ns0), (pd1, ns1) = _unstable_counts(np.asarray(before)), _unstable_counts(np.asarray(after))
+    return (["period_doubling"] if pd0 != pd1 else []) + (["torus"] if ns0 != ns1 else [])
 
 
 def hopf_kind(points: list[OrbitPoint], v_hopf: float) -> str:
@@ -249,9 +368,9 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
     and that method's status.
 
     A supercritical branch, or one that folds, gives it directly (lowest stable cycle).  A subcritical branch
-    that runs into the flange without a fold does not: the shooting carries no saltation terms across the
-    contact-regime switch, so the stable large-amplitude cycle is found by the ramp method from 1.3 x
-    ``v_linear`` (m/s) at ``rate_mps2`` (m/s^2) instead."""
+    that ends without a fold (the continuation stopped, or left its amplitude range before turning) does not:
+    the stable large-amplitude cycle is then found by the ramp method from 1.3 x ``v_linear`` (m/s) at
+    ``rate_mps2`` (m/s^2) instead."""
     if branch.hopf == "supercritical" or branch.folds_mps:
         return branch.nonlinear_critical_speed_mps, "continuation", branch.status
     from .nonlinear import ramp_method

@@ -143,6 +143,11 @@ def bifurcation_diagram(branch, path: str) -> None:
     ax.plot(branch.hopf_speed_mps, 0, "ko", label=f"Hopf ({branch.hopf}) {branch.hopf_speed_mps:.2f} m/s")
     for f in branch.folds_mps:
         ax.axvline(f, color="g", ls=":", label=f"fold {f:.2f} m/s")
+    marks = {"period_doubling": ("s", "period doubling"), "torus": ("D", "torus (Neimark-Sacker)")}
+    for v, kind in getattr(branch, "secondary", []):
+        k = int(np.argmin(np.abs(V - v)))
+        sym, name = marks[kind]
+        ax.plot(V[k], A[k], sym, color="m", ms=7, label=f"{name} {v:.2f} m/s")
     ax.set_xlabel("speed V (m/s)")
     ax.set_ylabel("limit-cycle amplitude of y_w (mm)")
     ax.set_title(f"{branch.model}: periodic orbits (solid stable, dashed unstable)")

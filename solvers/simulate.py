@@ -10,9 +10,11 @@ Contact-regime switches (the if_else branches of the model): by default the solv
 steps that straddle a switch (CVODES counts them as error-test failures) so the switch is located to the
 tolerance; with ``switch_handling="restart"`` every output interval in which a wheel changes regime is
 re-integrated from its start with the step bounded by ``switch_step``.  Sliding along the two-point boundary
-(a Filippov motion, MODEL_NOTES.md) then costs many short steps but does not stall: a chunk whose Newton
-iteration fails is retried with the bounded step and then with Radau.  Tests show that the result converges
-as the tolerances tighten, including runs in flange contact, with both switch treatments.
+(a Filippov motion, MODEL_NOTES.md) is in the models themselves: their regime conditions carry the sliding-mode
+rule (``modelgen`` option ``two_point_entry``), so the integrator follows the boundary instead of chattering
+across it (the vehicle's 10 s flange-hunting run takes 2.5x fewer steps than with eq 2.44 as printed).  A chunk
+whose Newton iteration fails is still retried with the bounded step and then with Radau.  Tests show that the
+result converges as the tolerances tighten, including runs in flange contact, with both switch treatments.
 
 Derailment is flange climb beyond the flange region (u > y_FC + y_FCTOL, thesis 2.1.4).  In this model the
 massless flanging rail moves with the wheel in two-point contact (eq 2.36), which drives u back to y_FC, so the
@@ -197,7 +199,8 @@ class _Cvodes:
             s = up[nu + npar] + p[model.params["V"].index] * t
             self.dae = {"x": x, "t": t, "p": up, "ode": f(x, u + ca.mtimes(ca.DM(sel), track.fn(s)), p)}
         # failures are handled (bounded-step retry, then scipy), so CVODES's own messages are noise
-        self.opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps, "disable_internal_warnings": True}
+        self.opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps, "disable_internal_warnings": True,
+                     "linear_solver": LINEAR_SOLVER}
         self.dt = dt
         self.track = track is not None
         self.cache: dict = {}
@@ -235,6 +238,9 @@ class _Cvodes:
 
 
 _CVODES: dict = {}
+#: CVODES's Newton systems are dense enough (42 states, every wheelset coupled through its frame) that LAPACK's
+#: dense LU beats CSparse's sparse one (benchmarks/RESULTS.md: 1.5x on the vehicle's flange run)
+LINEAR_SOLVER = "lapacklu"
 #: CVODES step budget per simulated second of a track run (ten times what flange hunting takes, 2300 per s)
 TRACK_STEPS_PER_S = 20000
 

@@ -66,3 +66,53 @@ def test_bifurcation_command_reports_both_speeds_and_the_hopf_type(capsys):
     assert all(q["speed_mps"] < vc and not q["stable"] for q in out["branch"])   # unstable, bending back
     assert out["nonlinear_method"].startswith("ramp")
     assert 0.9 * vc < out["nonlinear_critical_speed_mps"] < vc
+
+
+@pytest.mark.slow
+def test_new_wheel_branch_folds_where_the_ramp_says_and_continues_through_two_point_contact():
+    """The thesis wheelset: a subcritical Hopf whose branch stands almost vertical on the 1:8 cone (amplitude
+    steps), folds, and goes on through two-point contact (pseudo-arclength with saltation matrices).  The fold is
+    the nonlinear critical speed: it must agree with the ramp method (itself bisected to 1 %) within 2 %, and the
+    orbits beyond the flange clearance must be genuine: stable, in two-point contact, periodic in a long run."""
+    from railhunt.solvers import load_model
+    from railhunt.solvers.nonlinear import ramp_method
+
+    m = load_model("wheelset")
+    p, u = m.p_default, m.u_default
+    b = continue_orbits(m, p, u, n_points=14, parametrisation="amplitude", da_max=1e-3)
+    assert b.hopf == "subcritical" and b.folds_mps, b.status
+    ramp = ramp_method(m, p, u, v_start=1.3 * b.hopf_speed_mps, rate_mps2=0.05).critical_speed_mps
+    assert b.folds_mps[0] == pytest.approx(ramp, rel=0.02)
+    assert b.folds_mps[0] < b.hopf_speed_mps
+    yfc = m.flange_clearance(p)
+    beyond = [q for q in b.points if q.amplitude_m > yfc]
+    assert len(beyond) >= 2 and all(q.stable for q in beyond)
+    # a long run from the last orbit stays on it: amplitude and period within 1 %
+    q = beyond[-1]
+    pv = m.parameters(V=q.speed_mps)
+    r = simulate(m, pv, x0=q.x0, t_end=20 * q.period_s, dt_out=q.period_s / 400)
+    lead = m.structure.wheelsets[0]
+    y = r.x[:, lead.lateral]
+    regimes = r.y[:, lead.regime_output]
+    assert np.any(regimes == 1) or np.any(regimes == 3)          # the orbit is in two-point contact
+    last = r.t > r.t[-1] - 5 * q.period_s
+    amp = np.abs(y[last] - np.median(y[last])).max()
+    assert amp == pytest.approx(q.amplitude_m, rel=0.01)
+    ups = np.flatnonzero((y[:-1] < np.median(y)) & (y[1:] >= np.median(y)))
+    period = np.diff(r.t[ups][-6:]).mean()
+    assert period == pytest.approx(q.period_s, rel=0.01)
+
+
+def test_secondary_bifurcations_from_the_multipliers():
+    from railhunt.solvers.continuation import secondary_bifurcations
+
+    trivial = [1.0]
+    inside = np.array(trivial + [0.5, -0.9, 0.3 + 0.4j, 0.3 - 0.4j])
+    doubled = np.array(trivial + [0.5, -1.1, 0.3 + 0.4j, 0.3 - 0.4j])      # a real multiplier through -1
+    torus = np.array(trivial + [0.5, -0.9, 0.8 + 0.7j, 0.8 - 0.7j])        # a complex pair through |mu| = 1
+    fold = np.array(trivial + [1.2, -0.9, 0.3 + 0.4j, 0.3 - 0.4j])         # through +1: a fold, neither
+    assert secondary_bifurcations(inside, doubled) == ["period_doubling"]
+    assert secondary_bifurcations(inside, torus) == ["torus"]
+    assert secondary_bifurcations(torus, inside) == ["torus"]
+    assert secondary_bifurcations(inside, fold) == []
+    assert secondary_bifurcations(inside, inside) == []

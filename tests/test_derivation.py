@@ -67,7 +67,7 @@ def test_compiled_vm_and_sympy_agree(ws, ws_vm):
     spec = MODELS["wheelset"](THESIS)
     pn = spec.used_parameters()
     syms = spec.state_symbols + spec.input_symbols + [spec.param_symbols[n] for n in pn]
-    f_sym = sp.lambdify(syms, spec.rhs, modules="math", cse=True)
+    f_sym = sp.lambdify(syms, [spec.bound(e) for e in spec.rhs], modules="math", cse=True)
     del spec
     gc.collect()
     rng = np.random.default_rng(3)

@@ -336,7 +336,8 @@ def cmd_bifurcation(args) -> int:
 
     print(f"{m.name}: following the limit cycles from the Hopf point ...", file=sys.stderr)
     try:
-        b = continue_orbits(m, p, u, amplitude0=args.amplitude0, ds=args.ds, n_points=args.points, progress=progress)
+        b = continue_orbits(m, p, u, amplitude0=args.amplitude0, ds=args.ds, n_points=args.points, progress=progress,
+                            parametrisation=args.parametrisation, da_max=args.da_max)
     finally:
         print(file=sys.stderr)
     if plot and b.points:
@@ -358,6 +359,8 @@ def cmd_bifurcation(args) -> int:
         "nonlinear_method": how,
         "hopf": b.hopf,
         "folds_mps": b.folds_mps,
+        "secondary_bifurcations": [{"speed_mps": v, "kind": k} for v, k in b.secondary],
+        "parametrisation": args.parametrisation,
         "status": b.status,
         "orbits": len(b.points),
         "stable_orbits": sum(q.stable for q in b.points),
@@ -504,7 +507,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="seconds to wait for a Dask scheduler to answer, (0, 600] (default 10)")
     st.set_defaults(func=cmd_study)
 
-    bf = sub.add_parser("bifurcation", help="limit-cycle branch from the Hopf point (shooting, pseudo-arclength)")
+    bf = sub.add_parser("bifurcation", help="limit-cycle branch from the Hopf point (shooting with saltation "
+                                            "matrices across contact switches; pseudo-arclength or amplitude steps)")
     add_model(bf, "wheelset")
     add_set(bf)
     bf.add_argument("--amplitude0", type=number("m", 0.0, 0.01, lo_open=True), default=2e-4,
@@ -513,6 +517,12 @@ def build_parser() -> argparse.ArgumentParser:
                     help="first pseudo-arclength step, (0, 1] (default 2e-3)")
     bf.add_argument("--points", type=number("", 1, MAX_POINTS, integer=True), default=20,
                     help=f"continuation steps, 1-{MAX_POINTS} (default 20)")
+    bf.add_argument("--parametrisation", choices=["arclength", "amplitude"], default="arclength",
+                    help="arclength: pseudo-arclength steps in (orbit, period, speed); amplitude: steps in the leading "
+                         "wheelset's amplitude, up to --da-max (for branches that stand vertical in speed, as on a "
+                         "conical tread, and through the flange; cannot pass a fold in amplitude)")
+    bf.add_argument("--da-max", type=number("m", 0.0, 0.005, lo_open=True), default=1e-3,
+                    help="largest amplitude step, m, (0, 0.005] (default 1e-3)")
     bf.add_argument("--json", action="store_true", help="print one JSON object")
     bf.add_argument("--plot", metavar="FILE", help="write the bifurcation diagram (PNG, PDF, SVG)")
     bf.set_defaults(func=cmd_bifurcation)

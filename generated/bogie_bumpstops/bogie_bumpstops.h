@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: a38fa8845d634459a0a0eddc2dce513f2884ef5c90c231994d5d6d2012ce35a0 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 7e74c69e9a072f22fc3c371a3f29efc9b62b0592b22b362f731530718e985485 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

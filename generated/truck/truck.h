@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 6be70653dc6835d2e45fc4f6a49c60f190707f7bc59a043261424862b49f195b */
+/* railhunt generated model "truck" -- source sha256: 49a7fe2224fe0467ef4057986bc1758a253479fe5c37b7cb90d62679b99c7394 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

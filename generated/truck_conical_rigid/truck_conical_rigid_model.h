@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 0ef6838c9e2c98f95f32d28ab380fbf94a54bb7344a5d9d896cd396f61e98e42 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: f4a495dea13a3b4e529a62929e57896e7e9f79e3906e786b1406279f9f70ad9d */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

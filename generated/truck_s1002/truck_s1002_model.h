@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: f50c8d6848acd7e7eae28651029bd8b2078b0d83598d8384bc7b556ff2759e89 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 9f3346357c80f78677d248d90297aef050a09fac83426d365db5e44366c2d8a0 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

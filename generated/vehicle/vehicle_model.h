@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 82454d2c0024d1f64aef8e433b712fdd9d1fc979f3fb3ecadf5f73ea39776617 */
+/* Named indices of railhunt model "vehicle" -- source sha256: 3e5d2cd01fd4b93b92738806ec38388b37db0cb809723573642b8f4127ea0ad7 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

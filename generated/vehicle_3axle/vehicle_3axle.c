@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_3axle" -- do not edit; rebuild with `railhunt regenerate-model vehicle_3axle`.
- * source sha256: 75c88325f8e4845d68a58af5fd917cf49c50a1784d75e3c927ae9884a93fe0f1
+ * source sha256: d327d50de0290b8409a5c9cc1ebc893d953d6f87096ee4a0fef6e7a1bdcbd1c4
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_3axle_rhs, vehicle_3axle_jac_x, vehicle_3axle_jac_u, vehicle_3axle_jac_p, vehicle_3axle_outputs
  * states (54): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_w5, psi_w5, yd_w5, psid_w5, y_rail_L5, y_rail_R5, y_w6, psi_w6, yd_w6, psid_w6, y_rail_L6, y_rail_R6, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -64,6 +64,10 @@ extern "C" {
 #define casadi_f28 CASADI_PREFIX(f28)
 #define casadi_f29 CASADI_PREFIX(f29)
 #define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f30 CASADI_PREFIX(f30)
+#define casadi_f31 CASADI_PREFIX(f31)
+#define casadi_f32 CASADI_PREFIX(f32)
+#define casadi_f33 CASADI_PREFIX(f33)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
@@ -1477,8 +1481,33 @@ static const casadi_int casadi_s66[3] = {80, 1, 1};
 static const casadi_real casadi_zeros[58] = 
   {0.};
 
-/* vehicle_3axle_contact_regime:(q[8],p[44])->(k) */
-static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* vehicle_3axle_contact_in_layer:(i0[8],i1[44])->(o0) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][4] : 0;
+  a1=(a0-a1);
+  a2=arg[1]? arg[1][20] : 0;
+  a3=9.9999999999999995e-08;
+  a4=(a2+a3);
+  a5=(a1<=a4);
+  a2=(a2-a3);
+  a1=(a2<a1);
+  a5=(a5&&a1);
+  a1=arg[0]? arg[0][5] : 0;
+  a1=(a1-a0);
+  a4=(a1<=a4);
+  a2=(a2<a1);
+  a4=(a4&&a2);
+  a5=(a5||a4);
+  a4=1.;
+  a5=(a5?a4:0);
+  if (res[0]!=0) res[0][0]=a5;
+  return 0;
+}
+
+/* vehicle_3axle_contact_regime_excursion:(q[8],p[44])->(k) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[1]? arg[1][20] : 0;
   a1=arg[1]? arg[1][21] : 0;
@@ -1514,8 +1543,288 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* vehicle_3axle_contact_right_flange:(i0[8],i1[44])->(o0[5]) */
+/* vehicle_3axle_contact_regime:(q[8],p[44])->(k) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42;
+  a00=arg[1]? arg[1][20] : 0;
+  a01=arg[1]? arg[1][21] : 0;
+  a01=(a00+a01);
+  a02=arg[0]? arg[0][5] : 0;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=(a02-a03);
+  a05=(a01<a04);
+  a05=(!a05);
+  a06=9.9999999999999995e-08;
+  a07=(a00+a06);
+  a08=(a07<a04);
+  a09=(a04<=a07);
+  a00=(a00-a06);
+  a04=(a00<a04);
+  a09=(a09&&a04);
+  a04=0.;
+  a06=arg[1]? arg[1][10] : 0;
+  a10=atan(a06);
+  a11=5.0000000000000000e-01;
+  a12=arg[1]? arg[1][14] : 0;
+  a11=(a11/a12);
+  a13=arg[0]? arg[0][4] : 0;
+  a14=(a03-a13);
+  a14=(a06*a14);
+  a15=(a02-a03);
+  a15=(a06*a15);
+  a16=(a14-a15);
+  a11=(a11*a16);
+  a16=(a10-a11);
+  a17=sin(a16);
+  a10=(a10+a11);
+  a18=sin(a10);
+  a19=arg[1]? arg[1][13] : 0;
+  a14=(a14+a19);
+  a06=(a06/a12);
+  a20=arg[0]? arg[0][2] : 0;
+  a06=(a06*a20);
+  a21=(a14*a06);
+  a22=arg[1]? arg[1][0] : 0;
+  a23=(a22/a19);
+  a24=(a23*a14);
+  a25=arg[0]? arg[0][1] : 0;
+  a26=(a24*a25);
+  a21=(a21-a26);
+  a21=(a21+a20);
+  a10=cos(a10);
+  a21=(a21/a10);
+  a26=arg[1]? arg[1][2] : 0;
+  a26=(a26/a22);
+  a27=(a21*a26);
+  a11=(a23*a11);
+  a28=arg[0]? arg[0][3] : 0;
+  a11=(a11+a28);
+  a29=(a11*a10);
+  a30=(a23*a18);
+  a29=(a29-a30);
+  a29=(a29/a22);
+  a30=arg[1]? arg[1][3] : 0;
+  a31=(a29*a30);
+  a27=(a27+a31);
+  a31=casadi_sq(a27);
+  a24=(a22-a24);
+  a32=(a12*a28);
+  a24=(a24-a32);
+  a33=casadi_sq(a24);
+  a34=arg[1]? arg[1][5] : 0;
+  a35=casadi_sq(a34);
+  a36=casadi_sq(a22);
+  a35=(a35/a36);
+  a33=(a33*a35);
+  a31=(a31+a33);
+  a33=sqrt(a31);
+  a36=arg[1]? arg[1][11] : 0;
+  a37=(a33/a36);
+  a38=3.;
+  a39=(a37<a38);
+  a40=3.7037037037037035e-02;
+  a41=casadi_sq(a36);
+  a40=(a40/a41);
+  a31=(a31*a40);
+  a41=3.3333333333333331e-01;
+  a37=(a41*a37);
+  a31=(a31-a37);
+  a37=1.;
+  a31=(a31+a37);
+  a31=(a39?a31:0);
+  a39=(!a39);
+  a33=(a36/a33);
+  a39=(a39?a33:0);
+  a31=(a31+a39);
+  a39=(a18*a31);
+  a33=(a30/a22);
+  a21=(a21*a33);
+  a42=arg[1]? arg[1][4] : 0;
+  a29=(a29*a42);
+  a21=(a21-a29);
+  a39=(a39*a21);
+  a39=(a39*a25);
+  a15=(a15+a19);
+  a32=(a22+a32);
+  a19=(a23*a15);
+  a32=(a32-a19);
+  a21=casadi_sq(a32);
+  a35=(a35*a21);
+  a06=(a15*a06);
+  a19=(a19*a25);
+  a06=(a06-a19);
+  a06=(a06+a20);
+  a16=cos(a16);
+  a06=(a06/a16);
+  a26=(a26*a06);
+  a19=(a23*a17);
+  a11=(a11*a16);
+  a19=(a19+a11);
+  a19=(a19/a22);
+  a30=(a19*a30);
+  a26=(a26+a30);
+  a30=casadi_sq(a26);
+  a35=(a35+a30);
+  a30=sqrt(a35);
+  a11=(a30/a36);
+  a21=(a11<a38);
+  a40=(a40*a35);
+  a41=(a41*a11);
+  a40=(a40-a41);
+  a40=(a40+a37);
+  a40=(a21?a40:0);
+  a21=(!a21);
+  a36=(a36/a30);
+  a21=(a21?a36:0);
+  a40=(a40+a21);
+  a32=(a32*a40);
+  a32=(a15*a32);
+  a34=(a34/a22);
+  a34=(a34*a25);
+  a32=(a32*a34);
+  a39=(a39-a32);
+  a06=(a06*a33);
+  a19=(a19*a42);
+  a06=(a06-a19);
+  a06=(a40*a06);
+  a06=(a17*a06);
+  a06=(a06*a25);
+  a39=(a39-a06);
+  a26=(a26*a40);
+  a40=(a17*a26);
+  a06=(a40*a12);
+  a39=(a39+a06);
+  a27=(a27*a31);
+  a06=(a18*a27);
+  a25=(a06*a12);
+  a39=(a39+a25);
+  a25=arg[1]? arg[1][23] : 0;
+  a25=(a25*a23);
+  a25=(a25*a28);
+  a39=(a39-a25);
+  a24=(a24*a31);
+  a34=(a34*a24);
+  a34=(a34*a14);
+  a39=(a39-a34);
+  a26=(a16*a26);
+  a34=(a15*a26);
+  a39=(a39+a34);
+  a27=(a27*a10);
+  a34=(a27*a14);
+  a39=(a39+a34);
+  a34=(a39*a10);
+  a24=(a10*a12);
+  a14=(a18*a14);
+  a24=(a24-a14);
+  a14=arg[1]? arg[1][12] : 0;
+  a14=(a14-a40);
+  a14=(a14+a06);
+  a06=arg[1]? arg[1][1] : 0;
+  a40=arg[1]? arg[1][22] : 0;
+  a06=(a06*a40);
+  a14=(a14+a06);
+  a06=(a24*a14);
+  a34=(a34-a06);
+  a15=(a15*a17);
+  a12=(a16*a12);
+  a15=(a15-a12);
+  a10=(a15*a10);
+  a24=(a16*a24);
+  a10=(a10-a24);
+  a34=(a34/a10);
+  a17=(a17*a34);
+  a17=(a17-a26);
+  a26=arg[1]? arg[1][32] : 0;
+  a34=arg[0]? arg[0][7] : 0;
+  a02=(a02-a34);
+  a02=(a26*a02);
+  a17=(a17+a02);
+  a02=arg[1]? arg[1][33] : 0;
+  a17=(a17/a02);
+  a17=(a17+a20);
+  a17=(-a17);
+  a17=(a04<a17);
+  a09=(a09&&a17);
+  a08=(a08||a09);
+  a37=(a08?a37:0);
+  a08=(!a08);
+  a03=(a03-a13);
+  a01=(a01<a03);
+  a09=2.;
+  a09=(a01?a09:0);
+  a01=(!a01);
+  a17=(a07<a03);
+  a07=(a03<=a07);
+  a15=(a15*a14);
+  a16=(a16*a39);
+  a15=(a15-a16);
+  a15=(a15/a10);
+  a18=(a18*a15);
+  a27=(a27+a18);
+  a18=arg[0]? arg[0][6] : 0;
+  a13=(a13-a18);
+  a26=(a26*a13);
+  a27=(a27-a26);
+  a27=(a27/a02);
+  a20=(a20-a27);
+  a04=(a04<a20);
+  a07=(a07&&a04);
+  a00=(a00<a03);
+  a07=(a07&&a00);
+  a17=(a17||a07);
+  a38=(a17?a38:0);
+  a17=(!a17);
+  a07=4.;
+  a17=(a17?a07:0);
+  a38=(a38+a17);
+  a01=(a01?a38:0);
+  a09=(a09+a01);
+  a08=(a08?a09:0);
+  a37=(a37+a08);
+  a05=(a05?a37:0);
+  if (res[0]!=0) res[0][0]=a05;
+  return 0;
+}
+
+/* vehicle_3axle_contact_regime_rule:(i0,i1[8],i2[44])->(o0) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  if (arg[0] ? casadi_to_int(*arg[0]) : 0) {
+    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+  } else {
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+  }
+  return 0;
+}
+
+/* vehicle_3axle_contact_regime_sliding:(q[8],p[44])->(k) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w2, w3;
+  const casadi_real **arg1=arg+2, *wr0, *wr1;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  wr1 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = vehicle_3axle_contact_in_layer(@0, @1) */
+  arg1[0]=wr0;
+  arg1[1]=wr1;
+  res1[0]=(&w2);
+  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  /* #3: @3 = vehicle_3axle_contact_regime_rule(@2, @0, @1) */
+  arg1[0]=(&w2);
+  arg1[1]=wr0;
+  arg1[2]=wr1;
+  res1[0]=(&w3);
+  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
+  /* #4: output[0][0] = @3 */
+  if (res[0]) res[0][0] = w3;
+  return 0;
+}
+
+/* vehicle_3axle_contact_right_flange:(i0[8],i1[44])->(o0[5]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -1804,7 +2113,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_3axle_contact_right_two_point:(i0[8],i1[44])->(o0[5]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -2220,7 +2529,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_3axle_contact_left_flange:(i0[8],i1[44])->(o0[5]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -2484,7 +2793,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_3axle_contact_left_two_point:(i0[8],i1[44])->(o0[5]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -2869,7 +3178,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_3axle_contact_tread:(i0[8],i1[44])->(o0[5]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -3102,29 +3411,29 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_3axle_contact_w:(i0,i1[8],i2[44])->(o0[5]) */
-static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f3(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f7(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f8(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f9(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f6(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f10(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f7(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f11(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_3axle_bodies:(i0[54],i1[58],i2[44],i3[30])->(o0[54],o1[2]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4009,8 +4318,8 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 /* vehicle_3axle_rhs:(x[54],u[58],p[44])->(xdot[54]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+85, *w12=w+93;
-  casadi_real *w13=w+98, *w14=w+103, *w15=w+108, *w16=w+113, *w17=w+118, *w18=w+123, *w19=w+153;
+  casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+97, *w12=w+105;
+  casadi_real *w13=w+110, *w14=w+115, *w15=w+120, *w16=w+125, *w17=w+130, *w18=w+135, *w19=w+165;
   const casadi_real **arg1=arg+3, *cs, *wr00, *wr01, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -4052,7 +4361,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -4062,7 +4371,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -4097,7 +4406,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #31: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -4107,7 +4416,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w13;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[12] */
   w03 = wr00[12];
   /* #34: @4 = @0[13] */
@@ -4142,7 +4451,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #46: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -4152,7 +4461,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -4187,7 +4496,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #61: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -4197,7 +4506,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w15;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @3 = @0[30] */
   w03 = wr00[30];
   /* #64: @4 = @0[31] */
@@ -4232,7 +4541,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #76: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #76: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -4242,7 +4551,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #78: @3 = @0[36] */
   w03 = wr00[36];
   /* #79: @4 = @0[37] */
@@ -4277,7 +4586,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #91: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #91: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -4287,7 +4596,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w17;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #93: @18 = vertcat(@12, @13, @14, @15, @16, @17) */
   rr=w18;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -4303,7 +4612,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[3]=w18;
   res1[0]=w19;
   res1[1]=0;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
   /* #95: output[0][0] = @19 */
   casadi_copy(w19, 54, res[0]);
   return 0;
@@ -4370,22 +4679,22 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_3axle_rhs_sparsity_out(casadi_int
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 207;
+  if (sz_w) *sz_w = 219;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 207*sizeof(casadi_real);
+  if (sz_w) *sz_w = 219*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_3axle_bodies_jx:(i0[54],i1[58],i2[44],i3[30])->(o0[54x54,179nz],o1[54x30,30nz]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5068,7 +5377,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_right_flange_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -6625,7 +6934,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_right_two_point_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -9247,7 +9556,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_left_flange_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -10615,7 +10924,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_left_two_point_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12975,7 +13284,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_tread_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -14292,29 +14601,29 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_jq:(i0,i1[8],i2[44])->(o0[5x8]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f16(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f13(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f17(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f14(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f18(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f15(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f19(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f16(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f20(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_3axle_jac_x:(x[54],u[58],p[44])->(J[54x54]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+191, *w12=w+199;
   casadi_real *w13=w+204, *w14=w+212, *w15=w+217, *w16=w+225, *w17=w+230, *w18=w+238, *w19=w+243, *w20=w+251, *w21=w+256, *w22=w+264, *w23=w+269, *w24=w+299;
@@ -14361,7 +14670,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14371,7 +14680,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -14406,7 +14715,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_3axle_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_3axle_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14416,7 +14725,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[12] */
   w03 = wr00[12];
   /* #34: @4 = @0[13] */
@@ -14451,7 +14760,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_3axle_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_3axle_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14461,7 +14770,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -14496,7 +14805,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_3axle_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_3axle_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14506,7 +14815,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @3 = @0[30] */
   w03 = wr00[30];
   /* #64: @4 = @0[31] */
@@ -14541,7 +14850,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #76: @3 = vehicle_3axle_contact_regime(@19, @2) */
+  /* #76: @3 = vehicle_3axle_contact_regime_sliding(@19, @2) */
   arg1[0]=w19;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14551,7 +14860,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w19;
   arg1[2]=wr02;
   res1[0]=w20;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #78: @3 = @0[36] */
   w03 = wr00[36];
   /* #79: @4 = @0[37] */
@@ -14586,7 +14895,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #91: @3 = vehicle_3axle_contact_regime(@21, @2) */
+  /* #91: @3 = vehicle_3axle_contact_regime_sliding(@21, @2) */
   arg1[0]=w21;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14596,7 +14905,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w21;
   arg1[2]=wr02;
   res1[0]=w22;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #93: @23 = vertcat(@12, @14, @16, @18, @20, @22) */
   rr=w23;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -14612,12 +14921,12 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[3]=w23;
   res1[0]=w24;
   res1[1]=w25;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
   /* #95: @26 = project(@24) */
   casadi_project(w24, casadi_s3, w26, casadi_s4, w);
   /* #96: @27 = zeros(54x54,180nz) */
   casadi_clear(w27, 180);
-  /* #97: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #97: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14627,7 +14936,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #99: @23 = @28[:30] */
   for (rr=w23, cs=w28+0; cs!=w28+30; cs+=1) *rr++ = *cs;
   /* #100: @29 = zeros(5x48,0nz) */
@@ -14637,7 +14946,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #102: @23 = @30' */
   casadi_trans(w30,casadi_s6, w23, casadi_s5, iw);
   /* #103: @29 = zeros(5x6,0nz) */
-  /* #104: @3 = vehicle_3axle_contact_regime(@13, @2) */
+  /* #104: @3 = vehicle_3axle_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14647,7 +14956,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #106: @30 = @28[:30] */
   for (rr=w30, cs=w28+0; cs!=w28+30; cs+=1) *rr++ = *cs;
   /* #107: @31 = zeros(5x42,0nz) */
@@ -14657,7 +14966,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #109: @30 = @32' */
   casadi_trans(w32,casadi_s8, w30, casadi_s7, iw);
   /* #110: @29 = zeros(5x12,0nz) */
-  /* #111: @3 = vehicle_3axle_contact_regime(@15, @2) */
+  /* #111: @3 = vehicle_3axle_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14667,7 +14976,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #113: @32 = @28[:30] */
   for (rr=w32, cs=w28+0; cs!=w28+30; cs+=1) *rr++ = *cs;
   /* #114: @31 = zeros(5x36,0nz) */
@@ -14677,7 +14986,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #116: @32 = @33' */
   casadi_trans(w33,casadi_s10, w32, casadi_s9, iw);
   /* #117: @29 = zeros(5x24,0nz) */
-  /* #118: @3 = vehicle_3axle_contact_regime(@17, @2) */
+  /* #118: @3 = vehicle_3axle_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14687,7 +14996,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #120: @33 = @28[:30] */
   for (rr=w33, cs=w28+0; cs!=w28+30; cs+=1) *rr++ = *cs;
   /* #121: @31 = zeros(5x24,0nz) */
@@ -14697,7 +15006,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #123: @33 = @34' */
   casadi_trans(w34,casadi_s12, w33, casadi_s11, iw);
   /* #124: @29 = zeros(5x30,0nz) */
-  /* #125: @3 = vehicle_3axle_contact_regime(@19, @2) */
+  /* #125: @3 = vehicle_3axle_contact_regime_sliding(@19, @2) */
   arg1[0]=w19;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14707,7 +15016,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w19;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #127: @34 = @28[:30] */
   for (rr=w34, cs=w28+0; cs!=w28+30; cs+=1) *rr++ = *cs;
   /* #128: @31 = zeros(5x18,0nz) */
@@ -14717,7 +15026,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #130: @34 = @35' */
   casadi_trans(w35,casadi_s14, w34, casadi_s13, iw);
   /* #131: @29 = zeros(5x36,0nz) */
-  /* #132: @3 = vehicle_3axle_contact_regime(@21, @2) */
+  /* #132: @3 = vehicle_3axle_contact_regime_sliding(@21, @2) */
   arg1[0]=w21;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14727,7 +15036,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w21;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #134: @35 = @28[:30] */
   for (rr=w35, cs=w28+0; cs!=w28+30; cs+=1) *rr++ = *cs;
   /* #135: @31 = zeros(5x12,0nz) */
@@ -14760,7 +15069,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_x_checkout(void) {
@@ -14820,7 +15129,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_3axle_jac_x_sparsity_out(casadi_i
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 55;
   if (sz_w) *sz_w = 4806;
   return 0;
@@ -14828,14 +15137,14 @@ CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_x_work(casadi_int *sz_arg, casadi_int
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 55*sizeof(casadi_int);
   if (sz_w) *sz_w = 4806*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_3axle_bodies_ju:(i0[54],i1[58],i2[44],i3[30])->(o0[54x58,132nz]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32;
@@ -15442,7 +15751,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_jac_u:(x[54],u[58],p[44])->(J[54x58]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+191, *w12=w+199;
   casadi_real *w13=w+204, *w14=w+212, *w15=w+217, *w16=w+225, *w17=w+230, *w18=w+238, *w19=w+243, *w20=w+251, *w21=w+256, *w22=w+264, *w23=w+269, *w24=w+299;
@@ -15489,7 +15798,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15499,7 +15808,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -15534,7 +15843,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_3axle_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_3axle_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15544,7 +15853,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[12] */
   w03 = wr00[12];
   /* #34: @4 = @0[13] */
@@ -15579,7 +15888,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_3axle_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_3axle_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15589,7 +15898,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -15624,7 +15933,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_3axle_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_3axle_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15634,7 +15943,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @3 = @0[30] */
   w03 = wr00[30];
   /* #64: @4 = @0[31] */
@@ -15669,7 +15978,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #76: @3 = vehicle_3axle_contact_regime(@19, @2) */
+  /* #76: @3 = vehicle_3axle_contact_regime_sliding(@19, @2) */
   arg1[0]=w19;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15679,7 +15988,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w19;
   arg1[2]=wr02;
   res1[0]=w20;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #78: @3 = @0[36] */
   w03 = wr00[36];
   /* #79: @4 = @0[37] */
@@ -15714,7 +16023,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #91: @3 = vehicle_3axle_contact_regime(@21, @2) */
+  /* #91: @3 = vehicle_3axle_contact_regime_sliding(@21, @2) */
   arg1[0]=w21;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15724,7 +16033,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w21;
   arg1[2]=wr02;
   res1[0]=w22;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #93: @23 = vertcat(@12, @14, @16, @18, @20, @22) */
   rr=w23;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -15739,7 +16048,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[2]=wr02;
   arg1[3]=w23;
   res1[0]=w24;
-  if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
   /* #95: @25 = project(@24) */
   casadi_project(w24, casadi_s22, w25, casadi_s23, w);
   /* #96: @26 = zeros(54x58,90nz) */
@@ -15751,10 +16060,10 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w23;
   res1[0]=0;
   res1[1]=w27;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
   /* #98: @28 = zeros(5x58,15nz) */
   casadi_clear(w28, 15);
-  /* #99: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #99: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15764,7 +16073,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #101: @3 = zeros(8x58,1nz) */
   w03 = 0.;
   /* #102: @4 = @2[0] */
@@ -15789,7 +16098,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w28,casadi_s27, w32, casadi_s29, iw);
   /* #112: @28 = zeros(5x58,15nz) */
   casadi_clear(w28, 15);
-  /* #113: @3 = vehicle_3axle_contact_regime(@13, @2) */
+  /* #113: @3 = vehicle_3axle_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15799,7 +16108,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #115: @3 = zeros(8x58,1nz) */
   w03 = 0.;
   /* #116: @4 = @2[0] */
@@ -15824,7 +16133,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w28,casadi_s33, w33, casadi_s34, iw);
   /* #126: @28 = zeros(5x58,15nz) */
   casadi_clear(w28, 15);
-  /* #127: @3 = vehicle_3axle_contact_regime(@15, @2) */
+  /* #127: @3 = vehicle_3axle_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15834,7 +16143,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #129: @3 = zeros(8x58,1nz) */
   w03 = 0.;
   /* #130: @4 = @2[0] */
@@ -15859,7 +16168,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w28,casadi_s38, w34, casadi_s39, iw);
   /* #140: @28 = zeros(5x58,15nz) */
   casadi_clear(w28, 15);
-  /* #141: @3 = vehicle_3axle_contact_regime(@17, @2) */
+  /* #141: @3 = vehicle_3axle_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15869,7 +16178,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #143: @3 = zeros(8x58,1nz) */
   w03 = 0.;
   /* #144: @4 = @2[0] */
@@ -15894,7 +16203,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w28,casadi_s43, w35, casadi_s44, iw);
   /* #154: @28 = zeros(5x58,15nz) */
   casadi_clear(w28, 15);
-  /* #155: @3 = vehicle_3axle_contact_regime(@19, @2) */
+  /* #155: @3 = vehicle_3axle_contact_regime_sliding(@19, @2) */
   arg1[0]=w19;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15904,7 +16213,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w19;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #157: @3 = zeros(8x58,1nz) */
   w03 = 0.;
   /* #158: @4 = @2[0] */
@@ -15929,7 +16238,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w28,casadi_s48, w36, casadi_s49, iw);
   /* #168: @28 = zeros(5x58,15nz) */
   casadi_clear(w28, 15);
-  /* #169: @3 = vehicle_3axle_contact_regime(@21, @2) */
+  /* #169: @3 = vehicle_3axle_contact_regime_sliding(@21, @2) */
   arg1[0]=w21;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -15939,7 +16248,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w21;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #171: @3 = zeros(8x58,1nz) */
   w03 = 0.;
   /* #172: @4 = @2[0] */
@@ -15986,7 +16295,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f21(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_u_checkout(void) {
@@ -16046,7 +16355,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_3axle_jac_u_sparsity_out(casadi_i
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 59;
   if (sz_w) *sz_w = 4397;
   return 0;
@@ -16054,14 +16363,14 @@ CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_u_work(casadi_int *sz_arg, casadi_int
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 59*sizeof(casadi_int);
   if (sz_w) *sz_w = 4397*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_3axle_bodies_jp:(i0[54],i1[58],i2[44],i3[30])->(o0[54x44,143nz],o1[54x30,30nz]) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -17809,7 +18118,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_right_flange_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -19704,7 +20013,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_right_two_point_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -22565,7 +22874,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_left_flange_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -24326,7 +24635,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_left_two_point_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -27005,7 +27314,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_tread_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -28655,29 +28964,29 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_3axle_contact_jp:(i0,i1[8],i2[44])->(o0[5x44]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f22(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f26(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f23(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f27(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f24(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f28(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f25(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f29(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f26(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f30(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_3axle_jac_p:(x[54],u[58],p[44])->(J[54x44]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i, j;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+373, *w12=w+381;
   casadi_real *w13=w+386, *w14=w+394, *w15=w+399, *w16=w+407, *w17=w+412, *w18=w+420, *w19=w+425, *w20=w+433, *w21=w+438, *w22=w+446, *w23=w+451, *w24=w+481;
@@ -28724,7 +29033,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -28734,7 +29043,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -28769,7 +29078,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_3axle_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_3axle_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -28779,7 +29088,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[12] */
   w03 = wr00[12];
   /* #34: @4 = @0[13] */
@@ -28814,7 +29123,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_3axle_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_3axle_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -28824,7 +29133,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -28859,7 +29168,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_3axle_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_3axle_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -28869,7 +29178,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @3 = @0[30] */
   w03 = wr00[30];
   /* #64: @4 = @0[31] */
@@ -28904,7 +29213,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #76: @3 = vehicle_3axle_contact_regime(@19, @2) */
+  /* #76: @3 = vehicle_3axle_contact_regime_sliding(@19, @2) */
   arg1[0]=w19;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -28914,7 +29223,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w19;
   arg1[2]=wr02;
   res1[0]=w20;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #78: @3 = @0[36] */
   w03 = wr00[36];
   /* #79: @4 = @0[37] */
@@ -28949,7 +29258,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #91: @3 = vehicle_3axle_contact_regime(@21, @2) */
+  /* #91: @3 = vehicle_3axle_contact_regime_sliding(@21, @2) */
   arg1[0]=w21;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -28959,7 +29268,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w21;
   arg1[2]=wr02;
   res1[0]=w22;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #93: @23 = vertcat(@12, @14, @16, @18, @20, @22) */
   rr=w23;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -28975,12 +29284,12 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w23;
   res1[0]=w24;
   res1[1]=w25;
-  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
   /* #95: @26 = project(@24) */
   casadi_project(w24, casadi_s59, w26, casadi_s60, w);
   /* #96: @27 = zeros(54x44,1144nz) */
   casadi_clear(w27, 1144);
-  /* #97: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #97: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -28990,10 +29299,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #99: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #100: @3 = vehicle_3axle_contact_regime(@11, @2) */
+  /* #100: @3 = vehicle_3axle_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29003,7 +29312,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #102: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #103: @4 = @1[14] */
@@ -29018,7 +29327,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w28, cs=w30; i<220; ++i) (*rr++) += (*cs++);
   /* #108: @30 = @28' */
   for (i=0, rr=w30, cs=w28; i<44; ++i) for (j=0; j<5; ++j) rr[i+j*44] = *cs++;
-  /* #109: @3 = vehicle_3axle_contact_regime(@13, @2) */
+  /* #109: @3 = vehicle_3axle_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29028,10 +29337,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #111: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #112: @3 = vehicle_3axle_contact_regime(@13, @2) */
+  /* #112: @3 = vehicle_3axle_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29041,7 +29350,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #114: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #115: @4 = @1[20] */
@@ -29056,7 +29365,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w28, cs=w31; i<220; ++i) (*rr++) += (*cs++);
   /* #120: @31 = @28' */
   for (i=0, rr=w31, cs=w28; i<44; ++i) for (j=0; j<5; ++j) rr[i+j*44] = *cs++;
-  /* #121: @3 = vehicle_3axle_contact_regime(@15, @2) */
+  /* #121: @3 = vehicle_3axle_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29066,10 +29375,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #123: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #124: @3 = vehicle_3axle_contact_regime(@15, @2) */
+  /* #124: @3 = vehicle_3axle_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29079,7 +29388,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #126: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #127: @4 = @1[26] */
@@ -29094,7 +29403,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w28, cs=w32; i<220; ++i) (*rr++) += (*cs++);
   /* #132: @32 = @28' */
   for (i=0, rr=w32, cs=w28; i<44; ++i) for (j=0; j<5; ++j) rr[i+j*44] = *cs++;
-  /* #133: @3 = vehicle_3axle_contact_regime(@17, @2) */
+  /* #133: @3 = vehicle_3axle_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29104,10 +29413,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #135: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #136: @3 = vehicle_3axle_contact_regime(@17, @2) */
+  /* #136: @3 = vehicle_3axle_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29117,7 +29426,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #138: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #139: @4 = @1[32] */
@@ -29132,7 +29441,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w28, cs=w33; i<220; ++i) (*rr++) += (*cs++);
   /* #144: @33 = @28' */
   for (i=0, rr=w33, cs=w28; i<44; ++i) for (j=0; j<5; ++j) rr[i+j*44] = *cs++;
-  /* #145: @3 = vehicle_3axle_contact_regime(@19, @2) */
+  /* #145: @3 = vehicle_3axle_contact_regime_sliding(@19, @2) */
   arg1[0]=w19;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29142,10 +29451,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w19;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #147: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #148: @3 = vehicle_3axle_contact_regime(@19, @2) */
+  /* #148: @3 = vehicle_3axle_contact_regime_sliding(@19, @2) */
   arg1[0]=w19;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29155,7 +29464,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w19;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #150: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #151: @4 = @1[38] */
@@ -29170,7 +29479,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w28, cs=w34; i<220; ++i) (*rr++) += (*cs++);
   /* #156: @34 = @28' */
   for (i=0, rr=w34, cs=w28; i<44; ++i) for (j=0; j<5; ++j) rr[i+j*44] = *cs++;
-  /* #157: @3 = vehicle_3axle_contact_regime(@21, @2) */
+  /* #157: @3 = vehicle_3axle_contact_regime_sliding(@21, @2) */
   arg1[0]=w21;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29180,10 +29489,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w21;
   arg1[2]=wr02;
   res1[0]=w28;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #159: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #160: @3 = vehicle_3axle_contact_regime(@21, @2) */
+  /* #160: @3 = vehicle_3axle_contact_regime_sliding(@21, @2) */
   arg1[0]=w21;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -29193,7 +29502,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w21;
   arg1[2]=wr02;
   res1[0]=w29;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #162: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #163: @4 = @1[44] */
@@ -29232,7 +29541,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_p_checkout(void) {
@@ -29292,7 +29601,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_3axle_jac_p_sparsity_out(casadi_i
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 10768;
   return 0;
@@ -29300,14 +29609,14 @@ CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_p_work(casadi_int *sz_arg, casadi_int
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 10768*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_3axle_contact_report:(q[8],p[44])->(y[13]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -29321,7 +29630,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real a120, a121, a122, a123, a124, a125, a126, a127, a128, a129, a130, a131;
   casadi_real a132, a133, a134, a135, a136, a137, a138, a139, a140, a141, a142, a143;
   casadi_real a144, a145, a146, a147, a148, a149, a150, a151, a152, a153, a154, a155;
-  casadi_real a156, a157, a158;
+  casadi_real a156, a157, a158, a159, a160, a161, a162;
   a000=arg[1]? arg[1][20] : 0;
   a001=arg[1]? arg[1][21] : 0;
   a002=(a000+a001);
@@ -29332,1244 +29641,1434 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a007=4.;
   a007=(a006?a007:0);
   a008=(!a006);
-  a009=(a000<a005);
-  a010=3.;
-  a011=(a009?a010:0);
-  a012=(!a009);
-  a013=arg[0]? arg[0][4] : 0;
-  a014=(a013-a004);
-  a015=(-a014);
-  a002=(a002<a015);
-  a016=2.;
-  a016=(a002?a016:0);
-  a017=(!a002);
-  a015=(a000<a015);
-  a018=1.;
-  a019=(a015?a018:0);
-  a017=(a017?a019:0);
-  a016=(a016+a017);
-  a012=(a012?a016:0);
-  a011=(a011+a012);
-  a008=(a008?a011:0);
+  a009=9.9999999999999995e-08;
+  a010=(a000+a009);
+  a011=(a010<a005);
+  a012=0.;
+  a013=arg[1]? arg[1][10] : 0;
+  a014=atan(a013);
+  a015=5.0000000000000000e-01;
+  a016=arg[1]? arg[1][14] : 0;
+  a017=(a015/a016);
+  a018=arg[0]? arg[0][4] : 0;
+  a019=(a004-a018);
+  a019=(a013*a019);
+  a020=(a003-a004);
+  a020=(a013*a020);
+  a021=(a019-a020);
+  a017=(a017*a021);
+  a021=(a014-a017);
+  a022=sin(a021);
+  a014=(a014+a017);
+  a023=sin(a014);
+  a024=arg[1]? arg[1][13] : 0;
+  a019=(a019+a024);
+  a025=(a013/a016);
+  a026=arg[0]? arg[0][2] : 0;
+  a025=(a025*a026);
+  a027=(a019*a025);
+  a028=arg[1]? arg[1][0] : 0;
+  a029=(a028/a024);
+  a030=(a029*a019);
+  a031=arg[0]? arg[0][1] : 0;
+  a032=(a030*a031);
+  a027=(a027-a032);
+  a027=(a027+a026);
+  a014=cos(a014);
+  a027=(a027/a014);
+  a032=arg[1]? arg[1][2] : 0;
+  a033=(a032/a028);
+  a034=(a027*a033);
+  a017=(a029*a017);
+  a035=arg[0]? arg[0][3] : 0;
+  a017=(a017+a035);
+  a036=(a017*a014);
+  a037=(a029*a023);
+  a036=(a036-a037);
+  a036=(a036/a028);
+  a037=arg[1]? arg[1][3] : 0;
+  a038=(a036*a037);
+  a034=(a034+a038);
+  a038=casadi_sq(a034);
+  a030=(a028-a030);
+  a039=(a016*a035);
+  a030=(a030-a039);
+  a040=casadi_sq(a030);
+  a041=arg[1]? arg[1][5] : 0;
+  a042=casadi_sq(a041);
+  a043=casadi_sq(a028);
+  a042=(a042/a043);
+  a040=(a040*a042);
+  a038=(a038+a040);
+  a040=sqrt(a038);
+  a043=arg[1]? arg[1][11] : 0;
+  a044=(a040/a043);
+  a045=3.;
+  a046=(a044<a045);
+  a047=3.7037037037037035e-02;
+  a048=casadi_sq(a043);
+  a048=(a047/a048);
+  a038=(a038*a048);
+  a049=3.3333333333333331e-01;
+  a044=(a049*a044);
+  a038=(a038-a044);
+  a044=1.;
+  a038=(a038+a044);
+  a038=(a046?a038:0);
+  a046=(!a046);
+  a040=(a043/a040);
+  a046=(a046?a040:0);
+  a038=(a038+a046);
+  a046=(a023*a038);
+  a040=(a037/a028);
+  a027=(a027*a040);
+  a050=arg[1]? arg[1][4] : 0;
+  a036=(a036*a050);
+  a027=(a027-a036);
+  a046=(a046*a027);
+  a046=(a046*a031);
+  a020=(a020+a024);
+  a039=(a028+a039);
+  a027=(a029*a020);
+  a039=(a039-a027);
+  a036=casadi_sq(a039);
+  a042=(a042*a036);
+  a025=(a020*a025);
+  a027=(a027*a031);
+  a025=(a025-a027);
+  a025=(a025+a026);
+  a021=cos(a021);
+  a025=(a025/a021);
+  a033=(a033*a025);
+  a027=(a029*a022);
+  a017=(a017*a021);
+  a027=(a027+a017);
+  a027=(a027/a028);
+  a017=(a027*a037);
+  a033=(a033+a017);
+  a017=casadi_sq(a033);
+  a042=(a042+a017);
+  a017=sqrt(a042);
+  a036=(a017/a043);
+  a051=(a036<a045);
+  a048=(a048*a042);
+  a036=(a049*a036);
+  a048=(a048-a036);
+  a048=(a048+a044);
+  a048=(a051?a048:0);
+  a051=(!a051);
+  a017=(a043/a017);
+  a051=(a051?a017:0);
+  a048=(a048+a051);
+  a039=(a039*a048);
+  a039=(a020*a039);
+  a051=(a041/a028);
+  a051=(a051*a031);
+  a039=(a039*a051);
+  a046=(a046-a039);
+  a025=(a025*a040);
+  a027=(a027*a050);
+  a025=(a025-a027);
+  a025=(a048*a025);
+  a025=(a022*a025);
+  a025=(a025*a031);
+  a046=(a046-a025);
+  a033=(a033*a048);
+  a048=(a022*a033);
+  a025=(a048*a016);
+  a046=(a046+a025);
+  a034=(a034*a038);
+  a025=(a023*a034);
+  a027=(a025*a016);
+  a046=(a046+a027);
+  a027=arg[1]? arg[1][23] : 0;
+  a029=(a027*a029);
+  a029=(a029*a035);
+  a046=(a046-a029);
+  a030=(a030*a038);
+  a051=(a051*a030);
+  a051=(a051*a019);
+  a046=(a046-a051);
+  a033=(a021*a033);
+  a051=(a020*a033);
+  a046=(a046+a051);
+  a034=(a034*a014);
+  a051=(a034*a019);
+  a046=(a046+a051);
+  a051=(a046*a014);
+  a030=(a014*a016);
+  a019=(a023*a019);
+  a030=(a030-a019);
+  a019=arg[1]? arg[1][12] : 0;
+  a048=(a019-a048);
+  a048=(a048+a025);
+  a025=arg[1]? arg[1][1] : 0;
+  a038=arg[1]? arg[1][22] : 0;
+  a029=(a025*a038);
+  a048=(a048+a029);
+  a029=(a030*a048);
+  a051=(a051-a029);
+  a020=(a020*a022);
+  a029=(a021*a016);
+  a020=(a020-a029);
+  a014=(a020*a014);
+  a030=(a021*a030);
+  a014=(a014-a030);
+  a051=(a051/a014);
+  a022=(a022*a051);
+  a022=(a022-a033);
+  a033=arg[1]? arg[1][32] : 0;
+  a051=arg[0]? arg[0][7] : 0;
+  a030=(a003-a051);
+  a030=(a033*a030);
+  a022=(a022+a030);
+  a030=arg[1]? arg[1][33] : 0;
+  a022=(a022/a030);
+  a022=(a022+a026);
+  a022=(-a022);
+  a022=(a012<a022);
+  a029=(a005<=a010);
+  a040=(a022&&a029);
+  a009=(a000-a009);
+  a039=(a009<a005);
+  a040=(a040&&a039);
+  a040=(a011||a040);
+  a017=(a040?a045:0);
+  a036=(!a040);
+  a042=(a018-a004);
+  a052=(-a042);
+  a002=(a002<a052);
+  a053=2.;
+  a053=(a002?a053:0);
+  a054=(!a002);
+  a055=(a010<a052);
+  a010=(a052<=a010);
+  a020=(a020*a048);
+  a021=(a021*a046);
+  a020=(a020-a021);
+  a020=(a020/a014);
+  a023=(a023*a020);
+  a034=(a034+a023);
+  a023=arg[0]? arg[0][6] : 0;
+  a020=(a018-a023);
+  a020=(a033*a020);
+  a034=(a034-a020);
+  a034=(a034/a030);
+  a034=(a026-a034);
+  a012=(a012<a034);
+  a010=(a010&&a012);
+  a009=(a009<a052);
+  a010=(a010&&a009);
+  a055=(a055||a010);
+  a010=(a055?a044:0);
+  a054=(a054?a010:0);
+  a053=(a053+a054);
+  a036=(a036?a053:0);
+  a017=(a017+a036);
+  a008=(a008?a017:0);
   a007=(a007+a008);
   if (res[0]!=0) res[0][0]=a007;
-  a007=5.0000000000000000e-01;
-  a008=arg[1]? arg[1][14] : 0;
-  a007=(a007/a008);
-  a011=arg[1]? arg[1][10] : 0;
-  a012=(a014*a011);
-  a016=2.5832999999999999e+00;
-  a017=(a016*a004);
-  a019=(a012-a017);
-  a020=-13700.;
-  a021=casadi_sq(a001);
-  a020=(a020*a021);
-  a022=(a016*a000);
-  a020=(a020+a022);
-  a001=(a016*a001);
-  a020=(a020+a001);
-  a023=(a011*a000);
-  a020=(a020-a023);
-  a019=(a019-a020);
-  a023=(a016*a003);
-  a019=(a019+a023);
-  a019=(a007*a019);
-  a023=1.2217915964418438e+00;
-  a024=(a019+a023);
-  a025=cos(a024);
-  a026=13700.;
-  a021=(a026*a021);
-  a021=(a021-a022);
-  a021=(a021-a001);
-  a001=(a011*a000);
-  a022=arg[1]? arg[1][13] : 0;
-  a001=(a001+a022);
-  a021=(a021+a001);
-  a027=(a021-a017);
-  a028=(a016*a003);
-  a027=(a027+a028);
-  a028=arg[1]? arg[1][0] : 0;
-  a029=(a027/a028);
-  a030=arg[0]? arg[0][3] : 0;
-  a031=(a008*a030);
-  a032=(a028+a031);
-  a033=(a028/a022);
-  a034=(a027*a033);
-  a034=(a032-a034);
-  a029=(a029*a034);
-  a035=arg[1]? arg[1][6] : 0;
-  a035=(a035/a028);
-  a036=(a028*a027);
-  a036=(a036/a022);
-  a037=arg[0]? arg[0][1] : 0;
-  a036=(a036*a037);
-  a038=2.7480000000000002e+00;
-  a038=(a011+a038);
-  a038=(a007*a038);
-  a039=arg[0]? arg[0][2] : 0;
-  a040=(a038*a039);
-  a041=(a027*a040);
-  a036=(a036-a041);
-  a036=(a036-a039);
-  a036=(a036/a025);
-  a041=(a035*a036);
-  a042=(a019*a033);
-  a042=(a042-a030);
-  a043=(a025*a042);
-  a024=sin(a024);
-  a044=(a024*a033);
-  a043=(a043-a044);
-  a043=(a043/a028);
-  a044=arg[1]? arg[1][7] : 0;
-  a045=(a043*a044);
-  a041=(a041+a045);
-  a045=casadi_sq(a041);
-  a034=casadi_sq(a034);
-  a046=arg[1]? arg[1][9] : 0;
-  a047=casadi_sq(a046);
-  a048=casadi_sq(a028);
-  a047=(a047/a048);
-  a049=(a034*a047);
-  a045=(a045+a049);
-  a049=sqrt(a045);
-  a050=arg[1]? arg[1][11] : 0;
-  a051=(a049/a050);
-  a052=(a051<a010);
-  a053=3.7037037037037035e-02;
-  a054=casadi_sq(a050);
-  a053=(a053/a054);
-  a045=(a053*a045);
-  a054=3.3333333333333331e-01;
-  a051=(a054*a051);
-  a045=(a045-a051);
-  a045=(a045+a018);
-  a045=(a052?a045:0);
-  a052=(!a052);
-  a049=(a050/a049);
-  a052=(a052?a049:0);
-  a045=(a045+a052);
-  a029=(a029*a045);
-  a029=(a029*a046);
-  a029=(a029*a037);
-  a052=(a022-a012);
-  a049=(a052/a028);
-  a051=(a052*a033);
-  a031=(a031-a028);
-  a055=(a051+a031);
-  a049=(a049*a055);
-  a056=(a052*a039);
-  a057=(a056*a038);
-  a051=(a051*a037);
-  a051=(a039-a051);
-  a057=(a057+a051);
-  a058=atan(a011);
-  a019=(a058-a019);
-  a059=cos(a019);
-  a057=(a057/a059);
-  a060=arg[1]? arg[1][2] : 0;
-  a060=(a060/a028);
-  a061=(a057*a060);
-  a042=(a059*a042);
-  a019=sin(a019);
-  a062=(a019*a033);
-  a042=(a042+a062);
-  a042=(a042/a028);
-  a062=arg[1]? arg[1][3] : 0;
-  a063=(a042*a062);
-  a061=(a061-a063);
-  a063=casadi_sq(a061);
-  a064=casadi_sq(a055);
-  a065=arg[1]? arg[1][5] : 0;
-  a066=casadi_sq(a065);
-  a066=(a066/a048);
-  a067=(a064*a066);
-  a063=(a063+a067);
-  a068=sqrt(a063);
-  a069=(a068/a050);
-  a070=(a069<a010);
-  a063=(a063*a053);
-  a069=(a054*a069);
-  a063=(a063-a069);
-  a063=(a063+a018);
-  a063=(a070?a063:0);
-  a070=(!a070);
-  a068=(a050/a068);
-  a070=(a070?a068:0);
-  a063=(a063+a070);
-  a049=(a049*a063);
-  a049=(a049*a065);
-  a049=(a049*a037);
-  a061=(a061*a063);
-  a070=(a059*a061);
-  a068=(a052*a070);
-  a049=(a049+a068);
-  a068=(a019*a063);
-  a068=(a068*a037);
+  a007=1.2217915964418438e+00;
+  a015=(a015/a016);
+  a008=(a042*a013);
+  a017=2.5832999999999999e+00;
+  a036=(a017*a004);
+  a053=(a008-a036);
+  a054=-13700.;
+  a010=casadi_sq(a001);
+  a054=(a054*a010);
+  a009=(a017*a000);
+  a054=(a054+a009);
+  a001=(a017*a001);
+  a054=(a054+a001);
+  a052=(a013*a000);
+  a054=(a054-a052);
+  a053=(a053-a054);
+  a052=(a017*a003);
+  a053=(a053+a052);
+  a053=(a015*a053);
+  a052=(a007+a053);
+  a012=cos(a052);
+  a034=13700.;
+  a010=(a034*a010);
+  a010=(a010-a009);
+  a010=(a010-a001);
+  a001=(a013*a000);
+  a001=(a001+a024);
+  a010=(a010+a001);
+  a009=(a010-a036);
+  a020=(a017*a003);
+  a009=(a009+a020);
+  a020=(a009/a028);
+  a014=(a016*a035);
+  a021=(a028+a014);
+  a046=(a028/a024);
+  a048=(a009*a046);
+  a048=(a021-a048);
+  a020=(a020*a048);
+  a056=arg[1]? arg[1][6] : 0;
+  a056=(a056/a028);
+  a057=(a028*a009);
+  a057=(a057/a024);
+  a057=(a057*a031);
+  a058=2.7480000000000002e+00;
+  a058=(a013+a058);
+  a058=(a015*a058);
+  a059=(a058*a026);
+  a060=(a009*a059);
+  a057=(a057-a060);
+  a057=(a057-a026);
+  a057=(a057/a012);
+  a060=(a056*a057);
+  a061=(a053*a046);
+  a061=(a061-a035);
+  a062=(a012*a061);
+  a052=sin(a052);
+  a063=(a052*a046);
+  a062=(a062-a063);
   a062=(a062/a028);
-  a069=(a057*a062);
-  a071=arg[1]? arg[1][4] : 0;
-  a042=(a042*a071);
-  a069=(a069+a042);
-  a068=(a068*a069);
-  a049=(a049+a068);
-  a029=(a029-a049);
-  a041=(a041*a045);
-  a049=(a025*a041);
-  a068=(a027*a049);
-  a029=(a029+a068);
-  a068=(a024*a045);
-  a068=(a068*a037);
-  a069=(a044/a028);
-  a042=(a036*a069);
-  a072=arg[1]? arg[1][8] : 0;
-  a043=(a043*a072);
-  a042=(a042-a043);
-  a068=(a068*a042);
-  a029=(a029-a068);
-  a068=(a019*a061);
-  a042=(a068*a008);
-  a029=(a029-a042);
-  a042=(a024*a041);
-  a043=(a042*a008);
-  a029=(a029+a043);
-  a043=arg[1]? arg[1][23] : 0;
-  a043=(a043*a033);
-  a043=(a043*a030);
-  a029=(a029+a043);
-  a073=(a025*a029);
-  a074=(a025*a008);
-  a027=(a027*a024);
-  a074=(a074-a027);
-  a027=(a068+a042);
-  a075=arg[1]? arg[1][12] : 0;
-  a076=arg[1]? arg[1][1] : 0;
-  a077=arg[1]? arg[1][22] : 0;
-  a076=(a076*a077);
-  a075=(a075+a076);
-  a027=(a027+a075);
-  a076=(a074*a027);
-  a073=(a073-a076);
-  a076=(a052*a019);
-  a077=(a059*a008);
-  a076=(a076-a077);
-  a077=(a025*a076);
-  a074=(a059*a074);
-  a077=(a077-a074);
-  a073=(a073/a077);
-  a074=(a006?a073:0);
-  a078=(!a006);
-  a005=(a005*a011);
-  a012=(a012+a005);
-  a079=(a007*a012);
-  a080=-2648.;
-  a080=(a080*a000);
-  a081=(a080+a011);
-  a082=2648.;
-  a083=(a082*a003);
-  a084=(a082*a004);
-  a083=(a083-a084);
-  a085=(a081+a083);
-  a085=atan(a085);
-  a085=(a079+a085);
-  a086=cos(a085);
-  a087=(a005+a022);
-  a088=(a087*a033);
-  a089=(a032-a088);
-  a090=(a087*a089);
-  a091=(2.*a011);
-  a080=(a080+a091);
-  a083=(a080+a083);
-  a083=(a007*a083);
-  a091=(a087*a039);
-  a092=(a083*a091);
-  a088=(a088*a037);
-  a088=(a039-a088);
-  a092=(a092+a088);
-  a093=(a058+a079);
-  a094=cos(a093);
-  a092=(a092/a094);
-  a095=(a092*a060);
-  a096=(a033*a079);
-  a096=(a096-a030);
-  a097=(a094*a096);
-  a093=sin(a093);
-  a098=(a033*a093);
-  a097=(a097-a098);
-  a098=(a097*a062);
-  a095=(a095-a098);
-  a098=casadi_sq(a095);
-  a099=casadi_sq(a089);
-  a066=(a099*a066);
-  a098=(a098+a066);
-  a100=sqrt(a098);
-  a101=(a100/a050);
-  a102=(a101<a010);
-  a098=(a098*a053);
-  a101=(a054*a101);
-  a098=(a098-a101);
-  a098=(a098+a018);
-  a098=(a102?a098:0);
-  a102=(!a102);
-  a100=(a050/a100);
-  a102=(a102?a100:0);
-  a098=(a098+a102);
-  a090=(a090*a098);
-  a090=(a090/a028);
-  a090=(a090*a065);
-  a090=(a090*a037);
-  a085=sin(a085);
-  a102=(a000+a004);
-  a003=(a003-a102);
-  a003=casadi_sq(a003);
-  a003=(a026*a003);
-  a003=(a001+a003);
-  a100=(a028*a003);
-  a100=(a100/a022);
-  a100=(a100*a037);
-  a022=(a003*a083);
-  a022=(a022*a039);
-  a100=(a100-a022);
-  a100=(a100-a039);
-  a100=(a100/a086);
-  a022=(a100*a035);
-  a101=(a086*a096);
-  a103=(a085*a033);
-  a101=(a101-a103);
-  a101=(a101/a028);
-  a103=(a101*a044);
-  a022=(a022+a103);
-  a103=casadi_sq(a022);
-  a104=(a003*a033);
-  a032=(a032-a104);
-  a104=casadi_sq(a032);
-  a105=(a104*a047);
-  a103=(a103+a105);
-  a105=sqrt(a103);
-  a106=(a105/a050);
-  a107=(a106<a010);
-  a103=(a103*a053);
-  a106=(a054*a106);
-  a103=(a103-a106);
-  a103=(a103+a018);
-  a103=(a107?a103:0);
-  a107=(!a107);
-  a105=(a050/a105);
-  a107=(a107?a105:0);
-  a103=(a103+a107);
-  a107=(a085*a103);
-  a107=(a107*a037);
-  a105=(a100*a069);
-  a101=(a101*a072);
-  a105=(a105-a101);
-  a107=(a107*a105);
-  a090=(a090-a107);
-  a095=(a095*a098);
-  a107=(a094*a095);
-  a105=(a087*a107);
-  a090=(a090-a105);
-  a032=(a003*a032);
-  a032=(a032*a103);
+  a063=arg[1]? arg[1][7] : 0;
+  a064=(a062*a063);
+  a060=(a060+a064);
+  a064=casadi_sq(a060);
+  a048=casadi_sq(a048);
+  a065=arg[1]? arg[1][9] : 0;
+  a066=casadi_sq(a065);
+  a067=casadi_sq(a028);
+  a066=(a066/a067);
+  a068=(a048*a066);
+  a064=(a064+a068);
+  a068=sqrt(a064);
+  a069=(a068/a043);
+  a070=(a069<a045);
+  a071=casadi_sq(a043);
+  a047=(a047/a071);
+  a064=(a047*a064);
+  a069=(a049*a069);
+  a064=(a064-a069);
+  a064=(a064+a044);
+  a064=(a070?a064:0);
+  a070=(!a070);
+  a068=(a043/a068);
+  a070=(a070?a068:0);
+  a064=(a064+a070);
+  a020=(a020*a064);
+  a020=(a020*a065);
+  a020=(a020*a031);
+  a070=(a024-a008);
+  a068=(a070/a028);
+  a069=(a070*a046);
+  a014=(a014-a028);
+  a071=(a069+a014);
+  a068=(a068*a071);
+  a072=(a070*a026);
+  a073=(a072*a058);
+  a069=(a069*a031);
+  a069=(a026-a069);
+  a073=(a073+a069);
+  a074=atan(a013);
+  a053=(a074-a053);
+  a075=cos(a053);
+  a073=(a073/a075);
   a032=(a032/a028);
-  a032=(a032*a046);
-  a032=(a032*a037);
-  a090=(a090+a032);
-  a022=(a022*a103);
-  a032=(a086*a022);
-  a105=(a003*a032);
-  a090=(a090+a105);
-  a105=(a098*a093);
-  a105=(a105*a037);
-  a101=(a092*a062);
-  a071=(a071/a028);
-  a097=(a097*a071);
-  a101=(a101+a097);
-  a105=(a105*a101);
-  a090=(a090+a105);
-  a083=(a083*a056);
-  a083=(a083+a051);
-  a079=(a058-a079);
-  a105=cos(a079);
-  a083=(a083/a105);
-  a101=(a083*a060);
-  a096=(a096*a105);
-  a079=sin(a079);
-  a097=(a033*a079);
-  a096=(a096+a097);
-  a097=(a096*a062);
-  a101=(a101-a097);
-  a097=casadi_sq(a101);
-  a097=(a097+a067);
-  a106=sqrt(a097);
-  a108=(a106/a050);
-  a109=(a108<a010);
-  a097=(a097*a053);
-  a108=(a054*a108);
-  a097=(a097-a108);
-  a097=(a097+a018);
-  a097=(a109?a097:0);
-  a109=(!a109);
-  a106=(a050/a106);
-  a109=(a109?a106:0);
-  a097=(a097+a109);
-  a109=(a097*a052);
+  a076=(a073*a032);
+  a061=(a075*a061);
+  a053=sin(a053);
+  a077=(a053*a046);
+  a061=(a061+a077);
+  a061=(a061/a028);
+  a077=(a061*a037);
+  a076=(a076-a077);
+  a077=casadi_sq(a076);
+  a078=casadi_sq(a071);
+  a079=casadi_sq(a041);
+  a079=(a079/a067);
+  a080=(a078*a079);
+  a077=(a077+a080);
+  a081=sqrt(a077);
+  a082=(a081/a043);
+  a083=(a082<a045);
+  a077=(a077*a047);
+  a082=(a049*a082);
+  a077=(a077-a082);
+  a077=(a077+a044);
+  a077=(a083?a077:0);
+  a083=(!a083);
+  a081=(a043/a081);
+  a083=(a083?a081:0);
+  a077=(a077+a083);
+  a068=(a068*a077);
+  a068=(a068*a041);
+  a068=(a068*a031);
+  a076=(a076*a077);
+  a083=(a075*a076);
+  a081=(a070*a083);
+  a068=(a068+a081);
+  a081=(a053*a077);
+  a081=(a081*a031);
+  a037=(a037/a028);
+  a082=(a073*a037);
+  a061=(a061*a050);
+  a082=(a082+a061);
+  a081=(a081*a082);
+  a068=(a068+a081);
+  a020=(a020-a068);
+  a060=(a060*a064);
+  a068=(a012*a060);
+  a081=(a009*a068);
+  a020=(a020+a081);
+  a081=(a052*a064);
+  a081=(a081*a031);
+  a082=(a063/a028);
+  a061=(a057*a082);
+  a084=arg[1]? arg[1][8] : 0;
+  a062=(a062*a084);
+  a061=(a061-a062);
+  a081=(a081*a061);
+  a020=(a020-a081);
+  a081=(a053*a076);
+  a061=(a081*a016);
+  a020=(a020-a061);
+  a061=(a052*a060);
+  a062=(a061*a016);
+  a020=(a020+a062);
+  a027=(a027*a046);
+  a027=(a027*a035);
+  a020=(a020+a027);
+  a062=(a012*a020);
+  a085=(a012*a016);
+  a009=(a009*a052);
+  a085=(a085-a009);
+  a009=(a081+a061);
+  a025=(a025*a038);
+  a019=(a019+a025);
+  a009=(a009+a019);
+  a025=(a085*a009);
+  a062=(a062-a025);
+  a025=(a070*a053);
+  a038=(a075*a016);
+  a025=(a025-a038);
+  a038=(a012*a025);
+  a085=(a075*a085);
+  a038=(a038-a085);
+  a062=(a062/a038);
+  a085=(a006?a062:0);
+  a086=(!a006);
+  a005=(a005*a013);
+  a008=(a008+a005);
+  a087=(a015*a008);
+  a088=(a074+a087);
+  a089=sin(a088);
+  a090=-2648.;
+  a090=(a090*a000);
+  a091=(a090+a013);
+  a092=2648.;
+  a093=(a092*a003);
+  a094=(a092*a004);
+  a093=(a093-a094);
+  a095=(a091+a093);
+  a095=atan(a095);
+  a095=(a087+a095);
+  a096=cos(a095);
+  a097=(a089*a096);
+  a098=(2.*a013);
+  a090=(a090+a098);
+  a093=(a093+a090);
+  a093=(a015*a093);
+  a098=(a005+a024);
+  a099=(a098*a026);
+  a100=(a093*a099);
+  a101=(a098*a046);
+  a102=(a101*a031);
+  a102=(a026-a102);
+  a100=(a100+a102);
+  a088=cos(a088);
+  a100=(a100/a088);
+  a103=(a100*a032);
+  a104=(a046*a087);
+  a104=(a104-a035);
+  a105=(a088*a104);
+  a106=(a089*a046);
+  a105=(a105-a106);
+  a106=(a105*a037);
+  a103=(a103-a106);
+  a106=casadi_sq(a103);
+  a101=(a021-a101);
+  a107=casadi_sq(a101);
+  a079=(a107*a079);
+  a106=(a106+a079);
+  a108=sqrt(a106);
+  a109=(a108/a043);
+  a110=(a109<a045);
+  a106=(a106*a047);
+  a109=(a049*a109);
+  a106=(a106-a109);
+  a106=(a106+a044);
+  a106=(a110?a106:0);
+  a110=(!a110);
+  a108=(a043/a108);
+  a110=(a110?a108:0);
+  a106=(a106+a110);
+  a110=(a089*a106);
+  a110=(a110*a031);
+  a108=(a100*a037);
+  a050=(a050/a028);
+  a105=(a105*a050);
+  a108=(a108+a105);
+  a110=(a110*a108);
+  a095=sin(a095);
+  a108=(a000+a004);
+  a003=(a003-a108);
+  a003=casadi_sq(a003);
+  a003=(a034*a003);
+  a003=(a001+a003);
+  a105=(a028*a003);
+  a105=(a105/a024);
+  a105=(a105*a031);
+  a024=(a003*a093);
+  a024=(a024*a026);
+  a105=(a105-a024);
+  a105=(a105-a026);
+  a105=(a105/a096);
+  a024=(a105*a056);
+  a109=(a096*a104);
+  a111=(a095*a046);
+  a109=(a109-a111);
   a109=(a109/a028);
-  a109=(a109*a055);
-  a109=(a109*a065);
-  a109=(a109*a037);
-  a090=(a090-a109);
-  a109=(a097*a079);
-  a109=(a109*a037);
-  a106=(a083*a062);
-  a096=(a096*a071);
-  a106=(a106+a096);
-  a109=(a109*a106);
-  a090=(a090-a109);
-  a101=(a101*a097);
-  a109=(a101*a079);
-  a106=(a109*a008);
-  a090=(a090-a106);
-  a106=(a085*a022);
-  a096=(a106*a008);
-  a090=(a090+a096);
-  a096=(a095*a093);
-  a108=(a096*a008);
-  a090=(a090-a108);
-  a108=(a101*a105);
-  a110=(a108*a052);
-  a090=(a090-a110);
-  a090=(a090+a043);
-  a110=(a086*a090);
-  a110=(a110*a093);
-  a111=(a094*a008);
-  a112=(a087*a093);
-  a111=(a111-a112);
-  a112=(a085*a111);
-  a113=(a109+a106);
-  a113=(a113-a096);
-  a113=(a113+a075);
-  a112=(a112*a113);
-  a110=(a110+a112);
-  a112=(a086*a008);
-  a003=(a085*a003);
-  a112=(a112-a003);
-  a003=(a094*a112);
-  a107=(a107-a032);
-  a032=arg[1]? arg[1][33] : 0;
-  a032=(a032*a039);
-  a114=(a107-a032);
-  a115=arg[1]? arg[1][32] : 0;
-  a116=arg[0]? arg[0][7] : 0;
-  a116=(a116-a102);
-  a116=(a115*a116);
-  a114=(a114+a116);
-  a003=(a003*a114);
-  a110=(a110+a003);
-  a003=(a086*a114);
-  a116=(a111*a003);
+  a111=(a109*a063);
+  a024=(a024+a111);
+  a111=casadi_sq(a024);
+  a112=(a003*a046);
+  a021=(a021-a112);
+  a112=casadi_sq(a021);
+  a113=(a112*a066);
+  a111=(a111+a113);
+  a113=sqrt(a111);
+  a114=(a113/a043);
+  a115=(a114<a045);
+  a111=(a111*a047);
+  a114=(a049*a114);
+  a111=(a111-a114);
+  a111=(a111+a044);
+  a111=(a115?a111:0);
+  a115=(!a115);
+  a113=(a043/a113);
+  a115=(a115?a113:0);
+  a111=(a111+a115);
+  a115=(a095*a111);
+  a115=(a115*a031);
+  a113=(a105*a082);
+  a109=(a109*a084);
+  a113=(a113-a109);
+  a115=(a115*a113);
+  a110=(a110-a115);
+  a115=(a098*a101);
+  a115=(a115*a106);
+  a115=(a115/a028);
+  a115=(a115*a041);
+  a115=(a115*a031);
+  a110=(a110+a115);
+  a103=(a103*a106);
+  a115=(a088*a103);
+  a113=(a098*a115);
+  a110=(a110-a113);
+  a021=(a003*a021);
+  a021=(a021*a111);
+  a021=(a021/a028);
+  a021=(a021*a065);
+  a021=(a021*a031);
+  a110=(a110+a021);
+  a024=(a024*a111);
+  a021=(a096*a024);
+  a113=(a003*a021);
+  a110=(a110+a113);
+  a093=(a093*a072);
+  a093=(a093+a069);
+  a087=(a074-a087);
+  a113=cos(a087);
+  a093=(a093/a113);
+  a109=(a093*a032);
+  a104=(a104*a113);
+  a087=sin(a087);
+  a114=(a046*a087);
+  a104=(a104+a114);
+  a114=(a104*a037);
+  a109=(a109-a114);
+  a114=casadi_sq(a109);
+  a114=(a114+a080);
+  a116=sqrt(a114);
+  a117=(a116/a043);
+  a118=(a117<a045);
+  a114=(a114*a047);
+  a117=(a049*a117);
+  a114=(a114-a117);
+  a114=(a114+a044);
+  a114=(a118?a114:0);
+  a118=(!a118);
+  a116=(a043/a116);
+  a118=(a118?a116:0);
+  a114=(a114+a118);
+  a118=(a114*a070);
+  a118=(a118/a028);
+  a118=(a118*a071);
+  a118=(a118*a041);
+  a118=(a118*a031);
+  a110=(a110-a118);
+  a118=(a114*a087);
+  a118=(a118*a031);
+  a116=(a093*a037);
+  a104=(a104*a050);
+  a116=(a116+a104);
+  a118=(a118*a116);
+  a110=(a110-a118);
+  a109=(a109*a114);
+  a118=(a109*a087);
+  a116=(a118*a016);
   a110=(a110-a116);
-  a116=(a085*a094);
-  a102=(a116*a090);
-  a110=(a110-a102);
-  a102=(a112*a093);
-  a117=(a102*a113);
+  a116=(a095*a024);
+  a104=(a116*a016);
+  a110=(a110+a104);
+  a104=(a089*a103);
+  a117=(a104*a016);
   a110=(a110-a117);
-  a117=(a052*a079);
-  a118=(a105*a008);
-  a117=(a117-a118);
-  a118=(a086*a117);
-  a118=(a118*a093);
-  a119=(a085*a111);
-  a119=(a119*a105);
-  a118=(a118+a119);
-  a116=(a116*a117);
-  a118=(a118-a116);
-  a102=(a102*a105);
-  a118=(a118-a102);
-  a102=(a110/a118);
-  a116=(a009?a102:0);
-  a119=(!a009);
-  a120=(!a002);
-  a082=(a082*a013);
-  a084=(a084-a082);
-  a081=(a084+a081);
-  a081=atan(a081);
-  a012=(a007*a012);
-  a081=(a081-a012);
-  a082=cos(a081);
-  a121=(a012+a058);
-  a122=sin(a121);
-  a123=(a087*a122);
-  a121=cos(a121);
-  a124=(a121*a008);
+  a117=(a109*a113);
+  a119=(a117*a070);
+  a110=(a110-a119);
+  a110=(a110+a027);
+  a097=(a097*a110);
+  a119=(a088*a016);
+  a120=(a089*a098);
+  a119=(a119-a120);
+  a120=(a095*a119);
+  a121=(a118+a116);
+  a121=(a121-a104);
+  a121=(a121+a019);
+  a120=(a120*a121);
+  a097=(a097+a120);
+  a120=(a096*a016);
+  a003=(a095*a003);
+  a120=(a120-a003);
+  a003=(a088*a120);
+  a115=(a115-a021);
+  a030=(a030*a026);
+  a021=(a115-a030);
+  a051=(a051-a108);
+  a051=(a033*a051);
+  a021=(a021+a051);
+  a003=(a003*a021);
+  a097=(a097+a003);
+  a003=(a096*a021);
+  a051=(a119*a003);
+  a097=(a097-a051);
+  a051=(a095*a088);
+  a108=(a051*a110);
+  a097=(a097-a108);
+  a108=(a089*a120);
+  a122=(a108*a121);
+  a097=(a097-a122);
+  a122=(a089*a096);
+  a123=(a070*a087);
+  a124=(a113*a016);
   a123=(a123-a124);
-  a124=(a082*a123);
-  a014=(a014+a000);
-  a014=casadi_sq(a014);
-  a026=(a026*a014);
-  a001=(a001+a026);
-  a080=(a080+a084);
-  a080=(a007*a080);
-  a084=(a001*a080);
-  a084=(a084*a039);
-  a026=(a001*a033);
-  a014=(a026*a037);
-  a084=(a084-a014);
-  a084=(a084+a039);
-  a084=(a084/a082);
-  a014=(a084*a035);
-  a125=(a012*a033);
-  a125=(a030-a125);
-  a126=(a082*a125);
-  a081=sin(a081);
-  a127=(a081*a033);
-  a126=(a126-a127);
-  a126=(a126/a028);
-  a127=(a126*a044);
-  a014=(a014+a127);
-  a127=casadi_sq(a014);
-  a026=(a026+a031);
-  a128=casadi_sq(a026);
-  a129=(a128*a047);
-  a127=(a127+a129);
-  a129=sqrt(a127);
-  a130=(a129/a050);
-  a131=(a130<a010);
-  a127=(a127*a053);
-  a130=(a054*a130);
-  a127=(a127-a130);
-  a127=(a127+a018);
-  a127=(a131?a127:0);
-  a131=(!a131);
-  a129=(a050/a129);
-  a131=(a131?a129:0);
-  a127=(a127+a131);
-  a014=(a014*a127);
-  a131=(a082*a014);
-  a012=(a058-a012);
-  a129=cos(a012);
-  a130=(a080*a056);
-  a130=(a130+a051);
-  a130=(a130/a129);
-  a132=(a130*a060);
-  a133=(a129*a125);
-  a012=sin(a012);
-  a134=(a012*a033);
-  a133=(a133-a134);
-  a134=(a133*a062);
+  a122=(a122*a123);
+  a124=(a095*a119);
+  a124=(a124*a113);
+  a122=(a122+a124);
+  a051=(a051*a123);
+  a122=(a122-a051);
+  a108=(a108*a113);
+  a122=(a122-a108);
+  a108=(a097/a122);
+  a051=(a040?a108:0);
+  a124=(!a040);
+  a125=(!a002);
+  a092=(a092*a018);
+  a094=(a094-a092);
+  a091=(a091+a094);
+  a091=atan(a091);
+  a008=(a015*a008);
+  a091=(a091-a008);
+  a092=cos(a091);
+  a126=(a008+a074);
+  a127=sin(a126);
+  a128=(a098*a127);
+  a126=cos(a126);
+  a129=(a126*a016);
+  a128=(a128-a129);
+  a129=(a092*a128);
+  a042=(a042+a000);
+  a042=casadi_sq(a042);
+  a034=(a034*a042);
+  a001=(a001+a034);
+  a090=(a090+a094);
+  a090=(a015*a090);
+  a094=(a001*a090);
+  a094=(a094*a026);
+  a034=(a001*a046);
+  a042=(a034*a031);
+  a094=(a094-a042);
+  a094=(a094+a026);
+  a094=(a094/a092);
+  a042=(a094*a056);
+  a130=(a008*a046);
+  a130=(a035-a130);
+  a131=(a092*a130);
+  a091=sin(a091);
+  a132=(a091*a046);
+  a131=(a131-a132);
+  a131=(a131/a028);
+  a132=(a131*a063);
+  a042=(a042+a132);
+  a132=casadi_sq(a042);
+  a034=(a034+a014);
+  a133=casadi_sq(a034);
+  a134=(a133*a066);
   a132=(a132+a134);
-  a135=casadi_sq(a132);
-  a135=(a135+a067);
-  a136=sqrt(a135);
-  a137=(a136/a050);
-  a138=(a137<a010);
-  a135=(a135*a053);
-  a137=(a054*a137);
-  a135=(a135-a137);
-  a135=(a135+a018);
-  a135=(a138?a135:0);
-  a138=(!a138);
-  a136=(a050/a136);
-  a138=(a138?a136:0);
-  a135=(a135+a138);
-  a132=(a132*a135);
-  a138=(a129*a132);
-  a136=(a131+a138);
-  a032=(a032-a136);
-  a004=(a004-a000);
-  a000=arg[0]? arg[0][6] : 0;
-  a004=(a004-a000);
-  a115=(a115*a004);
-  a032=(a032+a115);
-  a115=(a124*a032);
-  a004=(a123*a081);
-  a000=(a081*a014);
-  a080=(a091*a080);
-  a080=(a080+a088);
-  a080=(a080/a121);
-  a137=(a080*a060);
-  a125=(a121*a125);
-  a139=(a122*a033);
-  a125=(a125+a139);
-  a139=(a125*a062);
+  a134=sqrt(a132);
+  a135=(a134/a043);
+  a136=(a135<a045);
+  a132=(a132*a047);
+  a135=(a049*a135);
+  a132=(a132-a135);
+  a132=(a132+a044);
+  a132=(a136?a132:0);
+  a136=(!a136);
+  a134=(a043/a134);
+  a136=(a136?a134:0);
+  a132=(a132+a136);
+  a042=(a042*a132);
+  a136=(a092*a042);
+  a008=(a074-a008);
+  a134=cos(a008);
+  a135=(a090*a072);
+  a135=(a135+a069);
+  a135=(a135/a134);
+  a137=(a135*a032);
+  a138=(a134*a130);
+  a008=sin(a008);
+  a139=(a008*a046);
+  a138=(a138-a139);
+  a139=(a138*a037);
   a137=(a137+a139);
   a140=casadi_sq(a137);
-  a140=(a066+a140);
+  a140=(a140+a080);
   a141=sqrt(a140);
-  a142=(a141/a050);
-  a143=(a142<a010);
-  a140=(a140*a053);
-  a142=(a054*a142);
+  a142=(a141/a043);
+  a143=(a142<a045);
+  a140=(a140*a047);
+  a142=(a049*a142);
   a140=(a140-a142);
-  a140=(a140+a018);
+  a140=(a140+a044);
   a140=(a143?a140:0);
   a143=(!a143);
-  a141=(a050/a141);
+  a141=(a043/a141);
   a143=(a143?a141:0);
   a140=(a140+a143);
   a137=(a137*a140);
-  a143=(a122*a137);
-  a141=(a000-a143);
-  a142=(a012*a132);
-  a141=(a141+a142);
-  a141=(a141+a075);
-  a004=(a004*a141);
-  a115=(a115-a004);
-  a004=(a121*a137);
-  a144=(a087*a004);
-  a145=(a012*a135);
-  a145=(a145*a037);
-  a146=(a130*a062);
-  a133=(a071*a133);
-  a146=(a146-a133);
-  a145=(a145*a146);
-  a144=(a144+a145);
-  a145=(a081*a127);
-  a145=(a145*a037);
-  a146=(a084*a069);
-  a126=(a126*a072);
-  a146=(a146-a126);
-  a145=(a145*a146);
-  a144=(a144+a145);
-  a026=(a001*a026);
-  a026=(a026*a127);
-  a145=(a046/a028);
-  a026=(a026*a145);
-  a026=(a026*a037);
-  a144=(a144+a026);
-  a131=(a001*a131);
-  a144=(a144+a131);
-  a131=(a065/a028);
-  a026=(a131*a052);
-  a026=(a026*a055);
-  a026=(a026*a037);
-  a055=(a135*a026);
-  a144=(a144+a055);
-  a138=(a138*a052);
-  a144=(a144+a138);
-  a089=(a087*a089);
-  a089=(a089*a131);
-  a131=(a089*a037);
-  a138=(a140*a131);
-  a144=(a144-a138);
-  a138=(a122*a037);
-  a055=(a140*a138);
-  a146=(a080*a062);
-  a125=(a071*a125);
-  a146=(a146-a125);
-  a055=(a055*a146);
-  a144=(a144-a055);
-  a055=(a143*a008);
-  a144=(a144+a055);
-  a055=(a000*a008);
-  a144=(a144+a055);
-  a055=(a142*a008);
-  a144=(a144+a055);
-  a144=(a144-a043);
-  a055=(a121*a144);
-  a146=(a081*a055);
-  a115=(a115+a146);
-  a146=(a082*a008);
-  a001=(a081*a001);
-  a146=(a146-a001);
-  a001=(a121*a146);
-  a126=(a001*a032);
-  a115=(a115-a126);
-  a124=(a012*a124);
-  a001=(a012*a001);
-  a124=(a124-a001);
-  a001=(a129*a008);
-  a126=(a012*a052);
-  a001=(a001-a126);
-  a126=(a121*a001);
-  a147=(a081*a126);
-  a124=(a124+a147);
-  a147=(a123*a129);
-  a148=(a081*a147);
-  a124=(a124-a148);
-  a148=(a115/a124);
-  a149=(a015?a148:0);
-  a150=(!a015);
-  a011=(a011/a008);
-  a056=(a011*a056);
-  a056=(a056+a051);
-  a056=(a056/a129);
-  a051=(a056*a060);
-  a134=(a134+a051);
-  a051=casadi_sq(a134);
-  a051=(a051+a067);
-  a067=sqrt(a051);
-  a151=(a067/a050);
-  a152=(a151<a010);
-  a051=(a051*a053);
-  a151=(a054*a151);
-  a051=(a051-a151);
-  a051=(a051+a018);
-  a051=(a152?a051:0);
-  a152=(!a152);
-  a067=(a050/a067);
-  a152=(a152?a067:0);
-  a051=(a051+a152);
-  a134=(a134*a051);
-  a152=(a012*a134);
-  a011=(a091*a011);
-  a011=(a011+a088);
-  a011=(a011/a121);
-  a067=(a011*a060);
-  a139=(a139+a067);
-  a067=casadi_sq(a139);
-  a067=(a066+a067);
-  a151=sqrt(a067);
-  a153=(a151/a050);
-  a154=(a153<a010);
-  a067=(a067*a053);
-  a153=(a054*a153);
-  a067=(a067-a153);
-  a067=(a067+a018);
-  a067=(a154?a067:0);
-  a154=(!a154);
-  a151=(a050/a151);
-  a154=(a154?a151:0);
-  a067=(a067+a154);
-  a139=(a139*a067);
-  a154=(a122*a139);
-  a151=(a152-a154);
-  a151=(a151+a075);
-  a153=(a123*a151);
-  a155=(a121*a139);
-  a156=(a087*a155);
-  a157=(a012*a051);
-  a157=(a157*a037);
-  a158=(a056*a062);
-  a158=(a158-a133);
-  a157=(a157*a158);
-  a156=(a156+a157);
-  a131=(a131*a067);
-  a156=(a156-a131);
-  a026=(a026*a051);
-  a156=(a156+a026);
-  a138=(a138*a067);
-  a026=(a011*a062);
-  a026=(a026-a125);
-  a138=(a138*a026);
-  a156=(a156-a138);
-  a138=(a129*a134);
-  a052=(a052*a138);
-  a156=(a156+a052);
-  a052=(a154*a008);
-  a156=(a156+a052);
-  a052=(a152*a008);
-  a156=(a156+a052);
-  a156=(a156-a043);
-  a052=(a121*a156);
-  a153=(a153-a052);
-  a126=(a147-a126);
-  a153=(a153/a126);
-  a150=(a150?a153:0);
-  a149=(a149+a150);
-  a120=(a120?a149:0);
-  a119=(a119?a120:0);
-  a116=(a116+a119);
-  a078=(a078?a116:0);
-  a074=(a074+a078);
-  if (res[0]!=0) res[0][1]=a074;
-  a074=(a006||a009);
-  a074=(!a074);
-  a016=(a016*a013);
-  a020=(a020+a016);
-  a020=(a017-a020);
-  a020=(a020-a005);
-  a007=(a007*a020);
-  a058=(a058-a007);
-  a020=sin(a058);
-  a005=(a087*a020);
-  a058=cos(a058);
-  a013=(a058*a008);
-  a005=(a005-a013);
-  a023=(a007+a023);
-  a013=sin(a023);
-  a017=(a017-a016);
-  a017=(a017+a021);
-  a040=(a017*a040);
-  a021=(a017*a033);
-  a016=(a021*a037);
-  a040=(a040-a016);
-  a040=(a040+a039);
-  a023=cos(a023);
-  a040=(a040/a023);
-  a035=(a040*a035);
-  a007=(a007*a033);
-  a007=(a007+a030);
-  a030=(a023*a007);
-  a039=(a013*a033);
-  a030=(a030-a039);
-  a030=(a030/a028);
-  a044=(a030*a044);
-  a035=(a035+a044);
-  a044=casadi_sq(a035);
-  a021=(a021+a031);
-  a031=casadi_sq(a021);
-  a047=(a031*a047);
-  a044=(a044+a047);
-  a047=sqrt(a044);
-  a039=(a047/a050);
-  a016=(a039<a010);
-  a044=(a044*a053);
-  a039=(a054*a039);
-  a044=(a044-a039);
-  a044=(a044+a018);
-  a044=(a016?a044:0);
-  a016=(!a016);
-  a047=(a050/a047);
-  a016=(a016?a047:0);
-  a044=(a044+a016);
-  a035=(a035*a044);
-  a016=(a013*a035);
-  a091=(a091*a038);
-  a091=(a091+a088);
-  a091=(a091/a058);
-  a060=(a091*a060);
-  a007=(a058*a007);
-  a033=(a020*a033);
-  a007=(a007+a033);
-  a033=(a007*a062);
-  a060=(a060+a033);
-  a033=casadi_sq(a060);
-  a066=(a066+a033);
-  a033=sqrt(a066);
-  a088=(a033/a050);
-  a010=(a088<a010);
-  a066=(a066*a053);
-  a054=(a054*a088);
-  a066=(a066-a054);
-  a066=(a066+a018);
-  a066=(a010?a066:0);
-  a010=(!a010);
-  a050=(a050/a033);
-  a010=(a010?a050:0);
-  a066=(a066+a010);
-  a060=(a060*a066);
-  a010=(a020*a060);
-  a050=(a016-a010);
-  a050=(a050+a075);
-  a075=(a005*a050);
-  a033=(a058*a060);
-  a087=(a087*a033);
-  a018=(a066*a037);
-  a089=(a089*a018);
-  a087=(a087-a089);
-  a145=(a145*a017);
-  a145=(a145*a021);
-  a145=(a145*a044);
-  a145=(a145*a037);
-  a087=(a087+a145);
-  a018=(a020*a018);
-  a062=(a091*a062);
-  a071=(a071*a007);
-  a062=(a062-a071);
-  a018=(a018*a062);
-  a087=(a087-a018);
-  a018=(a023*a035);
-  a062=(a017*a018);
-  a087=(a087+a062);
-  a062=(a013*a044);
-  a062=(a062*a037);
-  a069=(a040*a069);
-  a030=(a030*a072);
-  a069=(a069-a030);
-  a062=(a062*a069);
-  a087=(a087+a062);
-  a062=(a010*a008);
-  a087=(a087+a062);
-  a062=(a016*a008);
-  a087=(a087+a062);
-  a087=(a087-a043);
-  a043=(a058*a087);
-  a075=(a075-a043);
-  a005=(a023*a005);
-  a008=(a023*a008);
-  a017=(a017*a013);
-  a008=(a008-a017);
-  a017=(a058*a008);
-  a005=(a005-a017);
-  a017=(a075/a005);
-  a043=(a002?a017:0);
-  a062=(!a002);
-  a123=(a012*a123);
-  a123=(a123*a141);
-  a055=(a012*a055);
-  a123=(a123-a055);
-  a055=(a121*a001);
-  a055=(a055*a032);
-  a123=(a123+a055);
-  a147=(a147*a032);
-  a123=(a123-a147);
-  a147=(a123/a124);
-  a055=(a015?a147:0);
-  a062=(a062?a055:0);
-  a043=(a043+a062);
-  a074=(a074?a043:0);
-  if (res[0]!=0) res[0][2]=a074;
-  a074=(!a006);
-  a090=(a090*a105);
-  a043=(a085*a090);
-  a062=(a085*a113);
-  a062=(a062*a117);
-  a043=(a043-a062);
-  a112=(a112*a114);
-  a112=(a112*a105);
-  a043=(a043-a112);
-  a003=(a003*a117);
-  a043=(a043+a003);
-  a003=(a043/a118);
-  a112=(a009?a003:0);
-  a062=(!a009);
-  a087=(a023*a087);
-  a008=(a008*a050);
-  a087=(a087-a008);
-  a087=(a087/a005);
-  a008=(a002?a087:0);
-  a050=(!a002);
-  a055=(a012*a082);
-  a055=(a055*a144);
-  a069=(a012*a146);
-  a069=(a069*a141);
-  a055=(a055-a069);
-  a069=(a082*a001);
-  a069=(a069*a032);
-  a055=(a055-a069);
-  a069=(a081*a129);
-  a069=(a069*a144);
-  a055=(a055-a069);
-  a069=(a081*a001);
-  a069=(a069*a141);
-  a055=(a055+a069);
-  a146=(a129*a146);
-  a146=(a146*a032);
-  a055=(a055+a146);
-  a146=(a055/a124);
-  a032=(a015?a146:0);
-  a069=(!a015);
-  a156=(a129*a156);
-  a001=(a001*a151);
-  a156=(a156-a001);
-  a001=(a156/a126);
-  a069=(a069?a001:0);
-  a032=(a032+a069);
-  a050=(a050?a032:0);
-  a008=(a008+a050);
-  a062=(a062?a008:0);
-  a112=(a112+a062);
-  a074=(a074?a112:0);
-  if (res[0]!=0) res[0][3]=a074;
-  a076=(a076*a027);
-  a029=(a059*a029);
-  a076=(a076-a029);
-  a029=(a076/a077);
-  a027=(a006?a029:0);
-  a074=(!a006);
-  a111=(a111*a114);
-  a111=(a111*a105);
-  a114=(a094*a114);
-  a114=(a114*a117);
-  a111=(a111-a114);
-  a113=(a113*a117);
-  a113=(a113*a093);
-  a111=(a111+a113);
-  a090=(a090*a093);
-  a111=(a111-a090);
-  a090=(a111/a118);
-  a113=(a009?a090:0);
-  a074=(a074?a113:0);
-  a027=(a027+a074);
-  if (res[0]!=0) res[0][4]=a027;
-  a019=(a019*a073);
-  a019=(a019+a070);
-  a070=(a006?a019:0);
-  a027=(!a006);
-  a102=(a102*a079);
-  a108=(a108+a102);
-  a102=(a009?a108:0);
-  a079=(!a009);
-  a013=(a013/a005);
-  a013=(a013*a075);
-  a013=(a013+a018);
-  a018=(a002?a013:0);
-  a075=(!a002);
-  a005=(a012/a124);
-  a005=(a005*a115);
-  a081=(a081/a124);
-  a081=(a081*a123);
-  a005=(a005+a081);
-  a005=(a005+a136);
-  a136=(a015?a005:0);
-  a081=(!a015);
-  a012=(a012*a153);
-  a012=(a012+a138);
-  a081=(a081?a012:0);
-  a136=(a136+a081);
-  a075=(a075?a136:0);
-  a018=(a018+a075);
-  a079=(a079?a018:0);
-  a102=(a102+a079);
-  a027=(a027?a102:0);
-  a070=(a070+a027);
-  if (res[0]!=0) res[0][5]=a070;
-  a059=(a059*a073);
-  a059=(a059-a068);
-  a068=(a006?a059:0);
-  a073=(!a006);
-  a110=(a110/a118);
-  a110=(a110*a105);
-  a110=(a110-a109);
-  a109=(a009?a110:0);
-  a105=(!a009);
-  a023=(a023*a017);
-  a023=(a023-a016);
-  a016=(a002?a023:0);
-  a017=(!a002);
-  a082=(a082*a147);
-  a148=(a129*a148);
-  a082=(a082+a148);
-  a082=(a082-a000);
-  a082=(a082-a142);
-  a142=(a015?a082:0);
-  a000=(!a015);
-  a129=(a129*a153);
+  a143=(a134*a137);
+  a141=(a136+a143);
+  a030=(a030-a141);
+  a004=(a004-a000);
+  a004=(a004-a023);
+  a033=(a033*a004);
+  a030=(a030+a033);
+  a033=(a129*a030);
+  a004=(a128*a091);
+  a023=(a091*a042);
+  a090=(a099*a090);
+  a090=(a090+a102);
+  a090=(a090/a126);
+  a000=(a090*a032);
+  a130=(a126*a130);
+  a142=(a127*a046);
+  a130=(a130+a142);
+  a142=(a130*a037);
+  a000=(a000+a142);
+  a144=casadi_sq(a000);
+  a144=(a079+a144);
+  a145=sqrt(a144);
+  a146=(a145/a043);
+  a147=(a146<a045);
+  a144=(a144*a047);
+  a146=(a049*a146);
+  a144=(a144-a146);
+  a144=(a144+a044);
+  a144=(a147?a144:0);
+  a147=(!a147);
+  a145=(a043/a145);
+  a147=(a147?a145:0);
+  a144=(a144+a147);
+  a000=(a000*a144);
+  a147=(a127*a000);
+  a145=(a023-a147);
+  a146=(a008*a137);
+  a145=(a145+a146);
+  a145=(a145+a019);
+  a004=(a004*a145);
+  a033=(a033-a004);
+  a004=(a126*a000);
+  a148=(a098*a004);
+  a149=(a008*a140);
+  a149=(a149*a031);
+  a150=(a135*a037);
+  a138=(a050*a138);
+  a150=(a150-a138);
+  a149=(a149*a150);
+  a148=(a148+a149);
+  a149=(a091*a132);
+  a149=(a149*a031);
+  a150=(a094*a082);
+  a131=(a131*a084);
+  a150=(a150-a131);
+  a149=(a149*a150);
+  a148=(a148+a149);
+  a034=(a001*a034);
+  a034=(a034*a132);
+  a149=(a065/a028);
+  a034=(a034*a149);
+  a034=(a034*a031);
+  a148=(a148+a034);
+  a136=(a001*a136);
+  a148=(a148+a136);
+  a136=(a041/a028);
+  a034=(a136*a070);
+  a034=(a034*a071);
+  a034=(a034*a031);
+  a071=(a140*a034);
+  a148=(a148+a071);
+  a143=(a143*a070);
+  a148=(a148+a143);
+  a101=(a098*a101);
+  a101=(a101*a136);
+  a136=(a101*a031);
+  a143=(a144*a136);
+  a148=(a148-a143);
+  a143=(a127*a031);
+  a071=(a144*a143);
+  a150=(a090*a037);
+  a130=(a050*a130);
+  a150=(a150-a130);
+  a071=(a071*a150);
+  a148=(a148-a071);
+  a071=(a147*a016);
+  a148=(a148+a071);
+  a071=(a023*a016);
+  a148=(a148+a071);
+  a071=(a146*a016);
+  a148=(a148+a071);
+  a148=(a148-a027);
+  a071=(a126*a148);
+  a150=(a091*a071);
+  a033=(a033+a150);
+  a150=(a092*a016);
+  a001=(a091*a001);
+  a150=(a150-a001);
+  a001=(a126*a150);
+  a131=(a001*a030);
+  a033=(a033-a131);
+  a129=(a008*a129);
+  a001=(a008*a001);
+  a129=(a129-a001);
+  a001=(a134*a016);
+  a131=(a008*a070);
+  a001=(a001-a131);
+  a131=(a126*a001);
+  a151=(a091*a131);
+  a129=(a129+a151);
+  a151=(a128*a134);
+  a152=(a091*a151);
   a129=(a129-a152);
-  a000=(a000?a129:0);
-  a142=(a142+a000);
-  a017=(a017?a142:0);
-  a016=(a016+a017);
-  a105=(a105?a016:0);
-  a109=(a109+a105);
-  a073=(a073?a109:0);
-  a068=(a068+a073);
-  if (res[0]!=0) res[0][6]=a068;
-  a024=(a024*a076);
-  a024=(a024/a077);
-  a024=(a024+a049);
-  a049=(a006?a024:0);
-  a077=(!a006);
-  a085=(a085/a118);
-  a085=(a085*a111);
-  a043=(a043/a118);
-  a043=(a043*a093);
-  a085=(a085+a043);
-  a085=(a085-a107);
-  a107=(a009?a085:0);
-  a043=(!a009);
-  a020=(a020*a087);
-  a020=(a020-a033);
-  a033=(a002?a020:0);
-  a093=(!a002);
-  a146=(a122*a146);
-  a146=(a146-a004);
-  a004=(a015?a146:0);
-  a118=(!a015);
-  a122=(a122*a001);
-  a122=(a122-a155);
-  a118=(a118?a122:0);
-  a004=(a004+a118);
-  a093=(a093?a004:0);
-  a033=(a033+a093);
-  a043=(a043?a033:0);
-  a107=(a107+a043);
-  a077=(a077?a107:0);
-  a049=(a049+a077);
-  if (res[0]!=0) res[0][7]=a049;
-  a025=(a025*a029);
-  a025=(a025-a042);
-  a042=(a006?a025:0);
-  a029=(!a006);
-  a086=(a086*a090);
-  a094=(a094*a003);
-  a086=(a086+a094);
-  a086=(a086-a106);
-  a086=(a086+a096);
-  a096=(a009?a086:0);
-  a106=(!a009);
-  a058=(a058*a087);
-  a058=(a058+a010);
-  a010=(a002?a058:0);
-  a087=(!a002);
-  a124=(a121/a124);
-  a124=(a124*a055);
-  a124=(a124+a143);
-  a143=(a015?a124:0);
-  a055=(!a015);
-  a121=(a121/a126);
-  a121=(a121*a156);
-  a121=(a121+a154);
-  a055=(a055?a121:0);
-  a143=(a143+a055);
-  a087=(a087?a143:0);
-  a010=(a010+a087);
-  a106=(a106?a010:0);
-  a096=(a096+a106);
-  a029=(a029?a096:0);
-  a042=(a042+a029);
-  if (res[0]!=0) res[0][8]=a042;
-  a019=(a019/a059);
-  a019=(a006?a019:0);
-  a059=(!a006);
-  a108=(a108/a110);
-  a108=(a009?a108:0);
-  a110=(!a009);
-  a013=(a013/a023);
-  a013=(a002?a013:0);
-  a023=(!a002);
-  a005=(a005/a082);
-  a005=(a015?a005:0);
-  a082=(!a015);
-  a012=(a012/a129);
-  a082=(a082?a012:0);
-  a005=(a005+a082);
-  a023=(a023?a005:0);
-  a013=(a013+a023);
-  a110=(a110?a013:0);
-  a108=(a108+a110);
-  a059=(a059?a108:0);
-  a019=(a019+a059);
-  if (res[0]!=0) res[0][9]=a019;
-  a024=(a024/a025);
-  a024=(a006?a024:0);
-  a025=(!a006);
-  a085=(a085/a086);
-  a085=(a009?a085:0);
-  a086=(!a009);
-  a020=(a020/a058);
-  a020=(a002?a020:0);
-  a058=(!a002);
-  a146=(a146/a124);
-  a146=(a015?a146:0);
-  a124=(!a015);
-  a122=(a122/a121);
-  a124=(a124?a122:0);
-  a146=(a146+a124);
-  a058=(a058?a146:0);
-  a020=(a020+a058);
-  a086=(a086?a020:0);
+  a152=(a033/a129);
+  a153=(a055?a152:0);
+  a154=(!a055);
+  a013=(a013/a016);
+  a072=(a013*a072);
+  a072=(a072+a069);
+  a072=(a072/a134);
+  a069=(a072*a032);
+  a139=(a139+a069);
+  a069=casadi_sq(a139);
+  a069=(a069+a080);
+  a080=sqrt(a069);
+  a155=(a080/a043);
+  a156=(a155<a045);
+  a069=(a069*a047);
+  a155=(a049*a155);
+  a069=(a069-a155);
+  a069=(a069+a044);
+  a069=(a156?a069:0);
+  a156=(!a156);
+  a080=(a043/a080);
+  a156=(a156?a080:0);
+  a069=(a069+a156);
+  a139=(a139*a069);
+  a156=(a008*a139);
+  a013=(a099*a013);
+  a013=(a013+a102);
+  a013=(a013/a126);
+  a080=(a013*a032);
+  a142=(a142+a080);
+  a080=casadi_sq(a142);
+  a080=(a079+a080);
+  a155=sqrt(a080);
+  a157=(a155/a043);
+  a158=(a157<a045);
+  a080=(a080*a047);
+  a157=(a049*a157);
+  a080=(a080-a157);
+  a080=(a080+a044);
+  a080=(a158?a080:0);
+  a158=(!a158);
+  a155=(a043/a155);
+  a158=(a158?a155:0);
+  a080=(a080+a158);
+  a142=(a142*a080);
+  a158=(a127*a142);
+  a155=(a156-a158);
+  a155=(a155+a019);
+  a157=(a128*a155);
+  a159=(a126*a142);
+  a160=(a098*a159);
+  a161=(a008*a069);
+  a161=(a161*a031);
+  a162=(a072*a037);
+  a162=(a162-a138);
+  a161=(a161*a162);
+  a160=(a160+a161);
+  a136=(a136*a080);
+  a160=(a160-a136);
+  a034=(a034*a069);
+  a160=(a160+a034);
+  a143=(a143*a080);
+  a034=(a013*a037);
+  a034=(a034-a130);
+  a143=(a143*a034);
+  a160=(a160-a143);
+  a143=(a158*a016);
+  a160=(a160+a143);
+  a143=(a156*a016);
+  a160=(a160+a143);
+  a143=(a134*a139);
+  a070=(a143*a070);
+  a160=(a160+a070);
+  a160=(a160-a027);
+  a070=(a126*a160);
+  a157=(a157-a070);
+  a131=(a151-a131);
+  a157=(a157/a131);
+  a154=(a154?a157:0);
+  a153=(a153+a154);
+  a125=(a125?a153:0);
+  a124=(a124?a125:0);
+  a051=(a051+a124);
+  a086=(a086?a051:0);
   a085=(a085+a086);
-  a025=(a025?a085:0);
-  a024=(a024+a025);
-  if (res[0]!=0) res[0][10]=a024;
+  if (res[0]!=0) res[0][1]=a085;
+  a085=(a006||a011);
+  a085=(a085||a022);
+  a022=(a006||a011);
+  a022=(a022||a029);
+  a085=(a085&&a022);
+  a011=(a006||a011);
+  a011=(a011||a039);
+  a085=(a085&&a011);
+  a085=(!a085);
+  a017=(a017*a018);
+  a054=(a054+a017);
+  a054=(a036-a054);
+  a054=(a054-a005);
+  a015=(a015*a054);
+  a074=(a074-a015);
+  a054=sin(a074);
+  a005=(a098*a054);
+  a074=cos(a074);
+  a018=(a074*a016);
+  a005=(a005-a018);
+  a007=(a007+a015);
+  a018=sin(a007);
+  a036=(a036-a017);
+  a036=(a036+a010);
+  a059=(a036*a059);
+  a010=(a036*a046);
+  a017=(a010*a031);
+  a059=(a059-a017);
+  a059=(a059+a026);
+  a007=cos(a007);
+  a059=(a059/a007);
+  a056=(a059*a056);
+  a015=(a015*a046);
+  a015=(a015+a035);
+  a035=(a007*a015);
+  a026=(a018*a046);
+  a035=(a035-a026);
+  a035=(a035/a028);
+  a063=(a035*a063);
+  a056=(a056+a063);
+  a063=casadi_sq(a056);
+  a010=(a010+a014);
+  a014=casadi_sq(a010);
+  a066=(a014*a066);
+  a063=(a063+a066);
+  a066=sqrt(a063);
+  a026=(a066/a043);
+  a017=(a026<a045);
+  a063=(a063*a047);
+  a026=(a049*a026);
+  a063=(a063-a026);
+  a063=(a063+a044);
+  a063=(a017?a063:0);
+  a017=(!a017);
+  a066=(a043/a066);
+  a017=(a017?a066:0);
+  a063=(a063+a017);
+  a056=(a056*a063);
+  a017=(a018*a056);
+  a099=(a099*a058);
+  a099=(a099+a102);
+  a099=(a099/a074);
+  a032=(a099*a032);
+  a015=(a074*a015);
+  a046=(a054*a046);
+  a015=(a015+a046);
+  a046=(a015*a037);
+  a032=(a032+a046);
+  a046=casadi_sq(a032);
+  a079=(a079+a046);
+  a046=sqrt(a079);
+  a102=(a046/a043);
+  a045=(a102<a045);
+  a079=(a079*a047);
+  a049=(a049*a102);
+  a079=(a079-a049);
+  a079=(a079+a044);
+  a079=(a045?a079:0);
+  a045=(!a045);
+  a043=(a043/a046);
+  a045=(a045?a043:0);
+  a079=(a079+a045);
+  a032=(a032*a079);
+  a045=(a054*a032);
+  a043=(a017-a045);
+  a043=(a043+a019);
+  a019=(a005*a043);
+  a046=(a074*a032);
+  a098=(a098*a046);
+  a044=(a079*a031);
+  a101=(a101*a044);
+  a098=(a098-a101);
+  a149=(a149*a036);
+  a149=(a149*a010);
+  a149=(a149*a063);
+  a149=(a149*a031);
+  a098=(a098+a149);
+  a044=(a054*a044);
+  a037=(a099*a037);
+  a050=(a050*a015);
+  a037=(a037-a050);
+  a044=(a044*a037);
+  a098=(a098-a044);
+  a044=(a007*a056);
+  a037=(a036*a044);
+  a098=(a098+a037);
+  a037=(a018*a063);
+  a037=(a037*a031);
+  a082=(a059*a082);
+  a035=(a035*a084);
+  a082=(a082-a035);
+  a037=(a037*a082);
+  a098=(a098+a037);
+  a037=(a045*a016);
+  a098=(a098+a037);
+  a037=(a017*a016);
+  a098=(a098+a037);
+  a098=(a098-a027);
+  a027=(a074*a098);
+  a019=(a019-a027);
+  a005=(a007*a005);
+  a016=(a007*a016);
+  a036=(a036*a018);
+  a016=(a016-a036);
+  a036=(a074*a016);
+  a005=(a005-a036);
+  a036=(a019/a005);
+  a027=(a002?a036:0);
+  a037=(!a002);
+  a128=(a008*a128);
+  a128=(a128*a145);
+  a071=(a008*a071);
+  a128=(a128-a071);
+  a071=(a126*a001);
+  a071=(a071*a030);
+  a128=(a128+a071);
+  a151=(a151*a030);
+  a128=(a128-a151);
+  a151=(a128/a129);
+  a071=(a055?a151:0);
+  a037=(a037?a071:0);
+  a027=(a027+a037);
+  a085=(a085?a027:0);
+  if (res[0]!=0) res[0][2]=a085;
+  a085=(!a006);
+  a110=(a110*a113);
+  a027=(a095*a110);
+  a037=(a095*a121);
+  a037=(a037*a123);
+  a027=(a027-a037);
+  a120=(a120*a021);
+  a120=(a120*a113);
+  a027=(a027-a120);
+  a003=(a003*a123);
+  a027=(a027+a003);
+  a003=(a027/a122);
+  a120=(a040?a003:0);
+  a037=(!a040);
+  a098=(a007*a098);
+  a016=(a016*a043);
+  a098=(a098-a016);
+  a098=(a098/a005);
+  a016=(a002?a098:0);
+  a043=(!a002);
+  a071=(a008*a092);
+  a071=(a071*a148);
+  a082=(a008*a150);
+  a082=(a082*a145);
+  a071=(a071-a082);
+  a082=(a092*a001);
+  a082=(a082*a030);
+  a071=(a071-a082);
+  a082=(a091*a134);
+  a082=(a082*a148);
+  a071=(a071-a082);
+  a082=(a091*a001);
+  a082=(a082*a145);
+  a071=(a071+a082);
+  a150=(a134*a150);
+  a150=(a150*a030);
+  a071=(a071+a150);
+  a150=(a071/a129);
+  a030=(a055?a150:0);
+  a082=(!a055);
+  a160=(a134*a160);
+  a001=(a001*a155);
+  a160=(a160-a001);
+  a001=(a160/a131);
+  a082=(a082?a001:0);
+  a030=(a030+a082);
+  a043=(a043?a030:0);
+  a016=(a016+a043);
+  a037=(a037?a016:0);
+  a120=(a120+a037);
+  a085=(a085?a120:0);
+  if (res[0]!=0) res[0][3]=a085;
+  a025=(a025*a009);
+  a020=(a075*a020);
+  a025=(a025-a020);
+  a020=(a025/a038);
+  a009=(a006?a020:0);
+  a085=(!a006);
+  a121=(a089*a121);
+  a121=(a121*a123);
+  a110=(a089*a110);
+  a121=(a121-a110);
+  a110=(a088*a021);
+  a110=(a110*a123);
+  a121=(a121-a110);
+  a119=(a119*a021);
+  a119=(a119*a113);
+  a121=(a121+a119);
+  a119=(a121/a122);
+  a021=(a040?a119:0);
+  a085=(a085?a021:0);
+  a009=(a009+a085);
+  if (res[0]!=0) res[0][4]=a009;
+  a053=(a053*a062);
+  a053=(a053+a083);
+  a083=(a006?a053:0);
+  a009=(!a006);
+  a108=(a108*a087);
+  a117=(a117+a108);
+  a108=(a040?a117:0);
+  a087=(!a040);
+  a018=(a018/a005);
+  a018=(a018*a019);
+  a018=(a018+a044);
+  a044=(a002?a018:0);
+  a019=(!a002);
+  a005=(a008/a129);
+  a005=(a005*a033);
+  a091=(a091/a129);
+  a091=(a091*a128);
+  a005=(a005+a091);
+  a005=(a005+a141);
+  a141=(a055?a005:0);
+  a091=(!a055);
+  a008=(a008*a157);
+  a008=(a008+a143);
+  a091=(a091?a008:0);
+  a141=(a141+a091);
+  a019=(a019?a141:0);
+  a044=(a044+a019);
+  a087=(a087?a044:0);
+  a108=(a108+a087);
+  a009=(a009?a108:0);
+  a083=(a083+a009);
+  if (res[0]!=0) res[0][5]=a083;
+  a075=(a075*a062);
+  a075=(a075-a081);
+  a081=(a006?a075:0);
+  a062=(!a006);
+  a097=(a097/a122);
+  a097=(a097*a113);
+  a097=(a097-a118);
+  a118=(a040?a097:0);
+  a113=(!a040);
+  a007=(a007*a036);
+  a007=(a007-a017);
+  a017=(a002?a007:0);
+  a036=(!a002);
+  a092=(a092*a151);
+  a152=(a134*a152);
+  a092=(a092+a152);
+  a092=(a092-a023);
+  a092=(a092-a146);
+  a146=(a055?a092:0);
+  a023=(!a055);
+  a134=(a134*a157);
+  a134=(a134-a156);
+  a023=(a023?a134:0);
+  a146=(a146+a023);
+  a036=(a036?a146:0);
+  a017=(a017+a036);
+  a113=(a113?a017:0);
+  a118=(a118+a113);
+  a062=(a062?a118:0);
+  a081=(a081+a062);
+  if (res[0]!=0) res[0][6]=a081;
+  a025=(a025*a052);
+  a025=(a025/a038);
+  a025=(a025+a068);
+  a068=(a006?a025:0);
+  a038=(!a006);
+  a089=(a089/a122);
+  a089=(a089*a027);
+  a095=(a095/a122);
+  a095=(a095*a121);
+  a089=(a089+a095);
+  a089=(a089-a115);
+  a115=(a040?a089:0);
+  a095=(!a040);
+  a054=(a054*a098);
+  a054=(a054-a046);
+  a046=(a002?a054:0);
+  a121=(!a002);
+  a150=(a127*a150);
+  a150=(a150-a004);
+  a004=(a055?a150:0);
+  a122=(!a055);
+  a127=(a127*a001);
+  a127=(a127-a159);
+  a122=(a122?a127:0);
+  a004=(a004+a122);
+  a121=(a121?a004:0);
+  a046=(a046+a121);
+  a095=(a095?a046:0);
+  a115=(a115+a095);
+  a038=(a038?a115:0);
+  a068=(a068+a038);
+  if (res[0]!=0) res[0][7]=a068;
+  a012=(a012*a020);
+  a012=(a012-a061);
+  a061=(a006?a012:0);
+  a020=(!a006);
+  a096=(a096*a119);
+  a088=(a088*a003);
+  a096=(a096+a088);
+  a096=(a096-a116);
+  a096=(a096+a104);
+  a104=(a040?a096:0);
+  a116=(!a040);
+  a074=(a074*a098);
+  a074=(a074+a045);
+  a045=(a002?a074:0);
+  a098=(!a002);
+  a129=(a126/a129);
+  a129=(a129*a071);
+  a129=(a129+a147);
+  a147=(a055?a129:0);
+  a071=(!a055);
+  a126=(a126/a131);
+  a126=(a126*a160);
+  a126=(a126+a158);
+  a071=(a071?a126:0);
+  a147=(a147+a071);
+  a098=(a098?a147:0);
+  a045=(a045+a098);
+  a116=(a116?a045:0);
+  a104=(a104+a116);
+  a020=(a020?a104:0);
+  a061=(a061+a020);
+  if (res[0]!=0) res[0][8]=a061;
+  a053=(a053/a075);
+  a053=(a006?a053:0);
+  a075=(!a006);
+  a117=(a117/a097);
+  a117=(a040?a117:0);
+  a097=(!a040);
+  a018=(a018/a007);
+  a018=(a002?a018:0);
+  a007=(!a002);
+  a005=(a005/a092);
+  a005=(a055?a005:0);
+  a092=(!a055);
+  a008=(a008/a134);
+  a092=(a092?a008:0);
+  a005=(a005+a092);
+  a007=(a007?a005:0);
+  a018=(a018+a007);
+  a097=(a097?a018:0);
+  a117=(a117+a097);
+  a075=(a075?a117:0);
+  a053=(a053+a075);
+  if (res[0]!=0) res[0][9]=a053;
+  a025=(a025/a012);
+  a025=(a006?a025:0);
+  a012=(!a006);
+  a089=(a089/a096);
+  a089=(a040?a089:0);
+  a096=(!a040);
+  a054=(a054/a074);
+  a054=(a002?a054:0);
+  a074=(!a002);
+  a150=(a150/a129);
+  a150=(a055?a150:0);
+  a129=(!a055);
+  a127=(a127/a126);
+  a129=(a129?a127:0);
+  a150=(a150+a129);
+  a074=(a074?a150:0);
+  a054=(a054+a074);
+  a096=(a096?a054:0);
+  a089=(a089+a096);
+  a012=(a012?a089:0);
+  a025=(a025+a012);
+  if (res[0]!=0) res[0][10]=a025;
+  a073=(a073/a028);
+  a073=(a073*a076);
+  a076=(a078/a067);
+  a076=(a076*a077);
+  a076=(a076*a041);
+  a073=(a073+a076);
+  a073=(a006?a073:0);
+  a076=(!a006);
+  a093=(a093*a109);
+  a093=(a093/a028);
+  a114=(a114*a078);
+  a114=(a114/a067);
+  a114=(a114*a041);
+  a093=(a093+a114);
+  a093=(a040?a093:0);
+  a114=(!a040);
+  a059=(a059*a056);
+  a059=(a059/a028);
+  a014=(a014*a063);
+  a014=(a014/a067);
+  a014=(a014*a065);
+  a059=(a059+a014);
+  a059=(a002?a059:0);
+  a014=(!a002);
+  a094=(a094*a042);
+  a094=(a094/a028);
+  a133=(a133*a132);
+  a133=(a133/a067);
+  a133=(a133*a065);
+  a094=(a094+a133);
+  a135=(a135*a137);
+  a135=(a135/a028);
+  a094=(a094+a135);
+  a140=(a140*a078);
+  a140=(a140/a067);
+  a140=(a140*a041);
+  a094=(a094+a140);
+  a094=(a055?a094:0);
+  a140=(!a055);
+  a072=(a072*a139);
+  a072=(a072/a028);
+  a069=(a069*a078);
+  a069=(a069/a067);
+  a069=(a069*a041);
+  a072=(a072+a069);
+  a140=(a140?a072:0);
+  a094=(a094+a140);
+  a014=(a014?a094:0);
+  a059=(a059+a014);
+  a114=(a114?a059:0);
+  a093=(a093+a114);
+  a076=(a076?a093:0);
+  a073=(a073+a076);
+  if (res[0]!=0) res[0][11]=a073;
   a057=(a057/a028);
-  a057=(a057*a061);
-  a061=(a064/a048);
-  a061=(a061*a063);
-  a061=(a061*a065);
-  a057=(a057+a061);
+  a057=(a057*a060);
+  a048=(a048/a067);
+  a048=(a048*a064);
+  a048=(a048*a065);
+  a057=(a057+a048);
   a057=(a006?a057:0);
-  a061=(!a006);
-  a083=(a083*a101);
-  a083=(a083/a028);
-  a097=(a097*a064);
-  a097=(a097/a048);
-  a097=(a097*a065);
-  a083=(a083+a097);
-  a083=(a009?a083:0);
-  a097=(!a009);
-  a040=(a040*a035);
-  a040=(a040/a028);
-  a031=(a031*a044);
-  a031=(a031/a048);
-  a031=(a031*a046);
-  a040=(a040+a031);
-  a040=(a002?a040:0);
-  a031=(!a002);
-  a084=(a084*a014);
-  a084=(a084/a028);
-  a128=(a128*a127);
-  a128=(a128/a048);
-  a128=(a128*a046);
-  a084=(a084+a128);
-  a130=(a130*a132);
-  a130=(a130/a028);
-  a084=(a084+a130);
-  a135=(a135*a064);
-  a135=(a135/a048);
-  a135=(a135*a065);
-  a084=(a084+a135);
-  a084=(a015?a084:0);
-  a135=(!a015);
-  a056=(a056*a134);
-  a056=(a056/a028);
-  a051=(a051*a064);
-  a051=(a051/a048);
-  a051=(a051*a065);
-  a056=(a056+a051);
-  a135=(a135?a056:0);
-  a084=(a084+a135);
-  a031=(a031?a084:0);
-  a040=(a040+a031);
-  a097=(a097?a040:0);
-  a083=(a083+a097);
-  a061=(a061?a083:0);
-  a057=(a057+a061);
-  if (res[0]!=0) res[0][11]=a057;
-  a036=(a036/a028);
-  a036=(a036*a041);
-  a034=(a034/a048);
-  a034=(a034*a045);
-  a034=(a034*a046);
-  a036=(a036+a034);
-  a036=(a006?a036:0);
   a006=(!a006);
-  a100=(a100*a022);
+  a105=(a105*a024);
+  a105=(a105/a028);
+  a112=(a112*a111);
+  a112=(a112/a067);
+  a112=(a112*a065);
+  a105=(a105+a112);
+  a100=(a100*a103);
   a100=(a100/a028);
-  a104=(a104*a103);
-  a104=(a104/a048);
-  a104=(a104*a046);
-  a100=(a100+a104);
-  a092=(a092*a095);
-  a092=(a092/a028);
-  a100=(a100+a092);
-  a098=(a099*a098);
-  a098=(a098/a048);
-  a098=(a098*a065);
-  a100=(a100+a098);
-  a100=(a009?a100:0);
-  a009=(!a009);
-  a066=(a099*a066);
-  a066=(a066/a048);
-  a066=(a066*a065);
-  a091=(a091*a060);
-  a091=(a091/a028);
-  a066=(a066+a091);
-  a066=(a002?a066:0);
+  a105=(a105+a100);
+  a106=(a107*a106);
+  a106=(a106/a067);
+  a106=(a106*a041);
+  a105=(a105+a106);
+  a105=(a040?a105:0);
+  a040=(!a040);
+  a079=(a107*a079);
+  a079=(a079/a067);
+  a079=(a079*a041);
+  a099=(a099*a032);
+  a099=(a099/a028);
+  a079=(a079+a099);
+  a079=(a002?a079:0);
   a002=(!a002);
-  a140=(a099*a140);
-  a140=(a140/a048);
-  a140=(a140*a065);
-  a080=(a080*a137);
-  a080=(a080/a028);
-  a140=(a140+a080);
-  a140=(a015?a140:0);
-  a015=(!a015);
-  a099=(a099*a067);
-  a099=(a099/a048);
-  a099=(a099*a065);
-  a011=(a011*a139);
-  a011=(a011/a028);
-  a099=(a099+a011);
-  a015=(a015?a099:0);
-  a140=(a140+a015);
-  a002=(a002?a140:0);
-  a066=(a066+a002);
-  a009=(a009?a066:0);
-  a100=(a100+a009);
-  a006=(a006?a100:0);
-  a036=(a036+a006);
-  if (res[0]!=0) res[0][12]=a036;
+  a144=(a107*a144);
+  a144=(a144/a067);
+  a144=(a144*a041);
+  a090=(a090*a000);
+  a090=(a090/a028);
+  a144=(a144+a090);
+  a144=(a055?a144:0);
+  a055=(!a055);
+  a107=(a107*a080);
+  a107=(a107/a067);
+  a107=(a107*a041);
+  a013=(a013*a142);
+  a013=(a013/a028);
+  a107=(a107+a013);
+  a055=(a055?a107:0);
+  a144=(a144+a055);
+  a002=(a002?a144:0);
+  a079=(a079+a002);
+  a040=(a040?a079:0);
+  a105=(a105+a040);
+  a006=(a006?a105:0);
+  a057=(a057+a006);
+  if (res[0]!=0) res[0][12]=a057;
   return 0;
 }
 
 /* vehicle_3axle_outputs:(x[54],u[58],p[44])->(y[80]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, w01, w02, w03, w04, w06, w08, w09, w10, *w11=w+159, *w12=w+167;
-  casadi_real *w13=w+180, *w14=w+188, *w15=w+196, *w16=w+204, *w17=w+212, *w18=w+220, *w19=w+225, *w20=w+230, *w21=w+235, *w22=w+240, *w23=w+245, *w24=w+250;
-  casadi_real *w25=w+280;
+  casadi_real **res1=res+1, *rr, w01, w02, w03, w04, w06, w08, w09, w10, *w11=w+163, *w12=w+171;
+  casadi_real *w13=w+184, *w14=w+192, *w15=w+200, *w16=w+208, *w17=w+216, *w18=w+224, *w19=w+229, *w20=w+234, *w21=w+239, *w22=w+244, *w23=w+249, *w24=w+254;
+  casadi_real *w25=w+284;
   const casadi_real **arg1=arg+3, *cs, *wr00, *wr05, *wr07;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -30615,7 +31114,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w11;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #17: output[0][0] = @12 */
   casadi_copy(w12, 13, res[0]);
   /* #18: @1 = @0[6] */
@@ -30656,7 +31155,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w13;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #32: output[0][1] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+13);
   /* #33: @1 = @0[12] */
@@ -30697,7 +31196,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w14;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #47: output[0][2] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+26);
   /* #48: @1 = @0[24] */
@@ -30738,7 +31237,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w15;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #62: output[0][3] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+39);
   /* #63: @1 = @0[30] */
@@ -30779,7 +31278,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w16;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #77: output[0][4] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+52);
   /* #78: @1 = @0[36] */
@@ -30820,10 +31319,10 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w17;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #92: output[0][5] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+65);
-  /* #93: @1 = vehicle_3axle_contact_regime(@11, @5) */
+  /* #93: @1 = vehicle_3axle_contact_regime_sliding(@11, @5) */
   arg1[0]=w11;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -30833,8 +31332,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr05;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #95: @1 = vehicle_3axle_contact_regime(@13, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #95: @1 = vehicle_3axle_contact_regime_sliding(@13, @5) */
   arg1[0]=w13;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -30844,8 +31343,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr05;
   res1[0]=w19;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #97: @1 = vehicle_3axle_contact_regime(@14, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #97: @1 = vehicle_3axle_contact_regime_sliding(@14, @5) */
   arg1[0]=w14;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -30855,8 +31354,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w14;
   arg1[2]=wr05;
   res1[0]=w20;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #99: @1 = vehicle_3axle_contact_regime(@15, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #99: @1 = vehicle_3axle_contact_regime_sliding(@15, @5) */
   arg1[0]=w15;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -30866,8 +31365,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr05;
   res1[0]=w21;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #101: @1 = vehicle_3axle_contact_regime(@16, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #101: @1 = vehicle_3axle_contact_regime_sliding(@16, @5) */
   arg1[0]=w16;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -30877,8 +31376,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w16;
   arg1[2]=wr05;
   res1[0]=w22;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #103: @1 = vehicle_3axle_contact_regime(@17, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #103: @1 = vehicle_3axle_contact_regime_sliding(@17, @5) */
   arg1[0]=w17;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -30888,7 +31387,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr05;
   res1[0]=w23;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #105: @24 = vertcat(@18, @19, @20, @21, @22, @23) */
   rr=w24;
   for (i=0, cs=w18; i<5; ++i) *rr++ = *cs++;
@@ -30904,14 +31403,14 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w24;
   res1[0]=0;
   res1[1]=w25;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
   /* #107: output[0][6] = @25 */
   if (res[0]) casadi_copy(w25, 2, res[0]+78);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_outputs_checkout(void) {
@@ -30971,22 +31470,22 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_3axle_outputs_sparsity_out(casadi
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 282;
+  if (sz_w) *sz_w = 286;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_3axle_outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 282*sizeof(casadi_real);
+  if (sz_w) *sz_w = 286*sizeof(casadi_real);
   return 0;
 }
 
 /* jac_vehicle_3axle_rhs:(x[54],u[58],p[44],out_xdot[54])->(jac_xdot_x[54x54],jac_xdot_u[54x58],jac_xdot_p[54x44]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w3=w+10932, *w4=w+13848, *w5=w+16980;
   const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
   /* #0: @0 = input[0][0] */
@@ -31000,7 +31499,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
   /* #4: output[0][0] = @3 */
   casadi_copy(w3, 2916, res[0]);
   /* #5: @4 = vehicle_3axle_jac_u(@0, @1, @2) */
@@ -31008,7 +31507,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w4;
-  if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[1][0] = @4 */
   casadi_copy(w4, 3132, res[1]);
   /* #7: @5 = vehicle_3axle_jac_p(@0, @1, @2) */
@@ -31016,14 +31515,14 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w5;
-  if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[2][0] = @5 */
   casadi_copy(w5, 2376, res[2]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_3axle_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_3axle_rhs_checkout(void) {
@@ -31089,7 +31588,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_3axle_rhs_sparsity_out(casadi
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_3axle_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15;
-  if (sz_res) *sz_res = 6;
+  if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 59;
   if (sz_w) *sz_w = 19356;
   return 0;
@@ -31097,7 +31596,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_3axle_rhs_work(casadi_int *sz_arg, casadi_i
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_3axle_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 59*sizeof(casadi_int);
   if (sz_w) *sz_w = 19356*sizeof(casadi_real);
   return 0;
@@ -31112,4 +31611,4 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_3axle_rhs_work_bytes(casadi_int *sz_arg, ca
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_3axle_source_hash(void) { return "75c88325f8e4845d68a58af5fd917cf49c50a1784d75e3c927ae9884a93fe0f1"; }
+const char* railhunt_vehicle_3axle_source_hash(void) { return "d327d50de0290b8409a5c9cc1ebc893d953d6f87096ee4a0fef6e7a1bdcbd1c4"; }

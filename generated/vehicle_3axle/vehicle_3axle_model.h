@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 75c88325f8e4845d68a58af5fd917cf49c50a1784d75e3c927ae9884a93fe0f1 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: d327d50de0290b8409a5c9cc1ebc893d953d6f87096ee4a0fef6e7a1bdcbd1c4 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

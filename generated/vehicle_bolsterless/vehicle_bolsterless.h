@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: d54485d8d7fc29ff106741feedd6762643aa6db787543e4ad5033c571774dccc */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 5b2929cf5651a30655556dc12723df3d28dedd5d36f739378a77760d180825c0 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_consistent" -- do not edit; rebuild with `railhunt regenerate-model vehicle_consistent`.
- * source sha256: 8caf532354b38eaa378bfaf0623ec330b3f02180e95648aedb4b87864de393cd
+ * source sha256: c1191c938fcbf7ebf55ca3436d6de3c2ea57453e933e023eb134ffdf219daa7d
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_consistent_rhs, vehicle_consistent_jac_x, vehicle_consistent_jac_u, vehicle_consistent_jac_p, vehicle_consistent_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -64,6 +64,10 @@ extern "C" {
 #define casadi_f28 CASADI_PREFIX(f28)
 #define casadi_f29 CASADI_PREFIX(f29)
 #define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f30 CASADI_PREFIX(f30)
+#define casadi_f31 CASADI_PREFIX(f31)
+#define casadi_f32 CASADI_PREFIX(f32)
+#define casadi_f33 CASADI_PREFIX(f33)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
@@ -1084,8 +1088,33 @@ static const casadi_int casadi_s50[3] = {54, 1, 1};
 static const casadi_real casadi_zeros[44] = 
   {0.};
 
-/* vehicle_consistent_contact_regime:(q[8],p[44])->(k) */
-static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* vehicle_consistent_contact_in_layer:(i0[8],i1[44])->(o0) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][4] : 0;
+  a1=(a0-a1);
+  a2=arg[1]? arg[1][20] : 0;
+  a3=9.9999999999999995e-08;
+  a4=(a2+a3);
+  a5=(a1<=a4);
+  a2=(a2-a3);
+  a1=(a2<a1);
+  a5=(a5&&a1);
+  a1=arg[0]? arg[0][5] : 0;
+  a1=(a1-a0);
+  a4=(a1<=a4);
+  a2=(a2<a1);
+  a4=(a4&&a2);
+  a5=(a5||a4);
+  a4=1.;
+  a5=(a5?a4:0);
+  if (res[0]!=0) res[0][0]=a5;
+  return 0;
+}
+
+/* vehicle_consistent_contact_regime_excursion:(q[8],p[44])->(k) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[1]? arg[1][20] : 0;
   a1=arg[1]? arg[1][21] : 0;
@@ -1121,8 +1150,326 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* vehicle_consistent_contact_right_flange:(i0[8],i1[44])->(o0[5]) */
+/* vehicle_consistent_contact_regime:(q[8],p[44])->(k) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48;
+  a00=arg[1]? arg[1][20] : 0;
+  a01=arg[1]? arg[1][21] : 0;
+  a01=(a00+a01);
+  a02=arg[0]? arg[0][5] : 0;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=(a02-a03);
+  a05=(a01<a04);
+  a05=(!a05);
+  a06=9.9999999999999995e-08;
+  a07=(a00+a06);
+  a08=(a07<a04);
+  a09=(a04<=a07);
+  a00=(a00-a06);
+  a04=(a00<a04);
+  a09=(a09&&a04);
+  a04=0.;
+  a06=arg[1]? arg[1][10] : 0;
+  a10=atan(a06);
+  a11=5.0000000000000000e-01;
+  a12=arg[1]? arg[1][14] : 0;
+  a11=(a11/a12);
+  a13=arg[0]? arg[0][4] : 0;
+  a14=(a03-a13);
+  a14=(a06*a14);
+  a15=(a02-a03);
+  a15=(a06*a15);
+  a16=(a14-a15);
+  a11=(a11*a16);
+  a16=(a10-a11);
+  a17=sin(a16);
+  a10=(a10+a11);
+  a18=cos(a10);
+  a10=sin(a10);
+  a06=(a06/a12);
+  a19=arg[0]? arg[0][2] : 0;
+  a06=(a06*a19);
+  a20=arg[1]? arg[1][13] : 0;
+  a14=(a14+a20);
+  a21=(a06*a14);
+  a22=arg[1]? arg[1][0] : 0;
+  a23=(a22/a20);
+  a24=(a23*a14);
+  a25=arg[0]? arg[0][1] : 0;
+  a26=(a24*a25);
+  a21=(a21-a26);
+  a21=(a21+a19);
+  a21=(a21/a18);
+  a26=arg[1]? arg[1][3] : 0;
+  a27=(a26/a22);
+  a28=(a21*a27);
+  a11=(a23*a11);
+  a29=arg[0]? arg[0][3] : 0;
+  a11=(a11+a29);
+  a30=(a11*a18);
+  a31=(a23*a10);
+  a30=(a30-a31);
+  a30=(a30/a22);
+  a31=arg[1]? arg[1][4] : 0;
+  a32=(a30*a31);
+  a28=(a28-a32);
+  a32=(a10*a28);
+  a33=arg[1]? arg[1][2] : 0;
+  a33=(a33/a22);
+  a21=(a33*a21);
+  a30=(a30*a26);
+  a21=(a21+a30);
+  a30=casadi_sq(a21);
+  a24=(a22-a24);
+  a34=(a12*a29);
+  a24=(a24-a34);
+  a35=casadi_sq(a24);
+  a36=arg[1]? arg[1][5] : 0;
+  a37=casadi_sq(a36);
+  a38=casadi_sq(a22);
+  a37=(a37/a38);
+  a35=(a35*a37);
+  a30=(a30+a35);
+  a35=sqrt(a30);
+  a15=(a15+a20);
+  a20=(a17*a15);
+  a16=cos(a16);
+  a38=(a16*a12);
+  a20=(a20-a38);
+  a38=(a20*a18);
+  a39=(a18*a12);
+  a40=(a10*a14);
+  a39=(a39-a40);
+  a40=(a39*a16);
+  a38=(a38-a40);
+  a40=arg[1]? arg[1][11] : 0;
+  a41=(a38/a40);
+  a42=(a35*a41);
+  a43=(a10*a21);
+  a06=(a06*a15);
+  a44=(a23*a15);
+  a45=(a44*a25);
+  a06=(a06-a45);
+  a06=(a06+a19);
+  a06=(a06/a16);
+  a33=(a33*a06);
+  a45=(a17*a23);
+  a11=(a11*a16);
+  a45=(a45+a11);
+  a45=(a45/a22);
+  a26=(a45*a26);
+  a33=(a33+a26);
+  a26=(a17*a33);
+  a11=(a43-a26);
+  a46=arg[1]? arg[1][12] : 0;
+  a47=arg[1]? arg[1][1] : 0;
+  a48=arg[1]? arg[1][22] : 0;
+  a47=(a47*a48);
+  a46=(a46+a47);
+  a11=(a11+a46);
+  a47=(a20*a11);
+  a28=(a10*a28);
+  a28=(a28*a25);
+  a48=arg[1]? arg[1][23] : 0;
+  a48=(a48*a23);
+  a48=(a48*a29);
+  a28=(a28-a48);
+  a44=(a22-a44);
+  a44=(a44+a34);
+  a36=(a36/a22);
+  a36=(a36*a25);
+  a22=(a44*a36);
+  a22=(a22*a15);
+  a28=(a28-a22);
+  a36=(a14*a36);
+  a36=(a36*a24);
+  a28=(a28-a36);
+  a06=(a06*a27);
+  a45=(a45*a31);
+  a06=(a06-a45);
+  a45=(a17*a25);
+  a06=(a06*a45);
+  a28=(a28-a06);
+  a45=(a26*a12);
+  a28=(a28+a45);
+  a12=(a43*a12);
+  a28=(a28+a12);
+  a31=(a33*a16);
+  a15=(a31*a15);
+  a28=(a28+a15);
+  a21=(a18*a21);
+  a14=(a14*a21);
+  a28=(a28+a14);
+  a27=(a28*a16);
+  a47=(a47-a27);
+  a42=(a42/a47);
+  a27=3.;
+  a24=(a42<a27);
+  a34=-3.3333333333333331e-01;
+  a34=(a34*a42);
+  a42=1.;
+  a34=(a34+a42);
+  a29=3.7037037037037035e-02;
+  a23=casadi_sq(a38);
+  a29=(a29*a23);
+  a23=casadi_sq(a40);
+  a29=(a29/a23);
+  a30=(a30*a29);
+  a23=casadi_sq(a47);
+  a30=(a30/a23);
+  a34=(a34+a30);
+  a34=(a24?a34:0);
+  a24=(!a24);
+  a40=(a40/a38);
+  a47=(a47*a40);
+  a47=(a47/a35);
+  a24=(a24?a47:0);
+  a34=(a34+a24);
+  a32=(a32*a34);
+  a32=(a32*a25);
+  a32=(a32-a48);
+  a33=casadi_sq(a33);
+  a44=casadi_sq(a44);
+  a44=(a44*a37);
+  a33=(a33+a44);
+  a44=sqrt(a33);
+  a41=(a41*a44);
+  a28=(a18*a28);
+  a11=(a11*a39);
+  a28=(a28-a11);
+  a41=(a41/a28);
+  a11=(a41<a27);
+  a29=(a29*a33);
+  a33=casadi_sq(a28);
+  a29=(a29/a33);
+  a33=3.3333333333333331e-01;
+  a33=(a33*a41);
+  a29=(a29-a33);
+  a29=(a29+a42);
+  a29=(a11?a29:0);
+  a11=(!a11);
+  a40=(a40*a28);
+  a40=(a40/a44);
+  a11=(a11?a40:0);
+  a29=(a29+a11);
+  a22=(a22*a29);
+  a32=(a32-a22);
+  a36=(a36*a34);
+  a32=(a32-a36);
+  a06=(a06*a29);
+  a32=(a32-a06);
+  a45=(a45*a29);
+  a32=(a32+a45);
+  a12=(a12*a34);
+  a32=(a32+a12);
+  a15=(a15*a29);
+  a32=(a32+a15);
+  a14=(a14*a34);
+  a32=(a32+a14);
+  a18=(a18*a32);
+  a43=(a43*a34);
+  a26=(a26*a29);
+  a43=(a43-a26);
+  a43=(a43+a46);
+  a39=(a39*a43);
+  a18=(a18-a39);
+  a18=(a18/a38);
+  a17=(a17*a18);
+  a31=(a31*a29);
+  a17=(a17-a31);
+  a31=arg[1]? arg[1][32] : 0;
+  a29=arg[0]? arg[0][7] : 0;
+  a02=(a02-a29);
+  a02=(a31*a02);
+  a17=(a17+a02);
+  a02=arg[1]? arg[1][33] : 0;
+  a17=(a17/a02);
+  a17=(a17+a19);
+  a17=(-a17);
+  a17=(a04<a17);
+  a09=(a09&&a17);
+  a08=(a08||a09);
+  a42=(a08?a42:0);
+  a08=(!a08);
+  a03=(a03-a13);
+  a01=(a01<a03);
+  a09=2.;
+  a09=(a01?a09:0);
+  a01=(!a01);
+  a17=(a07<a03);
+  a07=(a03<=a07);
+  a21=(a21*a34);
+  a20=(a20*a43);
+  a16=(a16*a32);
+  a20=(a20-a16);
+  a20=(a20/a38);
+  a10=(a10*a20);
+  a21=(a21+a10);
+  a10=arg[0]? arg[0][6] : 0;
+  a13=(a13-a10);
+  a31=(a31*a13);
+  a21=(a21-a31);
+  a21=(a21/a02);
+  a19=(a19-a21);
+  a04=(a04<a19);
+  a07=(a07&&a04);
+  a00=(a00<a03);
+  a07=(a07&&a00);
+  a17=(a17||a07);
+  a27=(a17?a27:0);
+  a17=(!a17);
+  a07=4.;
+  a17=(a17?a07:0);
+  a27=(a27+a17);
+  a01=(a01?a27:0);
+  a09=(a09+a01);
+  a08=(a08?a09:0);
+  a42=(a42+a08);
+  a05=(a05?a42:0);
+  if (res[0]!=0) res[0][0]=a05;
+  return 0;
+}
+
+/* vehicle_consistent_contact_regime_rule:(i0,i1[8],i2[44])->(o0) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  if (arg[0] ? casadi_to_int(*arg[0]) : 0) {
+    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+  } else {
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+  }
+  return 0;
+}
+
+/* vehicle_consistent_contact_regime_sliding:(q[8],p[44])->(k) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w2, w3;
+  const casadi_real **arg1=arg+2, *wr0, *wr1;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  wr1 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = vehicle_consistent_contact_in_layer(@0, @1) */
+  arg1[0]=wr0;
+  arg1[1]=wr1;
+  res1[0]=(&w2);
+  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  /* #3: @3 = vehicle_consistent_contact_regime_rule(@2, @0, @1) */
+  arg1[0]=(&w2);
+  arg1[1]=wr0;
+  arg1[2]=wr1;
+  res1[0]=(&w3);
+  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
+  /* #4: output[0][0] = @3 */
+  if (res[0]) res[0][0] = w3;
+  return 0;
+}
+
+/* vehicle_consistent_contact_right_flange:(i0[8],i1[44])->(o0[5]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -1468,7 +1815,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_consistent_contact_right_two_point:(i0[8],i1[44])->(o0[5]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -1996,7 +2343,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_consistent_contact_left_flange:(i0[8],i1[44])->(o0[5]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -2312,7 +2659,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_consistent_contact_left_two_point:(i0[8],i1[44])->(o0[5]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -2799,7 +3146,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_consistent_contact_tread:(i0[8],i1[44])->(o0[5]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3084,29 +3431,29 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_consistent_contact_w:(i0,i1[8],i2[44])->(o0[5]) */
-static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f3(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f7(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f8(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f9(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f6(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f10(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f7(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f11(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_consistent_bodies:(i0[42],i1[42],i2[44],i3[20])->(o0[42],o1[2]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3848,8 +4195,8 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 /* vehicle_consistent_rhs:(x[42],u[42],p[44])->(xdot[42]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+87, *w12=w+95;
-  casadi_real *w13=w+100, *w14=w+105, *w15=w+110, *w16=w+115, *w17=w+135;
+  casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+103, *w12=w+111;
+  casadi_real *w13=w+116, *w14=w+121, *w15=w+126, *w16=w+131, *w17=w+151;
   const casadi_real **arg1=arg+3, *cs, *wr00, *wr01, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -3891,7 +4238,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -3901,7 +4248,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -3936,7 +4283,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #31: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -3946,7 +4293,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w13;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[18] */
   w03 = wr00[18];
   /* #34: @4 = @0[19] */
@@ -3981,7 +4328,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #46: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -3991,7 +4338,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -4026,7 +4373,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #61: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -4036,7 +4383,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w15;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @16 = vertcat(@12, @13, @14, @15) */
   rr=w16;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -4050,7 +4397,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[3]=w16;
   res1[0]=w17;
   res1[1]=0;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @17 */
   casadi_copy(w17, 42, res[0]);
   return 0;
@@ -4117,22 +4464,22 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_consistent_rhs_sparsity_out(casad
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 177;
+  if (sz_w) *sz_w = 193;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 177*sizeof(casadi_real);
+  if (sz_w) *sz_w = 193*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_consistent_bodies_jx:(i0[42],i1[42],i2[44],i3[20])->(o0[42x42,151nz],o1[42x20,20nz]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4719,7 +5066,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_right_flange_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -6886,7 +7233,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_right_two_point_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -10906,7 +11253,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_left_flange_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12864,7 +13211,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_left_two_point_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -16591,7 +16938,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_tread_jq:(i0[8],i1[44])->(o0[5x8]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -18506,29 +18853,29 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_jq:(i0,i1[8],i2[44])->(o0[5x8]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f16(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f13(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f17(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f14(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f18(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f15(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f19(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f16(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f20(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_consistent_jac_x:(x[42],u[42],p[44])->(J[42x42]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+266, *w12=w+274;
   casadi_real *w13=w+279, *w14=w+287, *w15=w+292, *w16=w+300, *w17=w+305, *w18=w+313, *w19=w+318, *w20=w+338, *w21=w+489, *w22=w+509, *w23=w+748, *w24=w+868;
@@ -18574,7 +18921,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -18584,7 +18931,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -18619,7 +18966,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_consistent_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_consistent_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -18629,7 +18976,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[18] */
   w03 = wr00[18];
   /* #34: @4 = @0[19] */
@@ -18664,7 +19011,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_consistent_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_consistent_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -18674,7 +19021,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -18709,7 +19056,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_consistent_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_consistent_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -18719,7 +19066,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @19 = vertcat(@12, @14, @16, @18) */
   rr=w19;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -18733,12 +19080,12 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[3]=w19;
   res1[0]=w20;
   res1[1]=w21;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
   /* #65: @22 = project(@20) */
   casadi_project(w20, casadi_s2, w22, casadi_s3, w);
   /* #66: @23 = zeros(42x42,120nz) */
   casadi_clear(w23, 120);
-  /* #67: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #67: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -18748,7 +19095,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #69: @25 = @24[:30] */
   for (rr=w25, cs=w24+0; cs!=w24+30; cs+=1) *rr++ = *cs;
   /* #70: @26 = zeros(5x36,0nz) */
@@ -18758,7 +19105,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #72: @25 = @27' */
   casadi_trans(w27,casadi_s5, w25, casadi_s4, iw);
   /* #73: @26 = zeros(5x6,0nz) */
-  /* #74: @3 = vehicle_consistent_contact_regime(@13, @2) */
+  /* #74: @3 = vehicle_consistent_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -18768,7 +19115,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #76: @27 = @24[:30] */
   for (rr=w27, cs=w24+0; cs!=w24+30; cs+=1) *rr++ = *cs;
   /* #77: @28 = zeros(5x30,0nz) */
@@ -18778,7 +19125,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #79: @27 = @29' */
   casadi_trans(w29,casadi_s7, w27, casadi_s6, iw);
   /* #80: @26 = zeros(5x18,0nz) */
-  /* #81: @3 = vehicle_consistent_contact_regime(@15, @2) */
+  /* #81: @3 = vehicle_consistent_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -18788,7 +19135,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #83: @29 = @24[:30] */
   for (rr=w29, cs=w24+0; cs!=w24+30; cs+=1) *rr++ = *cs;
   /* #84: @28 = zeros(5x18,0nz) */
@@ -18798,7 +19145,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #86: @29 = @30' */
   casadi_trans(w30,casadi_s9, w29, casadi_s8, iw);
   /* #87: @26 = zeros(5x24,0nz) */
-  /* #88: @3 = vehicle_consistent_contact_regime(@17, @2) */
+  /* #88: @3 = vehicle_consistent_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -18808,7 +19155,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #90: @30 = @24[:30] */
   for (rr=w30, cs=w24+0; cs!=w24+30; cs+=1) *rr++ = *cs;
   /* #91: @28 = zeros(5x12,0nz) */
@@ -18839,7 +19186,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_x_checkout(void) {
@@ -18899,7 +19246,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_consistent_jac_x_sparsity_out(cas
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 43;
   if (sz_w) *sz_w = 3301;
   return 0;
@@ -18907,14 +19254,14 @@ CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_x_work(casadi_int *sz_arg, casad
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 43*sizeof(casadi_int);
   if (sz_w) *sz_w = 3301*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_consistent_bodies_ju:(i0[42],i1[42],i2[44],i3[20])->(o0[42x42,100nz]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29;
@@ -19395,7 +19742,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_jac_u:(x[42],u[42],p[44])->(J[42x42]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+266, *w12=w+274;
   casadi_real *w13=w+279, *w14=w+287, *w15=w+292, *w16=w+300, *w17=w+305, *w18=w+313, *w19=w+318, *w20=w+338, *w21=w+438, *w22=w+578, *w23=w+638, *w24=w+658;
@@ -19441,7 +19788,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -19451,7 +19798,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -19486,7 +19833,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_consistent_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_consistent_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -19496,7 +19843,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[18] */
   w03 = wr00[18];
   /* #34: @4 = @0[19] */
@@ -19531,7 +19878,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_consistent_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_consistent_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -19541,7 +19888,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -19576,7 +19923,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_consistent_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_consistent_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -19586,7 +19933,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @19 = vertcat(@12, @14, @16, @18) */
   rr=w19;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -19599,7 +19946,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[2]=wr02;
   arg1[3]=w19;
   res1[0]=w20;
-  if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
   /* #65: @21 = project(@20) */
   casadi_project(w20, casadi_s17, w21, casadi_s18, w);
   /* #66: @22 = zeros(42x42,60nz) */
@@ -19611,10 +19958,10 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w19;
   res1[0]=0;
   res1[1]=w23;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
   /* #68: @24 = zeros(5x42,15nz) */
   casadi_clear(w24, 15);
-  /* #69: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #69: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -19624,7 +19971,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #71: @3 = zeros(8x42,1nz) */
   w03 = 0.;
   /* #72: @4 = @2[0] */
@@ -19649,7 +19996,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w24,casadi_s22, w28, casadi_s24, iw);
   /* #82: @24 = zeros(5x42,15nz) */
   casadi_clear(w24, 15);
-  /* #83: @3 = vehicle_consistent_contact_regime(@13, @2) */
+  /* #83: @3 = vehicle_consistent_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -19659,7 +20006,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #85: @3 = zeros(8x42,1nz) */
   w03 = 0.;
   /* #86: @4 = @2[0] */
@@ -19684,7 +20031,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w24,casadi_s28, w29, casadi_s29, iw);
   /* #96: @24 = zeros(5x42,15nz) */
   casadi_clear(w24, 15);
-  /* #97: @3 = vehicle_consistent_contact_regime(@15, @2) */
+  /* #97: @3 = vehicle_consistent_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -19694,7 +20041,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #99: @3 = zeros(8x42,1nz) */
   w03 = 0.;
   /* #100: @4 = @2[0] */
@@ -19719,7 +20066,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w24,casadi_s33, w30, casadi_s34, iw);
   /* #110: @24 = zeros(5x42,15nz) */
   casadi_clear(w24, 15);
-  /* #111: @3 = vehicle_consistent_contact_regime(@17, @2) */
+  /* #111: @3 = vehicle_consistent_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -19729,7 +20076,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #113: @3 = zeros(8x42,1nz) */
   w03 = 0.;
   /* #114: @4 = @2[0] */
@@ -19774,7 +20121,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f21(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_u_checkout(void) {
@@ -19834,7 +20181,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_consistent_jac_u_sparsity_out(cas
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 43;
   if (sz_w) *sz_w = 2802;
   return 0;
@@ -19842,14 +20189,14 @@ CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_u_work(casadi_int *sz_arg, casad
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 43*sizeof(casadi_int);
   if (sz_w) *sz_w = 2802*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_consistent_bodies_jp:(i0[42],i1[42],i2[44],i3[20])->(o0[42x44,119nz],o1[42x20,20nz]) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -21334,7 +21681,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_right_flange_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -23712,7 +24059,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_right_two_point_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -27576,7 +27923,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_left_flange_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -29733,7 +30080,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_left_two_point_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -33276,7 +33623,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_tread_jp:(i0[8],i1[44])->(o0[5x44]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -35322,29 +35669,29 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_consistent_contact_jp:(i0,i1[8],i2[44])->(o0[5x44]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f22(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f26(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f23(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f27(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f24(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f28(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f25(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f29(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f26(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f30(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_consistent_jac_p:(x[42],u[42],p[44])->(J[42x44]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i, j;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+538, *w12=w+546;
   casadi_real *w13=w+551, *w14=w+559, *w15=w+564, *w16=w+572, *w17=w+577, *w18=w+585, *w19=w+590, *w20=w+610, *w21=w+729, *w22=w+749, *w23=w+1584, *w24=w+2376;
@@ -35390,7 +35737,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35400,7 +35747,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -35435,7 +35782,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_consistent_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_consistent_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35445,7 +35792,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[18] */
   w03 = wr00[18];
   /* #34: @4 = @0[19] */
@@ -35480,7 +35827,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_consistent_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_consistent_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35490,7 +35837,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -35525,7 +35872,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_consistent_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_consistent_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35535,7 +35882,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @19 = vertcat(@12, @14, @16, @18) */
   rr=w19;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -35549,12 +35896,12 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w19;
   res1[0]=w20;
   res1[1]=w21;
-  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
   /* #65: @22 = project(@20) */
   casadi_project(w20, casadi_s43, w22, casadi_s44, w);
   /* #66: @23 = zeros(42x44,792nz) */
   casadi_clear(w23, 792);
-  /* #67: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #67: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35564,10 +35911,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #69: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #70: @3 = vehicle_consistent_contact_regime(@11, @2) */
+  /* #70: @3 = vehicle_consistent_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35577,7 +35924,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #72: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #73: @4 = @1[10] */
@@ -35592,7 +35939,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w24, cs=w26; i<220; ++i) (*rr++) += (*cs++);
   /* #78: @26 = @24' */
   for (i=0, rr=w26, cs=w24; i<44; ++i) for (j=0; j<5; ++j) rr[i+j*44] = *cs++;
-  /* #79: @3 = vehicle_consistent_contact_regime(@13, @2) */
+  /* #79: @3 = vehicle_consistent_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35602,10 +35949,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #81: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #82: @3 = vehicle_consistent_contact_regime(@13, @2) */
+  /* #82: @3 = vehicle_consistent_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35615,7 +35962,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #84: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #85: @4 = @1[16] */
@@ -35630,7 +35977,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w24, cs=w27; i<220; ++i) (*rr++) += (*cs++);
   /* #90: @27 = @24' */
   for (i=0, rr=w27, cs=w24; i<44; ++i) for (j=0; j<5; ++j) rr[i+j*44] = *cs++;
-  /* #91: @3 = vehicle_consistent_contact_regime(@15, @2) */
+  /* #91: @3 = vehicle_consistent_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35640,10 +35987,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #93: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #94: @3 = vehicle_consistent_contact_regime(@15, @2) */
+  /* #94: @3 = vehicle_consistent_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35653,7 +36000,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #96: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #97: @4 = @1[22] */
@@ -35668,7 +36015,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w24, cs=w28; i<220; ++i) (*rr++) += (*cs++);
   /* #102: @28 = @24' */
   for (i=0, rr=w28, cs=w24; i<44; ++i) for (j=0; j<5; ++j) rr[i+j*44] = *cs++;
-  /* #103: @3 = vehicle_consistent_contact_regime(@17, @2) */
+  /* #103: @3 = vehicle_consistent_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35678,10 +36025,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #105: @12 = zeros(5x44,5nz) */
   casadi_clear(w12, 5);
-  /* #106: @3 = vehicle_consistent_contact_regime(@17, @2) */
+  /* #106: @3 = vehicle_consistent_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -35691,7 +36038,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #108: @3 = zeros(8x44,1nz) */
   w03 = 0.;
   /* #109: @4 = @1[28] */
@@ -35728,7 +36075,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_p_checkout(void) {
@@ -35788,7 +36135,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_consistent_jac_p_sparsity_out(cas
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 7959;
   return 0;
@@ -35796,14 +36143,14 @@ CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_p_work(casadi_int *sz_arg, casad
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 7959*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_consistent_contact_report:(q[8],p[44])->(y[13]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -35818,7 +36165,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real a132, a133, a134, a135, a136, a137, a138, a139, a140, a141, a142, a143;
   casadi_real a144, a145, a146, a147, a148, a149, a150, a151, a152, a153, a154, a155;
   casadi_real a156, a157, a158, a159, a160, a161, a162, a163, a164, a165, a166, a167;
-  casadi_real a168, a169, a170;
+  casadi_real a168, a169, a170, a171, a172, a173, a174;
   a000=arg[1]? arg[1][20] : 0;
   a001=arg[1]? arg[1][21] : 0;
   a002=(a000+a001);
@@ -35829,1523 +36176,1749 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a007=4.;
   a007=(a006?a007:0);
   a008=(!a006);
-  a009=(a000<a005);
-  a010=3.;
-  a011=(a009?a010:0);
-  a012=(!a009);
-  a013=arg[0]? arg[0][4] : 0;
-  a014=(a013-a004);
-  a015=(-a014);
-  a002=(a002<a015);
-  a016=2.;
-  a016=(a002?a016:0);
-  a017=(!a002);
-  a015=(a000<a015);
-  a018=1.;
-  a019=(a015?a018:0);
-  a017=(a017?a019:0);
-  a016=(a016+a017);
-  a012=(a012?a016:0);
-  a011=(a011+a012);
-  a008=(a008?a011:0);
+  a009=9.9999999999999995e-08;
+  a010=(a000+a009);
+  a011=(a010<a005);
+  a012=0.;
+  a013=arg[1]? arg[1][10] : 0;
+  a014=atan(a013);
+  a015=5.0000000000000000e-01;
+  a016=arg[1]? arg[1][14] : 0;
+  a017=(a015/a016);
+  a018=arg[0]? arg[0][4] : 0;
+  a019=(a004-a018);
+  a019=(a013*a019);
+  a020=(a003-a004);
+  a020=(a013*a020);
+  a021=(a019-a020);
+  a017=(a017*a021);
+  a021=(a014-a017);
+  a022=sin(a021);
+  a014=(a014+a017);
+  a023=cos(a014);
+  a014=sin(a014);
+  a024=(a013/a016);
+  a025=arg[0]? arg[0][2] : 0;
+  a024=(a024*a025);
+  a026=arg[1]? arg[1][13] : 0;
+  a019=(a019+a026);
+  a027=(a024*a019);
+  a028=arg[1]? arg[1][0] : 0;
+  a029=(a028/a026);
+  a030=(a029*a019);
+  a031=arg[0]? arg[0][1] : 0;
+  a032=(a030*a031);
+  a027=(a027-a032);
+  a027=(a027+a025);
+  a027=(a027/a023);
+  a032=arg[1]? arg[1][3] : 0;
+  a033=(a032/a028);
+  a034=(a027*a033);
+  a017=(a029*a017);
+  a035=arg[0]? arg[0][3] : 0;
+  a017=(a017+a035);
+  a036=(a017*a023);
+  a037=(a029*a014);
+  a036=(a036-a037);
+  a036=(a036/a028);
+  a037=arg[1]? arg[1][4] : 0;
+  a038=(a036*a037);
+  a034=(a034-a038);
+  a038=(a014*a034);
+  a039=arg[1]? arg[1][2] : 0;
+  a040=(a039/a028);
+  a027=(a040*a027);
+  a036=(a036*a032);
+  a027=(a027+a036);
+  a036=casadi_sq(a027);
+  a030=(a028-a030);
+  a041=(a016*a035);
+  a030=(a030-a041);
+  a042=casadi_sq(a030);
+  a043=arg[1]? arg[1][5] : 0;
+  a044=casadi_sq(a043);
+  a045=casadi_sq(a028);
+  a044=(a044/a045);
+  a042=(a042*a044);
+  a036=(a036+a042);
+  a042=sqrt(a036);
+  a020=(a020+a026);
+  a045=(a022*a020);
+  a021=cos(a021);
+  a046=(a021*a016);
+  a045=(a045-a046);
+  a046=(a045*a023);
+  a047=(a023*a016);
+  a048=(a014*a019);
+  a047=(a047-a048);
+  a048=(a047*a021);
+  a046=(a046-a048);
+  a048=arg[1]? arg[1][11] : 0;
+  a049=(a046/a048);
+  a050=(a042*a049);
+  a051=(a014*a027);
+  a024=(a024*a020);
+  a052=(a029*a020);
+  a053=(a052*a031);
+  a024=(a024-a053);
+  a024=(a024+a025);
+  a024=(a024/a021);
+  a040=(a040*a024);
+  a053=(a022*a029);
+  a017=(a017*a021);
+  a053=(a053+a017);
+  a053=(a053/a028);
+  a017=(a053*a032);
+  a040=(a040+a017);
+  a017=(a022*a040);
+  a054=(a051-a017);
+  a055=arg[1]? arg[1][12] : 0;
+  a056=arg[1]? arg[1][1] : 0;
+  a057=arg[1]? arg[1][22] : 0;
+  a058=(a056*a057);
+  a058=(a055+a058);
+  a054=(a054+a058);
+  a059=(a045*a054);
+  a034=(a014*a034);
+  a034=(a034*a031);
+  a060=arg[1]? arg[1][23] : 0;
+  a029=(a060*a029);
+  a029=(a029*a035);
+  a034=(a034-a029);
+  a052=(a028-a052);
+  a052=(a052+a041);
+  a041=(a043/a028);
+  a041=(a041*a031);
+  a061=(a052*a041);
+  a061=(a061*a020);
+  a034=(a034-a061);
+  a041=(a019*a041);
+  a041=(a041*a030);
+  a034=(a034-a041);
+  a024=(a024*a033);
+  a053=(a053*a037);
+  a024=(a024-a053);
+  a053=(a022*a031);
+  a024=(a024*a053);
+  a034=(a034-a024);
+  a053=(a017*a016);
+  a034=(a034+a053);
+  a033=(a051*a016);
+  a034=(a034+a033);
+  a030=(a040*a021);
+  a020=(a030*a020);
+  a034=(a034+a020);
+  a027=(a023*a027);
+  a019=(a019*a027);
+  a034=(a034+a019);
+  a062=(a034*a021);
+  a059=(a059-a062);
+  a050=(a050/a059);
+  a062=3.;
+  a063=(a050<a062);
+  a064=-3.3333333333333331e-01;
+  a050=(a064*a050);
+  a065=1.;
+  a050=(a050+a065);
+  a066=3.7037037037037035e-02;
+  a067=casadi_sq(a046);
+  a067=(a066*a067);
+  a068=casadi_sq(a048);
+  a067=(a067/a068);
+  a036=(a036*a067);
+  a068=casadi_sq(a059);
+  a036=(a036/a068);
+  a050=(a050+a036);
+  a050=(a063?a050:0);
+  a063=(!a063);
+  a036=(a048/a046);
+  a059=(a059*a036);
+  a059=(a059/a042);
+  a063=(a063?a059:0);
+  a050=(a050+a063);
+  a038=(a038*a050);
+  a038=(a038*a031);
+  a038=(a038-a029);
+  a040=casadi_sq(a040);
+  a052=casadi_sq(a052);
+  a052=(a052*a044);
+  a040=(a040+a052);
+  a052=sqrt(a040);
+  a049=(a049*a052);
+  a034=(a023*a034);
+  a054=(a054*a047);
+  a034=(a034-a054);
+  a049=(a049/a034);
+  a054=(a049<a062);
+  a067=(a067*a040);
+  a040=casadi_sq(a034);
+  a067=(a067/a040);
+  a040=3.3333333333333331e-01;
+  a049=(a040*a049);
+  a067=(a067-a049);
+  a067=(a067+a065);
+  a067=(a054?a067:0);
+  a054=(!a054);
+  a036=(a036*a034);
+  a036=(a036/a052);
+  a054=(a054?a036:0);
+  a067=(a067+a054);
+  a061=(a061*a067);
+  a038=(a038-a061);
+  a041=(a041*a050);
+  a038=(a038-a041);
+  a024=(a024*a067);
+  a038=(a038-a024);
+  a053=(a053*a067);
+  a038=(a038+a053);
+  a033=(a033*a050);
+  a038=(a038+a033);
+  a020=(a020*a067);
+  a038=(a038+a020);
+  a019=(a019*a050);
+  a038=(a038+a019);
+  a023=(a023*a038);
+  a051=(a051*a050);
+  a017=(a017*a067);
+  a051=(a051-a017);
+  a051=(a051+a058);
+  a047=(a047*a051);
+  a023=(a023-a047);
+  a023=(a023/a046);
+  a022=(a022*a023);
+  a030=(a030*a067);
+  a022=(a022-a030);
+  a030=arg[1]? arg[1][32] : 0;
+  a067=arg[0]? arg[0][7] : 0;
+  a023=(a003-a067);
+  a023=(a030*a023);
+  a022=(a022+a023);
+  a023=arg[1]? arg[1][33] : 0;
+  a022=(a022/a023);
+  a022=(a022+a025);
+  a022=(-a022);
+  a022=(a012<a022);
+  a047=(a005<=a010);
+  a058=(a022&&a047);
+  a009=(a000-a009);
+  a017=(a009<a005);
+  a058=(a058&&a017);
+  a058=(a011||a058);
+  a019=(a058?a062:0);
+  a020=(!a058);
+  a033=(a018-a004);
+  a053=(-a033);
+  a002=(a002<a053);
+  a024=2.;
+  a024=(a002?a024:0);
+  a041=(!a002);
+  a061=(a010<a053);
+  a010=(a053<=a010);
+  a027=(a027*a050);
+  a045=(a045*a051);
+  a021=(a021*a038);
+  a045=(a045-a021);
+  a045=(a045/a046);
+  a014=(a014*a045);
+  a027=(a027+a014);
+  a014=arg[0]? arg[0][6] : 0;
+  a045=(a018-a014);
+  a045=(a030*a045);
+  a027=(a027-a045);
+  a027=(a027/a023);
+  a027=(a025-a027);
+  a012=(a012<a027);
+  a010=(a010&&a012);
+  a009=(a009<a053);
+  a010=(a010&&a009);
+  a061=(a061||a010);
+  a010=(a061?a065:0);
+  a041=(a041?a010:0);
+  a024=(a024+a041);
+  a020=(a020?a024:0);
+  a019=(a019+a020);
+  a008=(a008?a019:0);
   a007=(a007+a008);
   if (res[0]!=0) res[0][0]=a007;
-  a007=5.0000000000000000e-01;
-  a008=arg[1]? arg[1][14] : 0;
-  a007=(a007/a008);
-  a011=arg[1]? arg[1][10] : 0;
-  a012=(a014*a011);
-  a016=2.5832999999999999e+00;
-  a017=(a016*a004);
-  a019=(a012-a017);
-  a020=-13700.;
-  a021=casadi_sq(a001);
-  a020=(a020*a021);
-  a022=(a016*a000);
-  a020=(a020+a022);
-  a001=(a016*a001);
-  a020=(a020+a001);
-  a023=(a011*a000);
-  a020=(a020-a023);
-  a019=(a019-a020);
-  a023=(a016*a003);
-  a019=(a019+a023);
-  a019=(a007*a019);
-  a023=1.2217915964418438e+00;
-  a024=(a019+a023);
-  a025=cos(a024);
-  a026=arg[1]? arg[1][13] : 0;
-  a027=(a026-a012);
-  a028=atan(a011);
-  a029=(a028-a019);
-  a030=sin(a029);
-  a031=(a027*a030);
+  a007=(a016*a035);
+  a008=(a028+a007);
+  a019=13700.;
+  a020=casadi_sq(a001);
+  a024=(a019*a020);
+  a041=2.5832999999999999e+00;
+  a010=(a041*a000);
+  a024=(a024-a010);
+  a001=(a041*a001);
+  a024=(a024-a001);
+  a009=(a013*a000);
+  a009=(a009+a026);
+  a024=(a024+a009);
+  a053=(a041*a004);
+  a012=(a024-a053);
+  a027=(a041*a003);
+  a012=(a012+a027);
+  a027=(a028/a026);
+  a045=(a012*a027);
+  a045=(a008-a045);
+  a046=casadi_sq(a045);
+  a021=arg[1]? arg[1][9] : 0;
+  a038=casadi_sq(a021);
+  a051=casadi_sq(a028);
+  a038=(a038/a051);
+  a050=(a046*a038);
+  a054=arg[1]? arg[1][6] : 0;
+  a054=(a054/a028);
+  a036=(a028*a012);
+  a036=(a036/a026);
+  a036=(a036*a031);
+  a015=(a015/a016);
+  a052=2.7480000000000002e+00;
+  a052=(a013+a052);
+  a052=(a015*a052);
+  a034=(a052*a025);
+  a049=(a012*a034);
+  a036=(a036-a049);
+  a036=(a036-a025);
+  a049=1.2217915964418438e+00;
+  a044=(a033*a013);
+  a029=(a044-a053);
+  a063=-13700.;
+  a063=(a063*a020);
+  a063=(a063+a010);
+  a063=(a063+a001);
+  a001=(a013*a000);
+  a063=(a063-a001);
+  a029=(a029-a063);
+  a001=(a041*a003);
+  a029=(a029+a001);
+  a029=(a015*a029);
+  a001=(a049+a029);
+  a010=cos(a001);
+  a036=(a036/a010);
+  a020=(a054*a036);
+  a059=(a029*a027);
+  a059=(a059-a035);
+  a042=(a010*a059);
+  a001=sin(a001);
+  a068=(a001*a027);
+  a042=(a042-a068);
+  a042=(a042/a028);
+  a068=arg[1]? arg[1][7] : 0;
+  a069=(a042*a068);
+  a020=(a020+a069);
+  a069=casadi_sq(a020);
+  a050=(a050+a069);
+  a069=sqrt(a050);
+  a070=(a026-a044);
+  a071=atan(a013);
+  a029=(a071-a029);
+  a072=sin(a029);
+  a073=(a070*a072);
   a029=cos(a029);
-  a032=(a029*a008);
-  a031=(a031-a032);
-  a032=(a025*a031);
-  a033=(a025*a008);
-  a034=13700.;
-  a021=(a034*a021);
-  a021=(a021-a022);
-  a021=(a021-a001);
-  a001=(a011*a000);
-  a001=(a001+a026);
-  a021=(a021+a001);
-  a022=(a021-a017);
-  a035=(a016*a003);
-  a022=(a022+a035);
-  a024=sin(a024);
-  a035=(a022*a024);
-  a033=(a033-a035);
-  a035=(a029*a033);
-  a032=(a032-a035);
-  a035=arg[1]? arg[1][11] : 0;
-  a036=(a032/a035);
-  a037=arg[1]? arg[1][6] : 0;
-  a038=arg[1]? arg[1][0] : 0;
-  a037=(a037/a038);
-  a039=(a038*a022);
-  a039=(a039/a026);
-  a040=arg[0]? arg[0][1] : 0;
-  a039=(a039*a040);
-  a041=2.7480000000000002e+00;
-  a041=(a011+a041);
-  a041=(a007*a041);
-  a042=arg[0]? arg[0][2] : 0;
-  a043=(a041*a042);
-  a044=(a022*a043);
-  a039=(a039-a044);
-  a039=(a039-a042);
-  a039=(a039/a025);
-  a044=(a037*a039);
-  a045=(a038/a026);
-  a019=(a019*a045);
-  a046=arg[0]? arg[0][3] : 0;
-  a019=(a019-a046);
-  a047=(a025*a019);
-  a048=(a024*a045);
-  a047=(a047-a048);
-  a047=(a047/a038);
-  a048=arg[1]? arg[1][7] : 0;
-  a049=(a047*a048);
-  a044=(a044+a049);
-  a049=casadi_sq(a044);
-  a050=(a008*a046);
-  a051=(a038+a050);
-  a052=(a022*a045);
-  a052=(a051-a052);
-  a053=casadi_sq(a052);
-  a054=arg[1]? arg[1][9] : 0;
-  a055=casadi_sq(a054);
-  a056=casadi_sq(a038);
-  a055=(a055/a056);
-  a057=(a053*a055);
-  a049=(a049+a057);
-  a057=sqrt(a049);
-  a058=(a036*a057);
-  a059=(a027*a042);
-  a060=(a059*a041);
-  a061=(a027*a045);
-  a062=(a061*a040);
-  a062=(a042-a062);
-  a060=(a060+a062);
-  a060=(a060/a029);
-  a063=arg[1]? arg[1][2] : 0;
-  a063=(a063/a038);
-  a064=(a060*a063);
-  a019=(a029*a019);
-  a065=(a030*a045);
-  a019=(a019+a065);
-  a019=(a019/a038);
-  a065=arg[1]? arg[1][3] : 0;
-  a066=(a019*a065);
-  a064=(a064-a066);
-  a066=(a030*a064);
-  a067=(a024*a044);
-  a068=(a066+a067);
-  a069=arg[1]? arg[1][12] : 0;
-  a070=arg[1]? arg[1][1] : 0;
-  a071=arg[1]? arg[1][22] : 0;
-  a070=(a070*a071);
-  a069=(a069+a070);
-  a068=(a068+a069);
-  a070=(a031*a068);
-  a071=(a022/a038);
-  a071=(a071*a052);
-  a071=(a071*a054);
-  a071=(a071*a040);
-  a065=(a065/a038);
-  a072=(a060*a065);
-  a073=arg[1]? arg[1][4] : 0;
-  a019=(a019*a073);
-  a072=(a072+a019);
-  a019=(a030*a072);
-  a019=(a019*a040);
-  a071=(a071-a019);
-  a019=(a067*a008);
-  a071=(a071+a019);
-  a074=(a066*a008);
-  a071=(a071-a074);
-  a075=(a024*a040);
-  a076=(a048/a038);
-  a077=(a039*a076);
-  a078=arg[1]? arg[1][8] : 0;
-  a047=(a047*a078);
-  a077=(a077-a047);
-  a075=(a075*a077);
-  a071=(a071-a075);
-  a077=(a029*a064);
-  a047=(a027*a077);
-  a071=(a071-a047);
-  a079=(a025*a044);
-  a080=(a022*a079);
-  a071=(a071+a080);
-  a050=(a050-a038);
-  a061=(a061+a050);
-  a081=(a027*a061);
-  a082=(a040/a038);
-  a083=arg[1]? arg[1][5] : 0;
-  a084=(a082*a083);
-  a081=(a081*a084);
-  a085=arg[1]? arg[1][23] : 0;
-  a085=(a085*a045);
-  a085=(a085*a046);
-  a086=(a081-a085);
-  a071=(a071-a086);
-  a087=(a029*a071);
-  a070=(a070-a087);
-  a058=(a058/a070);
-  a087=(a058<a010);
-  a088=casadi_sq(a032);
-  a089=3.7037037037037035e-02;
-  a090=casadi_sq(a035);
-  a089=(a089/a090);
-  a088=(a088*a089);
-  a049=(a088*a049);
-  a090=casadi_sq(a070);
-  a049=(a049/a090);
-  a090=3.3333333333333331e-01;
-  a058=(a090*a058);
-  a049=(a049-a058);
-  a049=(a049+a018);
-  a049=(a087?a049:0);
-  a087=(!a087);
-  a058=(a035/a032);
-  a070=(a058*a070);
-  a070=(a070/a057);
-  a087=(a087?a070:0);
-  a049=(a049+a087);
-  a022=(a049*a022);
-  a022=(a022/a038);
-  a022=(a022*a052);
-  a022=(a022*a054);
-  a022=(a022*a040);
-  a019=(a049*a019);
-  a022=(a022+a019);
-  a075=(a049*a075);
-  a022=(a022-a075);
-  a080=(a049*a080);
-  a022=(a022+a080);
-  a080=(a027/a038);
-  a080=(a080*a061);
-  a075=casadi_sq(a064);
-  a019=casadi_sq(a061);
-  a052=casadi_sq(a083);
-  a052=(a052/a056);
-  a087=(a019*a052);
-  a075=(a075+a087);
-  a070=sqrt(a075);
-  a036=(a070*a036);
-  a071=(a025*a071);
-  a068=(a033*a068);
-  a071=(a071-a068);
-  a036=(a036/a071);
-  a068=(a036<a010);
-  a057=-3.3333333333333331e-01;
-  a036=(a057*a036);
-  a036=(a036+a018);
-  a075=(a075*a088);
-  a088=casadi_sq(a071);
-  a075=(a075/a088);
-  a036=(a036+a075);
-  a036=(a068?a036:0);
-  a068=(!a068);
-  a071=(a071*a058);
-  a071=(a071/a070);
-  a068=(a068?a071:0);
-  a036=(a036+a068);
-  a080=(a080*a036);
-  a080=(a080*a083);
-  a080=(a080*a040);
-  a022=(a022-a080);
-  a072=(a030*a072);
-  a072=(a072*a036);
-  a072=(a072*a040);
-  a022=(a022-a072);
-  a074=(a074*a036);
-  a022=(a022-a074);
-  a047=(a047*a036);
-  a022=(a022-a047);
-  a022=(a022+a085);
-  a047=(a022*a025);
-  a067=(a049*a067);
-  a074=(a067+a069);
-  a066=(a066*a036);
-  a074=(a074+a066);
-  a033=(a074*a033);
-  a047=(a047-a033);
-  a047=(a047/a032);
-  a033=(a006?a047:0);
-  a072=(!a006);
-  a005=(a005*a011);
-  a012=(a012+a005);
-  a080=(a012*a007);
-  a068=(a080+a028);
-  a071=sin(a068);
-  a070=-2648.;
-  a070=(a070*a000);
-  a058=(a070+a011);
-  a075=2648.;
-  a088=(a075*a003);
-  a091=(a075*a004);
-  a088=(a088-a091);
-  a092=(a058+a088);
-  a092=atan(a092);
-  a092=(a080+a092);
-  a093=cos(a092);
-  a094=(a071*a093);
-  a095=(a005+a026);
-  a096=(a095*a045);
-  a097=(a051-a096);
-  a098=(a095*a097);
-  a099=(a028-a080);
-  a100=cos(a099);
-  a092=sin(a092);
-  a101=(a100*a092);
-  a068=cos(a068);
-  a102=(a068*a008);
-  a103=(a071*a095);
-  a102=(a102-a103);
-  a101=(a101*a102);
-  a103=(a093*a008);
-  a104=(a000+a004);
-  a003=(a003-a104);
-  a003=casadi_sq(a003);
-  a003=(a034*a003);
-  a003=(a001+a003);
-  a105=(a092*a003);
-  a103=(a103-a105);
-  a105=(a071*a103);
-  a106=(a100*a105);
-  a101=(a101-a106);
-  a099=sin(a099);
-  a106=(a099*a027);
-  a107=(a100*a008);
-  a106=(a106-a107);
-  a107=(a106*a071);
-  a107=(a107*a093);
-  a101=(a101+a107);
-  a107=(a092*a068);
-  a108=(a106*a107);
-  a101=(a101-a108);
-  a108=(a101/a035);
-  a109=(2.*a011);
-  a070=(a070+a109);
-  a088=(a088+a070);
-  a088=(a007*a088);
-  a109=(a095*a042);
-  a110=(a088*a109);
-  a096=(a096*a040);
-  a096=(a042-a096);
-  a110=(a110+a096);
-  a110=(a110/a068);
-  a111=(a110*a063);
-  a080=(a080*a045);
-  a080=(a080-a046);
-  a112=(a068*a080);
-  a113=(a071*a045);
-  a112=(a112-a113);
-  a113=(a112*a065);
-  a111=(a111-a113);
-  a113=casadi_sq(a111);
-  a114=casadi_sq(a097);
-  a052=(a114*a052);
-  a113=(a113+a052);
-  a115=sqrt(a113);
-  a116=(a108*a115);
-  a117=(a003*a045);
-  a051=(a051-a117);
-  a117=(a003*a051);
-  a117=(a117/a038);
-  a117=(a117*a054);
-  a117=(a117*a040);
-  a118=(a088*a059);
-  a118=(a118+a062);
-  a118=(a118/a100);
-  a119=(a118*a065);
-  a120=(a100*a080);
-  a121=(a099*a045);
-  a120=(a120+a121);
-  a073=(a073/a038);
-  a121=(a120*a073);
-  a119=(a119+a121);
-  a121=(a099*a119);
-  a121=(a121*a040);
-  a117=(a117-a121);
-  a121=(a038*a003);
-  a121=(a121/a026);
-  a121=(a121*a040);
-  a088=(a003*a088);
-  a088=(a088*a042);
-  a121=(a121-a088);
-  a121=(a121-a042);
-  a121=(a121/a093);
-  a088=(a121*a037);
-  a080=(a093*a080);
-  a026=(a092*a045);
-  a080=(a080-a026);
-  a080=(a080/a038);
-  a026=(a080*a048);
-  a088=(a088+a026);
-  a026=(a092*a088);
-  a122=(a026*a008);
-  a117=(a117+a122);
-  a123=(a071*a111);
-  a124=(a123*a008);
-  a117=(a117-a124);
-  a125=(a118*a063);
-  a120=(a120*a065);
-  a125=(a125-a120);
-  a120=(a099*a125);
-  a126=(a120*a008);
-  a117=(a117-a126);
-  a127=(a092*a040);
-  a128=(a121*a076);
-  a080=(a080*a078);
-  a128=(a128-a080);
-  a127=(a127*a128);
-  a117=(a117-a127);
-  a128=(a071*a040);
-  a080=(a110*a065);
-  a112=(a112*a073);
-  a080=(a080+a112);
-  a128=(a128*a080);
-  a117=(a117+a128);
-  a080=(a068*a111);
-  a112=(a095*a080);
-  a117=(a117-a112);
-  a129=(a100*a125);
-  a130=(a129*a027);
-  a117=(a117-a130);
-  a131=(a093*a088);
-  a132=(a003*a131);
-  a117=(a117+a132);
-  a097=(a095*a097);
-  a097=(a097*a084);
-  a117=(a117+a097);
-  a117=(a117-a086);
-  a086=(a100*a117);
-  a084=(a092*a086);
-  a133=(a106*a092);
-  a134=(a120+a026);
-  a134=(a134-a123);
-  a134=(a134+a069);
-  a133=(a133*a134);
-  a084=(a084-a133);
-  a133=arg[1]? arg[1][32] : 0;
-  a135=arg[0]? arg[0][7] : 0;
-  a135=(a135-a104);
-  a135=(a133*a135);
-  a104=arg[1]? arg[1][33] : 0;
-  a104=(a104*a042);
-  a135=(a135-a104);
-  a136=(a135-a131);
-  a136=(a136+a080);
-  a137=(a106*a093);
-  a138=(a136*a137);
-  a084=(a084+a138);
-  a138=(a100*a103);
-  a139=(a136*a138);
-  a084=(a084-a139);
-  a116=(a116/a084);
-  a139=(a116<a010);
-  a140=casadi_sq(a101);
-  a140=(a140*a089);
-  a113=(a140*a113);
-  a141=casadi_sq(a084);
-  a113=(a113/a141);
-  a116=(a090*a116);
-  a113=(a113-a116);
-  a113=(a113+a018);
-  a113=(a139?a113:0);
-  a139=(!a139);
-  a116=(a035/a101);
-  a084=(a116*a084);
-  a084=(a084/a115);
-  a139=(a139?a084:0);
-  a113=(a113+a139);
-  a098=(a098*a113);
-  a098=(a098/a038);
-  a098=(a098*a083);
-  a098=(a098*a040);
-  a119=(a099*a119);
-  a139=casadi_sq(a125);
-  a139=(a139+a087);
-  a084=sqrt(a139);
-  a115=(a108*a084);
-  a141=(a071*a093);
-  a141=(a141*a117);
-  a142=(a093*a102);
-  a142=(a142*a136);
-  a141=(a141-a142);
-  a142=(a092*a102);
-  a142=(a142*a134);
-  a141=(a141+a142);
-  a142=(a068*a103);
-  a142=(a142*a136);
-  a141=(a141+a142);
-  a117=(a107*a117);
-  a141=(a141-a117);
-  a117=(a105*a134);
-  a141=(a141-a117);
-  a115=(a115/a141);
-  a117=(a115<a010);
-  a139=(a140*a139);
-  a142=casadi_sq(a141);
-  a139=(a139/a142);
-  a115=(a090*a115);
-  a139=(a139-a115);
-  a139=(a139+a018);
-  a139=(a117?a139:0);
-  a117=(!a117);
-  a141=(a116*a141);
-  a141=(a141/a084);
-  a117=(a117?a141:0);
-  a139=(a139+a117);
-  a119=(a119*a139);
-  a119=(a119*a040);
-  a098=(a098-a119);
-  a003=(a003*a051);
-  a119=casadi_sq(a088);
-  a051=casadi_sq(a051);
-  a117=(a051*a055);
-  a119=(a119+a117);
-  a117=sqrt(a119);
-  a108=(a117*a108);
-  a141=(a100*a102);
-  a141=(a141*a136);
-  a084=(a106*a071);
-  a084=(a084*a134);
-  a141=(a141+a084);
-  a084=(a106*a068);
-  a084=(a084*a136);
-  a141=(a141-a084);
-  a086=(a071*a086);
-  a141=(a141-a086);
-  a108=(a108/a141);
-  a086=(a108<a010);
-  a108=(a057*a108);
-  a108=(a108+a018);
-  a119=(a119*a140);
-  a140=casadi_sq(a141);
-  a119=(a119/a140);
-  a108=(a108+a119);
-  a108=(a086?a108:0);
-  a086=(!a086);
-  a141=(a141*a116);
-  a141=(a141/a117);
-  a086=(a086?a141:0);
-  a108=(a108+a086);
-  a003=(a003*a108);
-  a003=(a003/a038);
-  a003=(a003*a054);
-  a003=(a003*a040);
-  a098=(a098+a003);
-  a122=(a122*a108);
-  a098=(a098+a122);
-  a124=(a124*a113);
-  a098=(a098-a124);
-  a126=(a126*a139);
-  a098=(a098-a126);
-  a127=(a127*a108);
-  a098=(a098-a127);
-  a128=(a128*a113);
-  a098=(a098+a128);
-  a112=(a112*a113);
-  a098=(a098-a112);
-  a130=(a130*a139);
-  a098=(a098-a130);
-  a132=(a132*a108);
-  a098=(a098+a132);
-  a132=(a139*a027);
-  a132=(a132/a038);
-  a132=(a132*a061);
-  a132=(a132*a083);
-  a132=(a132*a040);
-  a098=(a098-a132);
-  a098=(a098+a085);
-  a094=(a094*a098);
-  a132=(a093*a102);
-  a080=(a080*a113);
-  a131=(a131*a108);
-  a080=(a080-a131);
-  a135=(a135+a080);
-  a132=(a132*a135);
-  a094=(a094-a132);
-  a132=(a092*a102);
-  a120=(a120*a139);
-  a026=(a026*a108);
-  a131=(a120+a026);
-  a123=(a123*a113);
-  a131=(a131-a123);
-  a131=(a131+a069);
-  a132=(a132*a131);
-  a094=(a094+a132);
-  a103=(a068*a103);
-  a103=(a103*a135);
-  a094=(a094+a103);
-  a107=(a107*a098);
-  a094=(a094-a107);
-  a105=(a105*a131);
-  a094=(a094-a105);
-  a105=(a094/a101);
-  a107=(a009?a105:0);
-  a103=(!a009);
-  a132=(!a002);
-  a012=(a012*a007);
-  a061=(a012+a028);
-  a130=cos(a061);
-  a075=(a075*a013);
-  a091=(a091-a075);
-  a058=(a058+a091);
-  a058=atan(a058);
-  a058=(a058-a012);
-  a075=sin(a058);
-  a112=(a028-a012);
-  a128=sin(a112);
-  a070=(a070+a091);
-  a070=(a007*a070);
-  a091=(a070*a059);
-  a091=(a091+a062);
-  a112=cos(a112);
-  a091=(a091/a112);
-  a127=(a091*a065);
+  a074=(a029*a016);
+  a073=(a073-a074);
+  a074=(a010*a073);
+  a075=(a010*a016);
+  a076=(a012*a001);
+  a075=(a075-a076);
+  a076=(a029*a075);
+  a074=(a074-a076);
+  a076=(a074/a048);
+  a077=(a069*a076);
+  a078=(a070*a025);
+  a079=(a078*a052);
+  a080=(a070*a027);
+  a081=(a080*a031);
+  a081=(a025-a081);
+  a079=(a079+a081);
+  a079=(a079/a029);
+  a039=(a039/a028);
+  a082=(a079*a039);
+  a059=(a029*a059);
+  a083=(a072*a027);
+  a059=(a059+a083);
+  a059=(a059/a028);
+  a083=(a059*a032);
+  a082=(a082-a083);
+  a083=(a072*a082);
+  a084=(a001*a020);
+  a085=(a083+a084);
+  a056=(a056*a057);
+  a055=(a055+a056);
+  a085=(a085+a055);
+  a056=(a073*a085);
+  a057=(a012/a028);
+  a057=(a057*a045);
+  a057=(a057*a021);
+  a057=(a057*a031);
+  a032=(a032/a028);
+  a086=(a079*a032);
+  a059=(a059*a037);
+  a086=(a086+a059);
+  a059=(a072*a086);
+  a059=(a059*a031);
+  a057=(a057-a059);
+  a059=(a084*a016);
+  a057=(a057+a059);
+  a087=(a083*a016);
+  a057=(a057-a087);
+  a088=(a001*a031);
+  a089=(a068/a028);
+  a090=(a036*a089);
+  a091=arg[1]? arg[1][8] : 0;
+  a042=(a042*a091);
+  a090=(a090-a042);
+  a088=(a088*a090);
+  a057=(a057-a088);
+  a090=(a029*a082);
+  a042=(a070*a090);
+  a057=(a057-a042);
+  a092=(a010*a020);
+  a093=(a012*a092);
+  a057=(a057+a093);
+  a007=(a007-a028);
+  a080=(a080+a007);
+  a094=(a070*a080);
+  a095=(a031/a028);
+  a096=(a095*a043);
+  a094=(a094*a096);
+  a060=(a060*a027);
+  a060=(a060*a035);
+  a097=(a094-a060);
+  a057=(a057-a097);
+  a098=(a029*a057);
+  a056=(a056-a098);
+  a077=(a077/a056);
+  a098=(a077<a062);
+  a077=(a064*a077);
+  a077=(a077+a065);
+  a099=casadi_sq(a074);
+  a100=casadi_sq(a048);
+  a066=(a066/a100);
+  a099=(a099*a066);
+  a050=(a050*a099);
+  a100=casadi_sq(a056);
+  a050=(a050/a100);
+  a077=(a077+a050);
+  a077=(a098?a077:0);
+  a098=(!a098);
+  a050=(a048/a074);
+  a056=(a056*a050);
+  a056=(a056/a069);
+  a098=(a098?a056:0);
+  a077=(a077+a098);
+  a012=(a077*a012);
+  a012=(a012/a028);
   a012=(a012*a045);
-  a012=(a046-a012);
-  a126=(a112*a012);
-  a124=(a128*a045);
-  a126=(a126-a124);
-  a124=(a073*a126);
-  a127=(a127-a124);
-  a122=(a128*a127);
-  a058=cos(a058);
-  a003=(a058*a128);
-  a061=sin(a061);
-  a086=(a095*a061);
-  a141=(a130*a008);
-  a086=(a086-a141);
-  a003=(a003*a086);
-  a141=(a112*a008);
-  a117=(a128*a027);
-  a141=(a141-a117);
-  a117=(a130*a141);
-  a116=(a075*a117);
-  a003=(a003+a116);
-  a116=(a086*a112);
-  a119=(a075*a116);
-  a003=(a003-a119);
-  a119=(a058*a008);
-  a014=(a014+a000);
-  a014=casadi_sq(a014);
-  a034=(a034*a014);
-  a001=(a001+a034);
-  a034=(a075*a001);
-  a119=(a119-a034);
-  a034=(a128*a130);
-  a014=(a119*a034);
-  a003=(a003-a014);
-  a014=(a003/a035);
-  a140=(a091*a063);
-  a126=(a126*a065);
-  a140=(a140+a126);
-  a084=casadi_sq(a140);
-  a084=(a084+a087);
-  a136=sqrt(a084);
-  a134=(a014*a136);
-  a127=(a128*a127);
-  a127=(a127*a040);
-  a115=(a001*a070);
-  a115=(a115*a042);
-  a142=(a001*a045);
-  a143=(a142*a040);
-  a115=(a115-a143);
-  a115=(a115+a042);
-  a115=(a115/a058);
-  a143=(a115*a076);
-  a144=(a058*a012);
-  a145=(a075*a045);
-  a144=(a144-a145);
-  a144=(a144/a038);
-  a145=(a144*a078);
-  a143=(a143-a145);
-  a145=(a075*a143);
-  a145=(a145*a040);
-  a127=(a127+a145);
-  a145=(a115*a037);
-  a144=(a144*a048);
-  a145=(a145+a144);
-  a144=(a075*a145);
-  a146=(a144*a008);
-  a127=(a127+a146);
-  a147=(a128*a140);
-  a148=(a147*a008);
-  a127=(a127+a148);
-  a070=(a109*a070);
-  a070=(a070+a096);
-  a070=(a070/a130);
-  a149=(a070*a063);
-  a012=(a130*a012);
-  a150=(a061*a045);
-  a012=(a012+a150);
-  a150=(a012*a065);
-  a149=(a149+a150);
-  a151=(a061*a149);
-  a152=(a151*a008);
-  a127=(a127+a152);
-  a153=(a061*a040);
-  a154=(a070*a065);
-  a012=(a073*a012);
-  a154=(a154-a012);
-  a154=(a153*a154);
-  a127=(a127-a154);
-  a155=(a095*a130);
-  a156=(a149*a155);
-  a127=(a127+a156);
-  a157=(a112*a140);
-  a158=(a157*a027);
-  a127=(a127+a158);
-  a159=(a058*a145);
-  a160=(a001*a159);
-  a127=(a127+a160);
-  a142=(a142+a050);
-  a001=(a001*a142);
-  a082=(a082*a054);
-  a001=(a001*a082);
-  a127=(a127+a001);
-  a161=(a097+a085);
-  a162=(a161-a081);
-  a127=(a127-a162);
-  a163=(a075*a127);
-  a164=(a130*a163);
-  a165=(a130*a119);
-  a004=(a004-a000);
-  a000=arg[0]? arg[0][6] : 0;
-  a004=(a004-a000);
-  a133=(a133*a004);
-  a104=(a104+a133);
-  a133=(a104-a159);
-  a133=(a133-a157);
-  a165=(a165*a133);
-  a164=(a164-a165);
-  a165=(a086*a075);
-  a004=(a144-a151);
-  a004=(a004+a147);
-  a004=(a004+a069);
-  a165=(a165*a004);
-  a164=(a164-a165);
-  a165=(a058*a086);
-  a000=(a133*a165);
-  a164=(a164+a000);
-  a134=(a134/a164);
-  a000=(a134<a010);
-  a166=casadi_sq(a003);
-  a166=(a166*a089);
-  a084=(a166*a084);
-  a167=casadi_sq(a164);
-  a084=(a084/a167);
-  a134=(a090*a134);
-  a084=(a084-a134);
-  a084=(a084+a018);
-  a084=(a000?a084:0);
-  a000=(!a000);
-  a134=(a035/a003);
-  a164=(a134*a164);
-  a164=(a164/a136);
-  a000=(a000?a164:0);
-  a084=(a084+a000);
-  a122=(a122*a084);
-  a122=(a122*a040);
-  a000=casadi_sq(a149);
-  a000=(a052+a000);
-  a164=sqrt(a000);
-  a136=(a014*a164);
-  a167=(a058*a128);
-  a167=(a167*a127);
-  a168=(a075*a141);
-  a168=(a168*a004);
-  a167=(a167+a168);
-  a168=(a112*a119);
-  a168=(a168*a133);
-  a167=(a167+a168);
-  a163=(a112*a163);
-  a167=(a167-a163);
-  a163=(a058*a141);
-  a168=(a133*a163);
-  a167=(a167-a168);
-  a168=(a128*a119);
-  a169=(a004*a168);
-  a167=(a167-a169);
-  a136=(a136/a167);
-  a169=(a136<a010);
-  a000=(a166*a000);
-  a170=casadi_sq(a167);
-  a000=(a000/a170);
-  a136=(a090*a136);
-  a000=(a000-a136);
-  a000=(a000+a018);
-  a000=(a169?a000:0);
-  a169=(!a169);
-  a167=(a134*a167);
-  a167=(a167/a164);
-  a169=(a169?a167:0);
-  a000=(a000+a169);
-  a169=(a097*a000);
-  a122=(a122-a169);
-  a143=(a075*a143);
-  a169=casadi_sq(a145);
-  a142=casadi_sq(a142);
-  a167=(a142*a055);
-  a169=(a169+a167);
-  a167=sqrt(a169);
-  a014=(a167*a014);
-  a164=(a128*a086);
-  a164=(a164*a004);
-  a004=(a130*a141);
-  a004=(a004*a133);
-  a164=(a164+a004);
-  a133=(a116*a133);
-  a164=(a164-a133);
-  a127=(a034*a127);
-  a164=(a164-a127);
-  a014=(a014/a164);
-  a127=(a014<a010);
-  a014=(a057*a014);
-  a014=(a014+a018);
-  a169=(a169*a166);
-  a166=casadi_sq(a164);
-  a169=(a169/a166);
-  a014=(a014+a169);
-  a014=(a127?a014:0);
-  a127=(!a127);
-  a164=(a164*a134);
-  a164=(a164/a167);
-  a127=(a127?a164:0);
-  a014=(a014+a127);
-  a143=(a143*a014);
-  a143=(a143*a040);
-  a122=(a122+a143);
-  a146=(a146*a014);
-  a122=(a122+a146);
-  a148=(a148*a084);
-  a122=(a122+a148);
-  a152=(a152*a000);
-  a122=(a122+a152);
-  a154=(a154*a000);
-  a122=(a122-a154);
-  a156=(a156*a000);
-  a122=(a122+a156);
-  a158=(a158*a084);
-  a122=(a122+a158);
-  a160=(a160*a014);
-  a122=(a122+a160);
-  a001=(a001*a014);
-  a122=(a122+a001);
-  a001=(a084*a081);
-  a122=(a122+a001);
-  a122=(a122-a085);
-  a001=(a075*a122);
-  a160=(a130*a001);
-  a158=(a130*a119);
-  a159=(a159*a014);
-  a157=(a157*a084);
-  a159=(a159+a157);
-  a104=(a104-a159);
-  a158=(a158*a104);
-  a160=(a160-a158);
-  a158=(a086*a075);
-  a144=(a144*a014);
-  a151=(a151*a000);
-  a157=(a144-a151);
-  a147=(a147*a084);
-  a157=(a157+a147);
-  a157=(a157+a069);
-  a158=(a158*a157);
-  a160=(a160-a158);
-  a165=(a165*a104);
-  a160=(a160+a165);
-  a165=(a160/a003);
-  a158=(a015?a165:0);
-  a156=(!a015);
-  a011=(a011/a008);
-  a059=(a011*a059);
-  a059=(a059+a062);
-  a059=(a059/a112);
-  a062=(a059*a063);
-  a126=(a126+a062);
-  a062=(a128*a126);
-  a117=(a116-a117);
-  a154=(a117/a035);
-  a152=casadi_sq(a126);
-  a152=(a152+a087);
-  a087=sqrt(a152);
-  a148=(a154*a087);
-  a011=(a109*a011);
-  a011=(a011+a096);
-  a011=(a011/a130);
-  a146=(a011*a063);
-  a150=(a150+a146);
-  a146=(a061*a150);
-  a143=(a062-a146);
-  a143=(a143+a069);
-  a127=(a086*a143);
-  a164=(a059*a065);
-  a164=(a164-a124);
-  a124=(a128*a164);
-  a124=(a124*a040);
-  a124=(a124-a162);
-  a162=(a062*a008);
-  a124=(a124+a162);
-  a167=(a146*a008);
-  a124=(a124+a167);
-  a134=(a011*a065);
-  a134=(a134-a012);
-  a153=(a153*a134);
-  a124=(a124-a153);
-  a155=(a155*a150);
-  a124=(a124+a155);
-  a134=(a112*a126);
-  a027=(a027*a134);
-  a124=(a124+a027);
-  a012=(a130*a124);
-  a127=(a127-a012);
-  a148=(a148/a127);
-  a012=(a148<a010);
-  a169=casadi_sq(a117);
-  a169=(a169*a089);
-  a152=(a169*a152);
-  a166=casadi_sq(a127);
-  a152=(a152/a166);
-  a148=(a090*a148);
-  a152=(a152-a148);
-  a152=(a152+a018);
-  a152=(a012?a152:0);
-  a012=(!a012);
-  a148=(a035/a117);
-  a127=(a148*a127);
-  a127=(a127/a087);
-  a012=(a012?a127:0);
-  a152=(a152+a012);
-  a062=(a062*a152);
-  a012=casadi_sq(a150);
-  a012=(a052+a012);
-  a127=sqrt(a012);
-  a154=(a127*a154);
-  a124=(a112*a124);
-  a143=(a141*a143);
-  a124=(a124-a143);
-  a154=(a154/a124);
-  a143=(a154<a010);
-  a154=(a057*a154);
-  a154=(a154+a018);
-  a012=(a012*a169);
-  a169=casadi_sq(a124);
-  a012=(a012/a169);
-  a154=(a154+a012);
-  a154=(a143?a154:0);
-  a143=(!a143);
-  a124=(a124*a148);
-  a124=(a124/a127);
-  a143=(a143?a124:0);
-  a154=(a154+a143);
-  a146=(a146*a154);
-  a143=(a062-a146);
-  a143=(a143+a069);
-  a124=(a086*a143);
-  a164=(a128*a164);
-  a164=(a164*a152);
-  a164=(a164*a040);
-  a127=(a097*a154);
-  a164=(a164-a127);
-  a162=(a162*a152);
-  a164=(a164+a162);
-  a167=(a167*a154);
-  a164=(a164+a167);
-  a153=(a153*a154);
-  a164=(a164-a153);
-  a155=(a155*a154);
-  a164=(a164+a155);
-  a027=(a027*a152);
-  a164=(a164+a027);
-  a081=(a152*a081);
-  a164=(a164+a081);
-  a164=(a164-a085);
-  a081=(a130*a164);
-  a124=(a124-a081);
-  a124=(a124/a117);
-  a156=(a156?a124:0);
-  a158=(a158+a156);
-  a132=(a132?a158:0);
-  a103=(a103?a132:0);
-  a107=(a107+a103);
-  a072=(a072?a107:0);
-  a033=(a033+a072);
-  if (res[0]!=0) res[0][1]=a033;
-  a033=(a006||a009);
-  a033=(!a033);
-  a005=(a005+a020);
-  a005=(a017-a005);
-  a016=(a016*a013);
-  a005=(a005-a016);
-  a007=(a007*a005);
-  a028=(a028-a007);
-  a005=sin(a028);
-  a013=(a095*a005);
-  a028=cos(a028);
-  a020=(a028*a008);
-  a013=(a013-a020);
-  a023=(a007+a023);
-  a020=sin(a023);
-  a017=(a017+a021);
-  a017=(a017-a016);
-  a043=(a017*a043);
-  a016=(a017*a045);
-  a021=(a016*a040);
-  a043=(a043-a021);
-  a043=(a043+a042);
-  a023=cos(a023);
-  a043=(a043/a023);
-  a037=(a043*a037);
-  a007=(a007*a045);
-  a007=(a007+a046);
-  a046=(a023*a007);
-  a042=(a020*a045);
-  a046=(a046-a042);
-  a046=(a046/a038);
-  a048=(a046*a048);
-  a037=(a037+a048);
-  a048=(a020*a037);
-  a042=(a023*a013);
-  a021=(a023*a008);
-  a072=(a017*a020);
-  a021=(a021-a072);
-  a072=(a028*a021);
-  a042=(a042-a072);
-  a072=(a042/a035);
-  a107=casadi_sq(a037);
-  a016=(a016+a050);
-  a050=casadi_sq(a016);
-  a055=(a050*a055);
-  a107=(a107+a055);
-  a055=sqrt(a107);
-  a103=(a072*a055);
-  a109=(a109*a041);
-  a109=(a109+a096);
-  a109=(a109/a028);
-  a063=(a109*a063);
-  a007=(a028*a007);
-  a045=(a005*a045);
-  a007=(a007+a045);
-  a045=(a007*a065);
-  a063=(a063+a045);
-  a045=(a005*a063);
-  a096=(a048-a045);
-  a096=(a096+a069);
-  a041=(a013*a096);
-  a076=(a043*a076);
-  a046=(a046*a078);
-  a076=(a076-a046);
-  a046=(a020*a076);
-  a046=(a046*a040);
-  a046=(a046-a161);
-  a161=(a048*a008);
-  a046=(a046+a161);
-  a008=(a045*a008);
-  a046=(a046+a008);
-  a078=(a005*a040);
-  a065=(a109*a065);
-  a073=(a073*a007);
-  a065=(a065-a073);
-  a078=(a078*a065);
-  a046=(a046-a078);
-  a065=(a028*a063);
-  a095=(a095*a065);
-  a046=(a046+a095);
-  a073=(a023*a037);
-  a007=(a017*a073);
-  a046=(a046+a007);
-  a082=(a082*a017);
-  a082=(a082*a016);
-  a046=(a046+a082);
-  a016=(a028*a046);
-  a041=(a041-a016);
-  a103=(a103/a041);
-  a016=(a103<a010);
-  a017=casadi_sq(a042);
-  a017=(a017*a089);
-  a107=(a017*a107);
-  a089=casadi_sq(a041);
-  a107=(a107/a089);
-  a090=(a090*a103);
-  a107=(a107-a090);
-  a107=(a107+a018);
-  a107=(a016?a107:0);
-  a016=(!a016);
-  a035=(a035/a042);
-  a041=(a035*a041);
-  a041=(a041/a055);
-  a016=(a016?a041:0);
-  a107=(a107+a016);
-  a048=(a048*a107);
-  a016=casadi_sq(a063);
-  a052=(a052+a016);
-  a016=sqrt(a052);
-  a072=(a016*a072);
-  a046=(a023*a046);
-  a096=(a021*a096);
-  a046=(a046-a096);
-  a072=(a072/a046);
-  a010=(a072<a010);
-  a057=(a057*a072);
-  a057=(a057+a018);
-  a052=(a052*a017);
-  a017=casadi_sq(a046);
-  a052=(a052/a017);
-  a057=(a057+a052);
-  a057=(a010?a057:0);
-  a010=(!a010);
-  a046=(a046*a035);
-  a046=(a046/a016);
-  a010=(a010?a046:0);
-  a057=(a057+a010);
-  a045=(a045*a057);
-  a010=(a048-a045);
-  a010=(a010+a069);
-  a013=(a013*a010);
-  a076=(a020*a076);
-  a076=(a076*a107);
-  a076=(a076*a040);
-  a097=(a097*a057);
-  a076=(a076-a097);
-  a161=(a161*a107);
-  a076=(a076+a161);
-  a008=(a008*a057);
-  a076=(a076+a008);
-  a078=(a078*a057);
-  a076=(a076-a078);
-  a095=(a095*a057);
-  a076=(a076+a095);
-  a007=(a007*a107);
-  a076=(a076+a007);
-  a082=(a082*a107);
-  a076=(a076+a082);
-  a076=(a076-a085);
-  a085=(a028*a076);
-  a013=(a013-a085);
-  a085=(a013/a042);
-  a082=(a002?a085:0);
-  a007=(!a002);
-  a086=(a128*a086);
-  a086=(a086*a157);
-  a095=(a130*a141);
-  a095=(a095*a104);
-  a086=(a086+a095);
-  a116=(a116*a104);
-  a086=(a086-a116);
-  a034=(a034*a122);
-  a086=(a086-a034);
-  a034=(a086/a003);
-  a116=(a015?a034:0);
-  a007=(a007?a116:0);
-  a082=(a082+a007);
-  a033=(a033?a082:0);
-  if (res[0]!=0) res[0][2]=a033;
-  a033=(!a006);
-  a098=(a100*a098);
-  a082=(a092*a098);
-  a007=(a106*a092);
-  a007=(a007*a131);
-  a082=(a082-a007);
-  a137=(a137*a135);
-  a082=(a082+a137);
-  a138=(a138*a135);
-  a082=(a082-a138);
-  a138=(a082/a101);
-  a137=(a009?a138:0);
-  a007=(!a009);
-  a076=(a023*a076);
-  a021=(a021*a010);
-  a076=(a076-a021);
-  a076=(a076/a042);
-  a021=(a002?a076:0);
-  a010=(!a002);
-  a116=(a058*a128);
-  a116=(a116*a122);
-  a122=(a075*a141);
-  a122=(a122*a157);
-  a116=(a116+a122);
-  a119=(a112*a119);
-  a119=(a119*a104);
-  a116=(a116+a119);
-  a001=(a112*a001);
-  a116=(a116-a001);
-  a104=(a104*a163);
-  a116=(a116-a104);
-  a168=(a168*a157);
-  a116=(a116-a168);
-  a168=(a116/a003);
-  a157=(a015?a168:0);
-  a104=(!a015);
-  a164=(a112*a164);
-  a141=(a141*a143);
-  a164=(a164-a141);
-  a141=(a164/a117);
-  a104=(a104?a141:0);
-  a157=(a157+a104);
-  a010=(a010?a157:0);
-  a021=(a021+a010);
-  a007=(a007?a021:0);
-  a137=(a137+a007);
-  a033=(a033?a137:0);
-  if (res[0]!=0) res[0][3]=a033;
-  a074=(a074*a031);
-  a022=(a022*a029);
-  a074=(a074-a022);
-  a022=(a074/a032);
-  a031=(a006?a022:0);
-  a033=(!a006);
-  a102=(a100*a102);
-  a102=(a102*a135);
-  a137=(a106*a071);
-  a137=(a137*a131);
-  a102=(a102+a137);
-  a106=(a106*a068);
-  a106=(a106*a135);
-  a102=(a102-a106);
-  a098=(a071*a098);
-  a102=(a102-a098);
-  a098=(a102/a101);
-  a106=(a009?a098:0);
-  a033=(a033?a106:0);
-  a031=(a031+a033);
-  if (res[0]!=0) res[0][4]=a031;
-  a030=(a047*a030);
-  a077=(a077*a036);
-  a030=(a030+a077);
-  a077=(a006?a030:0);
-  a031=(!a006);
-  a099=(a099*a105);
-  a129=(a129*a139);
-  a099=(a099+a129);
-  a129=(a009?a099:0);
-  a105=(!a009);
-  a020=(a020/a042);
-  a020=(a020*a013);
-  a073=(a073*a107);
-  a020=(a020+a073);
-  a073=(a002?a020:0);
-  a013=(!a002);
-  a042=(a128/a003);
-  a042=(a042*a160);
-  a075=(a075/a003);
-  a075=(a075*a086);
-  a042=(a042+a075);
-  a042=(a042+a159);
-  a159=(a015?a042:0);
-  a075=(!a015);
-  a128=(a128*a124);
-  a134=(a134*a152);
-  a128=(a128+a134);
-  a075=(a075?a128:0);
-  a159=(a159+a075);
-  a013=(a013?a159:0);
-  a073=(a073+a013);
-  a105=(a105?a073:0);
-  a129=(a129+a105);
-  a031=(a031?a129:0);
-  a077=(a077+a031);
-  if (res[0]!=0) res[0][5]=a077;
-  a047=(a047*a029);
-  a047=(a047-a066);
-  a066=(a006?a047:0);
-  a029=(!a006);
-  a100=(a100/a101);
-  a100=(a100*a094);
-  a100=(a100-a120);
-  a120=(a009?a100:0);
-  a094=(!a009);
-  a023=(a023*a085);
-  a023=(a023-a048);
-  a048=(a002?a023:0);
-  a085=(!a002);
-  a058=(a058*a034);
-  a165=(a112*a165);
-  a058=(a058+a165);
-  a058=(a058-a144);
-  a058=(a058-a147);
-  a147=(a015?a058:0);
-  a144=(!a015);
-  a112=(a112*a124);
-  a112=(a112-a062);
-  a144=(a144?a112:0);
-  a147=(a147+a144);
-  a085=(a085?a147:0);
-  a048=(a048+a085);
-  a094=(a094?a048:0);
-  a120=(a120+a094);
-  a029=(a029?a120:0);
-  a066=(a066+a029);
-  if (res[0]!=0) res[0][6]=a066;
-  a079=(a049*a079);
-  a024=(a024/a032);
-  a024=(a024*a074);
-  a079=(a079+a024);
-  a024=(a006?a079:0);
-  a074=(!a006);
-  a071=(a071/a101);
-  a071=(a071*a082);
-  a092=(a092/a101);
-  a092=(a092*a102);
-  a071=(a071+a092);
-  a071=(a071-a080);
-  a080=(a009?a071:0);
-  a092=(!a009);
-  a005=(a005*a076);
-  a065=(a065*a057);
-  a005=(a005-a065);
-  a065=(a002?a005:0);
-  a102=(!a002);
-  a168=(a061*a168);
-  a149=(a149*a000);
-  a101=(a130*a149);
-  a168=(a168-a101);
-  a101=(a015?a168:0);
-  a082=(!a015);
-  a061=(a061*a141);
-  a150=(a150*a154);
-  a141=(a130*a150);
-  a061=(a061-a141);
-  a082=(a082?a061:0);
-  a101=(a101+a082);
-  a102=(a102?a101:0);
-  a065=(a065+a102);
-  a092=(a092?a065:0);
-  a080=(a080+a092);
-  a074=(a074?a080:0);
-  a024=(a024+a074);
-  if (res[0]!=0) res[0][7]=a024;
-  a025=(a025*a022);
-  a025=(a025-a067);
-  a067=(a006?a025:0);
-  a022=(!a006);
-  a093=(a093*a098);
-  a068=(a068*a138);
-  a093=(a093+a068);
+  a012=(a012*a021);
+  a012=(a012*a031);
+  a059=(a077*a059);
+  a012=(a012+a059);
+  a088=(a077*a088);
+  a012=(a012-a088);
+  a093=(a077*a093);
+  a012=(a012+a093);
+  a093=(a070/a028);
+  a093=(a093*a080);
+  a088=casadi_sq(a082);
+  a059=casadi_sq(a080);
+  a045=casadi_sq(a043);
+  a045=(a045/a051);
+  a098=(a059*a045);
+  a088=(a088+a098);
+  a056=sqrt(a088);
+  a076=(a056*a076);
+  a057=(a010*a057);
+  a085=(a075*a085);
+  a057=(a057-a085);
+  a076=(a076/a057);
+  a085=(a076<a062);
+  a076=(a064*a076);
+  a076=(a076+a065);
+  a088=(a088*a099);
+  a099=casadi_sq(a057);
+  a088=(a088/a099);
+  a076=(a076+a088);
+  a076=(a085?a076:0);
+  a085=(!a085);
+  a057=(a057*a050);
+  a057=(a057/a056);
+  a085=(a085?a057:0);
+  a076=(a076+a085);
+  a093=(a093*a076);
+  a093=(a093*a043);
+  a093=(a093*a031);
+  a012=(a012-a093);
+  a086=(a072*a086);
+  a086=(a086*a076);
+  a086=(a086*a031);
+  a012=(a012-a086);
+  a087=(a087*a076);
+  a012=(a012-a087);
+  a042=(a042*a076);
+  a012=(a012-a042);
+  a012=(a012+a060);
+  a042=(a012*a010);
+  a084=(a077*a084);
+  a087=(a084+a055);
+  a083=(a083*a076);
+  a087=(a087+a083);
+  a075=(a087*a075);
+  a042=(a042-a075);
+  a042=(a042/a074);
+  a075=(a006?a042:0);
+  a086=(!a006);
+  a005=(a005*a013);
+  a044=(a005+a044);
+  a093=(a044*a015);
+  a085=(a093+a071);
+  a057=sin(a085);
+  a056=-2648.;
+  a056=(a056*a000);
+  a050=(a056+a013);
+  a088=2648.;
+  a099=(a088*a003);
+  a069=(a088*a004);
+  a099=(a099-a069);
+  a100=(a050+a099);
+  a100=atan(a100);
+  a100=(a093+a100);
+  a101=cos(a100);
+  a102=(a057*a101);
+  a103=(a005+a026);
+  a104=(a103*a027);
+  a105=(a008-a104);
+  a106=(a103*a105);
+  a107=(a071-a093);
+  a108=cos(a107);
+  a100=sin(a100);
+  a109=(a108*a100);
+  a085=cos(a085);
+  a110=(a085*a016);
+  a111=(a057*a103);
+  a110=(a110-a111);
+  a109=(a109*a110);
+  a111=(a101*a016);
+  a112=(a000+a004);
+  a003=(a003-a112);
+  a003=casadi_sq(a003);
+  a003=(a019*a003);
+  a003=(a009+a003);
+  a113=(a100*a003);
+  a111=(a111-a113);
+  a113=(a057*a111);
+  a114=(a108*a113);
+  a109=(a109-a114);
+  a107=sin(a107);
+  a114=(a107*a070);
+  a115=(a108*a016);
+  a114=(a114-a115);
+  a115=(a114*a057);
+  a115=(a115*a101);
+  a109=(a109+a115);
+  a115=(a100*a085);
+  a116=(a114*a115);
+  a109=(a109-a116);
+  a116=(a109/a048);
+  a117=(2.*a013);
+  a056=(a056+a117);
+  a099=(a099+a056);
+  a099=(a015*a099);
+  a117=(a103*a025);
+  a118=(a099*a117);
+  a104=(a104*a031);
+  a104=(a025-a104);
+  a118=(a118+a104);
+  a118=(a118/a085);
+  a119=(a118*a039);
+  a093=(a093*a027);
+  a093=(a093-a035);
+  a120=(a085*a093);
+  a121=(a057*a027);
+  a120=(a120-a121);
+  a121=(a120*a032);
+  a119=(a119-a121);
+  a121=casadi_sq(a119);
+  a122=casadi_sq(a105);
+  a045=(a122*a045);
+  a121=(a121+a045);
+  a123=sqrt(a121);
+  a124=(a116*a123);
+  a125=(a003*a027);
+  a008=(a008-a125);
+  a125=(a003*a008);
+  a125=(a125/a028);
+  a125=(a125*a021);
+  a125=(a125*a031);
+  a126=(a099*a078);
+  a126=(a126+a081);
+  a126=(a126/a108);
+  a127=(a126*a032);
+  a128=(a108*a093);
+  a129=(a107*a027);
+  a128=(a128+a129);
+  a037=(a037/a028);
+  a129=(a128*a037);
+  a127=(a127+a129);
+  a129=(a107*a127);
+  a129=(a129*a031);
+  a125=(a125-a129);
+  a129=(a028*a003);
+  a129=(a129/a026);
+  a129=(a129*a031);
+  a099=(a003*a099);
+  a099=(a099*a025);
+  a129=(a129-a099);
+  a129=(a129-a025);
+  a129=(a129/a101);
+  a099=(a129*a054);
+  a093=(a101*a093);
+  a026=(a100*a027);
   a093=(a093-a026);
-  a093=(a093+a123);
-  a123=(a009?a093:0);
-  a026=(!a009);
-  a028=(a028*a076);
-  a028=(a028+a045);
-  a045=(a002?a028:0);
-  a076=(!a002);
-  a003=(a130/a003);
+  a093=(a093/a028);
+  a026=(a093*a068);
+  a099=(a099+a026);
+  a026=(a100*a099);
+  a130=(a026*a016);
+  a125=(a125+a130);
+  a131=(a057*a119);
+  a132=(a131*a016);
+  a125=(a125-a132);
+  a133=(a126*a039);
+  a128=(a128*a032);
+  a133=(a133-a128);
+  a128=(a107*a133);
+  a134=(a128*a016);
+  a125=(a125-a134);
+  a135=(a100*a031);
+  a136=(a129*a089);
+  a093=(a093*a091);
+  a136=(a136-a093);
+  a135=(a135*a136);
+  a125=(a125-a135);
+  a136=(a057*a031);
+  a093=(a118*a032);
+  a120=(a120*a037);
+  a093=(a093+a120);
+  a136=(a136*a093);
+  a125=(a125+a136);
+  a093=(a085*a119);
+  a120=(a103*a093);
+  a125=(a125-a120);
+  a137=(a108*a133);
+  a138=(a137*a070);
+  a125=(a125-a138);
+  a139=(a101*a099);
+  a140=(a003*a139);
+  a125=(a125+a140);
+  a105=(a103*a105);
+  a105=(a105*a096);
+  a125=(a125+a105);
+  a125=(a125-a097);
+  a097=(a108*a125);
+  a096=(a100*a097);
+  a141=(a114*a100);
+  a142=(a128+a026);
+  a142=(a142-a131);
+  a142=(a142+a055);
+  a141=(a141*a142);
+  a096=(a096-a141);
+  a067=(a067-a112);
+  a067=(a030*a067);
+  a023=(a023*a025);
+  a067=(a067-a023);
+  a112=(a067-a139);
+  a112=(a112+a093);
+  a141=(a114*a101);
+  a143=(a112*a141);
+  a096=(a096+a143);
+  a143=(a108*a111);
+  a144=(a112*a143);
+  a096=(a096-a144);
+  a124=(a124/a096);
+  a144=(a124<a062);
+  a145=casadi_sq(a109);
+  a145=(a145*a066);
+  a121=(a145*a121);
+  a146=casadi_sq(a096);
+  a121=(a121/a146);
+  a124=(a040*a124);
+  a121=(a121-a124);
+  a121=(a121+a065);
+  a121=(a144?a121:0);
+  a144=(!a144);
+  a124=(a048/a109);
+  a096=(a124*a096);
+  a096=(a096/a123);
+  a144=(a144?a096:0);
+  a121=(a121+a144);
+  a106=(a106*a121);
+  a106=(a106/a028);
+  a106=(a106*a043);
+  a106=(a106*a031);
+  a127=(a107*a127);
+  a144=casadi_sq(a133);
+  a144=(a144+a098);
+  a096=sqrt(a144);
+  a123=(a116*a096);
+  a146=(a057*a101);
+  a146=(a146*a125);
+  a147=(a101*a110);
+  a147=(a147*a112);
+  a146=(a146-a147);
+  a147=(a100*a110);
+  a147=(a147*a142);
+  a146=(a146+a147);
+  a147=(a085*a111);
+  a147=(a147*a112);
+  a146=(a146+a147);
+  a125=(a115*a125);
+  a146=(a146-a125);
+  a125=(a113*a142);
+  a146=(a146-a125);
+  a123=(a123/a146);
+  a125=(a123<a062);
+  a144=(a145*a144);
+  a147=casadi_sq(a146);
+  a144=(a144/a147);
+  a123=(a040*a123);
+  a144=(a144-a123);
+  a144=(a144+a065);
+  a144=(a125?a144:0);
+  a125=(!a125);
+  a146=(a124*a146);
+  a146=(a146/a096);
+  a125=(a125?a146:0);
+  a144=(a144+a125);
+  a127=(a127*a144);
+  a127=(a127*a031);
+  a106=(a106-a127);
+  a003=(a003*a008);
+  a008=casadi_sq(a008);
+  a127=(a038*a008);
+  a125=casadi_sq(a099);
+  a127=(a127+a125);
+  a125=sqrt(a127);
+  a116=(a125*a116);
+  a146=(a108*a110);
+  a146=(a146*a112);
+  a096=(a114*a057);
+  a096=(a096*a142);
+  a146=(a146+a096);
+  a096=(a114*a085);
+  a096=(a096*a112);
+  a146=(a146-a096);
+  a097=(a057*a097);
+  a146=(a146-a097);
+  a116=(a116/a146);
+  a097=(a116<a062);
+  a116=(a064*a116);
+  a116=(a116+a065);
+  a127=(a127*a145);
+  a145=casadi_sq(a146);
+  a127=(a127/a145);
+  a116=(a116+a127);
+  a116=(a097?a116:0);
+  a097=(!a097);
+  a146=(a146*a124);
+  a146=(a146/a125);
+  a097=(a097?a146:0);
+  a116=(a116+a097);
   a003=(a003*a116);
-  a003=(a003+a151);
-  a151=(a015?a003:0);
-  a116=(!a015);
-  a130=(a130/a117);
-  a130=(a130*a164);
-  a130=(a130+a146);
-  a116=(a116?a130:0);
-  a151=(a151+a116);
-  a076=(a076?a151:0);
-  a045=(a045+a076);
-  a026=(a026?a045:0);
-  a123=(a123+a026);
-  a022=(a022?a123:0);
-  a067=(a067+a022);
-  if (res[0]!=0) res[0][8]=a067;
-  a030=(a030/a047);
-  a030=(a006?a030:0);
-  a047=(!a006);
-  a099=(a099/a100);
-  a099=(a009?a099:0);
-  a100=(!a009);
-  a020=(a020/a023);
-  a020=(a002?a020:0);
-  a023=(!a002);
-  a042=(a042/a058);
-  a042=(a015?a042:0);
-  a058=(!a015);
-  a128=(a128/a112);
-  a058=(a058?a128:0);
-  a042=(a042+a058);
-  a023=(a023?a042:0);
-  a020=(a020+a023);
-  a100=(a100?a020:0);
-  a099=(a099+a100);
-  a047=(a047?a099:0);
-  a030=(a030+a047);
-  if (res[0]!=0) res[0][9]=a030;
-  a079=(a079/a025);
-  a079=(a006?a079:0);
-  a025=(!a006);
-  a071=(a071/a093);
-  a071=(a009?a071:0);
-  a093=(!a009);
-  a005=(a005/a028);
+  a003=(a003/a028);
+  a003=(a003*a021);
+  a003=(a003*a031);
+  a106=(a106+a003);
+  a130=(a130*a116);
+  a106=(a106+a130);
+  a132=(a132*a121);
+  a106=(a106-a132);
+  a134=(a134*a144);
+  a106=(a106-a134);
+  a135=(a135*a116);
+  a106=(a106-a135);
+  a136=(a136*a121);
+  a106=(a106+a136);
+  a120=(a120*a121);
+  a106=(a106-a120);
+  a138=(a138*a144);
+  a106=(a106-a138);
+  a140=(a140*a116);
+  a106=(a106+a140);
+  a140=(a144*a070);
+  a140=(a140/a028);
+  a140=(a140*a080);
+  a140=(a140*a043);
+  a140=(a140*a031);
+  a106=(a106-a140);
+  a106=(a106+a060);
+  a102=(a102*a106);
+  a140=(a101*a110);
+  a093=(a093*a121);
+  a139=(a139*a116);
+  a093=(a093-a139);
+  a067=(a067+a093);
+  a140=(a140*a067);
+  a102=(a102-a140);
+  a140=(a100*a110);
+  a128=(a128*a144);
+  a026=(a026*a116);
+  a139=(a128+a026);
+  a131=(a131*a121);
+  a139=(a139-a131);
+  a139=(a139+a055);
+  a140=(a140*a139);
+  a102=(a102+a140);
+  a111=(a085*a111);
+  a111=(a111*a067);
+  a102=(a102+a111);
+  a115=(a115*a106);
+  a102=(a102-a115);
+  a113=(a113*a139);
+  a102=(a102-a113);
+  a113=(a102/a109);
+  a115=(a058?a113:0);
+  a111=(!a058);
+  a140=(!a002);
+  a044=(a044*a015);
+  a080=(a044+a071);
+  a138=cos(a080);
+  a088=(a088*a018);
+  a069=(a069-a088);
+  a050=(a050+a069);
+  a050=atan(a050);
+  a050=(a050-a044);
+  a088=sin(a050);
+  a120=(a071-a044);
+  a136=sin(a120);
+  a056=(a056+a069);
+  a056=(a015*a056);
+  a069=(a056*a078);
+  a069=(a069+a081);
+  a120=cos(a120);
+  a069=(a069/a120);
+  a135=(a069*a032);
+  a044=(a044*a027);
+  a044=(a035-a044);
+  a134=(a120*a044);
+  a132=(a136*a027);
+  a134=(a134-a132);
+  a132=(a037*a134);
+  a135=(a135-a132);
+  a130=(a136*a135);
+  a050=cos(a050);
+  a003=(a050*a136);
+  a080=sin(a080);
+  a097=(a103*a080);
+  a146=(a138*a016);
+  a097=(a097-a146);
+  a003=(a003*a097);
+  a146=(a120*a016);
+  a125=(a136*a070);
+  a146=(a146-a125);
+  a125=(a138*a146);
+  a124=(a088*a125);
+  a003=(a003+a124);
+  a124=(a097*a120);
+  a127=(a088*a124);
+  a003=(a003-a127);
+  a127=(a050*a016);
+  a033=(a033+a000);
+  a033=casadi_sq(a033);
+  a019=(a019*a033);
+  a009=(a009+a019);
+  a019=(a088*a009);
+  a127=(a127-a019);
+  a019=(a136*a138);
+  a033=(a127*a019);
+  a003=(a003-a033);
+  a033=(a003/a048);
+  a145=(a069*a039);
+  a134=(a134*a032);
+  a145=(a145+a134);
+  a096=casadi_sq(a145);
+  a096=(a096+a098);
+  a112=sqrt(a096);
+  a142=(a033*a112);
+  a135=(a136*a135);
+  a135=(a135*a031);
+  a123=(a009*a056);
+  a123=(a123*a025);
+  a147=(a009*a027);
+  a148=(a147*a031);
+  a123=(a123-a148);
+  a123=(a123+a025);
+  a123=(a123/a050);
+  a148=(a123*a089);
+  a149=(a050*a044);
+  a150=(a088*a027);
+  a149=(a149-a150);
+  a149=(a149/a028);
+  a150=(a149*a091);
+  a148=(a148-a150);
+  a150=(a088*a148);
+  a150=(a150*a031);
+  a135=(a135+a150);
+  a150=(a123*a054);
+  a149=(a149*a068);
+  a150=(a150+a149);
+  a149=(a088*a150);
+  a151=(a149*a016);
+  a135=(a135+a151);
+  a152=(a136*a145);
+  a153=(a152*a016);
+  a135=(a135+a153);
+  a056=(a117*a056);
+  a056=(a056+a104);
+  a056=(a056/a138);
+  a154=(a056*a039);
+  a044=(a138*a044);
+  a155=(a080*a027);
+  a044=(a044+a155);
+  a155=(a044*a032);
+  a154=(a154+a155);
+  a156=(a080*a154);
+  a157=(a156*a016);
+  a135=(a135+a157);
+  a158=(a080*a031);
+  a159=(a056*a032);
+  a044=(a037*a044);
+  a159=(a159-a044);
+  a159=(a158*a159);
+  a135=(a135-a159);
+  a160=(a103*a138);
+  a161=(a154*a160);
+  a135=(a135+a161);
+  a162=(a120*a145);
+  a163=(a162*a070);
+  a135=(a135+a163);
+  a164=(a050*a150);
+  a165=(a009*a164);
+  a135=(a135+a165);
+  a147=(a147+a007);
+  a009=(a009*a147);
+  a095=(a095*a021);
+  a009=(a009*a095);
+  a135=(a135+a009);
+  a166=(a105+a060);
+  a167=(a166-a094);
+  a135=(a135-a167);
+  a168=(a088*a135);
+  a169=(a138*a168);
+  a170=(a138*a127);
+  a004=(a004-a000);
+  a004=(a004-a014);
+  a030=(a030*a004);
+  a023=(a023+a030);
+  a030=(a023-a164);
+  a030=(a030-a162);
+  a170=(a170*a030);
+  a169=(a169-a170);
+  a170=(a097*a088);
+  a004=(a149-a156);
+  a004=(a004+a152);
+  a004=(a004+a055);
+  a170=(a170*a004);
+  a169=(a169-a170);
+  a170=(a050*a097);
+  a014=(a030*a170);
+  a169=(a169+a014);
+  a142=(a142/a169);
+  a014=(a142<a062);
+  a000=casadi_sq(a003);
+  a000=(a000*a066);
+  a096=(a000*a096);
+  a171=casadi_sq(a169);
+  a096=(a096/a171);
+  a142=(a040*a142);
+  a096=(a096-a142);
+  a096=(a096+a065);
+  a096=(a014?a096:0);
+  a014=(!a014);
+  a142=(a048/a003);
+  a169=(a142*a169);
+  a169=(a169/a112);
+  a014=(a014?a169:0);
+  a096=(a096+a014);
+  a130=(a130*a096);
+  a130=(a130*a031);
+  a014=casadi_sq(a154);
+  a014=(a045+a014);
+  a169=sqrt(a014);
+  a112=(a033*a169);
+  a171=(a050*a136);
+  a171=(a171*a135);
+  a172=(a088*a146);
+  a172=(a172*a004);
+  a171=(a171+a172);
+  a172=(a120*a127);
+  a172=(a172*a030);
+  a171=(a171+a172);
+  a168=(a120*a168);
+  a171=(a171-a168);
+  a168=(a050*a146);
+  a172=(a030*a168);
+  a171=(a171-a172);
+  a172=(a136*a127);
+  a173=(a004*a172);
+  a171=(a171-a173);
+  a112=(a112/a171);
+  a173=(a112<a062);
+  a014=(a000*a014);
+  a174=casadi_sq(a171);
+  a014=(a014/a174);
+  a112=(a040*a112);
+  a014=(a014-a112);
+  a014=(a014+a065);
+  a014=(a173?a014:0);
+  a173=(!a173);
+  a171=(a142*a171);
+  a171=(a171/a169);
+  a173=(a173?a171:0);
+  a014=(a014+a173);
+  a173=(a105*a014);
+  a130=(a130-a173);
+  a148=(a088*a148);
+  a147=casadi_sq(a147);
+  a173=(a038*a147);
+  a171=casadi_sq(a150);
+  a173=(a173+a171);
+  a171=sqrt(a173);
+  a033=(a171*a033);
+  a169=(a136*a097);
+  a169=(a169*a004);
+  a004=(a138*a146);
+  a004=(a004*a030);
+  a169=(a169+a004);
+  a030=(a124*a030);
+  a169=(a169-a030);
+  a135=(a019*a135);
+  a169=(a169-a135);
+  a033=(a033/a169);
+  a135=(a033<a062);
+  a033=(a064*a033);
+  a033=(a033+a065);
+  a173=(a173*a000);
+  a000=casadi_sq(a169);
+  a173=(a173/a000);
+  a033=(a033+a173);
+  a033=(a135?a033:0);
+  a135=(!a135);
+  a169=(a169*a142);
+  a169=(a169/a171);
+  a135=(a135?a169:0);
+  a033=(a033+a135);
+  a148=(a148*a033);
+  a148=(a148*a031);
+  a130=(a130+a148);
+  a151=(a151*a033);
+  a130=(a130+a151);
+  a153=(a153*a096);
+  a130=(a130+a153);
+  a157=(a157*a014);
+  a130=(a130+a157);
+  a159=(a159*a014);
+  a130=(a130-a159);
+  a161=(a161*a014);
+  a130=(a130+a161);
+  a163=(a163*a096);
+  a130=(a130+a163);
+  a165=(a165*a033);
+  a130=(a130+a165);
+  a009=(a009*a033);
+  a130=(a130+a009);
+  a009=(a096*a094);
+  a130=(a130+a009);
+  a130=(a130-a060);
+  a009=(a088*a130);
+  a165=(a138*a009);
+  a163=(a138*a127);
+  a164=(a164*a033);
+  a162=(a162*a096);
+  a164=(a164+a162);
+  a023=(a023-a164);
+  a163=(a163*a023);
+  a165=(a165-a163);
+  a163=(a097*a088);
+  a149=(a149*a033);
+  a156=(a156*a014);
+  a162=(a149-a156);
+  a152=(a152*a096);
+  a162=(a162+a152);
+  a162=(a162+a055);
+  a163=(a163*a162);
+  a165=(a165-a163);
+  a170=(a170*a023);
+  a165=(a165+a170);
+  a170=(a165/a003);
+  a163=(a061?a170:0);
+  a161=(!a061);
+  a013=(a013/a016);
+  a078=(a013*a078);
+  a078=(a078+a081);
+  a078=(a078/a120);
+  a081=(a078*a039);
+  a134=(a134+a081);
+  a081=(a136*a134);
+  a125=(a124-a125);
+  a159=(a125/a048);
+  a157=casadi_sq(a134);
+  a157=(a157+a098);
+  a098=sqrt(a157);
+  a153=(a159*a098);
+  a013=(a117*a013);
+  a013=(a013+a104);
+  a013=(a013/a138);
+  a151=(a013*a039);
+  a155=(a155+a151);
+  a151=(a080*a155);
+  a148=(a081-a151);
+  a148=(a148+a055);
+  a135=(a097*a148);
+  a169=(a078*a032);
+  a169=(a169-a132);
+  a132=(a136*a169);
+  a132=(a132*a031);
+  a132=(a132-a167);
+  a167=(a081*a016);
+  a132=(a132+a167);
+  a171=(a151*a016);
+  a132=(a132+a171);
+  a142=(a013*a032);
+  a142=(a142-a044);
+  a158=(a158*a142);
+  a132=(a132-a158);
+  a160=(a160*a155);
+  a132=(a132+a160);
+  a142=(a120*a134);
+  a070=(a070*a142);
+  a132=(a132+a070);
+  a044=(a138*a132);
+  a135=(a135-a044);
+  a153=(a153/a135);
+  a044=(a153<a062);
+  a173=casadi_sq(a125);
+  a173=(a173*a066);
+  a157=(a173*a157);
+  a000=casadi_sq(a135);
+  a157=(a157/a000);
+  a153=(a040*a153);
+  a157=(a157-a153);
+  a157=(a157+a065);
+  a157=(a044?a157:0);
+  a044=(!a044);
+  a153=(a048/a125);
+  a135=(a153*a135);
+  a135=(a135/a098);
+  a044=(a044?a135:0);
+  a157=(a157+a044);
+  a081=(a081*a157);
+  a044=casadi_sq(a155);
+  a044=(a045+a044);
+  a135=sqrt(a044);
+  a159=(a135*a159);
+  a132=(a120*a132);
+  a148=(a146*a148);
+  a132=(a132-a148);
+  a159=(a159/a132);
+  a148=(a159<a062);
+  a159=(a064*a159);
+  a159=(a159+a065);
+  a044=(a044*a173);
+  a173=casadi_sq(a132);
+  a044=(a044/a173);
+  a159=(a159+a044);
+  a159=(a148?a159:0);
+  a148=(!a148);
+  a132=(a132*a153);
+  a132=(a132/a135);
+  a148=(a148?a132:0);
+  a159=(a159+a148);
+  a151=(a151*a159);
+  a148=(a081-a151);
+  a148=(a148+a055);
+  a132=(a097*a148);
+  a169=(a136*a169);
+  a169=(a169*a157);
+  a169=(a169*a031);
+  a135=(a105*a159);
+  a169=(a169-a135);
+  a167=(a167*a157);
+  a169=(a169+a167);
+  a171=(a171*a159);
+  a169=(a169+a171);
+  a158=(a158*a159);
+  a169=(a169-a158);
+  a160=(a160*a159);
+  a169=(a169+a160);
+  a070=(a070*a157);
+  a169=(a169+a070);
+  a094=(a157*a094);
+  a169=(a169+a094);
+  a169=(a169-a060);
+  a094=(a138*a169);
+  a132=(a132-a094);
+  a132=(a132/a125);
+  a161=(a161?a132:0);
+  a163=(a163+a161);
+  a140=(a140?a163:0);
+  a111=(a111?a140:0);
+  a115=(a115+a111);
+  a086=(a086?a115:0);
+  a075=(a075+a086);
+  if (res[0]!=0) res[0][1]=a075;
+  a075=(a006||a011);
+  a075=(a075||a022);
+  a022=(a006||a011);
+  a022=(a022||a047);
+  a075=(a075&&a022);
+  a011=(a006||a011);
+  a011=(a011||a017);
+  a075=(a075&&a011);
+  a075=(!a075);
+  a005=(a005+a063);
+  a005=(a053-a005);
+  a041=(a041*a018);
+  a005=(a005-a041);
+  a015=(a015*a005);
+  a071=(a071-a015);
+  a005=sin(a071);
+  a018=(a103*a005);
+  a071=cos(a071);
+  a063=(a071*a016);
+  a018=(a018-a063);
+  a049=(a049+a015);
+  a063=sin(a049);
+  a053=(a053-a041);
+  a053=(a053+a024);
+  a034=(a053*a034);
+  a024=(a053*a027);
+  a041=(a024*a031);
+  a034=(a034-a041);
+  a034=(a034+a025);
+  a049=cos(a049);
+  a034=(a034/a049);
+  a054=(a034*a054);
+  a015=(a015*a027);
+  a015=(a015+a035);
+  a035=(a049*a015);
+  a025=(a063*a027);
+  a035=(a035-a025);
+  a035=(a035/a028);
+  a068=(a035*a068);
+  a054=(a054+a068);
+  a068=(a063*a054);
+  a025=(a049*a018);
+  a041=(a049*a016);
+  a011=(a053*a063);
+  a041=(a041-a011);
+  a011=(a071*a041);
+  a025=(a025-a011);
+  a011=(a025/a048);
+  a024=(a024+a007);
+  a007=casadi_sq(a024);
+  a038=(a038*a007);
+  a017=casadi_sq(a054);
+  a038=(a038+a017);
+  a017=sqrt(a038);
+  a022=(a011*a017);
+  a117=(a117*a052);
+  a117=(a117+a104);
+  a117=(a117/a071);
+  a039=(a117*a039);
+  a015=(a071*a015);
+  a027=(a005*a027);
+  a015=(a015+a027);
+  a027=(a015*a032);
+  a039=(a039+a027);
+  a027=(a005*a039);
+  a104=(a068-a027);
+  a104=(a104+a055);
+  a052=(a018*a104);
+  a089=(a034*a089);
+  a035=(a035*a091);
+  a089=(a089-a035);
+  a035=(a063*a089);
+  a035=(a035*a031);
+  a035=(a035-a166);
+  a166=(a068*a016);
+  a035=(a035+a166);
+  a016=(a027*a016);
+  a035=(a035+a016);
+  a091=(a005*a031);
+  a032=(a117*a032);
+  a037=(a037*a015);
+  a032=(a032-a037);
+  a091=(a091*a032);
+  a035=(a035-a091);
+  a032=(a071*a039);
+  a103=(a103*a032);
+  a035=(a035+a103);
+  a037=(a049*a054);
+  a015=(a053*a037);
+  a035=(a035+a015);
+  a095=(a095*a053);
+  a095=(a095*a024);
+  a035=(a035+a095);
+  a024=(a071*a035);
+  a052=(a052-a024);
+  a022=(a022/a052);
+  a024=(a022<a062);
+  a053=casadi_sq(a025);
+  a053=(a053*a066);
+  a038=(a053*a038);
+  a066=casadi_sq(a052);
+  a038=(a038/a066);
+  a040=(a040*a022);
+  a038=(a038-a040);
+  a038=(a038+a065);
+  a038=(a024?a038:0);
+  a024=(!a024);
+  a048=(a048/a025);
+  a052=(a048*a052);
+  a052=(a052/a017);
+  a024=(a024?a052:0);
+  a038=(a038+a024);
+  a068=(a068*a038);
+  a024=casadi_sq(a039);
+  a045=(a045+a024);
+  a024=sqrt(a045);
+  a011=(a024*a011);
+  a035=(a049*a035);
+  a104=(a041*a104);
+  a035=(a035-a104);
+  a011=(a011/a035);
+  a062=(a011<a062);
+  a064=(a064*a011);
+  a064=(a064+a065);
+  a045=(a045*a053);
+  a053=casadi_sq(a035);
+  a045=(a045/a053);
+  a064=(a064+a045);
+  a064=(a062?a064:0);
+  a062=(!a062);
+  a035=(a035*a048);
+  a035=(a035/a024);
+  a062=(a062?a035:0);
+  a064=(a064+a062);
+  a027=(a027*a064);
+  a062=(a068-a027);
+  a062=(a062+a055);
+  a018=(a018*a062);
+  a089=(a063*a089);
+  a089=(a089*a038);
+  a089=(a089*a031);
+  a105=(a105*a064);
+  a089=(a089-a105);
+  a166=(a166*a038);
+  a089=(a089+a166);
+  a016=(a016*a064);
+  a089=(a089+a016);
+  a091=(a091*a064);
+  a089=(a089-a091);
+  a103=(a103*a064);
+  a089=(a089+a103);
+  a015=(a015*a038);
+  a089=(a089+a015);
+  a095=(a095*a038);
+  a089=(a089+a095);
+  a089=(a089-a060);
+  a060=(a071*a089);
+  a018=(a018-a060);
+  a060=(a018/a025);
+  a095=(a002?a060:0);
+  a015=(!a002);
+  a097=(a136*a097);
+  a097=(a097*a162);
+  a103=(a138*a146);
+  a103=(a103*a023);
+  a097=(a097+a103);
+  a124=(a124*a023);
+  a097=(a097-a124);
+  a019=(a019*a130);
+  a097=(a097-a019);
+  a019=(a097/a003);
+  a124=(a061?a019:0);
+  a015=(a015?a124:0);
+  a095=(a095+a015);
+  a075=(a075?a095:0);
+  if (res[0]!=0) res[0][2]=a075;
+  a075=(!a006);
+  a106=(a108*a106);
+  a095=(a100*a106);
+  a015=(a114*a100);
+  a015=(a015*a139);
+  a095=(a095-a015);
+  a141=(a141*a067);
+  a095=(a095+a141);
+  a143=(a143*a067);
+  a095=(a095-a143);
+  a143=(a095/a109);
+  a141=(a058?a143:0);
+  a015=(!a058);
+  a089=(a049*a089);
+  a041=(a041*a062);
+  a089=(a089-a041);
+  a089=(a089/a025);
+  a041=(a002?a089:0);
+  a062=(!a002);
+  a124=(a050*a136);
+  a124=(a124*a130);
+  a130=(a088*a146);
+  a130=(a130*a162);
+  a124=(a124+a130);
+  a127=(a120*a127);
+  a127=(a127*a023);
+  a124=(a124+a127);
+  a009=(a120*a009);
+  a124=(a124-a009);
+  a023=(a023*a168);
+  a124=(a124-a023);
+  a172=(a172*a162);
+  a124=(a124-a172);
+  a172=(a124/a003);
+  a162=(a061?a172:0);
+  a023=(!a061);
+  a169=(a120*a169);
+  a146=(a146*a148);
+  a169=(a169-a146);
+  a146=(a169/a125);
+  a023=(a023?a146:0);
+  a162=(a162+a023);
+  a062=(a062?a162:0);
+  a041=(a041+a062);
+  a015=(a015?a041:0);
+  a141=(a141+a015);
+  a075=(a075?a141:0);
+  if (res[0]!=0) res[0][3]=a075;
+  a087=(a087*a073);
+  a012=(a012*a029);
+  a087=(a087-a012);
+  a012=(a087/a074);
+  a073=(a006?a012:0);
+  a075=(!a006);
+  a110=(a108*a110);
+  a110=(a110*a067);
+  a141=(a114*a057);
+  a141=(a141*a139);
+  a110=(a110+a141);
+  a114=(a114*a085);
+  a114=(a114*a067);
+  a110=(a110-a114);
+  a106=(a057*a106);
+  a110=(a110-a106);
+  a106=(a110/a109);
+  a114=(a058?a106:0);
+  a075=(a075?a114:0);
+  a073=(a073+a075);
+  if (res[0]!=0) res[0][4]=a073;
+  a072=(a042*a072);
+  a090=(a090*a076);
+  a072=(a072+a090);
+  a090=(a006?a072:0);
+  a073=(!a006);
+  a107=(a107*a113);
+  a137=(a137*a144);
+  a107=(a107+a137);
+  a137=(a058?a107:0);
+  a113=(!a058);
+  a063=(a063/a025);
+  a063=(a063*a018);
+  a037=(a037*a038);
+  a063=(a063+a037);
+  a037=(a002?a063:0);
+  a018=(!a002);
+  a025=(a136/a003);
+  a025=(a025*a165);
+  a088=(a088/a003);
+  a088=(a088*a097);
+  a025=(a025+a088);
+  a025=(a025+a164);
+  a164=(a061?a025:0);
+  a088=(!a061);
+  a136=(a136*a132);
+  a142=(a142*a157);
+  a136=(a136+a142);
+  a088=(a088?a136:0);
+  a164=(a164+a088);
+  a018=(a018?a164:0);
+  a037=(a037+a018);
+  a113=(a113?a037:0);
+  a137=(a137+a113);
+  a073=(a073?a137:0);
+  a090=(a090+a073);
+  if (res[0]!=0) res[0][5]=a090;
+  a042=(a042*a029);
+  a042=(a042-a083);
+  a083=(a006?a042:0);
+  a029=(!a006);
+  a108=(a108/a109);
+  a108=(a108*a102);
+  a108=(a108-a128);
+  a128=(a058?a108:0);
+  a102=(!a058);
+  a049=(a049*a060);
+  a049=(a049-a068);
+  a068=(a002?a049:0);
+  a060=(!a002);
+  a050=(a050*a019);
+  a170=(a120*a170);
+  a050=(a050+a170);
+  a050=(a050-a149);
+  a050=(a050-a152);
+  a152=(a061?a050:0);
+  a149=(!a061);
+  a120=(a120*a132);
+  a120=(a120-a081);
+  a149=(a149?a120:0);
+  a152=(a152+a149);
+  a060=(a060?a152:0);
+  a068=(a068+a060);
+  a102=(a102?a068:0);
+  a128=(a128+a102);
+  a029=(a029?a128:0);
+  a083=(a083+a029);
+  if (res[0]!=0) res[0][6]=a083;
+  a092=(a077*a092);
+  a001=(a001/a074);
+  a001=(a001*a087);
+  a092=(a092+a001);
+  a001=(a006?a092:0);
+  a087=(!a006);
+  a057=(a057/a109);
+  a057=(a057*a095);
+  a100=(a100/a109);
+  a100=(a100*a110);
+  a057=(a057+a100);
+  a057=(a057-a093);
+  a093=(a058?a057:0);
+  a100=(!a058);
+  a005=(a005*a089);
+  a032=(a032*a064);
+  a005=(a005-a032);
+  a032=(a002?a005:0);
+  a110=(!a002);
+  a172=(a080*a172);
+  a154=(a154*a014);
+  a109=(a138*a154);
+  a172=(a172-a109);
+  a109=(a061?a172:0);
+  a095=(!a061);
+  a080=(a080*a146);
+  a155=(a155*a159);
+  a146=(a138*a155);
+  a080=(a080-a146);
+  a095=(a095?a080:0);
+  a109=(a109+a095);
+  a110=(a110?a109:0);
+  a032=(a032+a110);
+  a100=(a100?a032:0);
+  a093=(a093+a100);
+  a087=(a087?a093:0);
+  a001=(a001+a087);
+  if (res[0]!=0) res[0][7]=a001;
+  a010=(a010*a012);
+  a010=(a010-a084);
+  a084=(a006?a010:0);
+  a012=(!a006);
+  a101=(a101*a106);
+  a085=(a085*a143);
+  a101=(a101+a085);
+  a101=(a101-a026);
+  a101=(a101+a131);
+  a131=(a058?a101:0);
+  a026=(!a058);
+  a071=(a071*a089);
+  a071=(a071+a027);
+  a027=(a002?a071:0);
+  a089=(!a002);
+  a003=(a138/a003);
+  a003=(a003*a124);
+  a003=(a003+a156);
+  a156=(a061?a003:0);
+  a124=(!a061);
+  a138=(a138/a125);
+  a138=(a138*a169);
+  a138=(a138+a151);
+  a124=(a124?a138:0);
+  a156=(a156+a124);
+  a089=(a089?a156:0);
+  a027=(a027+a089);
+  a026=(a026?a027:0);
+  a131=(a131+a026);
+  a012=(a012?a131:0);
+  a084=(a084+a012);
+  if (res[0]!=0) res[0][8]=a084;
+  a072=(a072/a042);
+  a072=(a006?a072:0);
+  a042=(!a006);
+  a107=(a107/a108);
+  a107=(a058?a107:0);
+  a108=(!a058);
+  a063=(a063/a049);
+  a063=(a002?a063:0);
+  a049=(!a002);
+  a025=(a025/a050);
+  a025=(a061?a025:0);
+  a050=(!a061);
+  a136=(a136/a120);
+  a050=(a050?a136:0);
+  a025=(a025+a050);
+  a049=(a049?a025:0);
+  a063=(a063+a049);
+  a108=(a108?a063:0);
+  a107=(a107+a108);
+  a042=(a042?a107:0);
+  a072=(a072+a042);
+  if (res[0]!=0) res[0][9]=a072;
+  a092=(a092/a010);
+  a092=(a006?a092:0);
+  a010=(!a006);
+  a057=(a057/a101);
+  a057=(a058?a057:0);
+  a101=(!a058);
+  a005=(a005/a071);
   a005=(a002?a005:0);
-  a028=(!a002);
-  a168=(a168/a003);
-  a168=(a015?a168:0);
-  a003=(!a015);
-  a061=(a061/a130);
-  a003=(a003?a061:0);
-  a168=(a168+a003);
-  a028=(a028?a168:0);
-  a005=(a005+a028);
-  a093=(a093?a005:0);
-  a071=(a071+a093);
-  a025=(a025?a071:0);
-  a079=(a079+a025);
-  if (res[0]!=0) res[0][10]=a079;
-  a060=(a060/a038);
-  a060=(a060*a064);
-  a060=(a060*a036);
-  a064=(a019/a056);
-  a064=(a064*a036);
-  a064=(a064*a083);
-  a060=(a060+a064);
-  a060=(a006?a060:0);
-  a064=(!a006);
-  a118=(a118*a125);
-  a118=(a118*a139);
-  a118=(a118/a038);
-  a139=(a139*a019);
-  a139=(a139/a056);
-  a139=(a139*a083);
-  a118=(a118+a139);
-  a118=(a009?a118:0);
-  a139=(!a009);
-  a043=(a043*a037);
-  a043=(a043*a107);
-  a043=(a043/a038);
-  a050=(a050*a107);
-  a050=(a050/a056);
-  a050=(a050*a054);
-  a043=(a043+a050);
-  a043=(a002?a043:0);
-  a050=(!a002);
-  a115=(a115*a145);
-  a115=(a115*a014);
-  a115=(a115/a038);
-  a091=(a091*a140);
-  a091=(a091*a084);
-  a091=(a091/a038);
-  a115=(a115+a091);
-  a142=(a142*a014);
-  a142=(a142/a056);
-  a142=(a142*a054);
-  a115=(a115+a142);
-  a084=(a084*a019);
-  a084=(a084/a056);
-  a084=(a084*a083);
-  a115=(a115+a084);
-  a115=(a015?a115:0);
-  a084=(!a015);
-  a059=(a059*a126);
-  a059=(a059*a152);
-  a059=(a059/a038);
-  a152=(a152*a019);
-  a152=(a152/a056);
-  a152=(a152*a083);
-  a059=(a059+a152);
-  a084=(a084?a059:0);
-  a115=(a115+a084);
-  a050=(a050?a115:0);
-  a043=(a043+a050);
-  a139=(a139?a043:0);
-  a118=(a118+a139);
-  a064=(a064?a118:0);
-  a060=(a060+a064);
-  if (res[0]!=0) res[0][11]=a060;
-  a060=(a049/a038);
-  a060=(a060*a039);
-  a060=(a060*a044);
-  a049=(a049/a056);
-  a049=(a049*a053);
-  a049=(a049*a054);
-  a060=(a060+a049);
-  a060=(a006?a060:0);
+  a071=(!a002);
+  a172=(a172/a003);
+  a172=(a061?a172:0);
+  a003=(!a061);
+  a080=(a080/a138);
+  a003=(a003?a080:0);
+  a172=(a172+a003);
+  a071=(a071?a172:0);
+  a005=(a005+a071);
+  a101=(a101?a005:0);
+  a057=(a057+a101);
+  a010=(a010?a057:0);
+  a092=(a092+a010);
+  if (res[0]!=0) res[0][10]=a092;
+  a079=(a079/a028);
+  a079=(a079*a082);
+  a079=(a079*a076);
+  a082=(a059/a051);
+  a082=(a082*a076);
+  a082=(a082*a043);
+  a079=(a079+a082);
+  a079=(a006?a079:0);
+  a082=(!a006);
+  a126=(a126*a133);
+  a126=(a126*a144);
+  a126=(a126/a028);
+  a144=(a144*a059);
+  a144=(a144/a051);
+  a144=(a144*a043);
+  a126=(a126+a144);
+  a126=(a058?a126:0);
+  a144=(!a058);
+  a034=(a034*a054);
+  a034=(a034*a038);
+  a034=(a034/a028);
+  a007=(a007*a038);
+  a007=(a007/a051);
+  a007=(a007*a021);
+  a034=(a034+a007);
+  a034=(a002?a034:0);
+  a007=(!a002);
+  a123=(a123*a150);
+  a123=(a123*a033);
+  a123=(a123/a028);
+  a069=(a069*a145);
+  a069=(a069*a096);
+  a069=(a069/a028);
+  a123=(a123+a069);
+  a147=(a147*a033);
+  a147=(a147/a051);
+  a147=(a147*a021);
+  a123=(a123+a147);
+  a096=(a096*a059);
+  a096=(a096/a051);
+  a096=(a096*a043);
+  a123=(a123+a096);
+  a123=(a061?a123:0);
+  a096=(!a061);
+  a078=(a078*a134);
+  a078=(a078*a157);
+  a078=(a078/a028);
+  a157=(a157*a059);
+  a157=(a157/a051);
+  a157=(a157*a043);
+  a078=(a078+a157);
+  a096=(a096?a078:0);
+  a123=(a123+a096);
+  a007=(a007?a123:0);
+  a034=(a034+a007);
+  a144=(a144?a034:0);
+  a126=(a126+a144);
+  a082=(a082?a126:0);
+  a079=(a079+a082);
+  if (res[0]!=0) res[0][11]=a079;
+  a046=(a046*a077);
+  a046=(a046/a051);
+  a046=(a046*a021);
+  a077=(a077/a028);
+  a077=(a077*a036);
+  a077=(a077*a020);
+  a046=(a046+a077);
+  a046=(a006?a046:0);
   a006=(!a006);
-  a121=(a121*a088);
-  a121=(a121*a108);
-  a121=(a121/a038);
-  a110=(a110*a111);
-  a110=(a110*a113);
-  a110=(a110/a038);
-  a121=(a121+a110);
-  a051=(a051*a108);
-  a051=(a051/a056);
-  a051=(a051*a054);
-  a121=(a121+a051);
-  a113=(a114*a113);
-  a113=(a113/a056);
-  a113=(a113*a083);
-  a121=(a121+a113);
-  a121=(a009?a121:0);
-  a009=(!a009);
-  a113=(a114*a057);
-  a113=(a113/a056);
-  a113=(a113*a083);
-  a109=(a109*a063);
-  a109=(a109*a057);
-  a109=(a109/a038);
-  a113=(a113+a109);
-  a113=(a002?a113:0);
+  a129=(a129*a099);
+  a129=(a129*a116);
+  a129=(a129/a028);
+  a118=(a118*a119);
+  a118=(a118*a121);
+  a118=(a118/a028);
+  a129=(a129+a118);
+  a008=(a008*a116);
+  a008=(a008/a051);
+  a008=(a008*a021);
+  a129=(a129+a008);
+  a121=(a122*a121);
+  a121=(a121/a051);
+  a121=(a121*a043);
+  a129=(a129+a121);
+  a129=(a058?a129:0);
+  a058=(!a058);
+  a121=(a122*a064);
+  a121=(a121/a051);
+  a121=(a121*a043);
+  a117=(a117*a039);
+  a117=(a117*a064);
+  a117=(a117/a028);
+  a121=(a121+a117);
+  a121=(a002?a121:0);
   a002=(!a002);
-  a000=(a114*a000);
-  a000=(a000/a056);
-  a000=(a000*a083);
-  a070=(a070*a149);
-  a070=(a070/a038);
-  a000=(a000+a070);
-  a000=(a015?a000:0);
-  a015=(!a015);
-  a114=(a114*a154);
-  a114=(a114/a056);
-  a114=(a114*a083);
-  a011=(a011*a150);
-  a011=(a011/a038);
-  a114=(a114+a011);
-  a015=(a015?a114:0);
-  a000=(a000+a015);
-  a002=(a002?a000:0);
-  a113=(a113+a002);
-  a009=(a009?a113:0);
-  a121=(a121+a009);
-  a006=(a006?a121:0);
-  a060=(a060+a006);
-  if (res[0]!=0) res[0][12]=a060;
+  a014=(a122*a014);
+  a014=(a014/a051);
+  a014=(a014*a043);
+  a056=(a056*a154);
+  a056=(a056/a028);
+  a014=(a014+a056);
+  a014=(a061?a014:0);
+  a061=(!a061);
+  a122=(a122*a159);
+  a122=(a122/a051);
+  a122=(a122*a043);
+  a013=(a013*a155);
+  a013=(a013/a028);
+  a122=(a122+a013);
+  a061=(a061?a122:0);
+  a014=(a014+a061);
+  a002=(a002?a014:0);
+  a121=(a121+a002);
+  a058=(a058?a121:0);
+  a129=(a129+a058);
+  a006=(a006?a129:0);
+  a046=(a046+a006);
+  if (res[0]!=0) res[0][12]=a046;
   return 0;
 }
 
 /* vehicle_consistent_outputs:(x[42],u[42],p[44])->(y[54]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, w01, w02, w03, w04, w06, w08, w09, w10, *w11=w+171, *w12=w+179;
-  casadi_real *w13=w+192, *w14=w+200, *w15=w+208, *w16=w+216, *w17=w+221, *w18=w+226, *w19=w+231, *w20=w+236, *w21=w+256;
+  casadi_real **res1=res+1, *rr, w01, w02, w03, w04, w06, w08, w09, w10, *w11=w+175, *w12=w+183;
+  casadi_real *w13=w+196, *w14=w+204, *w15=w+212, *w16=w+220, *w17=w+225, *w18=w+230, *w19=w+235, *w20=w+240, *w21=w+260;
   const casadi_real **arg1=arg+3, *cs, *wr00, *wr05, *wr07;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -37391,7 +37964,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w11;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #17: output[0][0] = @12 */
   casadi_copy(w12, 13, res[0]);
   /* #18: @1 = @0[6] */
@@ -37432,7 +38005,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w13;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #32: output[0][1] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+13);
   /* #33: @1 = @0[18] */
@@ -37473,7 +38046,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w14;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #47: output[0][2] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+26);
   /* #48: @1 = @0[24] */
@@ -37514,10 +38087,10 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w15;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #62: output[0][3] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+39);
-  /* #63: @1 = vehicle_consistent_contact_regime(@11, @5) */
+  /* #63: @1 = vehicle_consistent_contact_regime_sliding(@11, @5) */
   arg1[0]=w11;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -37527,8 +38100,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr05;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #65: @1 = vehicle_consistent_contact_regime(@13, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #65: @1 = vehicle_consistent_contact_regime_sliding(@13, @5) */
   arg1[0]=w13;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -37538,8 +38111,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr05;
   res1[0]=w17;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #67: @1 = vehicle_consistent_contact_regime(@14, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #67: @1 = vehicle_consistent_contact_regime_sliding(@14, @5) */
   arg1[0]=w14;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -37549,8 +38122,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w14;
   arg1[2]=wr05;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #69: @1 = vehicle_consistent_contact_regime(@15, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #69: @1 = vehicle_consistent_contact_regime_sliding(@15, @5) */
   arg1[0]=w15;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -37560,7 +38133,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr05;
   res1[0]=w19;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #71: @20 = vertcat(@16, @17, @18, @19) */
   rr=w20;
   for (i=0, cs=w16; i<5; ++i) *rr++ = *cs++;
@@ -37574,14 +38147,14 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w20;
   res1[0]=0;
   res1[1]=w21;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
   /* #73: output[0][4] = @21 */
   if (res[0]) casadi_copy(w21, 2, res[0]+52);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_outputs_checkout(void) {
@@ -37641,22 +38214,22 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_consistent_outputs_sparsity_out(c
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 258;
+  if (sz_w) *sz_w = 262;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_consistent_outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 258*sizeof(casadi_real);
+  if (sz_w) *sz_w = 262*sizeof(casadi_real);
   return 0;
 }
 
 /* jac_vehicle_consistent_rhs:(x[42],u[42],p[44],out_xdot[42])->(jac_xdot_x[42x42],jac_xdot_u[42x42],jac_xdot_p[42x44]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w3=w+8095, *w4=w+9859;
   const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
   /* #0: @0 = input[0][0] */
@@ -37670,7 +38243,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
   /* #4: output[0][0] = @3 */
   casadi_copy(w3, 1764, res[0]);
   /* #5: @3 = vehicle_consistent_jac_u(@0, @1, @2) */
@@ -37678,7 +38251,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[1][0] = @3 */
   casadi_copy(w3, 1764, res[1]);
   /* #7: @4 = vehicle_consistent_jac_p(@0, @1, @2) */
@@ -37686,14 +38259,14 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w4;
-  if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[2][0] = @4 */
   casadi_copy(w4, 1848, res[2]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_consistent_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_consistent_rhs_checkout(void) {
@@ -37759,7 +38332,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_consistent_rhs_sparsity_out(c
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_consistent_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15;
-  if (sz_res) *sz_res = 6;
+  if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 43;
   if (sz_w) *sz_w = 11707;
   return 0;
@@ -37767,7 +38340,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_consistent_rhs_work(casadi_int *sz_arg, cas
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_consistent_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 43*sizeof(casadi_int);
   if (sz_w) *sz_w = 11707*sizeof(casadi_real);
   return 0;
@@ -37782,4 +38355,4 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_consistent_rhs_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_consistent_source_hash(void) { return "8caf532354b38eaa378bfaf0623ec330b3f02180e95648aedb4b87864de393cd"; }
+const char* railhunt_vehicle_consistent_source_hash(void) { return "c1191c938fcbf7ebf55ca3436d6de3c2ea57453e933e023eb134ffdf219daa7d"; }

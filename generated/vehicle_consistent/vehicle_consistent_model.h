@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 8caf532354b38eaa378bfaf0623ec330b3f02180e95648aedb4b87864de393cd */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: c1191c938fcbf7ebf55ca3436d6de3c2ea57453e933e023eb134ffdf219daa7d */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

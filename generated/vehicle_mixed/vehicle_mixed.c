@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_mixed" -- do not edit; rebuild with `railhunt regenerate-model vehicle_mixed`.
- * source sha256: 6389a192cfe8a57e30473fe2ffb9ca943103199021f57cf1700d98489150f132
+ * source sha256: 4f2eeb2510ce8ae312f5bf1627fd14dfe99f6649045734f67f23d2c1cc7421b1
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_mixed_rhs, vehicle_mixed_jac_x, vehicle_mixed_jac_u, vehicle_mixed_jac_p, vehicle_mixed_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -64,6 +64,10 @@ extern "C" {
 #define casadi_f28 CASADI_PREFIX(f28)
 #define casadi_f29 CASADI_PREFIX(f29)
 #define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f30 CASADI_PREFIX(f30)
+#define casadi_f31 CASADI_PREFIX(f31)
+#define casadi_f32 CASADI_PREFIX(f32)
+#define casadi_f33 CASADI_PREFIX(f33)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
@@ -1114,8 +1118,33 @@ static const casadi_int casadi_s50[3] = {54, 1, 1};
 static const casadi_real casadi_zeros[48] = 
   {0.};
 
-/* vehicle_mixed_contact_regime:(q[8],p[48])->(k) */
-static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* vehicle_mixed_contact_in_layer:(i0[8],i1[48])->(o0) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[0]? arg[0][4] : 0;
+  a1=(a0-a1);
+  a2=arg[1]? arg[1][20] : 0;
+  a3=9.9999999999999995e-08;
+  a4=(a2+a3);
+  a5=(a1<=a4);
+  a2=(a2-a3);
+  a1=(a2<a1);
+  a5=(a5&&a1);
+  a1=arg[0]? arg[0][5] : 0;
+  a1=(a1-a0);
+  a4=(a1<=a4);
+  a2=(a2<a1);
+  a4=(a4&&a2);
+  a5=(a5||a4);
+  a4=1.;
+  a5=(a5?a4:0);
+  if (res[0]!=0) res[0][0]=a5;
+  return 0;
+}
+
+/* vehicle_mixed_contact_regime_excursion:(q[8],p[48])->(k) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[1]? arg[1][20] : 0;
   a1=arg[1]? arg[1][21] : 0;
@@ -1151,8 +1180,288 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* vehicle_mixed_contact_right_flange:(i0[8],i1[48])->(o0[5]) */
+/* vehicle_mixed_contact_regime:(q[8],p[48])->(k) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42;
+  a00=arg[1]? arg[1][20] : 0;
+  a01=arg[1]? arg[1][21] : 0;
+  a01=(a00+a01);
+  a02=arg[0]? arg[0][5] : 0;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=(a02-a03);
+  a05=(a01<a04);
+  a05=(!a05);
+  a06=9.9999999999999995e-08;
+  a07=(a00+a06);
+  a08=(a07<a04);
+  a09=(a04<=a07);
+  a00=(a00-a06);
+  a04=(a00<a04);
+  a09=(a09&&a04);
+  a04=0.;
+  a06=arg[1]? arg[1][10] : 0;
+  a10=atan(a06);
+  a11=5.0000000000000000e-01;
+  a12=arg[1]? arg[1][14] : 0;
+  a11=(a11/a12);
+  a13=arg[0]? arg[0][4] : 0;
+  a14=(a03-a13);
+  a14=(a06*a14);
+  a15=(a02-a03);
+  a15=(a06*a15);
+  a16=(a14-a15);
+  a11=(a11*a16);
+  a16=(a10-a11);
+  a17=sin(a16);
+  a10=(a10+a11);
+  a18=sin(a10);
+  a19=arg[1]? arg[1][13] : 0;
+  a14=(a14+a19);
+  a06=(a06/a12);
+  a20=arg[0]? arg[0][2] : 0;
+  a06=(a06*a20);
+  a21=(a14*a06);
+  a22=arg[1]? arg[1][0] : 0;
+  a23=(a22/a19);
+  a24=(a23*a14);
+  a25=arg[0]? arg[0][1] : 0;
+  a26=(a24*a25);
+  a21=(a21-a26);
+  a21=(a21+a20);
+  a10=cos(a10);
+  a21=(a21/a10);
+  a26=arg[1]? arg[1][2] : 0;
+  a26=(a26/a22);
+  a27=(a21*a26);
+  a11=(a23*a11);
+  a28=arg[0]? arg[0][3] : 0;
+  a11=(a11+a28);
+  a29=(a11*a10);
+  a30=(a23*a18);
+  a29=(a29-a30);
+  a29=(a29/a22);
+  a30=arg[1]? arg[1][3] : 0;
+  a31=(a29*a30);
+  a27=(a27+a31);
+  a31=casadi_sq(a27);
+  a24=(a22-a24);
+  a32=(a12*a28);
+  a24=(a24-a32);
+  a33=casadi_sq(a24);
+  a34=arg[1]? arg[1][5] : 0;
+  a35=casadi_sq(a34);
+  a36=casadi_sq(a22);
+  a35=(a35/a36);
+  a33=(a33*a35);
+  a31=(a31+a33);
+  a33=sqrt(a31);
+  a36=arg[1]? arg[1][11] : 0;
+  a37=(a33/a36);
+  a38=3.;
+  a39=(a37<a38);
+  a40=3.7037037037037035e-02;
+  a41=casadi_sq(a36);
+  a40=(a40/a41);
+  a31=(a31*a40);
+  a41=3.3333333333333331e-01;
+  a37=(a41*a37);
+  a31=(a31-a37);
+  a37=1.;
+  a31=(a31+a37);
+  a31=(a39?a31:0);
+  a39=(!a39);
+  a33=(a36/a33);
+  a39=(a39?a33:0);
+  a31=(a31+a39);
+  a39=(a18*a31);
+  a33=(a30/a22);
+  a21=(a21*a33);
+  a42=arg[1]? arg[1][4] : 0;
+  a29=(a29*a42);
+  a21=(a21-a29);
+  a39=(a39*a21);
+  a39=(a39*a25);
+  a15=(a15+a19);
+  a32=(a22+a32);
+  a19=(a23*a15);
+  a32=(a32-a19);
+  a21=casadi_sq(a32);
+  a35=(a35*a21);
+  a06=(a15*a06);
+  a19=(a19*a25);
+  a06=(a06-a19);
+  a06=(a06+a20);
+  a16=cos(a16);
+  a06=(a06/a16);
+  a26=(a26*a06);
+  a19=(a23*a17);
+  a11=(a11*a16);
+  a19=(a19+a11);
+  a19=(a19/a22);
+  a30=(a19*a30);
+  a26=(a26+a30);
+  a30=casadi_sq(a26);
+  a35=(a35+a30);
+  a30=sqrt(a35);
+  a11=(a30/a36);
+  a21=(a11<a38);
+  a40=(a40*a35);
+  a41=(a41*a11);
+  a40=(a40-a41);
+  a40=(a40+a37);
+  a40=(a21?a40:0);
+  a21=(!a21);
+  a36=(a36/a30);
+  a21=(a21?a36:0);
+  a40=(a40+a21);
+  a32=(a32*a40);
+  a32=(a15*a32);
+  a34=(a34/a22);
+  a34=(a34*a25);
+  a32=(a32*a34);
+  a39=(a39-a32);
+  a06=(a06*a33);
+  a19=(a19*a42);
+  a06=(a06-a19);
+  a06=(a40*a06);
+  a06=(a17*a06);
+  a06=(a06*a25);
+  a39=(a39-a06);
+  a26=(a26*a40);
+  a40=(a17*a26);
+  a06=(a40*a12);
+  a39=(a39+a06);
+  a27=(a27*a31);
+  a06=(a18*a27);
+  a25=(a06*a12);
+  a39=(a39+a25);
+  a25=arg[1]? arg[1][23] : 0;
+  a25=(a25*a23);
+  a25=(a25*a28);
+  a39=(a39-a25);
+  a24=(a24*a31);
+  a34=(a34*a24);
+  a34=(a34*a14);
+  a39=(a39-a34);
+  a26=(a16*a26);
+  a34=(a15*a26);
+  a39=(a39+a34);
+  a27=(a27*a10);
+  a34=(a27*a14);
+  a39=(a39+a34);
+  a34=(a39*a10);
+  a24=(a10*a12);
+  a14=(a18*a14);
+  a24=(a24-a14);
+  a14=arg[1]? arg[1][12] : 0;
+  a14=(a14-a40);
+  a14=(a14+a06);
+  a06=arg[1]? arg[1][1] : 0;
+  a40=arg[1]? arg[1][22] : 0;
+  a06=(a06*a40);
+  a14=(a14+a06);
+  a06=(a24*a14);
+  a34=(a34-a06);
+  a15=(a15*a17);
+  a12=(a16*a12);
+  a15=(a15-a12);
+  a10=(a15*a10);
+  a24=(a16*a24);
+  a10=(a10-a24);
+  a34=(a34/a10);
+  a17=(a17*a34);
+  a17=(a17-a26);
+  a26=arg[1]? arg[1][34] : 0;
+  a34=arg[0]? arg[0][7] : 0;
+  a02=(a02-a34);
+  a02=(a26*a02);
+  a17=(a17+a02);
+  a02=arg[1]? arg[1][35] : 0;
+  a17=(a17/a02);
+  a17=(a17+a20);
+  a17=(-a17);
+  a17=(a04<a17);
+  a09=(a09&&a17);
+  a08=(a08||a09);
+  a37=(a08?a37:0);
+  a08=(!a08);
+  a03=(a03-a13);
+  a01=(a01<a03);
+  a09=2.;
+  a09=(a01?a09:0);
+  a01=(!a01);
+  a17=(a07<a03);
+  a07=(a03<=a07);
+  a15=(a15*a14);
+  a16=(a16*a39);
+  a15=(a15-a16);
+  a15=(a15/a10);
+  a18=(a18*a15);
+  a27=(a27+a18);
+  a18=arg[0]? arg[0][6] : 0;
+  a13=(a13-a18);
+  a26=(a26*a13);
+  a27=(a27-a26);
+  a27=(a27/a02);
+  a20=(a20-a27);
+  a04=(a04<a20);
+  a07=(a07&&a04);
+  a00=(a00<a03);
+  a07=(a07&&a00);
+  a17=(a17||a07);
+  a38=(a17?a38:0);
+  a17=(!a17);
+  a07=4.;
+  a17=(a17?a07:0);
+  a38=(a38+a17);
+  a01=(a01?a38:0);
+  a09=(a09+a01);
+  a08=(a08?a09:0);
+  a37=(a37+a08);
+  a05=(a05?a37:0);
+  if (res[0]!=0) res[0][0]=a05;
+  return 0;
+}
+
+/* vehicle_mixed_contact_regime_rule:(i0,i1[8],i2[48])->(o0) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  if (arg[0] ? casadi_to_int(*arg[0]) : 0) {
+    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+  } else {
+    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+  }
+  return 0;
+}
+
+/* vehicle_mixed_contact_regime_sliding:(q[8],p[48])->(k) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+1, w2, w3;
+  const casadi_real **arg1=arg+2, *wr0, *wr1;
+  /* #0: @0 = input[0][0] */
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  /* #1: @1 = input[1][0] */
+  wr1 = arg[1] ? arg[1] : casadi_zeros;
+  /* #2: @2 = vehicle_mixed_contact_in_layer(@0, @1) */
+  arg1[0]=wr0;
+  arg1[1]=wr1;
+  res1[0]=(&w2);
+  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  /* #3: @3 = vehicle_mixed_contact_regime_rule(@2, @0, @1) */
+  arg1[0]=(&w2);
+  arg1[1]=wr0;
+  arg1[2]=wr1;
+  res1[0]=(&w3);
+  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
+  /* #4: output[0][0] = @3 */
+  if (res[0]) res[0][0] = w3;
+  return 0;
+}
+
+/* vehicle_mixed_contact_right_flange:(i0[8],i1[48])->(o0[5]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -1441,7 +1750,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_mixed_contact_right_two_point:(i0[8],i1[48])->(o0[5]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -1857,7 +2166,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_mixed_contact_left_flange:(i0[8],i1[48])->(o0[5]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -2121,7 +2430,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_mixed_contact_left_two_point:(i0[8],i1[48])->(o0[5]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -2506,7 +2815,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_mixed_contact_tread:(i0[8],i1[48])->(o0[5]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -2739,29 +3048,29 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* vehicle_mixed_contact_w:(i0,i1[8],i2[48])->(o0[5]) */
-static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f3(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f7(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f4(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f8(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f5(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f9(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f6(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f10(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f7(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f11(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_mixed_bodies:(i0[42],i1[42],i2[48],i3[20])->(o0[42],o1[2]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3511,8 +3820,8 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 /* vehicle_mixed_rhs:(x[42],u[42],p[48])->(xdot[42]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+79, *w12=w+87;
-  casadi_real *w13=w+92, *w14=w+97, *w15=w+102, *w16=w+107, *w17=w+127;
+  casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+101, *w12=w+109;
+  casadi_real *w13=w+114, *w14=w+119, *w15=w+124, *w16=w+129, *w17=w+149;
   const casadi_real **arg1=arg+3, *cs, *wr00, *wr01, *wr02;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -3554,7 +3863,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -3564,7 +3873,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -3599,7 +3908,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #31: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -3609,7 +3918,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w13;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[18] */
   w03 = wr00[18];
   /* #34: @4 = @0[19] */
@@ -3644,7 +3953,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #46: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -3654,7 +3963,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -3689,7 +3998,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #61: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -3699,7 +4008,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w15;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @16 = vertcat(@12, @13, @14, @15) */
   rr=w16;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -3713,7 +4022,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[3]=w16;
   res1[0]=w17;
   res1[1]=0;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
   /* #65: output[0][0] = @17 */
   casadi_copy(w17, 42, res[0]);
   return 0;
@@ -3780,22 +4089,22 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_mixed_rhs_sparsity_out(casadi_int
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 169;
+  if (sz_w) *sz_w = 191;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 169*sizeof(casadi_real);
+  if (sz_w) *sz_w = 191*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_mixed_bodies_jx:(i0[42],i1[42],i2[48],i3[20])->(o0[42x42,147nz],o1[42x20,20nz]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4385,7 +4694,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_right_flange_jq:(i0[8],i1[48])->(o0[5x8]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -5942,7 +6251,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_right_two_point_jq:(i0[8],i1[48])->(o0[5x8]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -8564,7 +8873,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_left_flange_jq:(i0[8],i1[48])->(o0[5x8]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -9932,7 +10241,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_left_two_point_jq:(i0[8],i1[48])->(o0[5x8]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12292,7 +12601,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_tread_jq:(i0[8],i1[48])->(o0[5x8]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -13609,29 +13918,29 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_jq:(i0,i1[8],i2[48])->(o0[5x8]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f12(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f16(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f13(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f17(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f14(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f18(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f15(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f19(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f16(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f20(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_mixed_jac_x:(x[42],u[42],p[48])->(J[42x42]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+191, *w12=w+199;
   casadi_real *w13=w+204, *w14=w+212, *w15=w+217, *w16=w+225, *w17=w+230, *w18=w+238, *w19=w+243, *w20=w+263, *w21=w+410, *w22=w+430, *w23=w+665, *w24=w+785;
@@ -13677,7 +13986,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -13687,7 +13996,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -13722,7 +14031,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_mixed_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_mixed_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -13732,7 +14041,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[18] */
   w03 = wr00[18];
   /* #34: @4 = @0[19] */
@@ -13767,7 +14076,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_mixed_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_mixed_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -13777,7 +14086,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -13812,7 +14121,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_mixed_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_mixed_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -13822,7 +14131,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @19 = vertcat(@12, @14, @16, @18) */
   rr=w19;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -13836,12 +14145,12 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[3]=w19;
   res1[0]=w20;
   res1[1]=w21;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
   /* #65: @22 = project(@20) */
   casadi_project(w20, casadi_s2, w22, casadi_s3, w);
   /* #66: @23 = zeros(42x42,120nz) */
   casadi_clear(w23, 120);
-  /* #67: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #67: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -13851,7 +14160,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #69: @25 = @24[:30] */
   for (rr=w25, cs=w24+0; cs!=w24+30; cs+=1) *rr++ = *cs;
   /* #70: @26 = zeros(5x36,0nz) */
@@ -13861,7 +14170,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #72: @25 = @27' */
   casadi_trans(w27,casadi_s5, w25, casadi_s4, iw);
   /* #73: @26 = zeros(5x6,0nz) */
-  /* #74: @3 = vehicle_mixed_contact_regime(@13, @2) */
+  /* #74: @3 = vehicle_mixed_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -13871,7 +14180,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #76: @27 = @24[:30] */
   for (rr=w27, cs=w24+0; cs!=w24+30; cs+=1) *rr++ = *cs;
   /* #77: @28 = zeros(5x30,0nz) */
@@ -13881,7 +14190,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #79: @27 = @29' */
   casadi_trans(w29,casadi_s7, w27, casadi_s6, iw);
   /* #80: @26 = zeros(5x18,0nz) */
-  /* #81: @3 = vehicle_mixed_contact_regime(@15, @2) */
+  /* #81: @3 = vehicle_mixed_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -13891,7 +14200,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #83: @29 = @24[:30] */
   for (rr=w29, cs=w24+0; cs!=w24+30; cs+=1) *rr++ = *cs;
   /* #84: @28 = zeros(5x18,0nz) */
@@ -13901,7 +14210,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   /* #86: @29 = @30' */
   casadi_trans(w30,casadi_s9, w29, casadi_s8, iw);
   /* #87: @26 = zeros(5x24,0nz) */
-  /* #88: @3 = vehicle_mixed_contact_regime(@17, @2) */
+  /* #88: @3 = vehicle_mixed_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -13911,7 +14220,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #90: @30 = @24[:30] */
   for (rr=w30, cs=w24+0; cs!=w24+30; cs+=1) *rr++ = *cs;
   /* #91: @28 = zeros(5x12,0nz) */
@@ -13942,7 +14251,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_x_checkout(void) {
@@ -14002,7 +14311,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_mixed_jac_x_sparsity_out(casadi_i
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 43;
   if (sz_w) *sz_w = 3214;
   return 0;
@@ -14010,14 +14319,14 @@ CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_x_work(casadi_int *sz_arg, casadi_int
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_x_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 43*sizeof(casadi_int);
   if (sz_w) *sz_w = 3214*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_mixed_bodies_ju:(i0[42],i1[42],i2[48],i3[20])->(o0[42x42,100nz]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31;
@@ -14501,7 +14810,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_jac_u:(x[42],u[42],p[48])->(J[42x42]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+191, *w12=w+199;
   casadi_real *w13=w+204, *w14=w+212, *w15=w+217, *w16=w+225, *w17=w+230, *w18=w+238, *w19=w+243, *w20=w+263, *w21=w+363, *w22=w+503, *w23=w+563, *w24=w+583;
@@ -14547,7 +14856,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14557,7 +14866,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -14592,7 +14901,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_mixed_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_mixed_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14602,7 +14911,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[18] */
   w03 = wr00[18];
   /* #34: @4 = @0[19] */
@@ -14637,7 +14946,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_mixed_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_mixed_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14647,7 +14956,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -14682,7 +14991,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_mixed_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_mixed_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14692,7 +15001,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @19 = vertcat(@12, @14, @16, @18) */
   rr=w19;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -14705,7 +15014,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[2]=wr02;
   arg1[3]=w19;
   res1[0]=w20;
-  if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
   /* #65: @21 = project(@20) */
   casadi_project(w20, casadi_s17, w21, casadi_s18, w);
   /* #66: @22 = zeros(42x42,60nz) */
@@ -14717,10 +15026,10 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w19;
   res1[0]=0;
   res1[1]=w23;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f14(arg1, res1, iw, w, 0)) return 1;
   /* #68: @24 = zeros(5x42,15nz) */
   casadi_clear(w24, 15);
-  /* #69: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #69: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14730,7 +15039,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #71: @3 = zeros(8x42,1nz) */
   w03 = 0.;
   /* #72: @4 = @2[0] */
@@ -14755,7 +15064,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w24,casadi_s22, w28, casadi_s24, iw);
   /* #82: @24 = zeros(5x42,15nz) */
   casadi_clear(w24, 15);
-  /* #83: @3 = vehicle_mixed_contact_regime(@13, @2) */
+  /* #83: @3 = vehicle_mixed_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14765,7 +15074,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #85: @3 = zeros(8x42,1nz) */
   w03 = 0.;
   /* #86: @4 = @2[0] */
@@ -14790,7 +15099,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w24,casadi_s28, w29, casadi_s29, iw);
   /* #96: @24 = zeros(5x42,15nz) */
   casadi_clear(w24, 15);
-  /* #97: @3 = vehicle_mixed_contact_regime(@15, @2) */
+  /* #97: @3 = vehicle_mixed_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14800,7 +15109,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #99: @3 = zeros(8x42,1nz) */
   w03 = 0.;
   /* #100: @4 = @2[0] */
@@ -14825,7 +15134,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_trans(w24,casadi_s33, w30, casadi_s34, iw);
   /* #110: @24 = zeros(5x42,15nz) */
   casadi_clear(w24, 15);
-  /* #111: @3 = vehicle_mixed_contact_regime(@17, @2) */
+  /* #111: @3 = vehicle_mixed_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -14835,7 +15144,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #113: @3 = zeros(8x42,1nz) */
   w03 = 0.;
   /* #114: @4 = @2[0] */
@@ -14880,7 +15189,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f21(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_u_checkout(void) {
@@ -14940,7 +15249,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_mixed_jac_u_sparsity_out(casadi_i
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 43;
   if (sz_w) *sz_w = 2727;
   return 0;
@@ -14948,14 +15257,14 @@ CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_u_work(casadi_int *sz_arg, casadi_int
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_u_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 43*sizeof(casadi_int);
   if (sz_w) *sz_w = 2727*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_mixed_bodies_jp:(i0[42],i1[42],i2[48],i3[20])->(o0[42x48,118nz],o1[42x20,20nz]) */
-static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -16438,7 +16747,7 @@ static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_right_flange_jp:(i0[8],i1[48])->(o0[5x48]) */
-static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -18353,7 +18662,7 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_right_two_point_jp:(i0[8],i1[48])->(o0[5x48]) */
-static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -21234,7 +21543,7 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_left_flange_jp:(i0[8],i1[48])->(o0[5x48]) */
-static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -23015,7 +23324,7 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_left_two_point_jp:(i0[8],i1[48])->(o0[5x48]) */
-static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -25714,7 +26023,7 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_tread_jp:(i0[8],i1[48])->(o0[5x48]) */
-static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f30(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -27384,29 +27693,29 @@ static int casadi_f26(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* vehicle_mixed_contact_jp:(i0,i1[8],i2[48])->(o0[5x48]) */
-static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   switch (arg[0] ? casadi_to_int(*arg[0]) : 0) {
     case 0:
-    if (casadi_f22(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f26(arg+1, res, iw, w, 0)) return 1;
     break;
     case 1:
-    if (casadi_f23(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f27(arg+1, res, iw, w, 0)) return 1;
     break;
     case 2:
-    if (casadi_f24(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f28(arg+1, res, iw, w, 0)) return 1;
     break;
     case 3:
-    if (casadi_f25(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f29(arg+1, res, iw, w, 0)) return 1;
     break;
     default:
-    if (casadi_f26(arg+1, res, iw, w, 0)) return 1;
+    if (casadi_f30(arg+1, res, iw, w, 0)) return 1;
     break;
   }
   return 0;
 }
 
 /* vehicle_mixed_jac_p:(x[42],u[42],p[48])->(J[42x48]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i, j;
   casadi_real **res1=res+1, *rr, w03, w04, w05, w06, w07, w08, w09, w10, *w11=w+373, *w12=w+381;
   casadi_real *w13=w+386, *w14=w+394, *w15=w+399, *w16=w+407, *w17=w+412, *w18=w+420, *w19=w+425, *w20=w+445, *w21=w+563, *w22=w+583, *w23=w+1491, *w24=w+2355;
@@ -27452,7 +27761,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #16: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #16: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27462,7 +27771,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w12;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #18: @3 = @0[6] */
   w03 = wr00[6];
   /* #19: @4 = @0[7] */
@@ -27497,7 +27806,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #31: @3 = vehicle_mixed_contact_regime(@13, @2) */
+  /* #31: @3 = vehicle_mixed_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27507,7 +27816,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w14;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #33: @3 = @0[18] */
   w03 = wr00[18];
   /* #34: @4 = @0[19] */
@@ -27542,7 +27851,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #46: @3 = vehicle_mixed_contact_regime(@15, @2) */
+  /* #46: @3 = vehicle_mixed_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27552,7 +27861,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #48: @3 = @0[24] */
   w03 = wr00[24];
   /* #49: @4 = @0[25] */
@@ -27587,7 +27896,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   *rr++ = w08;
   *rr++ = w09;
   *rr++ = w10;
-  /* #61: @3 = vehicle_mixed_contact_regime(@17, @2) */
+  /* #61: @3 = vehicle_mixed_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27597,7 +27906,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #63: @19 = vertcat(@12, @14, @16, @18) */
   rr=w19;
   for (i=0, cs=w12; i<5; ++i) *rr++ = *cs++;
@@ -27611,12 +27920,12 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w19;
   res1[0]=w20;
   res1[1]=w21;
-  if (casadi_f20(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f24(arg1, res1, iw, w, 0)) return 1;
   /* #65: @22 = project(@20) */
   casadi_project(w20, casadi_s43, w22, casadi_s44, w);
   /* #66: @23 = zeros(42x48,864nz) */
   casadi_clear(w23, 864);
-  /* #67: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #67: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27626,10 +27935,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #69: @12 = zeros(5x48,5nz) */
   casadi_clear(w12, 5);
-  /* #70: @3 = vehicle_mixed_contact_regime(@11, @2) */
+  /* #70: @3 = vehicle_mixed_contact_regime_sliding(@11, @2) */
   arg1[0]=w11;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27639,7 +27948,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #72: @3 = zeros(8x48,1nz) */
   w03 = 0.;
   /* #73: @4 = @1[10] */
@@ -27654,7 +27963,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w24, cs=w26; i<240; ++i) (*rr++) += (*cs++);
   /* #78: @26 = @24' */
   for (i=0, rr=w26, cs=w24; i<48; ++i) for (j=0; j<5; ++j) rr[i+j*48] = *cs++;
-  /* #79: @3 = vehicle_mixed_contact_regime(@13, @2) */
+  /* #79: @3 = vehicle_mixed_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27664,10 +27973,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #81: @12 = zeros(5x48,5nz) */
   casadi_clear(w12, 5);
-  /* #82: @3 = vehicle_mixed_contact_regime(@13, @2) */
+  /* #82: @3 = vehicle_mixed_contact_regime_sliding(@13, @2) */
   arg1[0]=w13;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27677,7 +27986,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #84: @3 = zeros(8x48,1nz) */
   w03 = 0.;
   /* #85: @4 = @1[16] */
@@ -27692,7 +28001,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w24, cs=w27; i<240; ++i) (*rr++) += (*cs++);
   /* #90: @27 = @24' */
   for (i=0, rr=w27, cs=w24; i<48; ++i) for (j=0; j<5; ++j) rr[i+j*48] = *cs++;
-  /* #91: @3 = vehicle_mixed_contact_regime(@15, @2) */
+  /* #91: @3 = vehicle_mixed_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27702,10 +28011,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #93: @12 = zeros(5x48,5nz) */
   casadi_clear(w12, 5);
-  /* #94: @3 = vehicle_mixed_contact_regime(@15, @2) */
+  /* #94: @3 = vehicle_mixed_contact_regime_sliding(@15, @2) */
   arg1[0]=w15;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27715,7 +28024,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #96: @3 = zeros(8x48,1nz) */
   w03 = 0.;
   /* #97: @4 = @1[22] */
@@ -27730,7 +28039,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   for (i=0, rr=w24, cs=w28; i<240; ++i) (*rr++) += (*cs++);
   /* #102: @28 = @24' */
   for (i=0, rr=w28, cs=w24; i<48; ++i) for (j=0; j<5; ++j) rr[i+j*48] = *cs++;
-  /* #103: @3 = vehicle_mixed_contact_regime(@17, @2) */
+  /* #103: @3 = vehicle_mixed_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27740,10 +28049,10 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w24;
-  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f25(arg1, res1, iw, w, 0)) return 1;
   /* #105: @12 = zeros(5x48,5nz) */
   casadi_clear(w12, 5);
-  /* #106: @3 = vehicle_mixed_contact_regime(@17, @2) */
+  /* #106: @3 = vehicle_mixed_contact_regime_sliding(@17, @2) */
   arg1[0]=w17;
   arg1[1]=wr02;
   res1[0]=(&w03);
@@ -27753,7 +28062,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w17;
   arg1[2]=wr02;
   res1[0]=w25;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
   /* #108: @3 = zeros(8x48,1nz) */
   w03 = 0.;
   /* #109: @4 = @1[28] */
@@ -27790,7 +28099,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f23(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_p_checkout(void) {
@@ -27850,7 +28159,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_mixed_jac_p_sparsity_out(casadi_i
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 8439;
   return 0;
@@ -27858,14 +28167,14 @@ CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_p_work(casadi_int *sz_arg, casadi_int
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 8439*sizeof(casadi_real);
   return 0;
 }
 
 /* vehicle_mixed_contact_report:(q[8],p[48])->(y[13]) */
-static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -27879,7 +28188,7 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_real a120, a121, a122, a123, a124, a125, a126, a127, a128, a129, a130, a131;
   casadi_real a132, a133, a134, a135, a136, a137, a138, a139, a140, a141, a142, a143;
   casadi_real a144, a145, a146, a147, a148, a149, a150, a151, a152, a153, a154, a155;
-  casadi_real a156, a157, a158;
+  casadi_real a156, a157, a158, a159, a160, a161, a162;
   a000=arg[1]? arg[1][20] : 0;
   a001=arg[1]? arg[1][21] : 0;
   a002=(a000+a001);
@@ -27890,1243 +28199,1433 @@ static int casadi_f28(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a007=4.;
   a007=(a006?a007:0);
   a008=(!a006);
-  a009=(a000<a005);
-  a010=3.;
-  a011=(a009?a010:0);
-  a012=(!a009);
-  a013=arg[0]? arg[0][4] : 0;
-  a014=(a013-a004);
-  a015=(-a014);
-  a002=(a002<a015);
-  a016=2.;
-  a016=(a002?a016:0);
-  a017=(!a002);
-  a015=(a000<a015);
-  a018=1.;
-  a019=(a015?a018:0);
-  a017=(a017?a019:0);
-  a016=(a016+a017);
-  a012=(a012?a016:0);
-  a011=(a011+a012);
-  a008=(a008?a011:0);
+  a009=9.9999999999999995e-08;
+  a010=(a000+a009);
+  a011=(a010<a005);
+  a012=0.;
+  a013=arg[1]? arg[1][10] : 0;
+  a014=atan(a013);
+  a015=5.0000000000000000e-01;
+  a016=arg[1]? arg[1][14] : 0;
+  a017=(a015/a016);
+  a018=arg[0]? arg[0][4] : 0;
+  a019=(a004-a018);
+  a019=(a013*a019);
+  a020=(a003-a004);
+  a020=(a013*a020);
+  a021=(a019-a020);
+  a017=(a017*a021);
+  a021=(a014-a017);
+  a022=sin(a021);
+  a014=(a014+a017);
+  a023=sin(a014);
+  a024=arg[1]? arg[1][13] : 0;
+  a019=(a019+a024);
+  a025=(a013/a016);
+  a026=arg[0]? arg[0][2] : 0;
+  a025=(a025*a026);
+  a027=(a019*a025);
+  a028=arg[1]? arg[1][0] : 0;
+  a029=(a028/a024);
+  a030=(a029*a019);
+  a031=arg[0]? arg[0][1] : 0;
+  a032=(a030*a031);
+  a027=(a027-a032);
+  a027=(a027+a026);
+  a014=cos(a014);
+  a027=(a027/a014);
+  a032=arg[1]? arg[1][2] : 0;
+  a033=(a032/a028);
+  a034=(a027*a033);
+  a017=(a029*a017);
+  a035=arg[0]? arg[0][3] : 0;
+  a017=(a017+a035);
+  a036=(a017*a014);
+  a037=(a029*a023);
+  a036=(a036-a037);
+  a036=(a036/a028);
+  a037=arg[1]? arg[1][3] : 0;
+  a038=(a036*a037);
+  a034=(a034+a038);
+  a038=casadi_sq(a034);
+  a030=(a028-a030);
+  a039=(a016*a035);
+  a030=(a030-a039);
+  a040=casadi_sq(a030);
+  a041=arg[1]? arg[1][5] : 0;
+  a042=casadi_sq(a041);
+  a043=casadi_sq(a028);
+  a042=(a042/a043);
+  a040=(a040*a042);
+  a038=(a038+a040);
+  a040=sqrt(a038);
+  a043=arg[1]? arg[1][11] : 0;
+  a044=(a040/a043);
+  a045=3.;
+  a046=(a044<a045);
+  a047=3.7037037037037035e-02;
+  a048=casadi_sq(a043);
+  a048=(a047/a048);
+  a038=(a038*a048);
+  a049=3.3333333333333331e-01;
+  a044=(a049*a044);
+  a038=(a038-a044);
+  a044=1.;
+  a038=(a038+a044);
+  a038=(a046?a038:0);
+  a046=(!a046);
+  a040=(a043/a040);
+  a046=(a046?a040:0);
+  a038=(a038+a046);
+  a046=(a023*a038);
+  a040=(a037/a028);
+  a027=(a027*a040);
+  a050=arg[1]? arg[1][4] : 0;
+  a036=(a036*a050);
+  a027=(a027-a036);
+  a046=(a046*a027);
+  a046=(a046*a031);
+  a020=(a020+a024);
+  a039=(a028+a039);
+  a027=(a029*a020);
+  a039=(a039-a027);
+  a036=casadi_sq(a039);
+  a042=(a042*a036);
+  a025=(a020*a025);
+  a027=(a027*a031);
+  a025=(a025-a027);
+  a025=(a025+a026);
+  a021=cos(a021);
+  a025=(a025/a021);
+  a033=(a033*a025);
+  a027=(a029*a022);
+  a017=(a017*a021);
+  a027=(a027+a017);
+  a027=(a027/a028);
+  a017=(a027*a037);
+  a033=(a033+a017);
+  a017=casadi_sq(a033);
+  a042=(a042+a017);
+  a017=sqrt(a042);
+  a036=(a017/a043);
+  a051=(a036<a045);
+  a048=(a048*a042);
+  a036=(a049*a036);
+  a048=(a048-a036);
+  a048=(a048+a044);
+  a048=(a051?a048:0);
+  a051=(!a051);
+  a017=(a043/a017);
+  a051=(a051?a017:0);
+  a048=(a048+a051);
+  a039=(a039*a048);
+  a039=(a020*a039);
+  a051=(a041/a028);
+  a051=(a051*a031);
+  a039=(a039*a051);
+  a046=(a046-a039);
+  a025=(a025*a040);
+  a027=(a027*a050);
+  a025=(a025-a027);
+  a025=(a048*a025);
+  a025=(a022*a025);
+  a025=(a025*a031);
+  a046=(a046-a025);
+  a033=(a033*a048);
+  a048=(a022*a033);
+  a025=(a048*a016);
+  a046=(a046+a025);
+  a034=(a034*a038);
+  a025=(a023*a034);
+  a027=(a025*a016);
+  a046=(a046+a027);
+  a027=arg[1]? arg[1][23] : 0;
+  a029=(a027*a029);
+  a029=(a029*a035);
+  a046=(a046-a029);
+  a030=(a030*a038);
+  a051=(a051*a030);
+  a051=(a051*a019);
+  a046=(a046-a051);
+  a033=(a021*a033);
+  a051=(a020*a033);
+  a046=(a046+a051);
+  a034=(a034*a014);
+  a051=(a034*a019);
+  a046=(a046+a051);
+  a051=(a046*a014);
+  a030=(a014*a016);
+  a019=(a023*a019);
+  a030=(a030-a019);
+  a019=arg[1]? arg[1][12] : 0;
+  a048=(a019-a048);
+  a048=(a048+a025);
+  a025=arg[1]? arg[1][1] : 0;
+  a038=arg[1]? arg[1][22] : 0;
+  a029=(a025*a038);
+  a048=(a048+a029);
+  a029=(a030*a048);
+  a051=(a051-a029);
+  a020=(a020*a022);
+  a029=(a021*a016);
+  a020=(a020-a029);
+  a014=(a020*a014);
+  a030=(a021*a030);
+  a014=(a014-a030);
+  a051=(a051/a014);
+  a022=(a022*a051);
+  a022=(a022-a033);
+  a033=arg[1]? arg[1][34] : 0;
+  a051=arg[0]? arg[0][7] : 0;
+  a030=(a003-a051);
+  a030=(a033*a030);
+  a022=(a022+a030);
+  a030=arg[1]? arg[1][35] : 0;
+  a022=(a022/a030);
+  a022=(a022+a026);
+  a022=(-a022);
+  a022=(a012<a022);
+  a029=(a005<=a010);
+  a040=(a022&&a029);
+  a009=(a000-a009);
+  a039=(a009<a005);
+  a040=(a040&&a039);
+  a040=(a011||a040);
+  a017=(a040?a045:0);
+  a036=(!a040);
+  a042=(a018-a004);
+  a052=(-a042);
+  a002=(a002<a052);
+  a053=2.;
+  a053=(a002?a053:0);
+  a054=(!a002);
+  a055=(a010<a052);
+  a010=(a052<=a010);
+  a020=(a020*a048);
+  a021=(a021*a046);
+  a020=(a020-a021);
+  a020=(a020/a014);
+  a023=(a023*a020);
+  a034=(a034+a023);
+  a023=arg[0]? arg[0][6] : 0;
+  a020=(a018-a023);
+  a020=(a033*a020);
+  a034=(a034-a020);
+  a034=(a034/a030);
+  a034=(a026-a034);
+  a012=(a012<a034);
+  a010=(a010&&a012);
+  a009=(a009<a052);
+  a010=(a010&&a009);
+  a055=(a055||a010);
+  a010=(a055?a044:0);
+  a054=(a054?a010:0);
+  a053=(a053+a054);
+  a036=(a036?a053:0);
+  a017=(a017+a036);
+  a008=(a008?a017:0);
   a007=(a007+a008);
   if (res[0]!=0) res[0][0]=a007;
-  a007=5.0000000000000000e-01;
-  a008=arg[1]? arg[1][14] : 0;
-  a007=(a007/a008);
-  a011=arg[1]? arg[1][10] : 0;
-  a012=(a014*a011);
-  a016=2.5832999999999999e+00;
-  a017=(a016*a004);
-  a019=(a012-a017);
-  a020=-13700.;
-  a021=casadi_sq(a001);
-  a020=(a020*a021);
-  a022=(a016*a000);
-  a020=(a020+a022);
-  a001=(a016*a001);
-  a020=(a020+a001);
-  a023=(a011*a000);
-  a020=(a020-a023);
-  a019=(a019-a020);
-  a023=(a016*a003);
-  a019=(a019+a023);
-  a019=(a007*a019);
-  a023=1.2217915964418438e+00;
-  a024=(a019+a023);
-  a025=cos(a024);
-  a026=13700.;
-  a021=(a026*a021);
-  a021=(a021-a022);
-  a021=(a021-a001);
-  a001=(a011*a000);
-  a022=arg[1]? arg[1][13] : 0;
-  a001=(a001+a022);
-  a021=(a021+a001);
-  a027=(a021-a017);
-  a028=(a016*a003);
-  a027=(a027+a028);
-  a028=arg[1]? arg[1][0] : 0;
-  a029=(a027/a028);
-  a030=arg[0]? arg[0][3] : 0;
-  a031=(a008*a030);
-  a032=(a028+a031);
-  a033=(a028/a022);
-  a034=(a027*a033);
-  a034=(a032-a034);
-  a029=(a029*a034);
-  a035=arg[1]? arg[1][6] : 0;
-  a035=(a035/a028);
-  a036=(a028*a027);
-  a036=(a036/a022);
-  a037=arg[0]? arg[0][1] : 0;
-  a036=(a036*a037);
-  a038=2.7480000000000002e+00;
-  a038=(a011+a038);
-  a038=(a007*a038);
-  a039=arg[0]? arg[0][2] : 0;
-  a040=(a038*a039);
-  a041=(a027*a040);
-  a036=(a036-a041);
-  a036=(a036-a039);
-  a036=(a036/a025);
-  a041=(a035*a036);
-  a042=(a019*a033);
-  a042=(a042-a030);
-  a043=(a025*a042);
-  a024=sin(a024);
-  a044=(a024*a033);
-  a043=(a043-a044);
-  a043=(a043/a028);
-  a044=arg[1]? arg[1][7] : 0;
-  a045=(a043*a044);
-  a041=(a041+a045);
-  a045=casadi_sq(a041);
-  a034=casadi_sq(a034);
-  a046=arg[1]? arg[1][9] : 0;
-  a047=casadi_sq(a046);
-  a048=casadi_sq(a028);
-  a047=(a047/a048);
-  a049=(a034*a047);
-  a045=(a045+a049);
-  a049=sqrt(a045);
-  a050=arg[1]? arg[1][11] : 0;
-  a051=(a049/a050);
-  a052=(a051<a010);
-  a053=3.7037037037037035e-02;
-  a054=casadi_sq(a050);
-  a053=(a053/a054);
-  a045=(a053*a045);
-  a054=3.3333333333333331e-01;
-  a051=(a054*a051);
-  a045=(a045-a051);
-  a045=(a045+a018);
-  a045=(a052?a045:0);
-  a052=(!a052);
-  a049=(a050/a049);
-  a052=(a052?a049:0);
-  a045=(a045+a052);
-  a029=(a029*a045);
-  a029=(a029*a046);
-  a029=(a029*a037);
-  a052=(a022-a012);
-  a049=(a052/a028);
-  a051=(a052*a033);
-  a031=(a031-a028);
-  a055=(a051+a031);
-  a049=(a049*a055);
-  a056=(a052*a039);
-  a057=(a056*a038);
-  a051=(a051*a037);
-  a051=(a039-a051);
-  a057=(a057+a051);
-  a058=atan(a011);
-  a019=(a058-a019);
-  a059=cos(a019);
-  a057=(a057/a059);
-  a060=arg[1]? arg[1][2] : 0;
-  a060=(a060/a028);
-  a061=(a057*a060);
-  a042=(a059*a042);
-  a019=sin(a019);
-  a062=(a019*a033);
-  a042=(a042+a062);
-  a042=(a042/a028);
-  a062=arg[1]? arg[1][3] : 0;
-  a063=(a042*a062);
-  a061=(a061-a063);
-  a063=casadi_sq(a061);
-  a064=casadi_sq(a055);
-  a065=arg[1]? arg[1][5] : 0;
-  a066=casadi_sq(a065);
-  a066=(a066/a048);
-  a067=(a064*a066);
-  a063=(a063+a067);
-  a068=sqrt(a063);
-  a069=(a068/a050);
-  a070=(a069<a010);
-  a063=(a063*a053);
-  a069=(a054*a069);
-  a063=(a063-a069);
-  a063=(a063+a018);
-  a063=(a070?a063:0);
-  a070=(!a070);
-  a068=(a050/a068);
-  a070=(a070?a068:0);
-  a063=(a063+a070);
-  a049=(a049*a063);
-  a049=(a049*a065);
-  a049=(a049*a037);
-  a061=(a061*a063);
-  a070=(a059*a061);
-  a068=(a052*a070);
-  a049=(a049+a068);
-  a068=(a019*a063);
-  a068=(a068*a037);
+  a007=1.2217915964418438e+00;
+  a015=(a015/a016);
+  a008=(a042*a013);
+  a017=2.5832999999999999e+00;
+  a036=(a017*a004);
+  a053=(a008-a036);
+  a054=-13700.;
+  a010=casadi_sq(a001);
+  a054=(a054*a010);
+  a009=(a017*a000);
+  a054=(a054+a009);
+  a001=(a017*a001);
+  a054=(a054+a001);
+  a052=(a013*a000);
+  a054=(a054-a052);
+  a053=(a053-a054);
+  a052=(a017*a003);
+  a053=(a053+a052);
+  a053=(a015*a053);
+  a052=(a007+a053);
+  a012=cos(a052);
+  a034=13700.;
+  a010=(a034*a010);
+  a010=(a010-a009);
+  a010=(a010-a001);
+  a001=(a013*a000);
+  a001=(a001+a024);
+  a010=(a010+a001);
+  a009=(a010-a036);
+  a020=(a017*a003);
+  a009=(a009+a020);
+  a020=(a009/a028);
+  a014=(a016*a035);
+  a021=(a028+a014);
+  a046=(a028/a024);
+  a048=(a009*a046);
+  a048=(a021-a048);
+  a020=(a020*a048);
+  a056=arg[1]? arg[1][6] : 0;
+  a056=(a056/a028);
+  a057=(a028*a009);
+  a057=(a057/a024);
+  a057=(a057*a031);
+  a058=2.7480000000000002e+00;
+  a058=(a013+a058);
+  a058=(a015*a058);
+  a059=(a058*a026);
+  a060=(a009*a059);
+  a057=(a057-a060);
+  a057=(a057-a026);
+  a057=(a057/a012);
+  a060=(a056*a057);
+  a061=(a053*a046);
+  a061=(a061-a035);
+  a062=(a012*a061);
+  a052=sin(a052);
+  a063=(a052*a046);
+  a062=(a062-a063);
   a062=(a062/a028);
-  a069=(a057*a062);
-  a071=arg[1]? arg[1][4] : 0;
-  a042=(a042*a071);
-  a069=(a069+a042);
-  a068=(a068*a069);
-  a049=(a049+a068);
-  a029=(a029-a049);
-  a041=(a041*a045);
-  a049=(a025*a041);
-  a068=(a027*a049);
-  a029=(a029+a068);
-  a068=(a024*a045);
-  a068=(a068*a037);
-  a069=(a044/a028);
-  a042=(a036*a069);
-  a072=arg[1]? arg[1][8] : 0;
-  a043=(a043*a072);
-  a042=(a042-a043);
-  a068=(a068*a042);
-  a029=(a029-a068);
-  a068=(a019*a061);
-  a042=(a068*a008);
-  a029=(a029-a042);
-  a042=(a024*a041);
-  a043=(a042*a008);
-  a029=(a029+a043);
-  a043=arg[1]? arg[1][23] : 0;
-  a043=(a043*a033);
-  a043=(a043*a030);
-  a029=(a029+a043);
-  a073=(a025*a029);
-  a074=(a025*a008);
-  a027=(a027*a024);
-  a074=(a074-a027);
-  a027=(a068+a042);
-  a075=arg[1]? arg[1][12] : 0;
-  a076=arg[1]? arg[1][1] : 0;
-  a077=arg[1]? arg[1][22] : 0;
-  a076=(a076*a077);
-  a075=(a075+a076);
-  a027=(a027+a075);
-  a076=(a074*a027);
-  a073=(a073-a076);
-  a076=(a052*a019);
-  a077=(a059*a008);
-  a076=(a076-a077);
-  a077=(a025*a076);
-  a074=(a059*a074);
-  a077=(a077-a074);
-  a073=(a073/a077);
-  a074=(a006?a073:0);
-  a078=(!a006);
-  a005=(a005*a011);
-  a012=(a012+a005);
-  a079=(a007*a012);
-  a080=-2648.;
-  a080=(a080*a000);
-  a081=(a080+a011);
-  a082=2648.;
-  a083=(a082*a003);
-  a084=(a082*a004);
-  a083=(a083-a084);
-  a085=(a081+a083);
-  a085=atan(a085);
-  a085=(a079+a085);
-  a086=cos(a085);
-  a087=(a005+a022);
-  a088=(a087*a033);
-  a089=(a032-a088);
-  a090=(a087*a089);
-  a091=(2.*a011);
-  a080=(a080+a091);
-  a083=(a080+a083);
-  a083=(a007*a083);
-  a091=(a087*a039);
-  a092=(a083*a091);
-  a088=(a088*a037);
-  a088=(a039-a088);
-  a092=(a092+a088);
-  a093=(a058+a079);
-  a094=cos(a093);
-  a092=(a092/a094);
-  a095=(a092*a060);
-  a096=(a033*a079);
-  a096=(a096-a030);
-  a097=(a094*a096);
-  a093=sin(a093);
-  a098=(a033*a093);
-  a097=(a097-a098);
-  a098=(a097*a062);
-  a095=(a095-a098);
-  a098=casadi_sq(a095);
-  a099=casadi_sq(a089);
-  a066=(a099*a066);
-  a098=(a098+a066);
-  a100=sqrt(a098);
-  a101=(a100/a050);
-  a102=(a101<a010);
-  a098=(a098*a053);
-  a101=(a054*a101);
-  a098=(a098-a101);
-  a098=(a098+a018);
-  a098=(a102?a098:0);
-  a102=(!a102);
-  a100=(a050/a100);
-  a102=(a102?a100:0);
-  a098=(a098+a102);
-  a090=(a090*a098);
-  a090=(a090/a028);
-  a090=(a090*a065);
-  a090=(a090*a037);
-  a085=sin(a085);
-  a102=(a000+a004);
-  a003=(a003-a102);
-  a003=casadi_sq(a003);
-  a003=(a026*a003);
-  a003=(a001+a003);
-  a100=(a028*a003);
-  a100=(a100/a022);
-  a100=(a100*a037);
-  a022=(a003*a083);
-  a022=(a022*a039);
-  a100=(a100-a022);
-  a100=(a100-a039);
-  a100=(a100/a086);
-  a022=(a100*a035);
-  a101=(a086*a096);
-  a103=(a085*a033);
-  a101=(a101-a103);
-  a101=(a101/a028);
-  a103=(a101*a044);
-  a022=(a022+a103);
-  a103=casadi_sq(a022);
-  a104=(a003*a033);
-  a032=(a032-a104);
-  a104=casadi_sq(a032);
-  a105=(a104*a047);
-  a103=(a103+a105);
-  a105=sqrt(a103);
-  a106=(a105/a050);
-  a107=(a106<a010);
-  a103=(a103*a053);
-  a106=(a054*a106);
-  a103=(a103-a106);
-  a103=(a103+a018);
-  a103=(a107?a103:0);
-  a107=(!a107);
-  a105=(a050/a105);
-  a107=(a107?a105:0);
-  a103=(a103+a107);
-  a107=(a085*a103);
-  a107=(a107*a037);
-  a105=(a100*a069);
-  a101=(a101*a072);
-  a105=(a105-a101);
-  a107=(a107*a105);
-  a090=(a090-a107);
-  a095=(a095*a098);
-  a107=(a094*a095);
-  a105=(a087*a107);
-  a090=(a090-a105);
-  a032=(a003*a032);
-  a032=(a032*a103);
+  a063=arg[1]? arg[1][7] : 0;
+  a064=(a062*a063);
+  a060=(a060+a064);
+  a064=casadi_sq(a060);
+  a048=casadi_sq(a048);
+  a065=arg[1]? arg[1][9] : 0;
+  a066=casadi_sq(a065);
+  a067=casadi_sq(a028);
+  a066=(a066/a067);
+  a068=(a048*a066);
+  a064=(a064+a068);
+  a068=sqrt(a064);
+  a069=(a068/a043);
+  a070=(a069<a045);
+  a071=casadi_sq(a043);
+  a047=(a047/a071);
+  a064=(a047*a064);
+  a069=(a049*a069);
+  a064=(a064-a069);
+  a064=(a064+a044);
+  a064=(a070?a064:0);
+  a070=(!a070);
+  a068=(a043/a068);
+  a070=(a070?a068:0);
+  a064=(a064+a070);
+  a020=(a020*a064);
+  a020=(a020*a065);
+  a020=(a020*a031);
+  a070=(a024-a008);
+  a068=(a070/a028);
+  a069=(a070*a046);
+  a014=(a014-a028);
+  a071=(a069+a014);
+  a068=(a068*a071);
+  a072=(a070*a026);
+  a073=(a072*a058);
+  a069=(a069*a031);
+  a069=(a026-a069);
+  a073=(a073+a069);
+  a074=atan(a013);
+  a053=(a074-a053);
+  a075=cos(a053);
+  a073=(a073/a075);
   a032=(a032/a028);
-  a032=(a032*a046);
-  a032=(a032*a037);
-  a090=(a090+a032);
-  a022=(a022*a103);
-  a032=(a086*a022);
-  a105=(a003*a032);
-  a090=(a090+a105);
-  a105=(a098*a093);
-  a105=(a105*a037);
-  a101=(a092*a062);
-  a071=(a071/a028);
-  a097=(a097*a071);
-  a101=(a101+a097);
-  a105=(a105*a101);
-  a090=(a090+a105);
-  a083=(a083*a056);
-  a083=(a083+a051);
-  a079=(a058-a079);
-  a105=cos(a079);
-  a083=(a083/a105);
-  a101=(a083*a060);
-  a096=(a096*a105);
-  a079=sin(a079);
-  a097=(a033*a079);
-  a096=(a096+a097);
-  a097=(a096*a062);
-  a101=(a101-a097);
-  a097=casadi_sq(a101);
-  a097=(a097+a067);
-  a106=sqrt(a097);
-  a108=(a106/a050);
-  a109=(a108<a010);
-  a097=(a097*a053);
-  a108=(a054*a108);
-  a097=(a097-a108);
-  a097=(a097+a018);
-  a097=(a109?a097:0);
-  a109=(!a109);
-  a106=(a050/a106);
-  a109=(a109?a106:0);
-  a097=(a097+a109);
-  a109=(a097*a052);
+  a076=(a073*a032);
+  a061=(a075*a061);
+  a053=sin(a053);
+  a077=(a053*a046);
+  a061=(a061+a077);
+  a061=(a061/a028);
+  a077=(a061*a037);
+  a076=(a076-a077);
+  a077=casadi_sq(a076);
+  a078=casadi_sq(a071);
+  a079=casadi_sq(a041);
+  a079=(a079/a067);
+  a080=(a078*a079);
+  a077=(a077+a080);
+  a081=sqrt(a077);
+  a082=(a081/a043);
+  a083=(a082<a045);
+  a077=(a077*a047);
+  a082=(a049*a082);
+  a077=(a077-a082);
+  a077=(a077+a044);
+  a077=(a083?a077:0);
+  a083=(!a083);
+  a081=(a043/a081);
+  a083=(a083?a081:0);
+  a077=(a077+a083);
+  a068=(a068*a077);
+  a068=(a068*a041);
+  a068=(a068*a031);
+  a076=(a076*a077);
+  a083=(a075*a076);
+  a081=(a070*a083);
+  a068=(a068+a081);
+  a081=(a053*a077);
+  a081=(a081*a031);
+  a037=(a037/a028);
+  a082=(a073*a037);
+  a061=(a061*a050);
+  a082=(a082+a061);
+  a081=(a081*a082);
+  a068=(a068+a081);
+  a020=(a020-a068);
+  a060=(a060*a064);
+  a068=(a012*a060);
+  a081=(a009*a068);
+  a020=(a020+a081);
+  a081=(a052*a064);
+  a081=(a081*a031);
+  a082=(a063/a028);
+  a061=(a057*a082);
+  a084=arg[1]? arg[1][8] : 0;
+  a062=(a062*a084);
+  a061=(a061-a062);
+  a081=(a081*a061);
+  a020=(a020-a081);
+  a081=(a053*a076);
+  a061=(a081*a016);
+  a020=(a020-a061);
+  a061=(a052*a060);
+  a062=(a061*a016);
+  a020=(a020+a062);
+  a027=(a027*a046);
+  a027=(a027*a035);
+  a020=(a020+a027);
+  a062=(a012*a020);
+  a085=(a012*a016);
+  a009=(a009*a052);
+  a085=(a085-a009);
+  a009=(a081+a061);
+  a025=(a025*a038);
+  a019=(a019+a025);
+  a009=(a009+a019);
+  a025=(a085*a009);
+  a062=(a062-a025);
+  a025=(a070*a053);
+  a038=(a075*a016);
+  a025=(a025-a038);
+  a038=(a012*a025);
+  a085=(a075*a085);
+  a038=(a038-a085);
+  a062=(a062/a038);
+  a085=(a006?a062:0);
+  a086=(!a006);
+  a005=(a005*a013);
+  a008=(a008+a005);
+  a087=(a015*a008);
+  a088=(a074+a087);
+  a089=sin(a088);
+  a090=-2648.;
+  a090=(a090*a000);
+  a091=(a090+a013);
+  a092=2648.;
+  a093=(a092*a003);
+  a094=(a092*a004);
+  a093=(a093-a094);
+  a095=(a091+a093);
+  a095=atan(a095);
+  a095=(a087+a095);
+  a096=cos(a095);
+  a097=(a089*a096);
+  a098=(2.*a013);
+  a090=(a090+a098);
+  a093=(a093+a090);
+  a093=(a015*a093);
+  a098=(a005+a024);
+  a099=(a098*a026);
+  a100=(a093*a099);
+  a101=(a098*a046);
+  a102=(a101*a031);
+  a102=(a026-a102);
+  a100=(a100+a102);
+  a088=cos(a088);
+  a100=(a100/a088);
+  a103=(a100*a032);
+  a104=(a046*a087);
+  a104=(a104-a035);
+  a105=(a088*a104);
+  a106=(a089*a046);
+  a105=(a105-a106);
+  a106=(a105*a037);
+  a103=(a103-a106);
+  a106=casadi_sq(a103);
+  a101=(a021-a101);
+  a107=casadi_sq(a101);
+  a079=(a107*a079);
+  a106=(a106+a079);
+  a108=sqrt(a106);
+  a109=(a108/a043);
+  a110=(a109<a045);
+  a106=(a106*a047);
+  a109=(a049*a109);
+  a106=(a106-a109);
+  a106=(a106+a044);
+  a106=(a110?a106:0);
+  a110=(!a110);
+  a108=(a043/a108);
+  a110=(a110?a108:0);
+  a106=(a106+a110);
+  a110=(a089*a106);
+  a110=(a110*a031);
+  a108=(a100*a037);
+  a050=(a050/a028);
+  a105=(a105*a050);
+  a108=(a108+a105);
+  a110=(a110*a108);
+  a095=sin(a095);
+  a108=(a000+a004);
+  a003=(a003-a108);
+  a003=casadi_sq(a003);
+  a003=(a034*a003);
+  a003=(a001+a003);
+  a105=(a028*a003);
+  a105=(a105/a024);
+  a105=(a105*a031);
+  a024=(a003*a093);
+  a024=(a024*a026);
+  a105=(a105-a024);
+  a105=(a105-a026);
+  a105=(a105/a096);
+  a024=(a105*a056);
+  a109=(a096*a104);
+  a111=(a095*a046);
+  a109=(a109-a111);
   a109=(a109/a028);
-  a109=(a109*a055);
-  a109=(a109*a065);
-  a109=(a109*a037);
-  a090=(a090-a109);
-  a109=(a097*a079);
-  a109=(a109*a037);
-  a106=(a083*a062);
-  a096=(a096*a071);
-  a106=(a106+a096);
-  a109=(a109*a106);
-  a090=(a090-a109);
-  a101=(a101*a097);
-  a109=(a101*a079);
-  a106=(a109*a008);
-  a090=(a090-a106);
-  a106=(a085*a022);
-  a096=(a106*a008);
-  a090=(a090+a096);
-  a096=(a095*a093);
-  a108=(a096*a008);
-  a090=(a090-a108);
-  a108=(a101*a105);
-  a110=(a108*a052);
-  a090=(a090-a110);
-  a090=(a090+a043);
-  a110=(a086*a090);
-  a110=(a110*a093);
-  a111=(a094*a008);
-  a112=(a087*a093);
-  a111=(a111-a112);
-  a112=(a085*a111);
-  a113=(a109+a106);
-  a113=(a113-a096);
-  a113=(a113+a075);
-  a112=(a112*a113);
-  a110=(a110+a112);
-  a112=(a086*a008);
-  a003=(a085*a003);
-  a112=(a112-a003);
-  a003=(a094*a112);
-  a107=(a107-a032);
-  a032=arg[1]? arg[1][35] : 0;
-  a032=(a032*a039);
-  a114=(a107-a032);
-  a115=arg[1]? arg[1][34] : 0;
-  a116=arg[0]? arg[0][7] : 0;
-  a116=(a116-a102);
-  a116=(a115*a116);
-  a114=(a114+a116);
-  a003=(a003*a114);
-  a110=(a110+a003);
-  a003=(a086*a114);
-  a116=(a111*a003);
+  a111=(a109*a063);
+  a024=(a024+a111);
+  a111=casadi_sq(a024);
+  a112=(a003*a046);
+  a021=(a021-a112);
+  a112=casadi_sq(a021);
+  a113=(a112*a066);
+  a111=(a111+a113);
+  a113=sqrt(a111);
+  a114=(a113/a043);
+  a115=(a114<a045);
+  a111=(a111*a047);
+  a114=(a049*a114);
+  a111=(a111-a114);
+  a111=(a111+a044);
+  a111=(a115?a111:0);
+  a115=(!a115);
+  a113=(a043/a113);
+  a115=(a115?a113:0);
+  a111=(a111+a115);
+  a115=(a095*a111);
+  a115=(a115*a031);
+  a113=(a105*a082);
+  a109=(a109*a084);
+  a113=(a113-a109);
+  a115=(a115*a113);
+  a110=(a110-a115);
+  a115=(a098*a101);
+  a115=(a115*a106);
+  a115=(a115/a028);
+  a115=(a115*a041);
+  a115=(a115*a031);
+  a110=(a110+a115);
+  a103=(a103*a106);
+  a115=(a088*a103);
+  a113=(a098*a115);
+  a110=(a110-a113);
+  a021=(a003*a021);
+  a021=(a021*a111);
+  a021=(a021/a028);
+  a021=(a021*a065);
+  a021=(a021*a031);
+  a110=(a110+a021);
+  a024=(a024*a111);
+  a021=(a096*a024);
+  a113=(a003*a021);
+  a110=(a110+a113);
+  a093=(a093*a072);
+  a093=(a093+a069);
+  a087=(a074-a087);
+  a113=cos(a087);
+  a093=(a093/a113);
+  a109=(a093*a032);
+  a104=(a104*a113);
+  a087=sin(a087);
+  a114=(a046*a087);
+  a104=(a104+a114);
+  a114=(a104*a037);
+  a109=(a109-a114);
+  a114=casadi_sq(a109);
+  a114=(a114+a080);
+  a116=sqrt(a114);
+  a117=(a116/a043);
+  a118=(a117<a045);
+  a114=(a114*a047);
+  a117=(a049*a117);
+  a114=(a114-a117);
+  a114=(a114+a044);
+  a114=(a118?a114:0);
+  a118=(!a118);
+  a116=(a043/a116);
+  a118=(a118?a116:0);
+  a114=(a114+a118);
+  a118=(a114*a070);
+  a118=(a118/a028);
+  a118=(a118*a071);
+  a118=(a118*a041);
+  a118=(a118*a031);
+  a110=(a110-a118);
+  a118=(a114*a087);
+  a118=(a118*a031);
+  a116=(a093*a037);
+  a104=(a104*a050);
+  a116=(a116+a104);
+  a118=(a118*a116);
+  a110=(a110-a118);
+  a109=(a109*a114);
+  a118=(a109*a087);
+  a116=(a118*a016);
   a110=(a110-a116);
-  a116=(a085*a094);
-  a102=(a116*a090);
-  a110=(a110-a102);
-  a102=(a112*a093);
-  a117=(a102*a113);
+  a116=(a095*a024);
+  a104=(a116*a016);
+  a110=(a110+a104);
+  a104=(a089*a103);
+  a117=(a104*a016);
   a110=(a110-a117);
-  a117=(a052*a079);
-  a118=(a105*a008);
-  a117=(a117-a118);
-  a118=(a086*a117);
-  a118=(a118*a093);
-  a119=(a085*a111);
-  a119=(a119*a105);
-  a118=(a118+a119);
-  a116=(a116*a117);
-  a118=(a118-a116);
-  a102=(a102*a105);
-  a118=(a118-a102);
-  a102=(a110/a118);
-  a116=(a009?a102:0);
-  a119=(!a009);
-  a120=(!a002);
-  a082=(a082*a013);
-  a084=(a084-a082);
-  a081=(a084+a081);
-  a081=atan(a081);
-  a012=(a007*a012);
-  a081=(a081-a012);
-  a082=cos(a081);
-  a121=(a012+a058);
-  a122=sin(a121);
-  a123=(a087*a122);
-  a121=cos(a121);
-  a124=(a121*a008);
+  a117=(a109*a113);
+  a119=(a117*a070);
+  a110=(a110-a119);
+  a110=(a110+a027);
+  a097=(a097*a110);
+  a119=(a088*a016);
+  a120=(a089*a098);
+  a119=(a119-a120);
+  a120=(a095*a119);
+  a121=(a118+a116);
+  a121=(a121-a104);
+  a121=(a121+a019);
+  a120=(a120*a121);
+  a097=(a097+a120);
+  a120=(a096*a016);
+  a003=(a095*a003);
+  a120=(a120-a003);
+  a003=(a088*a120);
+  a115=(a115-a021);
+  a030=(a030*a026);
+  a021=(a115-a030);
+  a051=(a051-a108);
+  a051=(a033*a051);
+  a021=(a021+a051);
+  a003=(a003*a021);
+  a097=(a097+a003);
+  a003=(a096*a021);
+  a051=(a119*a003);
+  a097=(a097-a051);
+  a051=(a095*a088);
+  a108=(a051*a110);
+  a097=(a097-a108);
+  a108=(a089*a120);
+  a122=(a108*a121);
+  a097=(a097-a122);
+  a122=(a089*a096);
+  a123=(a070*a087);
+  a124=(a113*a016);
   a123=(a123-a124);
-  a124=(a082*a123);
-  a014=(a014+a000);
-  a014=casadi_sq(a014);
-  a026=(a026*a014);
-  a001=(a001+a026);
-  a080=(a080+a084);
-  a080=(a007*a080);
-  a084=(a001*a080);
-  a084=(a084*a039);
-  a026=(a001*a033);
-  a014=(a026*a037);
-  a084=(a084-a014);
-  a084=(a084+a039);
-  a084=(a084/a082);
-  a014=(a084*a035);
-  a125=(a012*a033);
-  a125=(a030-a125);
-  a126=(a082*a125);
-  a081=sin(a081);
-  a127=(a081*a033);
-  a126=(a126-a127);
-  a126=(a126/a028);
-  a127=(a126*a044);
-  a014=(a014+a127);
-  a127=casadi_sq(a014);
-  a026=(a026+a031);
-  a128=casadi_sq(a026);
-  a129=(a128*a047);
-  a127=(a127+a129);
-  a129=sqrt(a127);
-  a130=(a129/a050);
-  a131=(a130<a010);
-  a127=(a127*a053);
-  a130=(a054*a130);
-  a127=(a127-a130);
-  a127=(a127+a018);
-  a127=(a131?a127:0);
-  a131=(!a131);
-  a129=(a050/a129);
-  a131=(a131?a129:0);
-  a127=(a127+a131);
-  a014=(a014*a127);
-  a131=(a082*a014);
-  a012=(a058-a012);
-  a129=cos(a012);
-  a130=(a080*a056);
-  a130=(a130+a051);
-  a130=(a130/a129);
-  a132=(a130*a060);
-  a133=(a129*a125);
-  a012=sin(a012);
-  a134=(a012*a033);
-  a133=(a133-a134);
-  a134=(a133*a062);
+  a122=(a122*a123);
+  a124=(a095*a119);
+  a124=(a124*a113);
+  a122=(a122+a124);
+  a051=(a051*a123);
+  a122=(a122-a051);
+  a108=(a108*a113);
+  a122=(a122-a108);
+  a108=(a097/a122);
+  a051=(a040?a108:0);
+  a124=(!a040);
+  a125=(!a002);
+  a092=(a092*a018);
+  a094=(a094-a092);
+  a091=(a091+a094);
+  a091=atan(a091);
+  a008=(a015*a008);
+  a091=(a091-a008);
+  a092=cos(a091);
+  a126=(a008+a074);
+  a127=sin(a126);
+  a128=(a098*a127);
+  a126=cos(a126);
+  a129=(a126*a016);
+  a128=(a128-a129);
+  a129=(a092*a128);
+  a042=(a042+a000);
+  a042=casadi_sq(a042);
+  a034=(a034*a042);
+  a001=(a001+a034);
+  a090=(a090+a094);
+  a090=(a015*a090);
+  a094=(a001*a090);
+  a094=(a094*a026);
+  a034=(a001*a046);
+  a042=(a034*a031);
+  a094=(a094-a042);
+  a094=(a094+a026);
+  a094=(a094/a092);
+  a042=(a094*a056);
+  a130=(a008*a046);
+  a130=(a035-a130);
+  a131=(a092*a130);
+  a091=sin(a091);
+  a132=(a091*a046);
+  a131=(a131-a132);
+  a131=(a131/a028);
+  a132=(a131*a063);
+  a042=(a042+a132);
+  a132=casadi_sq(a042);
+  a034=(a034+a014);
+  a133=casadi_sq(a034);
+  a134=(a133*a066);
   a132=(a132+a134);
-  a135=casadi_sq(a132);
-  a135=(a135+a067);
-  a136=sqrt(a135);
-  a137=(a136/a050);
-  a138=(a137<a010);
-  a135=(a135*a053);
-  a137=(a054*a137);
-  a135=(a135-a137);
-  a135=(a135+a018);
-  a135=(a138?a135:0);
-  a138=(!a138);
-  a136=(a050/a136);
-  a138=(a138?a136:0);
-  a135=(a135+a138);
-  a132=(a132*a135);
-  a138=(a129*a132);
-  a136=(a131+a138);
-  a032=(a032-a136);
-  a004=(a004-a000);
-  a000=arg[0]? arg[0][6] : 0;
-  a004=(a004-a000);
-  a115=(a115*a004);
-  a032=(a032+a115);
-  a115=(a124*a032);
-  a004=(a123*a081);
-  a000=(a081*a014);
-  a080=(a091*a080);
-  a080=(a080+a088);
-  a080=(a080/a121);
-  a137=(a080*a060);
-  a125=(a121*a125);
-  a139=(a122*a033);
-  a125=(a125+a139);
-  a139=(a125*a062);
+  a134=sqrt(a132);
+  a135=(a134/a043);
+  a136=(a135<a045);
+  a132=(a132*a047);
+  a135=(a049*a135);
+  a132=(a132-a135);
+  a132=(a132+a044);
+  a132=(a136?a132:0);
+  a136=(!a136);
+  a134=(a043/a134);
+  a136=(a136?a134:0);
+  a132=(a132+a136);
+  a042=(a042*a132);
+  a136=(a092*a042);
+  a008=(a074-a008);
+  a134=cos(a008);
+  a135=(a090*a072);
+  a135=(a135+a069);
+  a135=(a135/a134);
+  a137=(a135*a032);
+  a138=(a134*a130);
+  a008=sin(a008);
+  a139=(a008*a046);
+  a138=(a138-a139);
+  a139=(a138*a037);
   a137=(a137+a139);
   a140=casadi_sq(a137);
-  a140=(a066+a140);
+  a140=(a140+a080);
   a141=sqrt(a140);
-  a142=(a141/a050);
-  a143=(a142<a010);
-  a140=(a140*a053);
-  a142=(a054*a142);
+  a142=(a141/a043);
+  a143=(a142<a045);
+  a140=(a140*a047);
+  a142=(a049*a142);
   a140=(a140-a142);
-  a140=(a140+a018);
+  a140=(a140+a044);
   a140=(a143?a140:0);
   a143=(!a143);
-  a141=(a050/a141);
+  a141=(a043/a141);
   a143=(a143?a141:0);
   a140=(a140+a143);
   a137=(a137*a140);
-  a143=(a122*a137);
-  a141=(a000-a143);
-  a142=(a012*a132);
-  a141=(a141+a142);
-  a141=(a141+a075);
-  a004=(a004*a141);
-  a115=(a115-a004);
-  a004=(a121*a137);
-  a144=(a087*a004);
-  a145=(a012*a135);
-  a145=(a145*a037);
-  a146=(a130*a062);
-  a133=(a071*a133);
-  a146=(a146-a133);
-  a145=(a145*a146);
-  a144=(a144+a145);
-  a145=(a081*a127);
-  a145=(a145*a037);
-  a146=(a084*a069);
-  a126=(a126*a072);
-  a146=(a146-a126);
-  a145=(a145*a146);
-  a144=(a144+a145);
-  a026=(a001*a026);
-  a026=(a026*a127);
-  a145=(a046/a028);
-  a026=(a026*a145);
-  a026=(a026*a037);
-  a144=(a144+a026);
-  a131=(a001*a131);
-  a144=(a144+a131);
-  a131=(a065/a028);
-  a026=(a131*a052);
-  a026=(a026*a055);
-  a026=(a026*a037);
-  a055=(a135*a026);
-  a144=(a144+a055);
-  a138=(a138*a052);
-  a144=(a144+a138);
-  a089=(a087*a089);
-  a089=(a089*a131);
-  a131=(a089*a037);
-  a138=(a140*a131);
-  a144=(a144-a138);
-  a138=(a122*a037);
-  a055=(a140*a138);
-  a146=(a080*a062);
-  a125=(a071*a125);
-  a146=(a146-a125);
-  a055=(a055*a146);
-  a144=(a144-a055);
-  a055=(a143*a008);
-  a144=(a144+a055);
-  a055=(a000*a008);
-  a144=(a144+a055);
-  a055=(a142*a008);
-  a144=(a144+a055);
-  a144=(a144-a043);
-  a055=(a121*a144);
-  a146=(a081*a055);
-  a115=(a115+a146);
-  a146=(a082*a008);
-  a001=(a081*a001);
-  a146=(a146-a001);
-  a001=(a121*a146);
-  a126=(a001*a032);
-  a115=(a115-a126);
-  a124=(a012*a124);
-  a001=(a012*a001);
-  a124=(a124-a001);
-  a001=(a129*a008);
-  a126=(a012*a052);
-  a001=(a001-a126);
-  a126=(a121*a001);
-  a147=(a081*a126);
-  a124=(a124+a147);
-  a147=(a123*a129);
-  a148=(a081*a147);
-  a124=(a124-a148);
-  a148=(a115/a124);
-  a149=(a015?a148:0);
-  a150=(!a015);
-  a011=(a011/a008);
-  a056=(a011*a056);
-  a056=(a056+a051);
-  a056=(a056/a129);
-  a051=(a056*a060);
-  a134=(a134+a051);
-  a051=casadi_sq(a134);
-  a051=(a051+a067);
-  a067=sqrt(a051);
-  a151=(a067/a050);
-  a152=(a151<a010);
-  a051=(a051*a053);
-  a151=(a054*a151);
-  a051=(a051-a151);
-  a051=(a051+a018);
-  a051=(a152?a051:0);
-  a152=(!a152);
-  a067=(a050/a067);
-  a152=(a152?a067:0);
-  a051=(a051+a152);
-  a134=(a134*a051);
-  a152=(a012*a134);
-  a011=(a091*a011);
-  a011=(a011+a088);
-  a011=(a011/a121);
-  a067=(a011*a060);
-  a139=(a139+a067);
-  a067=casadi_sq(a139);
-  a067=(a066+a067);
-  a151=sqrt(a067);
-  a153=(a151/a050);
-  a154=(a153<a010);
-  a067=(a067*a053);
-  a153=(a054*a153);
-  a067=(a067-a153);
-  a067=(a067+a018);
-  a067=(a154?a067:0);
-  a154=(!a154);
-  a151=(a050/a151);
-  a154=(a154?a151:0);
-  a067=(a067+a154);
-  a139=(a139*a067);
-  a154=(a122*a139);
-  a151=(a152-a154);
-  a151=(a151+a075);
-  a153=(a123*a151);
-  a155=(a121*a139);
-  a156=(a087*a155);
-  a157=(a012*a051);
-  a157=(a157*a037);
-  a158=(a056*a062);
-  a158=(a158-a133);
-  a157=(a157*a158);
-  a156=(a156+a157);
-  a131=(a131*a067);
-  a156=(a156-a131);
-  a026=(a026*a051);
-  a156=(a156+a026);
-  a138=(a138*a067);
-  a026=(a011*a062);
-  a026=(a026-a125);
-  a138=(a138*a026);
-  a156=(a156-a138);
-  a138=(a129*a134);
-  a052=(a052*a138);
-  a156=(a156+a052);
-  a052=(a154*a008);
-  a156=(a156+a052);
-  a052=(a152*a008);
-  a156=(a156+a052);
-  a156=(a156-a043);
-  a052=(a121*a156);
-  a153=(a153-a052);
-  a126=(a147-a126);
-  a153=(a153/a126);
-  a150=(a150?a153:0);
-  a149=(a149+a150);
-  a120=(a120?a149:0);
-  a119=(a119?a120:0);
-  a116=(a116+a119);
-  a078=(a078?a116:0);
-  a074=(a074+a078);
-  if (res[0]!=0) res[0][1]=a074;
-  a074=(a006||a009);
-  a074=(!a074);
-  a016=(a016*a013);
-  a020=(a020+a016);
-  a020=(a017-a020);
-  a020=(a020-a005);
-  a007=(a007*a020);
-  a058=(a058-a007);
-  a020=sin(a058);
-  a005=(a087*a020);
-  a058=cos(a058);
-  a013=(a058*a008);
-  a005=(a005-a013);
-  a023=(a007+a023);
-  a013=sin(a023);
-  a017=(a017-a016);
-  a017=(a017+a021);
-  a040=(a017*a040);
-  a021=(a017*a033);
-  a016=(a021*a037);
-  a040=(a040-a016);
-  a040=(a040+a039);
-  a023=cos(a023);
-  a040=(a040/a023);
-  a035=(a040*a035);
-  a007=(a007*a033);
-  a007=(a007+a030);
-  a030=(a023*a007);
-  a039=(a013*a033);
-  a030=(a030-a039);
-  a030=(a030/a028);
-  a044=(a030*a044);
-  a035=(a035+a044);
-  a044=casadi_sq(a035);
-  a021=(a021+a031);
-  a031=casadi_sq(a021);
-  a047=(a031*a047);
-  a044=(a044+a047);
-  a047=sqrt(a044);
-  a039=(a047/a050);
-  a016=(a039<a010);
-  a044=(a044*a053);
-  a039=(a054*a039);
-  a044=(a044-a039);
-  a044=(a044+a018);
-  a044=(a016?a044:0);
-  a016=(!a016);
-  a047=(a050/a047);
-  a016=(a016?a047:0);
-  a044=(a044+a016);
-  a035=(a035*a044);
-  a016=(a013*a035);
-  a091=(a091*a038);
-  a091=(a091+a088);
-  a091=(a091/a058);
-  a060=(a091*a060);
-  a007=(a058*a007);
-  a033=(a020*a033);
-  a007=(a007+a033);
-  a033=(a007*a062);
-  a060=(a060+a033);
-  a033=casadi_sq(a060);
-  a066=(a066+a033);
-  a033=sqrt(a066);
-  a088=(a033/a050);
-  a010=(a088<a010);
-  a066=(a066*a053);
-  a054=(a054*a088);
-  a066=(a066-a054);
-  a066=(a066+a018);
-  a066=(a010?a066:0);
-  a010=(!a010);
-  a050=(a050/a033);
-  a010=(a010?a050:0);
-  a066=(a066+a010);
-  a060=(a060*a066);
-  a010=(a020*a060);
-  a050=(a016-a010);
-  a050=(a050+a075);
-  a075=(a005*a050);
-  a033=(a058*a060);
-  a087=(a087*a033);
-  a018=(a066*a037);
-  a089=(a089*a018);
-  a087=(a087-a089);
-  a145=(a145*a017);
-  a145=(a145*a021);
-  a145=(a145*a044);
-  a145=(a145*a037);
-  a087=(a087+a145);
-  a018=(a020*a018);
-  a062=(a091*a062);
-  a071=(a071*a007);
-  a062=(a062-a071);
-  a018=(a018*a062);
-  a087=(a087-a018);
-  a018=(a023*a035);
-  a062=(a017*a018);
-  a087=(a087+a062);
-  a062=(a013*a044);
-  a062=(a062*a037);
-  a069=(a040*a069);
-  a030=(a030*a072);
-  a069=(a069-a030);
-  a062=(a062*a069);
-  a087=(a087+a062);
-  a062=(a010*a008);
-  a087=(a087+a062);
-  a062=(a016*a008);
-  a087=(a087+a062);
-  a087=(a087-a043);
-  a043=(a058*a087);
-  a075=(a075-a043);
-  a005=(a023*a005);
-  a008=(a023*a008);
-  a017=(a017*a013);
-  a008=(a008-a017);
-  a017=(a058*a008);
-  a005=(a005-a017);
-  a017=(a075/a005);
-  a043=(a002?a017:0);
-  a062=(!a002);
-  a123=(a012*a123);
-  a123=(a123*a141);
-  a055=(a012*a055);
-  a123=(a123-a055);
-  a055=(a121*a001);
-  a055=(a055*a032);
-  a123=(a123+a055);
-  a147=(a147*a032);
-  a123=(a123-a147);
-  a147=(a123/a124);
-  a055=(a015?a147:0);
-  a062=(a062?a055:0);
-  a043=(a043+a062);
-  a074=(a074?a043:0);
-  if (res[0]!=0) res[0][2]=a074;
-  a074=(!a006);
-  a090=(a090*a105);
-  a043=(a085*a090);
-  a062=(a085*a113);
-  a062=(a062*a117);
-  a043=(a043-a062);
-  a112=(a112*a114);
-  a112=(a112*a105);
-  a043=(a043-a112);
-  a003=(a003*a117);
-  a043=(a043+a003);
-  a003=(a043/a118);
-  a112=(a009?a003:0);
-  a062=(!a009);
-  a087=(a023*a087);
-  a008=(a008*a050);
-  a087=(a087-a008);
-  a087=(a087/a005);
-  a008=(a002?a087:0);
-  a050=(!a002);
-  a055=(a012*a082);
-  a055=(a055*a144);
-  a069=(a012*a146);
-  a069=(a069*a141);
-  a055=(a055-a069);
-  a069=(a082*a001);
-  a069=(a069*a032);
-  a055=(a055-a069);
-  a069=(a081*a129);
-  a069=(a069*a144);
-  a055=(a055-a069);
-  a069=(a081*a001);
-  a069=(a069*a141);
-  a055=(a055+a069);
-  a146=(a129*a146);
-  a146=(a146*a032);
-  a055=(a055+a146);
-  a146=(a055/a124);
-  a032=(a015?a146:0);
-  a069=(!a015);
-  a156=(a129*a156);
-  a001=(a001*a151);
-  a156=(a156-a001);
-  a001=(a156/a126);
-  a069=(a069?a001:0);
-  a032=(a032+a069);
-  a050=(a050?a032:0);
-  a008=(a008+a050);
-  a062=(a062?a008:0);
-  a112=(a112+a062);
-  a074=(a074?a112:0);
-  if (res[0]!=0) res[0][3]=a074;
-  a076=(a076*a027);
-  a029=(a059*a029);
-  a076=(a076-a029);
-  a029=(a076/a077);
-  a027=(a006?a029:0);
-  a074=(!a006);
-  a111=(a111*a114);
-  a111=(a111*a105);
-  a114=(a094*a114);
-  a114=(a114*a117);
-  a111=(a111-a114);
-  a113=(a113*a117);
-  a113=(a113*a093);
-  a111=(a111+a113);
-  a090=(a090*a093);
-  a111=(a111-a090);
-  a090=(a111/a118);
-  a113=(a009?a090:0);
-  a074=(a074?a113:0);
-  a027=(a027+a074);
-  if (res[0]!=0) res[0][4]=a027;
-  a019=(a019*a073);
-  a019=(a019+a070);
-  a070=(a006?a019:0);
-  a027=(!a006);
-  a102=(a102*a079);
-  a108=(a108+a102);
-  a102=(a009?a108:0);
-  a079=(!a009);
-  a013=(a013/a005);
-  a013=(a013*a075);
-  a013=(a013+a018);
-  a018=(a002?a013:0);
-  a075=(!a002);
-  a005=(a012/a124);
-  a005=(a005*a115);
-  a081=(a081/a124);
-  a081=(a081*a123);
-  a005=(a005+a081);
-  a005=(a005+a136);
-  a136=(a015?a005:0);
-  a081=(!a015);
-  a012=(a012*a153);
-  a012=(a012+a138);
-  a081=(a081?a012:0);
-  a136=(a136+a081);
-  a075=(a075?a136:0);
-  a018=(a018+a075);
-  a079=(a079?a018:0);
-  a102=(a102+a079);
-  a027=(a027?a102:0);
-  a070=(a070+a027);
-  if (res[0]!=0) res[0][5]=a070;
-  a059=(a059*a073);
-  a059=(a059-a068);
-  a068=(a006?a059:0);
-  a073=(!a006);
-  a110=(a110/a118);
-  a110=(a110*a105);
-  a110=(a110-a109);
-  a109=(a009?a110:0);
-  a105=(!a009);
-  a023=(a023*a017);
-  a023=(a023-a016);
-  a016=(a002?a023:0);
-  a017=(!a002);
-  a082=(a082*a147);
-  a148=(a129*a148);
-  a082=(a082+a148);
-  a082=(a082-a000);
-  a082=(a082-a142);
-  a142=(a015?a082:0);
-  a000=(!a015);
-  a129=(a129*a153);
+  a143=(a134*a137);
+  a141=(a136+a143);
+  a030=(a030-a141);
+  a004=(a004-a000);
+  a004=(a004-a023);
+  a033=(a033*a004);
+  a030=(a030+a033);
+  a033=(a129*a030);
+  a004=(a128*a091);
+  a023=(a091*a042);
+  a090=(a099*a090);
+  a090=(a090+a102);
+  a090=(a090/a126);
+  a000=(a090*a032);
+  a130=(a126*a130);
+  a142=(a127*a046);
+  a130=(a130+a142);
+  a142=(a130*a037);
+  a000=(a000+a142);
+  a144=casadi_sq(a000);
+  a144=(a079+a144);
+  a145=sqrt(a144);
+  a146=(a145/a043);
+  a147=(a146<a045);
+  a144=(a144*a047);
+  a146=(a049*a146);
+  a144=(a144-a146);
+  a144=(a144+a044);
+  a144=(a147?a144:0);
+  a147=(!a147);
+  a145=(a043/a145);
+  a147=(a147?a145:0);
+  a144=(a144+a147);
+  a000=(a000*a144);
+  a147=(a127*a000);
+  a145=(a023-a147);
+  a146=(a008*a137);
+  a145=(a145+a146);
+  a145=(a145+a019);
+  a004=(a004*a145);
+  a033=(a033-a004);
+  a004=(a126*a000);
+  a148=(a098*a004);
+  a149=(a008*a140);
+  a149=(a149*a031);
+  a150=(a135*a037);
+  a138=(a050*a138);
+  a150=(a150-a138);
+  a149=(a149*a150);
+  a148=(a148+a149);
+  a149=(a091*a132);
+  a149=(a149*a031);
+  a150=(a094*a082);
+  a131=(a131*a084);
+  a150=(a150-a131);
+  a149=(a149*a150);
+  a148=(a148+a149);
+  a034=(a001*a034);
+  a034=(a034*a132);
+  a149=(a065/a028);
+  a034=(a034*a149);
+  a034=(a034*a031);
+  a148=(a148+a034);
+  a136=(a001*a136);
+  a148=(a148+a136);
+  a136=(a041/a028);
+  a034=(a136*a070);
+  a034=(a034*a071);
+  a034=(a034*a031);
+  a071=(a140*a034);
+  a148=(a148+a071);
+  a143=(a143*a070);
+  a148=(a148+a143);
+  a101=(a098*a101);
+  a101=(a101*a136);
+  a136=(a101*a031);
+  a143=(a144*a136);
+  a148=(a148-a143);
+  a143=(a127*a031);
+  a071=(a144*a143);
+  a150=(a090*a037);
+  a130=(a050*a130);
+  a150=(a150-a130);
+  a071=(a071*a150);
+  a148=(a148-a071);
+  a071=(a147*a016);
+  a148=(a148+a071);
+  a071=(a023*a016);
+  a148=(a148+a071);
+  a071=(a146*a016);
+  a148=(a148+a071);
+  a148=(a148-a027);
+  a071=(a126*a148);
+  a150=(a091*a071);
+  a033=(a033+a150);
+  a150=(a092*a016);
+  a001=(a091*a001);
+  a150=(a150-a001);
+  a001=(a126*a150);
+  a131=(a001*a030);
+  a033=(a033-a131);
+  a129=(a008*a129);
+  a001=(a008*a001);
+  a129=(a129-a001);
+  a001=(a134*a016);
+  a131=(a008*a070);
+  a001=(a001-a131);
+  a131=(a126*a001);
+  a151=(a091*a131);
+  a129=(a129+a151);
+  a151=(a128*a134);
+  a152=(a091*a151);
   a129=(a129-a152);
-  a000=(a000?a129:0);
-  a142=(a142+a000);
-  a017=(a017?a142:0);
-  a016=(a016+a017);
-  a105=(a105?a016:0);
-  a109=(a109+a105);
-  a073=(a073?a109:0);
-  a068=(a068+a073);
-  if (res[0]!=0) res[0][6]=a068;
-  a024=(a024*a076);
-  a024=(a024/a077);
-  a024=(a024+a049);
-  a049=(a006?a024:0);
-  a077=(!a006);
-  a085=(a085/a118);
-  a085=(a085*a111);
-  a043=(a043/a118);
-  a043=(a043*a093);
-  a085=(a085+a043);
-  a085=(a085-a107);
-  a107=(a009?a085:0);
-  a043=(!a009);
-  a020=(a020*a087);
-  a020=(a020-a033);
-  a033=(a002?a020:0);
-  a093=(!a002);
-  a146=(a122*a146);
-  a146=(a146-a004);
-  a004=(a015?a146:0);
-  a118=(!a015);
-  a122=(a122*a001);
-  a122=(a122-a155);
-  a118=(a118?a122:0);
-  a004=(a004+a118);
-  a093=(a093?a004:0);
-  a033=(a033+a093);
-  a043=(a043?a033:0);
-  a107=(a107+a043);
-  a077=(a077?a107:0);
-  a049=(a049+a077);
-  if (res[0]!=0) res[0][7]=a049;
-  a025=(a025*a029);
-  a025=(a025-a042);
-  a042=(a006?a025:0);
-  a029=(!a006);
-  a086=(a086*a090);
-  a094=(a094*a003);
-  a086=(a086+a094);
-  a086=(a086-a106);
-  a086=(a086+a096);
-  a096=(a009?a086:0);
-  a106=(!a009);
-  a058=(a058*a087);
-  a058=(a058+a010);
-  a010=(a002?a058:0);
-  a087=(!a002);
-  a124=(a121/a124);
-  a124=(a124*a055);
-  a124=(a124+a143);
-  a143=(a015?a124:0);
-  a055=(!a015);
-  a121=(a121/a126);
-  a121=(a121*a156);
-  a121=(a121+a154);
-  a055=(a055?a121:0);
-  a143=(a143+a055);
-  a087=(a087?a143:0);
-  a010=(a010+a087);
-  a106=(a106?a010:0);
-  a096=(a096+a106);
-  a029=(a029?a096:0);
-  a042=(a042+a029);
-  if (res[0]!=0) res[0][8]=a042;
-  a019=(a019/a059);
-  a019=(a006?a019:0);
-  a059=(!a006);
-  a108=(a108/a110);
-  a108=(a009?a108:0);
-  a110=(!a009);
-  a013=(a013/a023);
-  a013=(a002?a013:0);
-  a023=(!a002);
-  a005=(a005/a082);
-  a005=(a015?a005:0);
-  a082=(!a015);
-  a012=(a012/a129);
-  a082=(a082?a012:0);
-  a005=(a005+a082);
-  a023=(a023?a005:0);
-  a013=(a013+a023);
-  a110=(a110?a013:0);
-  a108=(a108+a110);
-  a059=(a059?a108:0);
-  a019=(a019+a059);
-  if (res[0]!=0) res[0][9]=a019;
-  a024=(a024/a025);
-  a024=(a006?a024:0);
-  a025=(!a006);
-  a085=(a085/a086);
-  a085=(a009?a085:0);
-  a086=(!a009);
-  a020=(a020/a058);
-  a020=(a002?a020:0);
-  a058=(!a002);
-  a146=(a146/a124);
-  a146=(a015?a146:0);
-  a124=(!a015);
-  a122=(a122/a121);
-  a124=(a124?a122:0);
-  a146=(a146+a124);
-  a058=(a058?a146:0);
-  a020=(a020+a058);
-  a086=(a086?a020:0);
+  a152=(a033/a129);
+  a153=(a055?a152:0);
+  a154=(!a055);
+  a013=(a013/a016);
+  a072=(a013*a072);
+  a072=(a072+a069);
+  a072=(a072/a134);
+  a069=(a072*a032);
+  a139=(a139+a069);
+  a069=casadi_sq(a139);
+  a069=(a069+a080);
+  a080=sqrt(a069);
+  a155=(a080/a043);
+  a156=(a155<a045);
+  a069=(a069*a047);
+  a155=(a049*a155);
+  a069=(a069-a155);
+  a069=(a069+a044);
+  a069=(a156?a069:0);
+  a156=(!a156);
+  a080=(a043/a080);
+  a156=(a156?a080:0);
+  a069=(a069+a156);
+  a139=(a139*a069);
+  a156=(a008*a139);
+  a013=(a099*a013);
+  a013=(a013+a102);
+  a013=(a013/a126);
+  a080=(a013*a032);
+  a142=(a142+a080);
+  a080=casadi_sq(a142);
+  a080=(a079+a080);
+  a155=sqrt(a080);
+  a157=(a155/a043);
+  a158=(a157<a045);
+  a080=(a080*a047);
+  a157=(a049*a157);
+  a080=(a080-a157);
+  a080=(a080+a044);
+  a080=(a158?a080:0);
+  a158=(!a158);
+  a155=(a043/a155);
+  a158=(a158?a155:0);
+  a080=(a080+a158);
+  a142=(a142*a080);
+  a158=(a127*a142);
+  a155=(a156-a158);
+  a155=(a155+a019);
+  a157=(a128*a155);
+  a159=(a126*a142);
+  a160=(a098*a159);
+  a161=(a008*a069);
+  a161=(a161*a031);
+  a162=(a072*a037);
+  a162=(a162-a138);
+  a161=(a161*a162);
+  a160=(a160+a161);
+  a136=(a136*a080);
+  a160=(a160-a136);
+  a034=(a034*a069);
+  a160=(a160+a034);
+  a143=(a143*a080);
+  a034=(a013*a037);
+  a034=(a034-a130);
+  a143=(a143*a034);
+  a160=(a160-a143);
+  a143=(a158*a016);
+  a160=(a160+a143);
+  a143=(a156*a016);
+  a160=(a160+a143);
+  a143=(a134*a139);
+  a070=(a143*a070);
+  a160=(a160+a070);
+  a160=(a160-a027);
+  a070=(a126*a160);
+  a157=(a157-a070);
+  a131=(a151-a131);
+  a157=(a157/a131);
+  a154=(a154?a157:0);
+  a153=(a153+a154);
+  a125=(a125?a153:0);
+  a124=(a124?a125:0);
+  a051=(a051+a124);
+  a086=(a086?a051:0);
   a085=(a085+a086);
-  a025=(a025?a085:0);
-  a024=(a024+a025);
-  if (res[0]!=0) res[0][10]=a024;
+  if (res[0]!=0) res[0][1]=a085;
+  a085=(a006||a011);
+  a085=(a085||a022);
+  a022=(a006||a011);
+  a022=(a022||a029);
+  a085=(a085&&a022);
+  a011=(a006||a011);
+  a011=(a011||a039);
+  a085=(a085&&a011);
+  a085=(!a085);
+  a017=(a017*a018);
+  a054=(a054+a017);
+  a054=(a036-a054);
+  a054=(a054-a005);
+  a015=(a015*a054);
+  a074=(a074-a015);
+  a054=sin(a074);
+  a005=(a098*a054);
+  a074=cos(a074);
+  a018=(a074*a016);
+  a005=(a005-a018);
+  a007=(a007+a015);
+  a018=sin(a007);
+  a036=(a036-a017);
+  a036=(a036+a010);
+  a059=(a036*a059);
+  a010=(a036*a046);
+  a017=(a010*a031);
+  a059=(a059-a017);
+  a059=(a059+a026);
+  a007=cos(a007);
+  a059=(a059/a007);
+  a056=(a059*a056);
+  a015=(a015*a046);
+  a015=(a015+a035);
+  a035=(a007*a015);
+  a026=(a018*a046);
+  a035=(a035-a026);
+  a035=(a035/a028);
+  a063=(a035*a063);
+  a056=(a056+a063);
+  a063=casadi_sq(a056);
+  a010=(a010+a014);
+  a014=casadi_sq(a010);
+  a066=(a014*a066);
+  a063=(a063+a066);
+  a066=sqrt(a063);
+  a026=(a066/a043);
+  a017=(a026<a045);
+  a063=(a063*a047);
+  a026=(a049*a026);
+  a063=(a063-a026);
+  a063=(a063+a044);
+  a063=(a017?a063:0);
+  a017=(!a017);
+  a066=(a043/a066);
+  a017=(a017?a066:0);
+  a063=(a063+a017);
+  a056=(a056*a063);
+  a017=(a018*a056);
+  a099=(a099*a058);
+  a099=(a099+a102);
+  a099=(a099/a074);
+  a032=(a099*a032);
+  a015=(a074*a015);
+  a046=(a054*a046);
+  a015=(a015+a046);
+  a046=(a015*a037);
+  a032=(a032+a046);
+  a046=casadi_sq(a032);
+  a079=(a079+a046);
+  a046=sqrt(a079);
+  a102=(a046/a043);
+  a045=(a102<a045);
+  a079=(a079*a047);
+  a049=(a049*a102);
+  a079=(a079-a049);
+  a079=(a079+a044);
+  a079=(a045?a079:0);
+  a045=(!a045);
+  a043=(a043/a046);
+  a045=(a045?a043:0);
+  a079=(a079+a045);
+  a032=(a032*a079);
+  a045=(a054*a032);
+  a043=(a017-a045);
+  a043=(a043+a019);
+  a019=(a005*a043);
+  a046=(a074*a032);
+  a098=(a098*a046);
+  a044=(a079*a031);
+  a101=(a101*a044);
+  a098=(a098-a101);
+  a149=(a149*a036);
+  a149=(a149*a010);
+  a149=(a149*a063);
+  a149=(a149*a031);
+  a098=(a098+a149);
+  a044=(a054*a044);
+  a037=(a099*a037);
+  a050=(a050*a015);
+  a037=(a037-a050);
+  a044=(a044*a037);
+  a098=(a098-a044);
+  a044=(a007*a056);
+  a037=(a036*a044);
+  a098=(a098+a037);
+  a037=(a018*a063);
+  a037=(a037*a031);
+  a082=(a059*a082);
+  a035=(a035*a084);
+  a082=(a082-a035);
+  a037=(a037*a082);
+  a098=(a098+a037);
+  a037=(a045*a016);
+  a098=(a098+a037);
+  a037=(a017*a016);
+  a098=(a098+a037);
+  a098=(a098-a027);
+  a027=(a074*a098);
+  a019=(a019-a027);
+  a005=(a007*a005);
+  a016=(a007*a016);
+  a036=(a036*a018);
+  a016=(a016-a036);
+  a036=(a074*a016);
+  a005=(a005-a036);
+  a036=(a019/a005);
+  a027=(a002?a036:0);
+  a037=(!a002);
+  a128=(a008*a128);
+  a128=(a128*a145);
+  a071=(a008*a071);
+  a128=(a128-a071);
+  a071=(a126*a001);
+  a071=(a071*a030);
+  a128=(a128+a071);
+  a151=(a151*a030);
+  a128=(a128-a151);
+  a151=(a128/a129);
+  a071=(a055?a151:0);
+  a037=(a037?a071:0);
+  a027=(a027+a037);
+  a085=(a085?a027:0);
+  if (res[0]!=0) res[0][2]=a085;
+  a085=(!a006);
+  a110=(a110*a113);
+  a027=(a095*a110);
+  a037=(a095*a121);
+  a037=(a037*a123);
+  a027=(a027-a037);
+  a120=(a120*a021);
+  a120=(a120*a113);
+  a027=(a027-a120);
+  a003=(a003*a123);
+  a027=(a027+a003);
+  a003=(a027/a122);
+  a120=(a040?a003:0);
+  a037=(!a040);
+  a098=(a007*a098);
+  a016=(a016*a043);
+  a098=(a098-a016);
+  a098=(a098/a005);
+  a016=(a002?a098:0);
+  a043=(!a002);
+  a071=(a008*a092);
+  a071=(a071*a148);
+  a082=(a008*a150);
+  a082=(a082*a145);
+  a071=(a071-a082);
+  a082=(a092*a001);
+  a082=(a082*a030);
+  a071=(a071-a082);
+  a082=(a091*a134);
+  a082=(a082*a148);
+  a071=(a071-a082);
+  a082=(a091*a001);
+  a082=(a082*a145);
+  a071=(a071+a082);
+  a150=(a134*a150);
+  a150=(a150*a030);
+  a071=(a071+a150);
+  a150=(a071/a129);
+  a030=(a055?a150:0);
+  a082=(!a055);
+  a160=(a134*a160);
+  a001=(a001*a155);
+  a160=(a160-a001);
+  a001=(a160/a131);
+  a082=(a082?a001:0);
+  a030=(a030+a082);
+  a043=(a043?a030:0);
+  a016=(a016+a043);
+  a037=(a037?a016:0);
+  a120=(a120+a037);
+  a085=(a085?a120:0);
+  if (res[0]!=0) res[0][3]=a085;
+  a025=(a025*a009);
+  a020=(a075*a020);
+  a025=(a025-a020);
+  a020=(a025/a038);
+  a009=(a006?a020:0);
+  a085=(!a006);
+  a121=(a089*a121);
+  a121=(a121*a123);
+  a110=(a089*a110);
+  a121=(a121-a110);
+  a110=(a088*a021);
+  a110=(a110*a123);
+  a121=(a121-a110);
+  a119=(a119*a021);
+  a119=(a119*a113);
+  a121=(a121+a119);
+  a119=(a121/a122);
+  a021=(a040?a119:0);
+  a085=(a085?a021:0);
+  a009=(a009+a085);
+  if (res[0]!=0) res[0][4]=a009;
+  a053=(a053*a062);
+  a053=(a053+a083);
+  a083=(a006?a053:0);
+  a009=(!a006);
+  a108=(a108*a087);
+  a117=(a117+a108);
+  a108=(a040?a117:0);
+  a087=(!a040);
+  a018=(a018/a005);
+  a018=(a018*a019);
+  a018=(a018+a044);
+  a044=(a002?a018:0);
+  a019=(!a002);
+  a005=(a008/a129);
+  a005=(a005*a033);
+  a091=(a091/a129);
+  a091=(a091*a128);
+  a005=(a005+a091);
+  a005=(a005+a141);
+  a141=(a055?a005:0);
+  a091=(!a055);
+  a008=(a008*a157);
+  a008=(a008+a143);
+  a091=(a091?a008:0);
+  a141=(a141+a091);
+  a019=(a019?a141:0);
+  a044=(a044+a019);
+  a087=(a087?a044:0);
+  a108=(a108+a087);
+  a009=(a009?a108:0);
+  a083=(a083+a009);
+  if (res[0]!=0) res[0][5]=a083;
+  a075=(a075*a062);
+  a075=(a075-a081);
+  a081=(a006?a075:0);
+  a062=(!a006);
+  a097=(a097/a122);
+  a097=(a097*a113);
+  a097=(a097-a118);
+  a118=(a040?a097:0);
+  a113=(!a040);
+  a007=(a007*a036);
+  a007=(a007-a017);
+  a017=(a002?a007:0);
+  a036=(!a002);
+  a092=(a092*a151);
+  a152=(a134*a152);
+  a092=(a092+a152);
+  a092=(a092-a023);
+  a092=(a092-a146);
+  a146=(a055?a092:0);
+  a023=(!a055);
+  a134=(a134*a157);
+  a134=(a134-a156);
+  a023=(a023?a134:0);
+  a146=(a146+a023);
+  a036=(a036?a146:0);
+  a017=(a017+a036);
+  a113=(a113?a017:0);
+  a118=(a118+a113);
+  a062=(a062?a118:0);
+  a081=(a081+a062);
+  if (res[0]!=0) res[0][6]=a081;
+  a025=(a025*a052);
+  a025=(a025/a038);
+  a025=(a025+a068);
+  a068=(a006?a025:0);
+  a038=(!a006);
+  a089=(a089/a122);
+  a089=(a089*a027);
+  a095=(a095/a122);
+  a095=(a095*a121);
+  a089=(a089+a095);
+  a089=(a089-a115);
+  a115=(a040?a089:0);
+  a095=(!a040);
+  a054=(a054*a098);
+  a054=(a054-a046);
+  a046=(a002?a054:0);
+  a121=(!a002);
+  a150=(a127*a150);
+  a150=(a150-a004);
+  a004=(a055?a150:0);
+  a122=(!a055);
+  a127=(a127*a001);
+  a127=(a127-a159);
+  a122=(a122?a127:0);
+  a004=(a004+a122);
+  a121=(a121?a004:0);
+  a046=(a046+a121);
+  a095=(a095?a046:0);
+  a115=(a115+a095);
+  a038=(a038?a115:0);
+  a068=(a068+a038);
+  if (res[0]!=0) res[0][7]=a068;
+  a012=(a012*a020);
+  a012=(a012-a061);
+  a061=(a006?a012:0);
+  a020=(!a006);
+  a096=(a096*a119);
+  a088=(a088*a003);
+  a096=(a096+a088);
+  a096=(a096-a116);
+  a096=(a096+a104);
+  a104=(a040?a096:0);
+  a116=(!a040);
+  a074=(a074*a098);
+  a074=(a074+a045);
+  a045=(a002?a074:0);
+  a098=(!a002);
+  a129=(a126/a129);
+  a129=(a129*a071);
+  a129=(a129+a147);
+  a147=(a055?a129:0);
+  a071=(!a055);
+  a126=(a126/a131);
+  a126=(a126*a160);
+  a126=(a126+a158);
+  a071=(a071?a126:0);
+  a147=(a147+a071);
+  a098=(a098?a147:0);
+  a045=(a045+a098);
+  a116=(a116?a045:0);
+  a104=(a104+a116);
+  a020=(a020?a104:0);
+  a061=(a061+a020);
+  if (res[0]!=0) res[0][8]=a061;
+  a053=(a053/a075);
+  a053=(a006?a053:0);
+  a075=(!a006);
+  a117=(a117/a097);
+  a117=(a040?a117:0);
+  a097=(!a040);
+  a018=(a018/a007);
+  a018=(a002?a018:0);
+  a007=(!a002);
+  a005=(a005/a092);
+  a005=(a055?a005:0);
+  a092=(!a055);
+  a008=(a008/a134);
+  a092=(a092?a008:0);
+  a005=(a005+a092);
+  a007=(a007?a005:0);
+  a018=(a018+a007);
+  a097=(a097?a018:0);
+  a117=(a117+a097);
+  a075=(a075?a117:0);
+  a053=(a053+a075);
+  if (res[0]!=0) res[0][9]=a053;
+  a025=(a025/a012);
+  a025=(a006?a025:0);
+  a012=(!a006);
+  a089=(a089/a096);
+  a089=(a040?a089:0);
+  a096=(!a040);
+  a054=(a054/a074);
+  a054=(a002?a054:0);
+  a074=(!a002);
+  a150=(a150/a129);
+  a150=(a055?a150:0);
+  a129=(!a055);
+  a127=(a127/a126);
+  a129=(a129?a127:0);
+  a150=(a150+a129);
+  a074=(a074?a150:0);
+  a054=(a054+a074);
+  a096=(a096?a054:0);
+  a089=(a089+a096);
+  a012=(a012?a089:0);
+  a025=(a025+a012);
+  if (res[0]!=0) res[0][10]=a025;
+  a073=(a073/a028);
+  a073=(a073*a076);
+  a076=(a078/a067);
+  a076=(a076*a077);
+  a076=(a076*a041);
+  a073=(a073+a076);
+  a073=(a006?a073:0);
+  a076=(!a006);
+  a093=(a093*a109);
+  a093=(a093/a028);
+  a114=(a114*a078);
+  a114=(a114/a067);
+  a114=(a114*a041);
+  a093=(a093+a114);
+  a093=(a040?a093:0);
+  a114=(!a040);
+  a059=(a059*a056);
+  a059=(a059/a028);
+  a014=(a014*a063);
+  a014=(a014/a067);
+  a014=(a014*a065);
+  a059=(a059+a014);
+  a059=(a002?a059:0);
+  a014=(!a002);
+  a094=(a094*a042);
+  a094=(a094/a028);
+  a133=(a133*a132);
+  a133=(a133/a067);
+  a133=(a133*a065);
+  a094=(a094+a133);
+  a135=(a135*a137);
+  a135=(a135/a028);
+  a094=(a094+a135);
+  a140=(a140*a078);
+  a140=(a140/a067);
+  a140=(a140*a041);
+  a094=(a094+a140);
+  a094=(a055?a094:0);
+  a140=(!a055);
+  a072=(a072*a139);
+  a072=(a072/a028);
+  a069=(a069*a078);
+  a069=(a069/a067);
+  a069=(a069*a041);
+  a072=(a072+a069);
+  a140=(a140?a072:0);
+  a094=(a094+a140);
+  a014=(a014?a094:0);
+  a059=(a059+a014);
+  a114=(a114?a059:0);
+  a093=(a093+a114);
+  a076=(a076?a093:0);
+  a073=(a073+a076);
+  if (res[0]!=0) res[0][11]=a073;
   a057=(a057/a028);
-  a057=(a057*a061);
-  a061=(a064/a048);
-  a061=(a061*a063);
-  a061=(a061*a065);
-  a057=(a057+a061);
+  a057=(a057*a060);
+  a048=(a048/a067);
+  a048=(a048*a064);
+  a048=(a048*a065);
+  a057=(a057+a048);
   a057=(a006?a057:0);
-  a061=(!a006);
-  a083=(a083*a101);
-  a083=(a083/a028);
-  a097=(a097*a064);
-  a097=(a097/a048);
-  a097=(a097*a065);
-  a083=(a083+a097);
-  a083=(a009?a083:0);
-  a097=(!a009);
-  a040=(a040*a035);
-  a040=(a040/a028);
-  a031=(a031*a044);
-  a031=(a031/a048);
-  a031=(a031*a046);
-  a040=(a040+a031);
-  a040=(a002?a040:0);
-  a031=(!a002);
-  a084=(a084*a014);
-  a084=(a084/a028);
-  a128=(a128*a127);
-  a128=(a128/a048);
-  a128=(a128*a046);
-  a084=(a084+a128);
-  a130=(a130*a132);
-  a130=(a130/a028);
-  a084=(a084+a130);
-  a135=(a135*a064);
-  a135=(a135/a048);
-  a135=(a135*a065);
-  a084=(a084+a135);
-  a084=(a015?a084:0);
-  a135=(!a015);
-  a056=(a056*a134);
-  a056=(a056/a028);
-  a051=(a051*a064);
-  a051=(a051/a048);
-  a051=(a051*a065);
-  a056=(a056+a051);
-  a135=(a135?a056:0);
-  a084=(a084+a135);
-  a031=(a031?a084:0);
-  a040=(a040+a031);
-  a097=(a097?a040:0);
-  a083=(a083+a097);
-  a061=(a061?a083:0);
-  a057=(a057+a061);
-  if (res[0]!=0) res[0][11]=a057;
-  a036=(a036/a028);
-  a036=(a036*a041);
-  a034=(a034/a048);
-  a034=(a034*a045);
-  a034=(a034*a046);
-  a036=(a036+a034);
-  a036=(a006?a036:0);
   a006=(!a006);
-  a100=(a100*a022);
+  a105=(a105*a024);
+  a105=(a105/a028);
+  a112=(a112*a111);
+  a112=(a112/a067);
+  a112=(a112*a065);
+  a105=(a105+a112);
+  a100=(a100*a103);
   a100=(a100/a028);
-  a104=(a104*a103);
-  a104=(a104/a048);
-  a104=(a104*a046);
-  a100=(a100+a104);
-  a092=(a092*a095);
-  a092=(a092/a028);
-  a100=(a100+a092);
-  a098=(a099*a098);
-  a098=(a098/a048);
-  a098=(a098*a065);
-  a100=(a100+a098);
-  a100=(a009?a100:0);
-  a009=(!a009);
-  a066=(a099*a066);
-  a066=(a066/a048);
-  a066=(a066*a065);
-  a091=(a091*a060);
-  a091=(a091/a028);
-  a066=(a066+a091);
-  a066=(a002?a066:0);
+  a105=(a105+a100);
+  a106=(a107*a106);
+  a106=(a106/a067);
+  a106=(a106*a041);
+  a105=(a105+a106);
+  a105=(a040?a105:0);
+  a040=(!a040);
+  a079=(a107*a079);
+  a079=(a079/a067);
+  a079=(a079*a041);
+  a099=(a099*a032);
+  a099=(a099/a028);
+  a079=(a079+a099);
+  a079=(a002?a079:0);
   a002=(!a002);
-  a140=(a099*a140);
-  a140=(a140/a048);
-  a140=(a140*a065);
-  a080=(a080*a137);
-  a080=(a080/a028);
-  a140=(a140+a080);
-  a140=(a015?a140:0);
-  a015=(!a015);
-  a099=(a099*a067);
-  a099=(a099/a048);
-  a099=(a099*a065);
-  a011=(a011*a139);
-  a011=(a011/a028);
-  a099=(a099+a011);
-  a015=(a015?a099:0);
-  a140=(a140+a015);
-  a002=(a002?a140:0);
-  a066=(a066+a002);
-  a009=(a009?a066:0);
-  a100=(a100+a009);
-  a006=(a006?a100:0);
-  a036=(a036+a006);
-  if (res[0]!=0) res[0][12]=a036;
+  a144=(a107*a144);
+  a144=(a144/a067);
+  a144=(a144*a041);
+  a090=(a090*a000);
+  a090=(a090/a028);
+  a144=(a144+a090);
+  a144=(a055?a144:0);
+  a055=(!a055);
+  a107=(a107*a080);
+  a107=(a107/a067);
+  a107=(a107*a041);
+  a013=(a013*a142);
+  a013=(a013/a028);
+  a107=(a107+a013);
+  a055=(a055?a107:0);
+  a144=(a144+a055);
+  a002=(a002?a144:0);
+  a079=(a079+a002);
+  a040=(a040?a079:0);
+  a105=(a105+a040);
+  a006=(a006?a105:0);
+  a057=(a057+a006);
+  if (res[0]!=0) res[0][12]=a057;
   return 0;
 }
 
 /* vehicle_mixed_outputs:(x[42],u[42],p[48])->(y[54]) */
-static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f31(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
-  casadi_real **res1=res+1, *rr, w01, w02, w03, w04, w06, w08, w09, w10, *w11=w+159, *w12=w+167;
-  casadi_real *w13=w+180, *w14=w+188, *w15=w+196, *w16=w+204, *w17=w+209, *w18=w+214, *w19=w+219, *w20=w+224, *w21=w+244;
+  casadi_real **res1=res+1, *rr, w01, w02, w03, w04, w06, w08, w09, w10, *w11=w+163, *w12=w+171;
+  casadi_real *w13=w+184, *w14=w+192, *w15=w+200, *w16=w+208, *w17=w+213, *w18=w+218, *w19=w+223, *w20=w+228, *w21=w+248;
   const casadi_real **arg1=arg+3, *cs, *wr00, *wr05, *wr07;
   /* #0: @0 = input[0][0] */
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -29172,7 +29671,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w11;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #17: output[0][0] = @12 */
   casadi_copy(w12, 13, res[0]);
   /* #18: @1 = @0[6] */
@@ -29213,7 +29712,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w13;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #32: output[0][1] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+13);
   /* #33: @1 = @0[18] */
@@ -29254,7 +29753,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w14;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #47: output[0][2] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+26);
   /* #48: @1 = @0[24] */
@@ -29295,10 +29794,10 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[0]=w15;
   arg1[1]=wr05;
   res1[0]=w12;
-  if (casadi_f28(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f32(arg1, res1, iw, w, 0)) return 1;
   /* #62: output[0][3] = @12 */
   if (res[0]) casadi_copy(w12, 13, res[0]+39);
-  /* #63: @1 = vehicle_mixed_contact_regime(@11, @5) */
+  /* #63: @1 = vehicle_mixed_contact_regime_sliding(@11, @5) */
   arg1[0]=w11;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -29308,8 +29807,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w11;
   arg1[2]=wr05;
   res1[0]=w16;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #65: @1 = vehicle_mixed_contact_regime(@13, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #65: @1 = vehicle_mixed_contact_regime_sliding(@13, @5) */
   arg1[0]=w13;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -29319,8 +29818,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w13;
   arg1[2]=wr05;
   res1[0]=w17;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #67: @1 = vehicle_mixed_contact_regime(@14, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #67: @1 = vehicle_mixed_contact_regime_sliding(@14, @5) */
   arg1[0]=w14;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -29330,8 +29829,8 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w14;
   arg1[2]=wr05;
   res1[0]=w18;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  /* #69: @1 = vehicle_mixed_contact_regime(@15, @5) */
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  /* #69: @1 = vehicle_mixed_contact_regime_sliding(@15, @5) */
   arg1[0]=w15;
   arg1[1]=wr05;
   res1[0]=(&w01);
@@ -29341,7 +29840,7 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=w15;
   arg1[2]=wr05;
   res1[0]=w19;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   /* #71: @20 = vertcat(@16, @17, @18, @19) */
   rr=w20;
   for (i=0, cs=w16; i<5; ++i) *rr++ = *cs++;
@@ -29355,14 +29854,14 @@ static int casadi_f27(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[3]=w20;
   res1[0]=0;
   res1[1]=w21;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f12(arg1, res1, iw, w, 0)) return 1;
   /* #73: output[0][4] = @21 */
   if (res[0]) casadi_copy(w21, 2, res[0]+52);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f27(arg, res, iw, w, mem);
+  return casadi_f31(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_outputs_checkout(void) {
@@ -29422,22 +29921,22 @@ CASADI_SYMBOL_EXPORT const casadi_int* vehicle_mixed_outputs_sparsity_out(casadi
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 246;
+  if (sz_w) *sz_w = 250;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int vehicle_mixed_outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 246*sizeof(casadi_real);
+  if (sz_w) *sz_w = 250*sizeof(casadi_real);
   return 0;
 }
 
 /* jac_vehicle_mixed_rhs:(x[42],u[42],p[48],out_xdot[42])->(jac_xdot_x[42x42],jac_xdot_u[42x42],jac_xdot_p[42x48]) */
-static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w3=w+8579, *w4=w+10343;
   const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
   /* #0: @0 = input[0][0] */
@@ -29451,7 +29950,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f13(arg1, res1, iw, w, 0)) return 1;
   /* #4: output[0][0] = @3 */
   casadi_copy(w3, 1764, res[0]);
   /* #5: @3 = vehicle_mixed_jac_u(@0, @1, @2) */
@@ -29459,7 +29958,7 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w3;
-  if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
   /* #6: output[1][0] = @3 */
   casadi_copy(w3, 1764, res[1]);
   /* #7: @4 = vehicle_mixed_jac_p(@0, @1, @2) */
@@ -29467,14 +29966,14 @@ static int casadi_f29(const casadi_real** arg, casadi_real** res, casadi_int* iw
   arg1[1]=wr1;
   arg1[2]=wr2;
   res1[0]=w4;
-  if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f23(arg1, res1, iw, w, 0)) return 1;
   /* #8: output[2][0] = @4 */
   casadi_copy(w4, 2016, res[2]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_mixed_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f29(arg, res, iw, w, mem);
+  return casadi_f33(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_mixed_rhs_checkout(void) {
@@ -29540,7 +30039,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_mixed_rhs_sparsity_out(casadi
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_mixed_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15;
-  if (sz_res) *sz_res = 6;
+  if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 43;
   if (sz_w) *sz_w = 12359;
   return 0;
@@ -29548,7 +30047,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_mixed_rhs_work(casadi_int *sz_arg, casadi_i
 
 CASADI_SYMBOL_EXPORT int jac_vehicle_mixed_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 43*sizeof(casadi_int);
   if (sz_w) *sz_w = 12359*sizeof(casadi_real);
   return 0;
@@ -29563,4 +30062,4 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_mixed_rhs_work_bytes(casadi_int *sz_arg, ca
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_mixed_source_hash(void) { return "6389a192cfe8a57e30473fe2ffb9ca943103199021f57cf1700d98489150f132"; }
+const char* railhunt_vehicle_mixed_source_hash(void) { return "4f2eeb2510ce8ae312f5bf1627fd14dfe99f6649045734f67f23d2c1cc7421b1"; }

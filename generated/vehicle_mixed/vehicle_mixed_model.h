@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 6389a192cfe8a57e30473fe2ffb9ca943103199021f57cf1700d98489150f132 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 4f2eeb2510ce8ae312f5bf1627fd14dfe99f6649045734f67f23d2c1cc7421b1 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: a062c3140ed7a65927648bae718bb593e475cc8ec9270e84d3d339fab6ec7483 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: b150ac488dd71ab7770ea18a483bf4b0b65ae575595c9eb63f1ea086f0390cfe */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 5c7f97d4b074d7ac96a7a1db4a4394e5ea3bdf3d1fe6cd59e7cf410891492439 */
+/* railhunt generated model "wagon_2axle" -- source sha256: f1dc3b80f2f5c65146c3ad51a2570dcd8c431c025bd55502cfde774ef088f615 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

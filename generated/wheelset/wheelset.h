@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 5850d7bb9684b07714bfe6e2305bca8f8e143b722f1ca588948decc19d898649 */
+/* railhunt generated model "wheelset" -- source sha256: ec15ad3b2bab1da2b5e8b202e4f1b263547e86f2ca42b420cb35f3e1113ffccd */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

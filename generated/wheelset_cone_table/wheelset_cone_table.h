@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: 2c7775ce5cdf0f29dea7010e69a5b0f67a365c1f7a59e63df408cfaa91c77355 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 164b6a4ddb5f4cc91c55a3f7d5ae1de598bf73c69103f301acfba00a11215553 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 2c7775ce5cdf0f29dea7010e69a5b0f67a365c1f7a59e63df408cfaa91c77355 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 164b6a4ddb5f4cc91c55a3f7d5ae1de598bf73c69103f301acfba00a11215553 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 3e1428410c5b771286bd3cef43fe0316836d3f722ad1d1df3d20c003fcd01bba */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: c3283caeaf85eb9c6eb96744303514e3caf04c1ba1bbc984f6b24838c6b76ffe */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

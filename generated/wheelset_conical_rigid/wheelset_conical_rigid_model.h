@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: f53ce329a2da86bbff46a9cafb316015abde5ab189589e3a58b2e0b7e9531f8e */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: d8833f4d2e8b4b62dc38ba30fa2735442bec185e5e46ae70aa70d0b460661ace */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

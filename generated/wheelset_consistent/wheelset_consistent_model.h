@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: dd70c79666528c4c160049e9befcef316116765121fba2a9f075877938ef1c63 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 19474dd437662d12087b9bc54804bd3881741ffc1277ee4e0a7879252500473a */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

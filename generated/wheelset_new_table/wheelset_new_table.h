@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 14f8a5b924f86fe86f8f45b9b3850e621680202e9fdefa1bab00349c38f834f4 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: d70844033e3af3bd1de6f747df8c9029e4e6d6dba766e2d8d76e00617301c389 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: e0dc0d2adcd42d589cde9632da2e094c388f164350a6e491e74dcb3067ef7919 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 0c85d11e40b259bc5bd49d8939ab978ff874593cede48896edac312b53064f0f */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
