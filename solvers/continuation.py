@@ -69,7 +69,9 @@ class _Shooting:
         pm = ca.vertcat(*[par[1] if i == iv else p[i] for i in range(model.np)])
         ode = par[0] * f(x, ca.DM(u), pm)
         integ = ca.integrator("orbit", "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
-                              {"abstol": atol, "reltol": rtol, "max_num_steps": 200000})
+                              # a hunting period takes 1-3 thousand steps at rtol 1e-9; an orbit that needs ten
+                              # times that is stuck in a stick-slip band, and is reported as a failed shooting
+                              {"abstol": atol, "reltol": rtol, "max_num_steps": 20000})
         x0 = ca.MX.sym("x0", n)
         T = ca.MX.sym("T")
         V = ca.MX.sym("V")
