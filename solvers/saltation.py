@@ -75,6 +75,7 @@ class PiecewiseFlow:
         sopts = dict(opts, abstol=sens_atol, reltol=sens_rtol)
         xs = ca.integrator("segment_s", "cvodes", dae, 0.0, 1.0, sopts)(x0=x0, p=ca.vertcat(dt, V))["xf"]
         self._sens = ca.Function("flow_sens", [x0, dt, V], [ca.jacobian(xs, x0), ca.jacobian(xs, V)])
+        self._dae = dae
         self._grids: dict = {}
         self._regime_rows = [w.regime_output for w in model.structure.wheelsets]
         opt = model.manifest.get("options", {})
@@ -97,13 +98,8 @@ class PiecewiseFlow:
         return np.rint(y[self._regime_rows]).astype(int)
 
     def _dense(self, x0, T: float, V: float, n: int) -> np.ndarray:
-        if n not in self._grids:
-            m = self.model
-            x, dt, Vs = ca.MX.sym("x", m.nx), ca.MX.sym("dt"), ca.MX.sym("V")
-            pm = ca.vertcat(*[Vs if i == self.iv else self.p[i] for i in range(m.np)])
-            ode = dt * m._vm_functions()["rhs"](x, ca.DM(self.u), pm)
-            self._grids[n] = ca.integrator("dense", "cvodes", {"x": x, "p": ca.vertcat(dt, Vs), "ode": ode}, 0.0,
-                                           np.arange(1, n + 1) / n,
+        if n not in self._grids:   # the segment's DAE on n output points (switch detection, tight tolerance)
+            self._grids[n] = ca.integrator("dense", "cvodes", self._dae, 0.0, np.arange(1, n + 1) / n,
                                            {"abstol": 1e-13, "reltol": 1e-10, "max_num_steps": 500000,
                                             "disable_internal_warnings": True})
         X = np.array(self._grids[n](x0=x0, p=[T, V])["xf"]).T

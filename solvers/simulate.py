@@ -12,7 +12,7 @@ tolerance; with ``switch_handling="restart"`` every output interval in which a w
 re-integrated from its start with the step bounded by ``switch_step``.  Sliding along the two-point boundary
 (a Filippov motion, MODEL_NOTES.md) is in the models themselves: their regime conditions carry the sliding-mode
 rule (``modelgen`` option ``two_point_entry``), so the integrator follows the boundary instead of chattering
-across it (the vehicle's 10 s flange-hunting run takes 2.5x fewer steps than with eq 2.44 as printed).  A chunk
+across it (the vehicle's 10 s flange-hunting run takes 1.55x fewer steps than with eq 2.44 as printed).  A chunk
 whose Newton iteration fails is still retried with the bounded step and then with Radau.  Tests show that the
 result converges as the tolerances tighten, including runs in flange contact, with both switch treatments.
 
