@@ -172,28 +172,29 @@ class PiecewiseFlow:
         sV = np.zeros(self.model.nx)
         x, t = np.asarray(x0, float).copy(), 0.0
         switches: list[Switch] = []
-        while T - t > self.t_tol:
-            # the rest of the flow on the detection grid, from the state after the last switch (one grid size
-            # for every call, so that the dense integrator is built once)
-            X = self._dense(x, T - t, V, n_grid)
-            ts = t + (T - t) * np.arange(n_grid + 1) / n_grid
-            R = np.array([self.regimes(z, V) for z in X])
-            changed = np.flatnonzero(np.any(R[1:] != R[:-1], axis=1))
-            if not changed.size:
-                break
-            j = int(changed[0])
-            t_lo, t_hi = self._locate(X[j], ts[j], ts[j + 1], V, R[j])
-            # the states either side of the switch on the path that located it (another path can put both on
-            # one side: the bracket is 1e-11 s wide)
-            x_lo, x_hi = self.flow(X[j], t_lo - ts[j], V), self.flow(X[j], t_hi - ts[j], V)
-            Phi, dV = self._sens(x, t_lo - t, V)
-            M, sV = np.array(Phi) @ M, np.array(Phi) @ sV + np.array(dV).ravel()
-            ra, rb = self.regimes(x_lo, V), self.regimes(x_hi, V)
-            for k in np.flatnonzero(rb != ra):
-                S, jv, surface = self._saltation(int(k), int(ra[k]), int(rb[k]), x_lo, x_hi, V)
-                M, sV = S @ M, S @ sV + jv
-                switches.append(Switch(t_lo, int(k), int(ra[k]), int(rb[k]), surface, S))
-            x, t = x_hi, t_hi
+        # one pass of the whole flow on the detection grid; each grid interval whose ends differ in regime is
+        # then searched from its start (or from the last switch in it) until its end's regime is reached
+        X = self._dense(x, T, V, n_grid)
+        ts = T * np.arange(n_grid + 1) / n_grid
+        R = np.array([self.regimes(z, V) for z in X])
+        for j in np.flatnonzero(np.any(R[1:] != R[:-1], axis=1)):
+            xa, ta, ra = X[j], ts[j], R[j]
+            while not np.array_equal(ra, R[j + 1]) and ts[j + 1] - ta > self.t_tol:
+                if np.array_equal(self.regimes(self.flow(xa, ts[j + 1] - ta, V), V), ra):
+                    break   # on this path the interval's rest holds no switch (the grid pass differs by noise)
+                t_lo, t_hi = self._locate(xa, ta, ts[j + 1], V, ra)
+                # the states either side of the switch on the path that located it (another path can put both
+                # on one side: the bracket is 1e-11 s wide)
+                x_lo, x_hi = self.flow(xa, t_lo - ta, V), self.flow(xa, t_hi - ta, V)
+                Phi, dV = self._sens(x, t_lo - t, V)
+                M, sV = np.array(Phi) @ M, np.array(Phi) @ sV + np.array(dV).ravel()
+                r_lo, r_hi = self.regimes(x_lo, V), self.regimes(x_hi, V)
+                for k in np.flatnonzero(r_hi != r_lo):
+                    S, jv, surface = self._saltation(int(k), int(r_lo[k]), int(r_hi[k]), x_lo, x_hi, V)
+                    M, sV = S @ M, S @ sV + jv
+                    switches.append(Switch(t_lo, int(k), int(r_lo[k]), int(r_hi[k]), surface, S))
+                x, t = x_hi, t_hi
+                xa, ta, ra = x_hi, t_hi, r_hi
         Phi, dV = self._sens(x, T - t, V)
         M, sV = np.array(Phi) @ M, np.array(Phi) @ sV + np.array(dV).ravel()
         return FlowSensitivity(self.flow(x, T - t, V), M, sV, switches)

@@ -118,7 +118,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
                           max_cpu_s: float = 600.0, ipopt_options: dict | None = None, warm_law=None,
                           threads: int = 2, method: str = "collocation",
                           collocation_dt_s: float = 0.02, degree: int = 3,
-                          plate_band_factor: float = 1.0, switch_weight: float = 0.0) -> TimeSchedule:
+                          plate_band_factor: float = 1.0, switch_weight: float = 0.0,
+                          start: str = "stiff") -> TimeSchedule:
     """Solve the time-schedule NLP (module docstring) from ``x0`` at the speed in ``p``; stiffness in N/m.
 
     ``method``: "collocation" (default) transcribes the model's smooth right-hand side (``Model.smooth_rhs``:
@@ -126,7 +127,10 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     points, with IPOPT's exact Hessian; "shooting" integrates the exact rhs with CVODES per control interval
     (first derivatives by forward sensitivities, limited-memory Hessian).  Either answer is an input schedule
     that ``compare_on_case`` re-simulates on the exact model.  ``warm_law`` (a SwitchingLaw) starts IPOPT from
-    that law's simulated trajectory and stiffness pattern; without it, from the half-stiff passive trajectory.
+    that law's simulated trajectory and stiffness pattern; without it, from the passive run with every k_px at
+    ``k_hi`` (``start="stiff"``, default) or halfway (``"half"``).  The stiff run is a feasible point that stays
+    on the tread, so the start does not depend on how an integrator resolves flange contact: from the half-stiff
+    run, which reaches the flange, IPOPT's answer changed with integration details (benchmarks/RESULTS.md).
     ``plate_band_factor`` widens the regularised centre plate's viscous band (C_0 divided by it in the smooth
     rhs; collocation only); ``switch_weight`` adds ``switch_weight`` dt sum (w_k+1 - w_k)^2 to the objective
     (w the stiffness share, 0..1).  Both default to off: neither helped convergence (benchmarks/RESULTS.md)."""
@@ -134,6 +138,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
 
     if method not in ("collocation", "shooting"):
         raise ValueError(f"method must be 'collocation' or 'shooting', not {method!r}")
+    if start not in ("stiff", "half"):
+        raise ValueError(f"start must be 'stiff' or 'half', not {start!r}")
     t0 = time.perf_counter()
     idx = model.input_indices("k_px")
     n, m = model.nx, len(idx)
@@ -228,30 +234,31 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         per_out = int(round(control_dt_s / (guess.t[1] - guess.t[0])))
         w0 = np.clip((guess.u[:-1, idx] - k_lo) / scale, 0, 1)[: nc * per_out].reshape(nc, per_out, m).mean(axis=1).T
     else:
-        half = u_lo.copy()
-        half[idx] += 0.5 * scale
-        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=half, dt_out=min(control_dt_s, 0.005),
+        share = {"half": 0.5, "stiff": 1.0}[start]
+        const = u_lo.copy()
+        const[idx] += share * scale
+        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=const, dt_out=min(control_dt_s, 0.005),
                          stop_on_derailment=False)
-        w0 = 0.5 * np.ones((m, nc))
+        w0 = share * np.ones((m, nc))
     xg = np.array([np.interp(t_nodes, guess.t, guess.x[:, k]) for k in range(n)])
     z0 = (xg - xe[:, None]) / d[:, None]
     lbx = np.concatenate([np.full(n * n_nodes, -np.inf), np.zeros(m * nc)])
     ubx = np.concatenate([np.full(n * n_nodes, np.inf), np.ones(m * nc)])
     lbx[:n] = ubx[:n] = dx0 / d
-    start = np.concatenate([z0.ravel(order="F"), w0.ravel(order="F")])
+    z_start = np.concatenate([z0.ravel(order="F"), w0.ravel(order="F")])
     for tight in (False, True) if method == "shooting" else (False,):
         solver, lbg, ubg = build(tight)
         try:
-            sol = solver(x0=start, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+            sol = solver(x0=z_start, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
             st = solver.stats()
             if interrupt_requested():  # IPOPT may turn Ctrl-C into a "user requested stop" status
                 raise KeyboardInterrupt
         except RuntimeError as e:   # an evaluation error IPOPT could not recover from (also after the retry)
             reraise_interrupt(e)
-            sol, st = {"x": start, "f": np.nan}, {"return_status": f"Evaluation_Error: {str(e)[-200:]}"}
+            sol, st = {"x": z_start, "f": np.nan}, {"return_status": f"Evaluation_Error: {str(e)[-200:]}"}
         if st.get("success") or not st.get("return_status", "").startswith(("Invalid_Number", "Evaluation_Error")):
             break
-        start = np.array(sol["x"]).ravel()   # the iterate where the integration failed
+        z_start = np.array(sol["x"]).ravel()   # the iterate where the integration failed
     xs = np.array(sol["x"]).ravel()
     Zv = xs[: n * n_nodes].reshape((n, n_nodes), order="F")
     Wv = xs[n * n_nodes:].reshape((m, nc), order="F")

@@ -551,6 +551,9 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("--collocation-dt", type=number("s", 1e-3, 0.1), default=0.02,
                     help="time problem, collocation: interval in s, [0.001, 0.1], dividing --control-dt "
                          "(default 0.02)")
+    sc.add_argument("--start", choices=["stiff", "half"], default="stiff",
+                    help="time problem, collocation: IPOPT's initial guess, the passive run with every k_px at "
+                         "--k-hi (default) or halfway between --k-lo and --k-hi")
     sc.add_argument("--speeds", type=speed, nargs="+", default=[20.0, 30.0, 40.0, 50.0],
                     help="speed problem: operating speeds in m/s")
     sc.add_argument("--margin", type=number("", 1.0, 5.0), default=1.2,

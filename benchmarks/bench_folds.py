@@ -1,0 +1,70 @@
+"""Validation run (not a test): the continuation's fold against the ramp method on subcritical cells (issue 14).
+
+For every cell of a thesis table (default Table 2-4, the single wheelset) and for the constant-conicity
+wheelset: the linear Hopf speed, the branch of limit cycles by amplitude continuation through two-point contact
+(``continue_orbits(parametrisation="amplitude")``), its Hopf type and first fold, and on subcritical cells the
+ramp method's nonlinear critical speed (bisected to 1 %) from 1.3 x the Hopf speed.  The two are independent:
+one is a fold of computed periodic orbits, the other the lowest speed at which a decelerating simulation keeps
+hunting.  Reports each cell's relative difference and the wall time of both (the ramp is the baseline, in the
+same process).
+
+Usage: python benchmarks/bench_folds.py [--table 2-4] [--cells 0 1 ...] [--no-conical] [--points 30]
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import platform
+import time
+
+from railhunt.solvers import load_model
+from railhunt.solvers.continuation import continue_orbits
+from railhunt.solvers.nonlinear import ramp_method
+from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
+
+
+def cell(m, p, u, label: str, points: int) -> None:
+    t0 = time.perf_counter()
+    b = continue_orbits(m, p, u, n_points=points, parametrisation="amplitude", da_max=1e-3)
+    t_cont = time.perf_counter() - t0
+    fold = b.folds_mps[0] if b.folds_mps else None
+    a_max = max((q.amplitude_m for q in b.points), default=float("nan"))
+    row = f"{label} | {b.hopf_speed_mps:.2f} | {b.hopf} | "
+    row += (f"{fold:.2f}" if fold else "none") + f" | {1e3 * a_max:.2f} | {len(b.points)} | {t_cont:.0f} | "
+    if b.hopf != "subcritical":
+        print(row + "- | - | - |", b.status, flush=True)
+        return
+    t0 = time.perf_counter()
+    r = ramp_method(m, p, u, v_start=1.3 * b.hopf_speed_mps, rate_mps2=0.05)
+    t_ramp = time.perf_counter() - t0
+    vr = r.critical_speed_mps
+    diff = f"{100 * (fold - vr) / vr:+.2f} %" if (fold and vr) else "-"
+    print(row + (f"{vr:.2f}" if vr else "none") + f" | {diff} | {t_ramp:.0f} |", b.status, "; ramp:", r.status,
+          flush=True)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--table", default="2-4", choices=sorted(THESIS_TABLES), help="thesis table")
+    ap.add_argument("--cells", type=int, nargs="*", help="cell numbers in row-major order (default all)")
+    ap.add_argument("--no-conical", action="store_true", help="skip the constant-conicity wheelset")
+    ap.add_argument("--points", type=int, default=30, help="continuation steps per branch")
+    a = ap.parse_args()
+    tab = THESIS_TABLES[a.table]
+    m = load_model(tab["model"])
+    p = m.parameters(tab["set"])
+    print(f"machine: {platform.machine()} python {platform.python_version()}")
+    print("cell (k_px, k_py N/m) | Hopf m/s | Hopf type | fold m/s | largest amplitude mm | orbits | "
+          "continuation s | ramp m/s | fold vs ramp | ramp s | status")
+    cells = list(itertools.product(tab["k_px"], tab["k_py"]))
+    for i, (kx, ky) in enumerate(cells):
+        if a.cells is None or i in a.cells:
+            cell(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.points)
+    if not a.no_conical:
+        mc = load_model("wheelset_conical")
+        cell(mc, mc.p_default, mc.u_default, "wheelset_conical (defaults)", a.points)
+
+
+if __name__ == "__main__":
+    main()
