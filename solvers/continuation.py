@@ -34,6 +34,12 @@ from .model import Model
 from .saltation import PiecewiseFlow
 from .stability import equilibrium, modes
 
+#: Newton on the shooting equations has converged when its residual (m, rad, m/s, rad/s of the periodicity
+#: defect) is below this, whatever its step: the shooting integrates at rtol 1e-9, and on a branch that stands
+#: vertical in speed (condition ~2e5) that noise keeps Newton's steps at ~1e-8 in the state and ~3e-6 m/s in V
+#: forever (measured on the thesis wheelset's Table 2-4 cells), above the step tolerance
+RESIDUAL_FLOOR = 1e-8
+
 
 @dataclass
 class OrbitPoint:
@@ -163,6 +169,11 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         g, dg = extra(z)
         return np.concatenate([F, [g]]), np.vstack([DF, dg[None]]), J
 
+    def residual_norm(z, extra) -> float:
+        """|R| from the plain flow (no sensitivities): for the line search."""
+        xf = np.array(sh.phi(z)).ravel()
+        return float(np.linalg.norm(np.concatenate([xf - z[:n], [z[iyd], extra(z)[0]]])))
+
     stats = {"iterations": 0}
 
     def newton(z, extra, it=25, guard=False):
@@ -178,11 +189,20 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         for k in range(it):
             R, DR, J = residual(z, extra)
             r = float(np.linalg.norm(R))
+            if k >= 1 and np.max(np.abs(R)) < RESIDUAL_FLOOR:
+                stats["iterations"] = k
+                return z, J, True
             if guard and k >= 2 and r > r_prev:   # diverging: give up early, the caller shortens the step
                 return z, J, False
             r_prev = r
             dz = np.linalg.solve(DR, -R)
-            z = z + dz
+            lam = 1.0
+            if pw is not None and r > 100 * RESIDUAL_FLOOR:
+                # backtracking: a full step from a tread orbit into flange contact (or across a grazing orbit,
+                # where the flow is not differentiable) can overshoot by metres per second in V (measured)
+                while lam > 1 / 16 and residual_norm(z + lam * dz, extra) >= r:
+                    lam *= 0.5
+            z = z + lam * dz
             # 1e-6 m/s on V: near the Hopf point the branch is flat in V and the shooting's integration noise
             # (rtol 1e-9) leaves Newton's V steps at ~1e-7 m/s (measured on wheelset_conical)
             if np.max(np.abs(dz[:n])) < newton_tol and abs(dz[n + 1]) < 1e-6:
@@ -217,8 +237,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         progress(branch.points[-1], 0, n_points)
     step0 = 0
     if parametrisation == "amplitude":
-        # amplitude steps up the (near-vertical) tread part of the branch; pseudo-arclength from the first orbit
-        # that switches contact regimes, where the branch bends in speed and may fold
+        # amplitude steps up the (near-vertical) tread part of the branch and on, in shorter steps, through the
+        # flange, where the branch bends in speed and may fold; pseudo-arclength from where they fail
         def touches(zz):
             return pw is not None and pw.switches_on(zz[:n], zz[n], zz[n + 1])
 
@@ -280,14 +300,19 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_max, n_points, v_range, eq_at, newton, point,
                      stats, progress, handover, a_flange=np.inf) -> tuple[np.ndarray, int, bool]:
     """Natural continuation in the turning-point amplitude a = x0[y] - x*[y](V) (m) from the first orbit z, until
-    ``handover(z)`` says the orbit switches contact regimes (or the amplitude steps fail): then (last orbit, steps
-    taken, True) for pseudo-arclength to go on from; (.., False) when the branch left the range.  No step jumps
-    past ``a_flange`` (m, the flange clearance) by more than 10 um: beyond it the branch bends in speed."""
+    the amplitude steps fail: then (last orbit, steps taken, True) for pseudo-arclength to go on from; (.., False)
+    when the branch left the range or the steps ran out.  No step jumps past ``a_flange`` (m, the flange
+    clearance) by more than 10 um, and from there, or from the first orbit that ``handover(z)`` says switches
+    contact regimes, steps are at most ``da_max`` / 20: in flange contact the whole branch lies within the
+    two-point band (about 1 mm) while its speed changes by metres per second.  Amplitude is a good parameter
+    there (V(a) has its folds as extrema, found by the vertex of a parabola through three orbits); where the
+    amplitude itself turns back the steps fail and pseudo-arclength takes over."""
     a, da = a0, min(da_max, max(a0, 1e-5))
     z_prev = a_prev = None
+    cap = da_max
     for step in range(1, n_points + 1):
         while True:
-            a_new = min(a + da, a_max, a_flange + 1e-5 if a < a_flange else np.inf)
+            a_new = min(a + min(da, cap), a_max, a_flange + 1e-5 if a < a_flange else np.inf)
             zp = z if z_prev is None else z + (z - z_prev) * (a_new - a) / (a - a_prev)   # secant predictor
 
             def cond(zz, a_new=a_new):
@@ -298,7 +323,7 @@ def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_max, n_points, 
             zn, J, ok = newton(zp, cond, it=15, guard=True)
             if ok:
                 break
-            da *= 0.5
+            da = 0.5 * min(da, cap)
             if da < 1e-7:
                 return z, step - 1, True
         z_prev, a_prev, z, a = z, a, zn, a_new
@@ -318,8 +343,8 @@ def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_max, n_points, 
         if a >= a_max or not (v_range[0] < pt.speed_mps < v_range[1]):
             branch.status = f"{len(pts)} orbits; stopped: reached the amplitude limit or left the speed range"
             return z, step, False
-        if a >= a_flange or handover(z):
-            return z, step, True
+        if cap == da_max and (a >= a_flange or handover(z)):
+            cap = da_max / 20
     branch.status = f"{len(branch.points)} orbits in {n_points} amplitude steps"
     return z, n_points, False
 

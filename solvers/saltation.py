@@ -72,7 +72,9 @@ class PiecewiseFlow:
         # CasADi integrates the sensitivities as states of an augmented system under the same error test; at the
         # flow's tolerance that system chatters on the sliding motion, so it gets its own, looser tolerance
         # (the Jacobian only steers Newton and gives the multipliers; the flow itself stays at rtol)
-        sopts = dict(opts, abstol=sens_atol, reltol=sens_rtol)
+        # (and a step limit: on some Newton iterates' sliding segments the augmented system crawls for minutes
+        # where the flow takes milliseconds; the shooting then reports a failed orbit and shortens its step)
+        sopts = dict(opts, abstol=sens_atol, reltol=sens_rtol, max_num_steps=20000)
         xs = ca.integrator("segment_s", "cvodes", dae, 0.0, 1.0, sopts)(x0=x0, p=ca.vertcat(dt, V))["xf"]
         self._sens = ca.Function("flow_sens", [x0, dt, V], [ca.jacobian(xs, x0), ca.jacobian(xs, V)])
         self._dae = dae
