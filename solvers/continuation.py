@@ -138,7 +138,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     def flow_jacobian(z):
         """phi(x0, T, V) and its Jacobian (n x (n+2)) with respect to (x0, T, V): CVODES sensitivities over the
         whole period on a tread orbit, segment by segment with saltation matrices on one that switches."""
-        if pw is None or not pw.switches_on(z[:n], z[n], z[n + 1]):
+        stats["switching"] = pw is not None and pw.switches_on(z[:n], z[n], z[n + 1])
+        if not stats["switching"]:
             xf, J = sh.jac(z)
             return np.array(xf).ravel(), np.array(J)
         s = pw.sensitivity(z[:n], z[n], z[n + 1])
@@ -170,12 +171,12 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         g, dg = extra(z)
         return np.concatenate([F, [g]]), np.vstack([DF, dg[None]]), J
 
-    def residual_norm(z, extra) -> float:
-        """|R| from the plain flow (no sensitivities): for the line search."""
+    def residual_only(z, extra) -> np.ndarray:
+        """R from the plain flow (no sensitivities): for the line search and the chord steps."""
         xf = np.array(sh.phi(z)).ravel()
-        return float(np.linalg.norm(np.concatenate([xf - z[:n], [z[iyd], extra(z)[0]]])))
+        return np.concatenate([xf - z[:n], [z[iyd], extra(z)[0]]])
 
-    stats = {"iterations": 0}
+    stats = {"iterations": 0, "switching": False}
 
     def newton(z, extra, it=25, guard=False):
         try:
@@ -187,27 +188,39 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
     def _newton(z, extra, it, guard):
         r_prev = np.inf
+        DR = J = None
+        fresh = refresh = True
         for k in range(it):
-            R, DR, J = residual(z, extra)
+            if DR is None or refresh or not stats["switching"]:
+                R, DR, J = residual(z, extra)
+                fresh = True
+            else:
+                # chord step on an orbit that switches: the last Jacobian with the plain flow's residual (a
+                # switching orbit's Jacobian is segment sensitivities and saltation matrices: about a minute on
+                # the vehicle, a plain flow a second)
+                R, fresh = residual_only(z, extra), False
             r = float(np.linalg.norm(R))
-            if k >= 1 and np.max(np.abs(R)) < RESIDUAL_FLOOR:
-                stats["iterations"] = k
-                return z, J, True
-            if guard and k >= 2 and r > r_prev:   # diverging: give up early, the caller shortens the step
-                return z, J, False
-            r_prev = r
-            dz = np.linalg.solve(DR, -R)
-            lam = 1.0
-            if pw is not None and r > 100 * RESIDUAL_FLOOR:
-                # backtracking: a full step from a tread orbit into flange contact (or across a grazing orbit,
-                # where the flow is not differentiable) can overshoot by metres per second in V (measured)
-                while lam > 1 / 16 and residual_norm(z + lam * dz, extra) >= r:
-                    lam *= 0.5
-            z = z + lam * dz
-            # 1e-6 m/s on V: near the Hopf point the branch is flat in V and the shooting's integration noise
-            # (rtol 1e-9) leaves Newton's V steps at ~1e-7 m/s (measured on wheelset_conical)
-            if np.max(np.abs(dz[:n])) < newton_tol and abs(dz[n + 1]) < 1e-6:
-                stats["iterations"] = k + 1
+            converged, n_it = k >= 1 and np.max(np.abs(R)) < RESIDUAL_FLOOR, k
+            if not converged and guard and k >= 2 and r > r_prev and fresh:
+                return z, J, False   # diverging with a fresh Jacobian: give up early, the caller shortens the step
+            if not converged:
+                refresh = r > 0.5 * r_prev   # the chord contracts too slowly (or diverges): a new Jacobian
+                r_prev = min(r, r_prev)
+                dz = np.linalg.solve(DR, -R)
+                lam = 1.0
+                if pw is not None and r > 100 * RESIDUAL_FLOOR:
+                    # backtracking: a full step from a tread orbit into flange contact (or across a grazing
+                    # orbit, where the flow is not differentiable) can overshoot by metres per second in V
+                    while lam > 1 / 16 and np.linalg.norm(residual_only(z + lam * dz, extra)) >= r:
+                        lam *= 0.5
+                z = z + lam * dz
+                # 1e-6 m/s on V: near the Hopf point the branch is flat in V and the shooting's integration
+                # noise (rtol 1e-9) leaves Newton's V steps at ~1e-7 m/s (measured on wheelset_conical)
+                converged, n_it = np.max(np.abs(dz[:n])) < newton_tol and abs(dz[n + 1]) < 1e-6, k + 1
+            if converged:
+                stats["iterations"] = n_it
+                if not fresh:   # the multipliers need the Jacobian at the orbit itself
+                    _, _, J = residual(z, extra)
                 return z, J, True
         return z, J, False
 
