@@ -116,3 +116,21 @@ def test_secondary_bifurcations_from_the_multipliers():
     assert secondary_bifurcations(torus, inside) == ["torus"]
     assert secondary_bifurcations(inside, fold) == []
     assert secondary_bifurcations(inside, inside) == []
+
+
+def test_conical_wheelset_folds_where_the_ramp_says_beyond_its_subcritical_hopf():
+    """The constant-conicity wheelset has no flange: its subcritical branch bends back in speed on the cone
+    until creep saturation turns it; the fold by amplitude continuation and the ramp method's
+    speed (bisected to 1 %) are independent answers to the same question and must agree within 2 %."""
+    from railhunt.solvers import load_model
+    from railhunt.solvers.nonlinear import ramp_method
+
+    m = load_model("wheelset_conical")
+    b = continue_orbits(m, m.p_default, m.u_default, n_points=16, parametrisation="amplitude", da_max=1e-3)
+    assert b.hopf == "subcritical" and b.folds_mps, b.status
+    assert b.folds_mps[0] < b.hopf_speed_mps
+    ramp = ramp_method(m, m.p_default, m.u_default, v_start=1.3 * b.hopf_speed_mps, rate_mps2=0.05)
+    assert b.folds_mps[0] == pytest.approx(ramp.critical_speed_mps, rel=0.02)
+    # beyond the fold the cycles are stable, before it unstable
+    i = int(np.argmin([q.speed_mps for q in b.points]))
+    assert not b.points[max(i - 1, 0)].stable and all(q.stable for q in b.points[i + 1:])
