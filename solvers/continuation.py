@@ -31,6 +31,7 @@ import numpy as np
 from .critical import critical_speeds
 from .interrupt import reraise_interrupt
 from .model import Model
+from .quiet import failure_dumps_silenced
 from .saltation import PiecewiseFlow
 from .stability import equilibrium, modes
 
@@ -140,7 +141,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         whole period on a tread orbit, segment by segment with saltation matrices on one that switches."""
         stats["switching"] = pw is not None and pw.switches_on(z[:n], z[n], z[n + 1])
         if not stats["switching"]:
-            xf, J = sh.jac(z)
+            with failure_dumps_silenced():   # a failed integration is reported as a failed orbit
+                xf, J = sh.jac(z)
             return np.array(xf).ravel(), np.array(J)
         s = pw.sensitivity(z[:n], z[n], z[n + 1])
         q = p.copy()
@@ -173,7 +175,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
     def residual_only(z, extra) -> np.ndarray:
         """R from the plain flow (no sensitivities): for the line search and the chord steps."""
-        xf = np.array(sh.phi(z)).ravel()
+        with failure_dumps_silenced():
+            xf = np.array(sh.phi(z)).ravel()
         return np.concatenate([xf - z[:n], [z[iyd], extra(z)[0]]])
 
     stats = {"iterations": 0, "switching": False}

@@ -28,6 +28,7 @@ import casadi as ca
 import numpy as np
 
 from .model import Model
+from .quiet import failure_dumps_silenced
 
 
 @dataclass
@@ -76,7 +77,7 @@ class PiecewiseFlow:
         # where the flow takes milliseconds; the shooting then reports a failed orbit and shortens its step)
         sopts = dict(opts, abstol=sens_atol, reltol=sens_rtol, max_num_steps=20000)
         xs = ca.integrator("segment_s", "cvodes", dae, 0.0, 1.0, sopts)(x0=x0, p=ca.vertcat(dt, V))["xf"]
-        self._sens = ca.Function("flow_sens", [x0, dt, V], [ca.jacobian(xs, x0), ca.jacobian(xs, V)])
+        self._sens_fn = ca.Function("flow_sens", [x0, dt, V], [ca.jacobian(xs, x0), ca.jacobian(xs, V)])
         self._dae = dae
         self._grids: dict = {}
         self._regime_rows = [w.regime_output for w in model.structure.wheelsets]
@@ -94,6 +95,11 @@ class PiecewiseFlow:
         if t <= 0:
             return np.asarray(x0, float).copy()
         return np.array(self._flow(x0, t, V)).ravel()
+
+    def _sens(self, x0, dt: float, V: float):
+        # a sensitivity run at its step limit is a failed orbit for the caller, not a screenful of inputs
+        with failure_dumps_silenced():
+            return self._sens_fn(x0, dt, V)
 
     def regimes(self, x: np.ndarray, V: float) -> np.ndarray:
         y = np.array(self.model.functions["outputs"](x, self.u, self._params(V))).ravel()

@@ -215,13 +215,16 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_a_failed_shooting_integration_is_a_result_not_a_crash(capsys):
+def test_a_failed_shooting_integration_is_a_result_not_a_crash(capfd):
     """vehicle_mixed: CVODES fails its corrector on the first orbit (the centre plate's stick-slip band); the
-    command reports it in the branch status with exit status 0."""
+    command reports it in the branch status with exit status 0, and CasADi's dump of the failed call's inputs
+    stays off the terminal."""
     import json
 
     assert main(["bifurcation", "--model", "vehicle_mixed", "--points", "1", "--json"]) == 0
-    b = json.loads(capsys.readouterr().out)
+    out, err = capfd.readouterr()
+    assert "Input 0 (x0)" not in err
+    b = json.loads(out)
     assert b["linear_critical_speed_mps"] == pytest.approx(critical_speeds(load_model("vehicle_mixed"))
                                                            .critical_speed_mps, rel=1e-6)
     assert b["branch"] or "shooting integration failed" in b["status"]
