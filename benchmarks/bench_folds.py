@@ -32,9 +32,11 @@ def cell(m, p, u, label: str, points: int) -> None:
     a_max = max((q.amplitude_m for q in b.points), default=float("nan"))
     row = f"{label} | {b.hopf_speed_mps:.2f} | {b.hopf} | "
     row += (f"{fold:.2f}" if fold else "none") + f" | {1e3 * a_max:.2f} | {len(b.points)} | {t_cont:.0f} | "
-    if b.hopf != "subcritical":
+    if b.hopf != "subcritical" and not fold:
         print(row + "- | - | - |", b.status, flush=True)
         return
+    # a fold below the Hopf speed is compared whatever hopf_kind says: on nearly neutral cone cycles the first
+    # orbits' stability is noise
     t0 = time.perf_counter()
     r = ramp_method(m, p, u, v_start=1.3 * b.hopf_speed_mps, rate_mps2=0.05)
     t_ramp = time.perf_counter() - t0
