@@ -27,6 +27,7 @@ from .contact import (
     sliding_layers,
     sliding_rates,
     tabulated_regime_outputs,
+    tread_excursion_rates,
 )
 from .options import Options
 from .profiles import profile_object
@@ -503,8 +504,10 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
         w_tread = branches["w"][order.index("tread")](q, pc)
         tread = [w_tread[CONTACT_OUTPUTS.index(k)] for k in ("F_rail_L", "F_rail_R")]
         k_r, c_r = (pc[pnames.index(k)] for k in ("k_rail", "c_rail"))
-        rate = {RATE_SYMBOLS["left_two_point"]: q[2] - (tread[0] - k_r * (q[4] - q[6])) / c_r,
-                RATE_SYMBOLS["right_two_point"]: (tread[1] - k_r * (q[5] - q[7])) / c_r - q[2]}
+        qv = {s: q[i] for i, s in enumerate(qsyms)}
+        r_l, r_r = tread_excursion_rates(qv[st.yd], *tread, qv[st.yr_l], qv[st.yr_r], qv[st.rest_l], qv[st.rest_r],
+                                         k_r, c_r)
+        rate = {RATE_SYMBOLS["left_two_point"]: r_l, RATE_SYMBOLS["right_two_point"]: r_r}
         rates = ca.vertcat(*[rate[s] for s in rsyms])
 
     def with_rates(exprs):

@@ -399,6 +399,13 @@ def tabulated_regime_outputs(st: WheelsetState, profile) -> dict:
     return out
 
 
+def tread_excursion_rates(yd, F_rail_L, F_rail_R, yr_l, yr_r, rest_l, rest_r, k_rail, c_rail):
+    """Eq 2.36 with the tread contact's rail forces: how fast each wheel's excursion towards its flange grows
+    (m/s), (d/dt (y - y_rail,L), d/dt (y_rail,R - y)); for sympy and CasADi expressions alike."""
+    return (yd - (F_rail_L - k_rail * (yr_l - rest_l)) / c_rail,
+            (F_rail_R - k_rail * (yr_r - rest_r)) / c_rail - yd)
+
+
 def sliding_layers(st: WheelsetState, p, profile, opts: Options | None, tread: dict | None) -> list:
     """The sliding-mode rule at the two-point boundary (``Options.two_point_entry``): per wheel
     [(two-point regime, layer condition, rate of the excursion in tread contact (m/s))]; empty for the printed
@@ -413,9 +420,8 @@ def sliding_layers(st: WheelsetState, p, profile, opts: Options | None, tread: d
         return []
     u_l, u_r = st.y - st.yr_l, st.yr_r - st.y
     yfc, d = p["y_fc"], sp.Float(opts.sliding_layer_m)
-    # eq 2.36 with the tread contact's rail force: how fast each wheel approaches its flange from the tread
-    rate_l = st.yd - (tread["F_rail_L"] - p["k_rail"] * (st.yr_l - st.rest_l)) / p["c_rail"]
-    rate_r = (tread["F_rail_R"] - p["k_rail"] * (st.yr_r - st.rest_r)) / p["c_rail"] - st.yd
+    rate_l, rate_r = tread_excursion_rates(st.yd, tread["F_rail_L"], tread["F_rail_R"], st.yr_l, st.yr_r,
+                                           st.rest_l, st.rest_r, p["k_rail"], p["c_rail"])
     # the layer straddles y_FC: a sliding motion approaches y_FC asymptotically (eq 2.36 with u_dot = -k/c (u -
     # y_FC)), from either side within an integrator's error, and must be able to leave from either side
     return [("left_two_point", sp.And(u_l > yfc - d, u_l <= yfc + d), rate_l),

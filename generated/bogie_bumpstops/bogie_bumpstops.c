@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: 7e74c69e9a072f22fc3c371a3f29efc9b62b0592b22b362f731530718e985485
+ * source sha256: 88b5dee61f5aaac007c3193173905d16ebf5c9c0af170e2d4b671f814c2b6906
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -13557,4 +13557,4 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "7e74c69e9a072f22fc3c371a3f29efc9b62b0592b22b362f731530718e985485"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "88b5dee61f5aaac007c3193173905d16ebf5c9c0af170e2d4b671f814c2b6906"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 7e74c69e9a072f22fc3c371a3f29efc9b62b0592b22b362f731530718e985485 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 88b5dee61f5aaac007c3193173905d16ebf5c9c0af170e2d4b671f814c2b6906 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

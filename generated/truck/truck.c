@@ -1,5 +1,5 @@
 /* railhunt generated model "truck" -- do not edit; rebuild with `railhunt regenerate-model truck`.
- * source sha256: 49a7fe2224fe0467ef4057986bc1758a253479fe5c37b7cb90d62679b99c7394
+ * source sha256: a162765717996ce700a9665508e7096a86a51bbd0f5ce8ecc51e7e39891a9efd
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_rhs, truck_jac_x, truck_jac_u, truck_jac_p, truck_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -26604,4 +26604,4 @@ CASADI_SYMBOL_EXPORT int jac_truck_rhs_work_bytes(casadi_int *sz_arg, casadi_int
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_source_hash(void) { return "49a7fe2224fe0467ef4057986bc1758a253479fe5c37b7cb90d62679b99c7394"; }
+const char* railhunt_truck_source_hash(void) { return "a162765717996ce700a9665508e7096a86a51bbd0f5ce8ecc51e7e39891a9efd"; }

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 49a7fe2224fe0467ef4057986bc1758a253479fe5c37b7cb90d62679b99c7394 */
+/* railhunt generated model "truck" -- source sha256: a162765717996ce700a9665508e7096a86a51bbd0f5ce8ecc51e7e39891a9efd */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

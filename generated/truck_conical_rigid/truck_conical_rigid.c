@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model truck_conical_rigid`.
- * source sha256: f4a495dea13a3b4e529a62929e57896e7e9f79e3906e786b1406279f9f70ad9d
+ * source sha256: 42232db4dba5a2332fc4c6195e5c0312e45b4831dda632b8c55dfd0502f80ec1
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_conical_rigid_rhs, truck_conical_rigid_jac_x, truck_conical_rigid_jac_u, truck_conical_rigid_jac_p, truck_conical_rigid_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -6344,4 +6344,4 @@ CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_conical_rigid_source_hash(void) { return "f4a495dea13a3b4e529a62929e57896e7e9f79e3906e786b1406279f9f70ad9d"; }
+const char* railhunt_truck_conical_rigid_source_hash(void) { return "42232db4dba5a2332fc4c6195e5c0312e45b4831dda632b8c55dfd0502f80ec1"; }

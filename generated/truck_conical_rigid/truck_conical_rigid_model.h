@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: f4a495dea13a3b4e529a62929e57896e7e9f79e3906e786b1406279f9f70ad9d */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 42232db4dba5a2332fc4c6195e5c0312e45b4831dda632b8c55dfd0502f80ec1 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

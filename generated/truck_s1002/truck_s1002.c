@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_s1002" -- do not edit; rebuild with `railhunt regenerate-model truck_s1002`.
- * source sha256: 9f3346357c80f78677d248d90297aef050a09fac83426d365db5e44366c2d8a0
+ * source sha256: 7c97fe51ad370c0f7f7b434789629710a22fa60ca8c9e15136305898e245490d
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_s1002_rhs, truck_s1002_jac_x, truck_s1002_jac_u, truck_s1002_jac_p, truck_s1002_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -34617,4 +34617,4 @@ CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_work_bytes(casadi_int *sz_arg, casa
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_s1002_source_hash(void) { return "9f3346357c80f78677d248d90297aef050a09fac83426d365db5e44366c2d8a0"; }
+const char* railhunt_truck_s1002_source_hash(void) { return "7c97fe51ad370c0f7f7b434789629710a22fa60ca8c9e15136305898e245490d"; }

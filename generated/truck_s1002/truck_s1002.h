@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: 9f3346357c80f78677d248d90297aef050a09fac83426d365db5e44366c2d8a0 */
+/* railhunt generated model "truck_s1002" -- source sha256: 7c97fe51ad370c0f7f7b434789629710a22fa60ca8c9e15136305898e245490d */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

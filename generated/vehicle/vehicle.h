@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 3e5d2cd01fd4b93b92738806ec38388b37db0cb809723573642b8f4127ea0ad7 */
+/* railhunt generated model "vehicle" -- source sha256: 00cb848441d695dccbe4c7c80073e2f698cc7683e251a67be2dec6d33f5385f0 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: d327d50de0290b8409a5c9cc1ebc893d953d6f87096ee4a0fef6e7a1bdcbd1c4 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 788caa0d252578653570fc9608eb9017d9a7e45139af7e5b6e614e2bebd539a6 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

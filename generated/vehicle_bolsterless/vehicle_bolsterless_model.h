@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 5b2929cf5651a30655556dc12723df3d28dedd5d36f739378a77760d180825c0 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: a691769c29d2e543007577375c4519c04f62e489131818c006dc8feee38e465f */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

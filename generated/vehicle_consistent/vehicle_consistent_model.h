@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: c1191c938fcbf7ebf55ca3436d6de3c2ea57453e933e023eb134ffdf219daa7d */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 6a1f25af4afc3363418ce203c3cda1a0cac05a6d3080f58fd704e72664934549 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

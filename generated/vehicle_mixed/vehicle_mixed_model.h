@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 4f2eeb2510ce8ae312f5bf1627fd14dfe99f6649045734f67f23d2c1cc7421b1 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 3967f0145b8b5ad56bb404fa313cf65342c6b31c0c71ba57e2ba40e87bd5b16a */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_s1002" -- do not edit; rebuild with `railhunt regenerate-model vehicle_s1002`.
- * source sha256: b150ac488dd71ab7770ea18a483bf4b0b65ae575595c9eb63f1ea086f0390cfe
+ * source sha256: 2dc89bbc6b4a8a83cdd38bd92067917e19d53152bf67c3e7275bb04d89fe2d2b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_s1002_rhs, vehicle_s1002_jac_x, vehicle_s1002_jac_u, vehicle_s1002_jac_p, vehicle_s1002_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -37552,4 +37552,4 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_work_bytes(casadi_int *sz_arg, ca
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_s1002_source_hash(void) { return "b150ac488dd71ab7770ea18a483bf4b0b65ae575595c9eb63f1ea086f0390cfe"; }
+const char* railhunt_vehicle_s1002_source_hash(void) { return "2dc89bbc6b4a8a83cdd38bd92067917e19d53152bf67c3e7275bb04d89fe2d2b"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: b150ac488dd71ab7770ea18a483bf4b0b65ae575595c9eb63f1ea086f0390cfe */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 2dc89bbc6b4a8a83cdd38bd92067917e19d53152bf67c3e7275bb04d89fe2d2b */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

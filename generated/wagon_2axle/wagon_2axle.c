@@ -1,5 +1,5 @@
 /* railhunt generated model "wagon_2axle" -- do not edit; rebuild with `railhunt regenerate-model wagon_2axle`.
- * source sha256: f1dc3b80f2f5c65146c3ad51a2570dcd8c431c025bd55502cfde774ef088f615
+ * source sha256: 7329f5d829ba900f472523d41e2654f4e2d557b66853a21f1f8fa27ec57a1b22
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wagon_2axle_rhs, wagon_2axle_jac_x, wagon_2axle_jac_u, wagon_2axle_jac_p, wagon_2axle_outputs
  * states (16): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_c, psi_c, yd_c, psid_c
@@ -26153,4 +26153,4 @@ CASADI_SYMBOL_EXPORT int jac_wagon_2axle_rhs_work_bytes(casadi_int *sz_arg, casa
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wagon_2axle_source_hash(void) { return "f1dc3b80f2f5c65146c3ad51a2570dcd8c431c025bd55502cfde774ef088f615"; }
+const char* railhunt_wagon_2axle_source_hash(void) { return "7329f5d829ba900f472523d41e2654f4e2d557b66853a21f1f8fa27ec57a1b22"; }

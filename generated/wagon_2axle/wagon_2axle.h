@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: f1dc3b80f2f5c65146c3ad51a2570dcd8c431c025bd55502cfde774ef088f615 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 7329f5d829ba900f472523d41e2654f4e2d557b66853a21f1f8fa27ec57a1b22 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: ec15ad3b2bab1da2b5e8b202e4f1b263547e86f2ca42b420cb35f3e1113ffccd
+ * source sha256: 9e344cc0e4091fa4648768dbe5b9203db89c46f728cbd300c6330142c1662675
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -27679,4 +27679,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_work_bytes(casadi_int *sz_arg, casadi_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "ec15ad3b2bab1da2b5e8b202e4f1b263547e86f2ca42b420cb35f3e1113ffccd"; }
+const char* railhunt_wheelset_source_hash(void) { return "9e344cc0e4091fa4648768dbe5b9203db89c46f728cbd300c6330142c1662675"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: ec15ad3b2bab1da2b5e8b202e4f1b263547e86f2ca42b420cb35f3e1113ffccd */
+/* Named indices of railhunt model "wheelset" -- source sha256: 9e344cc0e4091fa4648768dbe5b9203db89c46f728cbd300c6330142c1662675 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

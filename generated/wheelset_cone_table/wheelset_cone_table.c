@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: 164b6a4ddb5f4cc91c55a3f7d5ae1de598bf73c69103f301acfba00a11215553
+ * source sha256: e76d32d5b3e1cb16cfc3dcb486791278b50f28fee3a562e3ba3cb8fb1df94d64
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -9609,4 +9609,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "164b6a4ddb5f4cc91c55a3f7d5ae1de598bf73c69103f301acfba00a11215553"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "e76d32d5b3e1cb16cfc3dcb486791278b50f28fee3a562e3ba3cb8fb1df94d64"; }

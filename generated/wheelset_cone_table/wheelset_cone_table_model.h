@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 164b6a4ddb5f4cc91c55a3f7d5ae1de598bf73c69103f301acfba00a11215553 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: e76d32d5b3e1cb16cfc3dcb486791278b50f28fee3a562e3ba3cb8fb1df94d64 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: c3283caeaf85eb9c6eb96744303514e3caf04c1ba1bbc984f6b24838c6b76ffe
+ * source sha256: 312a0fea785862563bc1595b8784c3192356fb24601ea6833f1252f5ea650b74
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4841,4 +4841,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int *sz_arg,
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "c3283caeaf85eb9c6eb96744303514e3caf04c1ba1bbc984f6b24838c6b76ffe"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "312a0fea785862563bc1595b8784c3192356fb24601ea6833f1252f5ea650b74"; }

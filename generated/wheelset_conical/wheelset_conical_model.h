@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: c3283caeaf85eb9c6eb96744303514e3caf04c1ba1bbc984f6b24838c6b76ffe */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 312a0fea785862563bc1595b8784c3192356fb24601ea6833f1252f5ea650b74 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: d8833f4d2e8b4b62dc38ba30fa2735442bec185e5e46ae70aa70d0b460661ace
+ * source sha256: 8d9ac4edd330514015a95362dea8bf63c08dbfc0eb1221cf90b72bab7eb6b3eb
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4035,4 +4035,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "d8833f4d2e8b4b62dc38ba30fa2735442bec185e5e46ae70aa70d0b460661ace"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "8d9ac4edd330514015a95362dea8bf63c08dbfc0eb1221cf90b72bab7eb6b3eb"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: d8833f4d2e8b4b62dc38ba30fa2735442bec185e5e46ae70aa70d0b460661ace */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 8d9ac4edd330514015a95362dea8bf63c08dbfc0eb1221cf90b72bab7eb6b3eb */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

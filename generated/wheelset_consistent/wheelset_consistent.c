@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: 19474dd437662d12087b9bc54804bd3881741ffc1277ee4e0a7879252500473a
+ * source sha256: dbe9cfaf3ac4387aa74260281c3a2c3e07717227f158a9ad5504864ea13125eb
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -36279,4 +36279,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "19474dd437662d12087b9bc54804bd3881741ffc1277ee4e0a7879252500473a"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "dbe9cfaf3ac4387aa74260281c3a2c3e07717227f158a9ad5504864ea13125eb"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 19474dd437662d12087b9bc54804bd3881741ffc1277ee4e0a7879252500473a */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: dbe9cfaf3ac4387aa74260281c3a2c3e07717227f158a9ad5504864ea13125eb */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: d70844033e3af3bd1de6f747df8c9029e4e6d6dba766e2d8d76e00617301c389
+ * source sha256: b27d2a26133093904ffbb8ec002d1648d58cb704a49c7c2de179179bd7ffc52c
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -15199,4 +15199,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "d70844033e3af3bd1de6f747df8c9029e4e6d6dba766e2d8d76e00617301c389"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "b27d2a26133093904ffbb8ec002d1648d58cb704a49c7c2de179179bd7ffc52c"; }

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: d70844033e3af3bd1de6f747df8c9029e4e6d6dba766e2d8d76e00617301c389 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: b27d2a26133093904ffbb8ec002d1648d58cb704a49c7c2de179179bd7ffc52c */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: 0c85d11e40b259bc5bd49d8939ab978ff874593cede48896edac312b53064f0f
+ * source sha256: 9552e875163f145cb7410c0ea9a9b82314e3df4111b9865aad8c5bc22734dd17
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -30073,4 +30073,4 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_work_bytes(casadi_int *sz_arg, c
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "0c85d11e40b259bc5bd49d8939ab978ff874593cede48896edac312b53064f0f"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "9552e875163f145cb7410c0ea9a9b82314e3df4111b9865aad8c5bc22734dd17"; }

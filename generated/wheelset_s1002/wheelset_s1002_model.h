@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 0c85d11e40b259bc5bd49d8939ab978ff874593cede48896edac312b53064f0f */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 9552e875163f145cb7410c0ea9a9b82314e3df4111b9865aad8c5bc22734dd17 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
