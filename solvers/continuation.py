@@ -166,18 +166,21 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     w = w / w[iy]
     z = np.concatenate([xe + amplitude0 * w, [2 * np.pi / abs(hop.eigenvalue.imag), Vh]])
 
+    def defect(xf, z, g) -> np.ndarray:
+        """R = (periodicity defect, phase condition, extra condition ``g``)."""
+        return np.concatenate([xf - z[:n], [z[iyd], g]])
+
     def residual(z, extra):
         xf, J = flow_jacobian(z)
-        F = np.concatenate([xf - z[:n], [z[iyd]]])
         DF = np.vstack([J - np.hstack([np.eye(n), np.zeros((n, 2))]), np.eye(n + 2)[iyd][None]])
         g, dg = extra(z)
-        return np.concatenate([F, [g]]), np.vstack([DF, dg[None]]), J
+        return defect(xf, z, g), np.vstack([DF, dg[None]]), J
 
     def residual_only(z, extra) -> np.ndarray:
         """R from the plain flow (no sensitivities): for the line search and the chord steps."""
         with failure_dumps_silenced():
             xf = np.array(sh.phi(z)).ravel()
-        return np.concatenate([xf - z[:n], [z[iyd], extra(z)[0]]])
+        return defect(xf, z, extra(z)[0])
 
     stats = {"iterations": 0, "switching": False}
 
