@@ -65,6 +65,12 @@ class Branch:
     status: str = ""
 
 
+#: CVODES step cap of one shooting integration: a hunting period takes 1-3 thousand steps at rtol 1e-9; an
+#: orbit that needs several times that is stuck in a stick-slip band, and is reported as a failed shooting
+#: (vehicle_mixed's first orbit: 24 s with 10000, 47 s with 20000)
+SHOOTING_MAX_STEPS = 10000
+
+
 class _Shooting:
     def __init__(self, model: Model, u: np.ndarray, p: np.ndarray, rtol: float = 1e-9, atol: float = 1e-12):
         n = model.nx
@@ -76,10 +82,7 @@ class _Shooting:
         pm = ca.vertcat(*[par[1] if i == iv else p[i] for i in range(model.np)])
         ode = par[0] * f(x, ca.DM(u), pm)
         integ = ca.integrator("orbit", "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
-                              # a hunting period takes 1-3 thousand steps at rtol 1e-9; an orbit that needs
-                              # several times that is stuck in a stick-slip band, and is reported as a failed
-                              # shooting (vehicle_mixed's first orbit: 24 s with 10000, 47 s with 20000)
-                              {"abstol": atol, "reltol": rtol, "max_num_steps": 10000})
+                              {"abstol": atol, "reltol": rtol, "max_num_steps": SHOOTING_MAX_STEPS})
         x0 = ca.MX.sym("x0", n)
         T = ca.MX.sym("T")
         V = ca.MX.sym("V")

@@ -215,19 +215,23 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_a_failed_shooting_integration_is_a_result_not_a_crash(capfd):
-    """vehicle_mixed: CVODES fails its corrector on the first orbit (the centre plate's stick-slip band); the
-    command reports it in the branch status with exit status 0, and CasADi's dump of the failed call's inputs
-    stays off the terminal."""
+def test_a_failed_shooting_integration_is_a_result_not_a_crash(capfd, monkeypatch):
+    """vehicle_mixed's first orbit crawls through the centre plate's stick-slip band until the shooting's step
+    cap stops it (24 s at the shipped cap of 10000 steps; a cap of 200, far below one hunting period's 1-3
+    thousand steps, fails the same way at once): the command reports it in the branch status with exit status 0,
+    and CasADi's dump of the failed call's inputs stays off the terminal."""
     import json
 
+    from railhunt.solvers import continuation
+
+    monkeypatch.setattr(continuation, "SHOOTING_MAX_STEPS", 200)
     assert main(["bifurcation", "--model", "vehicle_mixed", "--points", "1", "--json"]) == 0
     out, err = capfd.readouterr()
     assert "Input 0 (x0)" not in err
     b = json.loads(out)
     assert b["linear_critical_speed_mps"] == pytest.approx(critical_speeds(load_model("vehicle_mixed"))
                                                            .critical_speed_mps, rel=1e-6)
-    assert b["branch"] or "shooting integration failed" in b["status"]
+    assert not b["branch"] and "shooting integration failed" in b["status"]
 
 
 @pytest.mark.slow
