@@ -123,13 +123,15 @@ def smooth_rhs(vspec: VehicleSpec, opts: Options, funcs: dict[str, ca.Function])
 
 
 def derivative_function(model: str, funcs: dict[str, ca.Function]) -> ca.Function:
-    """``jac_<model>_rhs(x, u, p, xdot) -> (dxdot/dx, dxdot/du, dxdot/dp)``: CasADi's naming convention for the
-    Jacobian of an external function, so that ``casadi.external('<model>_rhs', lib)`` is differentiable (CVODES
-    then runs on compiled code with the exact Jacobian)."""
+    """``jac_<model>_rhs_all(x, u, p, xdot) -> (dxdot/dx, dxdot/du, dxdot/dp)``, whose signature, sparsity and
+    work sizes the template's ``jac_<model>_rhs`` reuses: that is CasADi's naming convention for the Jacobian of
+    an external function, so that ``casadi.external('<model>_rhs', lib)`` is differentiable (CVODES then runs on
+    compiled code with the exact Jacobian).  The template's version computes only the blocks its caller asks
+    for; this one, as CasADi generates it, computes all three whatever the caller needs."""
     rhs = funcs["rhs"]
     x, u, p = (ca.MX.sym(n, rhs.sparsity_in(i)) for i, n in enumerate(("x", "u", "p")))
     out = ca.MX.sym("out_xdot", rhs.sparsity_out(0))
-    return ca.Function(f"jac_{model}_rhs", [x, u, p, out],
+    return ca.Function(f"jac_{model}_rhs_all", [x, u, p, out],
                        [funcs["jac_x"](x, u, p), funcs["jac_u"](x, u, p), funcs["jac_p"](x, u, p)],
                        ["x", "u", "p", "out_xdot"], ["jac_xdot_x", "jac_xdot_u", "jac_xdot_p"])
 

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import batch
 from .model import Model
 
 KINDS = ("lateral", "relative_yaw", "yaw_work")
@@ -155,8 +156,7 @@ def metrics(model: Model, result, ctrl: Controller | None, xe: np.ndarray) -> La
     if car is not None and "y" in car.rates:
         k = car.rates["y"]
         p = np.array([result.parameters[n] for n in model.param_names])
-        f = model.functions["rhs"].map(len(t))
-        acc = float(np.abs(np.array(f(result.x.T, result.u.T, np.tile(p[:, None], len(t))))[k]).max())
+        acc = float(np.abs(batch.rows(model.functions["rhs"], result.x, result.u, p)[:, k]).max())
     iy = model.structure.wheelsets[0].lateral
     y = np.abs(result.x[:, iy] - xe[iy])
     above = np.flatnonzero(y > 0.1 * y.max())

@@ -39,6 +39,7 @@ import casadi as ca
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from . import batch
 from .interrupt import reraise_interrupt
 from .model import Model
 from .structure import Structure
@@ -146,19 +147,9 @@ def _regime_indices(model: Model) -> list[int]:
     return [w.regime_output for w in model.structure.wheelsets if w.regime_output is not None]
 
 
-_MAPS: dict = {}
-
-
 def _outputs_many(model: Model, Z: np.ndarray, U: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """Model outputs at many points in one CasADi call (a Python call costs ~25 us whatever it computes)."""
-    n = len(Z)
-    if n == 0:
-        return np.zeros((0, len(model.output_names)))
-    key = (id(model), n)
-    if key not in _MAPS:
-        _MAPS[key] = model.functions["outputs"].map(n)
-    f = _MAPS[key]
-    return f(Z.T, U.T, np.repeat(p[:, None], n, axis=1)).full().T
+    """Model outputs at many points in one CasADi call (a Python call costs ~40 us whatever it computes)."""
+    return batch.rows(model.functions["outputs"], Z, U, p)
 
 
 def _excursions(model: Model, x: np.ndarray, u: np.ndarray | None = None) -> np.ndarray:
@@ -194,10 +185,11 @@ class _Cvodes:
             self.dae = {"x": x, "p": up, "ode": f(x, u, p)}
         else:  # the last parameter is the reference position at the chunk's start; s = s_c + V t
             t = ca.MX.sym("t")
-            sel = np.zeros((nu, len(track.indices)))
-            sel[track.indices, np.arange(len(track.indices))] = 1.0
+            nt = len(track.indices)
+            # a structural 0/1 selection: a dense one costs a full nu x nt product at every rhs call
+            sel = ca.DM(ca.Sparsity.triplet(nu, nt, [int(i) for i in track.indices], list(range(nt))), 1.0)
             s = up[nu + npar] + p[model.params["V"].index] * t
-            self.dae = {"x": x, "t": t, "p": up, "ode": f(x, u + ca.mtimes(ca.DM(sel), track.fn(s)), p)}
+            self.dae = {"x": x, "t": t, "p": up, "ode": f(x, u + ca.mtimes(sel, track.fn(s)), p)}
         # failures are handled (bounded-step retry, then scipy), so CVODES's own messages are noise
         self.opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps, "disable_internal_warnings": True,
                      "linear_solver": LINEAR_SOLVER}

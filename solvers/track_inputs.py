@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from . import batch
 from .irregularity import Irregularities
 from .irregularity import none as no_irregularities
 from .route import Route
@@ -46,7 +47,7 @@ class TrackInputs:
     def values(self, s) -> np.ndarray:
         """(n, len(indices)) inputs at the reference positions ``s`` (m)."""
         s = np.atleast_1d(np.asarray(s, dtype=float))
-        return np.asarray(self.fn.map(len(s))(s[None, :])).T
+        return batch.rows(self.fn, s[:, None])
 
     def inputs(self, u_base: np.ndarray, s) -> np.ndarray:
         """Full input vectors (n, nu): ``u_base`` with the track inputs at reference positions ``s``."""

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import batch
 from . import criteria as crit
 from .model import Model
 from .simulate import SimulationResult, simulate
@@ -137,9 +138,8 @@ def hunting_frequency(model: Model, p: np.ndarray, u: np.ndarray, speed: float) 
 
 def state_rates(model: Model, sim: SimulationResult) -> np.ndarray:
     """(n_t, n_x) right-hand side at every output sample, in one mapped CasADi call."""
-    f = model.functions["rhs"].map(len(sim.t))
     p = np.array([sim.parameters[n] for n in model.param_names])
-    return np.asarray(f(sim.x.T, sim.u.T, np.repeat(p[:, None], len(sim.t), axis=1))).T
+    return batch.rows(model.functions["rhs"], sim.x, sim.u, p)
 
 
 def lateral_acceleration(model: Model, sim: SimulationResult, body, xd: np.ndarray) -> np.ndarray:

@@ -182,3 +182,33 @@ def test_thesis_code_bolster_bug_is_an_option():
     I_bz = sp.Symbol("I_bz", real=True)
     assert sp.expand(fixed.body_rhs[i] * I_bz - fixed.forces["M_SUSPZB1"]) == 0
     assert sp.expand(buggy.body_rhs[i] * I_bz - buggy.forces["M_SUSPZF1"]) == 0
+
+
+@pytest.mark.parametrize("name", ["wheelset", "vehicle", "vehicle_s1002"])
+def test_library_jacobian_computes_exactly_the_blocks_asked_for(name):
+    """jac_<m>_rhs (CasADi's derivative of the external <m>_rhs) skips the blocks its caller leaves NULL: each
+    block asked alone, or with others, equals jac_x / jac_u / jac_p and CasADi's all-blocks version bit for bit
+    (what the skipping saves is measured in benchmarks/bench_jacobian.py)."""
+    import casadi as ca
+
+    from railhunt.solvers.model import compile_library
+
+    m = Model(name)
+    lib = str(compile_library(m.folder / f"{name}.c", m.manifest["c_sha256"], name))
+    fast, full = ca.external(f"jac_{name}_rhs", lib), ca.external(f"jac_{name}_rhs_all", lib)
+    rng = np.random.default_rng(1)
+    x = m.initial_state() * rng.uniform(0.5, 1.5, m.nx)
+    args = [np.ascontiguousarray(a, dtype=float) for a in (x, m.u_default, m.p_default, np.zeros(m.nx))]
+    want = [np.array(m.functions[f](*args[:3])) for f in ("jac_x", "jac_u", "jac_p")]
+    assert all(np.array_equal(np.array(a), w) for a, w in zip(full(*args), want, strict=True))
+    for asked in ([0], [1], [2], [0, 1, 2], [0, 2]):
+        buf, trigger = fast.buffer()
+        for i, a in enumerate(args):
+            buf.set_arg(i, memoryview(a))
+        outs = {i: np.full(fast.nnz_out(i), np.nan) for i in asked}
+        for i, o in outs.items():
+            buf.set_res(i, memoryview(o))
+        trigger()
+        assert buf.ret() == 0
+        for i, o in outs.items():   # CasADi stores a dense matrix column by column
+            assert np.array_equal(o.reshape(want[i].shape, order="F"), want[i])

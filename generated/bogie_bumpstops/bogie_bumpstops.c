@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: 88b5dee61f5aaac007c3193173905d16ebf5c9c0af170e2d4b671f814c2b6906
+ * source sha256: fbba92aa45ef61f1574659c2a300f192a2839b7838b3e8e0d885af7277105501
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -13430,7 +13430,7 @@ CASADI_SYMBOL_EXPORT int bogie_bumpstops_outputs_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* jac_bogie_bumpstops_rhs:(x[14],u[18],p[32],out_xdot[14])->(jac_xdot_x[14x14],jac_xdot_u[14x18],jac_xdot_p[14x32]) */
+/* jac_bogie_bumpstops_rhs_all:(x[14],u[18],p[32],out_xdot[14])->(jac_xdot_x[14x14],jac_xdot_u[14x18],jac_xdot_p[14x32]) */
 static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w3=w+2509, *w4=w+2705, *w5=w+2957;
   const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
@@ -13467,34 +13467,34 @@ static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f23(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_all_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_all_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_all_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_bogie_bumpstops_rhs_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int jac_bogie_bumpstops_rhs_all_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_bogie_bumpstops_rhs_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int jac_bogie_bumpstops_rhs_all_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_bogie_bumpstops_rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real jac_bogie_bumpstops_rhs_all_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_bogie_bumpstops_rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_bogie_bumpstops_rhs_all_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -13504,7 +13504,7 @@ CASADI_SYMBOL_EXPORT const char* jac_bogie_bumpstops_rhs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_bogie_bumpstops_rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_bogie_bumpstops_rhs_all_name_out(casadi_int i) {
   switch (i) {
     case 0: return "jac_xdot_x";
     case 1: return "jac_xdot_u";
@@ -13513,7 +13513,7 @@ CASADI_SYMBOL_EXPORT const char* jac_bogie_bumpstops_rhs_name_out(casadi_int i) 
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_bogie_bumpstops_rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_bogie_bumpstops_rhs_all_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -13523,7 +13523,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_bogie_bumpstops_rhs_sparsity_in(casad
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_bogie_bumpstops_rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_bogie_bumpstops_rhs_all_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s13;
     case 1: return casadi_s34;
@@ -13532,7 +13532,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_bogie_bumpstops_rhs_sparsity_out(casa
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 19;
@@ -13540,7 +13540,7 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_work(casadi_int *sz_arg, casadi
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 19*sizeof(casadi_int);
@@ -13557,4 +13557,44 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "88b5dee61f5aaac007c3193173905d16ebf5c9c0af170e2d4b671f814c2b6906"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "fbba92aa45ef61f1574659c2a300f192a2839b7838b3e8e0d885af7277105501"; }
+
+/* jac_bogie_bumpstops_rhs: the Jacobian of bogie_bumpstops_rhs under CasADi's naming convention for externals, with the
+ * signature, sparsity and work sizes of jac_bogie_bumpstops_rhs_all.  It computes only the blocks its caller asks
+ * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
+ * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  /* scratch beyond the 4 inputs and 3 outputs, as jac_bogie_bumpstops_rhs_all uses it: the callee may write there */
+  const casadi_real** arg1 = arg + 4;
+  casadi_real** res1 = res + 3;
+  arg1[0] = arg[0];
+  arg1[1] = arg[1];
+  arg1[2] = arg[2];
+  if (res[0]) { res1[0] = res[0]; if (bogie_bumpstops_jac_x(arg1, res1, iw, w, 0)) return 1; }
+  if (res[1]) { res1[0] = res[1]; if (bogie_bumpstops_jac_u(arg1, res1, iw, w, 0)) return 1; }
+  if (res[2]) { res1[0] = res[2]; if (bogie_bumpstops_jac_p(arg1, res1, iw, w, 0)) return 1; }
+  return 0;
+}
+CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_checkout(void) { return jac_bogie_bumpstops_rhs_all_checkout(); }
+CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_release(int mem) { jac_bogie_bumpstops_rhs_all_release(mem); }
+CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_incref(void) { jac_bogie_bumpstops_rhs_all_incref(); }
+CASADI_SYMBOL_EXPORT void jac_bogie_bumpstops_rhs_decref(void) { jac_bogie_bumpstops_rhs_all_decref(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_bogie_bumpstops_rhs_n_in(void) { return jac_bogie_bumpstops_rhs_all_n_in(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_bogie_bumpstops_rhs_n_out(void) { return jac_bogie_bumpstops_rhs_all_n_out(); }
+CASADI_SYMBOL_EXPORT casadi_real jac_bogie_bumpstops_rhs_default_in(casadi_int i) { return jac_bogie_bumpstops_rhs_all_default_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_bogie_bumpstops_rhs_name_in(casadi_int i) { return jac_bogie_bumpstops_rhs_all_name_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_bogie_bumpstops_rhs_name_out(casadi_int i) { return jac_bogie_bumpstops_rhs_all_name_out(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_bogie_bumpstops_rhs_sparsity_in(casadi_int i) { return jac_bogie_bumpstops_rhs_all_sparsity_in(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_bogie_bumpstops_rhs_sparsity_out(casadi_int i) { return jac_bogie_bumpstops_rhs_all_sparsity_out(i); }
+CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_bogie_bumpstops_rhs_all_work(sz_arg, sz_res, sz_iw, sz_w);
+}
+CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_work_bytes(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_bogie_bumpstops_rhs_all_work_bytes(sz_arg, sz_res, sz_iw, sz_w);
+}
+#ifdef __cplusplus
+}
+#endif

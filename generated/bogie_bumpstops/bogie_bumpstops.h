@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 88b5dee61f5aaac007c3193173905d16ebf5c9c0af170e2d4b671f814c2b6906 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: fbba92aa45ef61f1574659c2a300f192a2839b7838b3e8e0d885af7277105501 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

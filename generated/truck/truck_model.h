@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: a162765717996ce700a9665508e7096a86a51bbd0f5ce8ecc51e7e39891a9efd */
+/* Named indices of railhunt model "truck" -- source sha256: f11da37f575d3c93318e953cbf8073b80de4131bb0b6d55074714d9ef72d2064 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model truck_conical_rigid`.
- * source sha256: 42232db4dba5a2332fc4c6195e5c0312e45b4831dda632b8c55dfd0502f80ec1
+ * source sha256: 4e5e6913da7a84a9e462f81712b0f5f89323a54e49bcdb1143e4a7a783fe85e3
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_conical_rigid_rhs, truck_conical_rigid_jac_x, truck_conical_rigid_jac_u, truck_conical_rigid_jac_p, truck_conical_rigid_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -6217,7 +6217,7 @@ CASADI_SYMBOL_EXPORT int truck_conical_rigid_outputs_work_bytes(casadi_int *sz_a
   return 0;
 }
 
-/* jac_truck_conical_rigid_rhs:(x[14],u[18],p[28],out_xdot[14])->(jac_xdot_x[14x14],jac_xdot_u[14x18],jac_xdot_p[14x28]) */
+/* jac_truck_conical_rigid_rhs_all:(x[14],u[18],p[28],out_xdot[14])->(jac_xdot_x[14x14],jac_xdot_u[14x18],jac_xdot_p[14x28]) */
 static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w3=w+2184, *w4=w+2380, *w5=w+2632;
   const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
@@ -6254,34 +6254,34 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_all(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f13(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_all_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_all_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_all_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_all_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_truck_conical_rigid_rhs_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_conical_rigid_rhs_all_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_truck_conical_rigid_rhs_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_conical_rigid_rhs_all_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_truck_conical_rigid_rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real jac_truck_conical_rigid_rhs_all_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_truck_conical_rigid_rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_truck_conical_rigid_rhs_all_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -6291,7 +6291,7 @@ CASADI_SYMBOL_EXPORT const char* jac_truck_conical_rigid_rhs_name_in(casadi_int 
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_truck_conical_rigid_rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_truck_conical_rigid_rhs_all_name_out(casadi_int i) {
   switch (i) {
     case 0: return "jac_xdot_x";
     case 1: return "jac_xdot_u";
@@ -6300,7 +6300,7 @@ CASADI_SYMBOL_EXPORT const char* jac_truck_conical_rigid_rhs_name_out(casadi_int
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_conical_rigid_rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_conical_rigid_rhs_all_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -6310,7 +6310,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_conical_rigid_rhs_sparsity_in(c
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_conical_rigid_rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_conical_rigid_rhs_all_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s13;
     case 1: return casadi_s34;
@@ -6319,7 +6319,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_conical_rigid_rhs_sparsity_out(
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_all_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 19;
@@ -6327,7 +6327,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_work(casadi_int *sz_arg, ca
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_all_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 19*sizeof(casadi_int);
@@ -6344,4 +6344,44 @@ CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_conical_rigid_source_hash(void) { return "42232db4dba5a2332fc4c6195e5c0312e45b4831dda632b8c55dfd0502f80ec1"; }
+const char* railhunt_truck_conical_rigid_source_hash(void) { return "4e5e6913da7a84a9e462f81712b0f5f89323a54e49bcdb1143e4a7a783fe85e3"; }
+
+/* jac_truck_conical_rigid_rhs: the Jacobian of truck_conical_rigid_rhs under CasADi's naming convention for externals, with the
+ * signature, sparsity and work sizes of jac_truck_conical_rigid_rhs_all.  It computes only the blocks its caller asks
+ * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
+ * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  /* scratch beyond the 4 inputs and 3 outputs, as jac_truck_conical_rigid_rhs_all uses it: the callee may write there */
+  const casadi_real** arg1 = arg + 4;
+  casadi_real** res1 = res + 3;
+  arg1[0] = arg[0];
+  arg1[1] = arg[1];
+  arg1[2] = arg[2];
+  if (res[0]) { res1[0] = res[0]; if (truck_conical_rigid_jac_x(arg1, res1, iw, w, 0)) return 1; }
+  if (res[1]) { res1[0] = res[1]; if (truck_conical_rigid_jac_u(arg1, res1, iw, w, 0)) return 1; }
+  if (res[2]) { res1[0] = res[2]; if (truck_conical_rigid_jac_p(arg1, res1, iw, w, 0)) return 1; }
+  return 0;
+}
+CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_checkout(void) { return jac_truck_conical_rigid_rhs_all_checkout(); }
+CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_release(int mem) { jac_truck_conical_rigid_rhs_all_release(mem); }
+CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_incref(void) { jac_truck_conical_rigid_rhs_all_incref(); }
+CASADI_SYMBOL_EXPORT void jac_truck_conical_rigid_rhs_decref(void) { jac_truck_conical_rigid_rhs_all_decref(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_conical_rigid_rhs_n_in(void) { return jac_truck_conical_rigid_rhs_all_n_in(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_conical_rigid_rhs_n_out(void) { return jac_truck_conical_rigid_rhs_all_n_out(); }
+CASADI_SYMBOL_EXPORT casadi_real jac_truck_conical_rigid_rhs_default_in(casadi_int i) { return jac_truck_conical_rigid_rhs_all_default_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_truck_conical_rigid_rhs_name_in(casadi_int i) { return jac_truck_conical_rigid_rhs_all_name_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_truck_conical_rigid_rhs_name_out(casadi_int i) { return jac_truck_conical_rigid_rhs_all_name_out(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_conical_rigid_rhs_sparsity_in(casadi_int i) { return jac_truck_conical_rigid_rhs_all_sparsity_in(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_conical_rigid_rhs_sparsity_out(casadi_int i) { return jac_truck_conical_rigid_rhs_all_sparsity_out(i); }
+CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_truck_conical_rigid_rhs_all_work(sz_arg, sz_res, sz_iw, sz_w);
+}
+CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_work_bytes(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_truck_conical_rigid_rhs_all_work_bytes(sz_arg, sz_res, sz_iw, sz_w);
+}
+#ifdef __cplusplus
+}
+#endif

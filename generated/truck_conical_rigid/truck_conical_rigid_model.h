@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 42232db4dba5a2332fc4c6195e5c0312e45b4831dda632b8c55dfd0502f80ec1 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 4e5e6913da7a84a9e462f81712b0f5f89323a54e49bcdb1143e4a7a783fe85e3 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_s1002" -- do not edit; rebuild with `railhunt regenerate-model truck_s1002`.
- * source sha256: 7c97fe51ad370c0f7f7b434789629710a22fa60ca8c9e15136305898e245490d
+ * source sha256: ac0cd09a75ce0fd6d0611dbf7e389704431f8f3164a28f3f753c6520c4f85204
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_s1002_rhs, truck_s1002_jac_x, truck_s1002_jac_u, truck_s1002_jac_p, truck_s1002_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -34490,7 +34490,7 @@ CASADI_SYMBOL_EXPORT int truck_s1002_outputs_work_bytes(casadi_int *sz_arg, casa
   return 0;
 }
 
-/* jac_truck_s1002_rhs:(x[18],u[18],p[25],out_xdot[18])->(jac_xdot_x[18x18],jac_xdot_u[18x18],jac_xdot_p[18x25]) */
+/* jac_truck_s1002_rhs_all:(x[18],u[18],p[25],out_xdot[18])->(jac_xdot_x[18x18],jac_xdot_u[18x18],jac_xdot_p[18x25]) */
 static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w3=w+2973, *w4=w+3297;
   const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
@@ -34527,34 +34527,34 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_all(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f16(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_all_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_all_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_all_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_all_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_truck_s1002_rhs_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_s1002_rhs_all_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_truck_s1002_rhs_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_s1002_rhs_all_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_truck_s1002_rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real jac_truck_s1002_rhs_all_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_truck_s1002_rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_truck_s1002_rhs_all_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -34564,7 +34564,7 @@ CASADI_SYMBOL_EXPORT const char* jac_truck_s1002_rhs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_truck_s1002_rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_truck_s1002_rhs_all_name_out(casadi_int i) {
   switch (i) {
     case 0: return "jac_xdot_x";
     case 1: return "jac_xdot_u";
@@ -34573,7 +34573,7 @@ CASADI_SYMBOL_EXPORT const char* jac_truck_s1002_rhs_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_s1002_rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_s1002_rhs_all_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
     case 1: return casadi_s5;
@@ -34583,7 +34583,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_s1002_rhs_sparsity_in(casadi_in
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_s1002_rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_s1002_rhs_all_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s19;
     case 1: return casadi_s19;
@@ -34592,7 +34592,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_s1002_rhs_sparsity_out(casadi_i
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_all_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 18;
   if (sz_res) *sz_res = 8;
   if (sz_iw) *sz_iw = 19;
@@ -34600,7 +34600,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_work(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_all_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 8*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 19*sizeof(casadi_int);
@@ -34617,4 +34617,44 @@ CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_work_bytes(casadi_int *sz_arg, casa
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_s1002_source_hash(void) { return "7c97fe51ad370c0f7f7b434789629710a22fa60ca8c9e15136305898e245490d"; }
+const char* railhunt_truck_s1002_source_hash(void) { return "ac0cd09a75ce0fd6d0611dbf7e389704431f8f3164a28f3f753c6520c4f85204"; }
+
+/* jac_truck_s1002_rhs: the Jacobian of truck_s1002_rhs under CasADi's naming convention for externals, with the
+ * signature, sparsity and work sizes of jac_truck_s1002_rhs_all.  It computes only the blocks its caller asks
+ * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
+ * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  /* scratch beyond the 4 inputs and 3 outputs, as jac_truck_s1002_rhs_all uses it: the callee may write there */
+  const casadi_real** arg1 = arg + 4;
+  casadi_real** res1 = res + 3;
+  arg1[0] = arg[0];
+  arg1[1] = arg[1];
+  arg1[2] = arg[2];
+  if (res[0]) { res1[0] = res[0]; if (truck_s1002_jac_x(arg1, res1, iw, w, 0)) return 1; }
+  if (res[1]) { res1[0] = res[1]; if (truck_s1002_jac_u(arg1, res1, iw, w, 0)) return 1; }
+  if (res[2]) { res1[0] = res[2]; if (truck_s1002_jac_p(arg1, res1, iw, w, 0)) return 1; }
+  return 0;
+}
+CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_checkout(void) { return jac_truck_s1002_rhs_all_checkout(); }
+CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_release(int mem) { jac_truck_s1002_rhs_all_release(mem); }
+CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_incref(void) { jac_truck_s1002_rhs_all_incref(); }
+CASADI_SYMBOL_EXPORT void jac_truck_s1002_rhs_decref(void) { jac_truck_s1002_rhs_all_decref(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_s1002_rhs_n_in(void) { return jac_truck_s1002_rhs_all_n_in(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_truck_s1002_rhs_n_out(void) { return jac_truck_s1002_rhs_all_n_out(); }
+CASADI_SYMBOL_EXPORT casadi_real jac_truck_s1002_rhs_default_in(casadi_int i) { return jac_truck_s1002_rhs_all_default_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_truck_s1002_rhs_name_in(casadi_int i) { return jac_truck_s1002_rhs_all_name_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_truck_s1002_rhs_name_out(casadi_int i) { return jac_truck_s1002_rhs_all_name_out(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_s1002_rhs_sparsity_in(casadi_int i) { return jac_truck_s1002_rhs_all_sparsity_in(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_truck_s1002_rhs_sparsity_out(casadi_int i) { return jac_truck_s1002_rhs_all_sparsity_out(i); }
+CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_truck_s1002_rhs_all_work(sz_arg, sz_res, sz_iw, sz_w);
+}
+CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_work_bytes(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_truck_s1002_rhs_all_work_bytes(sz_arg, sz_res, sz_iw, sz_w);
+}
+#ifdef __cplusplus
+}
+#endif

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 7c97fe51ad370c0f7f7b434789629710a22fa60ca8c9e15136305898e245490d */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: ac0cd09a75ce0fd6d0611dbf7e389704431f8f3164a28f3f753c6520c4f85204 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle" -- do not edit; rebuild with `railhunt regenerate-model vehicle`.
- * source sha256: 00cb848441d695dccbe4c7c80073e2f698cc7683e251a67be2dec6d33f5385f0
+ * source sha256: e4c41a783f5772acffa7e7bff2c0bb677ee4b8b38177597e2a5843df2844d426
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_rhs, vehicle_jac_x, vehicle_jac_u, vehicle_jac_p, vehicle_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -29777,7 +29777,7 @@ CASADI_SYMBOL_EXPORT int vehicle_outputs_work_bytes(casadi_int *sz_arg, casadi_i
   return 0;
 }
 
-/* jac_vehicle_rhs:(x[42],u[42],p[44],out_xdot[42])->(jac_xdot_x[42x42],jac_xdot_u[42x42],jac_xdot_p[42x44]) */
+/* jac_vehicle_rhs_all:(x[42],u[42],p[44],out_xdot[42])->(jac_xdot_x[42x42],jac_xdot_u[42x42],jac_xdot_p[42x44]) */
 static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w3=w+7928, *w4=w+9692;
   const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
@@ -29814,34 +29814,34 @@ static int casadi_f33(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_vehicle_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_all(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f33(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_all_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_all_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_all_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_all_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_rhs_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_rhs_all_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_rhs_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_rhs_all_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_vehicle_rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real jac_vehicle_rhs_all_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_all_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -29851,7 +29851,7 @@ CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_all_name_out(casadi_int i) {
   switch (i) {
     case 0: return "jac_xdot_x";
     case 1: return "jac_xdot_u";
@@ -29860,7 +29860,7 @@ CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_all_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
@@ -29870,7 +29870,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_sparsity_in(casadi_int i)
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_all_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s16;
     case 1: return casadi_s16;
@@ -29879,7 +29879,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_sparsity_out(casadi_int i
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_all_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15;
   if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 43;
@@ -29887,7 +29887,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_work(casadi_int *sz_arg, casadi_int* sz
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_all_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 15*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 43*sizeof(casadi_int);
@@ -29904,4 +29904,44 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_work_bytes(casadi_int *sz_arg, casadi_i
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_source_hash(void) { return "00cb848441d695dccbe4c7c80073e2f698cc7683e251a67be2dec6d33f5385f0"; }
+const char* railhunt_vehicle_source_hash(void) { return "e4c41a783f5772acffa7e7bff2c0bb677ee4b8b38177597e2a5843df2844d426"; }
+
+/* jac_vehicle_rhs: the Jacobian of vehicle_rhs under CasADi's naming convention for externals, with the
+ * signature, sparsity and work sizes of jac_vehicle_rhs_all.  It computes only the blocks its caller asks
+ * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
+ * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  /* scratch beyond the 4 inputs and 3 outputs, as jac_vehicle_rhs_all uses it: the callee may write there */
+  const casadi_real** arg1 = arg + 4;
+  casadi_real** res1 = res + 3;
+  arg1[0] = arg[0];
+  arg1[1] = arg[1];
+  arg1[2] = arg[2];
+  if (res[0]) { res1[0] = res[0]; if (vehicle_jac_x(arg1, res1, iw, w, 0)) return 1; }
+  if (res[1]) { res1[0] = res[1]; if (vehicle_jac_u(arg1, res1, iw, w, 0)) return 1; }
+  if (res[2]) { res1[0] = res[2]; if (vehicle_jac_p(arg1, res1, iw, w, 0)) return 1; }
+  return 0;
+}
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_checkout(void) { return jac_vehicle_rhs_all_checkout(); }
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_release(int mem) { jac_vehicle_rhs_all_release(mem); }
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_incref(void) { jac_vehicle_rhs_all_incref(); }
+CASADI_SYMBOL_EXPORT void jac_vehicle_rhs_decref(void) { jac_vehicle_rhs_all_decref(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_rhs_n_in(void) { return jac_vehicle_rhs_all_n_in(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_rhs_n_out(void) { return jac_vehicle_rhs_all_n_out(); }
+CASADI_SYMBOL_EXPORT casadi_real jac_vehicle_rhs_default_in(casadi_int i) { return jac_vehicle_rhs_all_default_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_name_in(casadi_int i) { return jac_vehicle_rhs_all_name_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_rhs_name_out(casadi_int i) { return jac_vehicle_rhs_all_name_out(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_sparsity_in(casadi_int i) { return jac_vehicle_rhs_all_sparsity_in(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_rhs_sparsity_out(casadi_int i) { return jac_vehicle_rhs_all_sparsity_out(i); }
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_vehicle_rhs_all_work(sz_arg, sz_res, sz_iw, sz_w);
+}
+CASADI_SYMBOL_EXPORT int jac_vehicle_rhs_work_bytes(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_vehicle_rhs_all_work_bytes(sz_arg, sz_res, sz_iw, sz_w);
+}
+#ifdef __cplusplus
+}
+#endif

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 00cb848441d695dccbe4c7c80073e2f698cc7683e251a67be2dec6d33f5385f0 */
+/* Named indices of railhunt model "vehicle" -- source sha256: e4c41a783f5772acffa7e7bff2c0bb677ee4b8b38177597e2a5843df2844d426 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 788caa0d252578653570fc9608eb9017d9a7e45139af7e5b6e614e2bebd539a6 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 27ab5d640235fea4b8cb32ade4b19b1a7b9832ff16d966f0006f56b4cc2955fe */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

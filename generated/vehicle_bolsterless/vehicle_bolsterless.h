@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: a691769c29d2e543007577375c4519c04f62e489131818c006dc8feee38e465f */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: f5c93e2d23d11101db3197ab9d716487dc4c89ddb5b96ae5c5cc7706f0842a5b */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 6a1f25af4afc3363418ce203c3cda1a0cac05a6d3080f58fd704e72664934549 */
+/* railhunt generated model "vehicle_consistent" -- source sha256: cd0b77f1b4c8907f123f25fb316d2db55ec987e04f47cf5f0a34a91c621b15c0 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

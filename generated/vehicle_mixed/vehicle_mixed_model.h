@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 3967f0145b8b5ad56bb404fa313cf65342c6b31c0c71ba57e2ba40e87bd5b16a */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: b3528be6857d35d9212a83355950caacd8f7ccb505966697fae0edcd90c3ecba */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

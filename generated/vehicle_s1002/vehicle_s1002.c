@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_s1002" -- do not edit; rebuild with `railhunt regenerate-model vehicle_s1002`.
- * source sha256: 2dc89bbc6b4a8a83cdd38bd92067917e19d53152bf67c3e7275bb04d89fe2d2b
+ * source sha256: 1761452946b24b129cf7f66becdf3af673e340fb52e0d92da59e68d9c2737f27
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_s1002_rhs, vehicle_s1002_jac_x, vehicle_s1002_jac_u, vehicle_s1002_jac_p, vehicle_s1002_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -37425,7 +37425,7 @@ CASADI_SYMBOL_EXPORT int vehicle_s1002_outputs_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* jac_vehicle_s1002_rhs:(x[42],u[42],p[33],out_xdot[42])->(jac_xdot_x[42x42],jac_xdot_u[42x42],jac_xdot_p[42x33]) */
+/* jac_vehicle_s1002_rhs_all:(x[42],u[42],p[33],out_xdot[42])->(jac_xdot_x[42x42],jac_xdot_u[42x42],jac_xdot_p[42x33]) */
 static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w3=w+6517, *w4=w+8281;
   const casadi_real **arg1=arg+4, *wr0, *wr1, *wr2;
@@ -37462,34 +37462,34 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_all(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f16(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_all_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_all_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_all_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_all_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_s1002_rhs_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_s1002_rhs_all_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_s1002_rhs_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_s1002_rhs_all_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_vehicle_s1002_rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real jac_vehicle_s1002_rhs_all_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_vehicle_s1002_rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_s1002_rhs_all_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -37499,7 +37499,7 @@ CASADI_SYMBOL_EXPORT const char* jac_vehicle_s1002_rhs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_vehicle_s1002_rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_s1002_rhs_all_name_out(casadi_int i) {
   switch (i) {
     case 0: return "jac_xdot_x";
     case 1: return "jac_xdot_u";
@@ -37508,7 +37508,7 @@ CASADI_SYMBOL_EXPORT const char* jac_vehicle_s1002_rhs_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_s1002_rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_s1002_rhs_all_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
     case 1: return casadi_s5;
@@ -37518,7 +37518,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_s1002_rhs_sparsity_in(casadi_
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_s1002_rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_s1002_rhs_all_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s23;
     case 1: return casadi_s23;
@@ -37527,7 +37527,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_s1002_rhs_sparsity_out(casadi
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_all_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 18;
   if (sz_res) *sz_res = 8;
   if (sz_iw) *sz_iw = 43;
@@ -37535,7 +37535,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_work(casadi_int *sz_arg, casadi_i
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_all_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 18*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 8*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 43*sizeof(casadi_int);
@@ -37552,4 +37552,44 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_work_bytes(casadi_int *sz_arg, ca
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_s1002_source_hash(void) { return "2dc89bbc6b4a8a83cdd38bd92067917e19d53152bf67c3e7275bb04d89fe2d2b"; }
+const char* railhunt_vehicle_s1002_source_hash(void) { return "1761452946b24b129cf7f66becdf3af673e340fb52e0d92da59e68d9c2737f27"; }
+
+/* jac_vehicle_s1002_rhs: the Jacobian of vehicle_s1002_rhs under CasADi's naming convention for externals, with the
+ * signature, sparsity and work sizes of jac_vehicle_s1002_rhs_all.  It computes only the blocks its caller asks
+ * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
+ * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  /* scratch beyond the 4 inputs and 3 outputs, as jac_vehicle_s1002_rhs_all uses it: the callee may write there */
+  const casadi_real** arg1 = arg + 4;
+  casadi_real** res1 = res + 3;
+  arg1[0] = arg[0];
+  arg1[1] = arg[1];
+  arg1[2] = arg[2];
+  if (res[0]) { res1[0] = res[0]; if (vehicle_s1002_jac_x(arg1, res1, iw, w, 0)) return 1; }
+  if (res[1]) { res1[0] = res[1]; if (vehicle_s1002_jac_u(arg1, res1, iw, w, 0)) return 1; }
+  if (res[2]) { res1[0] = res[2]; if (vehicle_s1002_jac_p(arg1, res1, iw, w, 0)) return 1; }
+  return 0;
+}
+CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_checkout(void) { return jac_vehicle_s1002_rhs_all_checkout(); }
+CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_release(int mem) { jac_vehicle_s1002_rhs_all_release(mem); }
+CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_incref(void) { jac_vehicle_s1002_rhs_all_incref(); }
+CASADI_SYMBOL_EXPORT void jac_vehicle_s1002_rhs_decref(void) { jac_vehicle_s1002_rhs_all_decref(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_s1002_rhs_n_in(void) { return jac_vehicle_s1002_rhs_all_n_in(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_vehicle_s1002_rhs_n_out(void) { return jac_vehicle_s1002_rhs_all_n_out(); }
+CASADI_SYMBOL_EXPORT casadi_real jac_vehicle_s1002_rhs_default_in(casadi_int i) { return jac_vehicle_s1002_rhs_all_default_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_s1002_rhs_name_in(casadi_int i) { return jac_vehicle_s1002_rhs_all_name_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_vehicle_s1002_rhs_name_out(casadi_int i) { return jac_vehicle_s1002_rhs_all_name_out(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_s1002_rhs_sparsity_in(casadi_int i) { return jac_vehicle_s1002_rhs_all_sparsity_in(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_vehicle_s1002_rhs_sparsity_out(casadi_int i) { return jac_vehicle_s1002_rhs_all_sparsity_out(i); }
+CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_vehicle_s1002_rhs_all_work(sz_arg, sz_res, sz_iw, sz_w);
+}
+CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_work_bytes(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_vehicle_s1002_rhs_all_work_bytes(sz_arg, sz_res, sz_iw, sz_w);
+}
+#ifdef __cplusplus
+}
+#endif

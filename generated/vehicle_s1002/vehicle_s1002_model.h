@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 2dc89bbc6b4a8a83cdd38bd92067917e19d53152bf67c3e7275bb04d89fe2d2b */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 1761452946b24b129cf7f66becdf3af673e340fb52e0d92da59e68d9c2737f27 */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 7329f5d829ba900f472523d41e2654f4e2d557b66853a21f1f8fa27ec57a1b22 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 27b6b3f157c8b2978147983ba84b8a3855d6d03b54244445f00cf3e9737e13bb */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 9e344cc0e4091fa4648768dbe5b9203db89c46f728cbd300c6330142c1662675 */
+/* Named indices of railhunt model "wheelset" -- source sha256: ee23eb124174e4e81a6134b3ec0bd8c7ba22696d63631aa25b098115b6906ef0 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: e76d32d5b3e1cb16cfc3dcb486791278b50f28fee3a562e3ba3cb8fb1df94d64 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: ec11215bd4fa06763c0cc46cec816793bed5f86b27593ff3ef4e6206f1129187 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

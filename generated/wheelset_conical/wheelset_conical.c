@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: 312a0fea785862563bc1595b8784c3192356fb24601ea6833f1252f5ea650b74
+ * source sha256: b83294b2f9f3f76c3331d2236d8adb25f7020565024cb183cc76f174371584f2
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4714,7 +4714,7 @@ CASADI_SYMBOL_EXPORT int wheelset_conical_outputs_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* jac_wheelset_conical_rhs:(x[6],u[6],p[19],out_xdot[6])->(jac_xdot_x[6x6],jac_xdot_u[6x6],jac_xdot_p[6x19]) */
+/* jac_wheelset_conical_rhs_all:(x[6],u[6],p[19],out_xdot[6])->(jac_xdot_x[6x6],jac_xdot_u[6x6],jac_xdot_p[6x19]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w0=w+254, *w1=w+260, *w3=w+266, *w4=w+302;
   const casadi_real **arg1=arg+4, *wr2;
@@ -4751,34 +4751,34 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f5(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_all_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_all_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_all_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_conical_rhs_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_conical_rhs_all_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_conical_rhs_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_conical_rhs_all_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_conical_rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_conical_rhs_all_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_wheelset_conical_rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_conical_rhs_all_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -4788,7 +4788,7 @@ CASADI_SYMBOL_EXPORT const char* jac_wheelset_conical_rhs_name_in(casadi_int i) 
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_wheelset_conical_rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_conical_rhs_all_name_out(casadi_int i) {
   switch (i) {
     case 0: return "jac_xdot_x";
     case 1: return "jac_xdot_u";
@@ -4797,7 +4797,7 @@ CASADI_SYMBOL_EXPORT const char* jac_wheelset_conical_rhs_name_out(casadi_int i)
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_conical_rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_conical_rhs_all_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
@@ -4807,7 +4807,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_conical_rhs_sparsity_in(casa
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_conical_rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_conical_rhs_all_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s2;
@@ -4816,7 +4816,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_conical_rhs_sparsity_out(cas
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 7;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
@@ -4824,7 +4824,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work(casadi_int *sz_arg, casad
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
@@ -4841,4 +4841,44 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int *sz_arg,
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "312a0fea785862563bc1595b8784c3192356fb24601ea6833f1252f5ea650b74"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "b83294b2f9f3f76c3331d2236d8adb25f7020565024cb183cc76f174371584f2"; }
+
+/* jac_wheelset_conical_rhs: the Jacobian of wheelset_conical_rhs under CasADi's naming convention for externals, with the
+ * signature, sparsity and work sizes of jac_wheelset_conical_rhs_all.  It computes only the blocks its caller asks
+ * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
+ * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  /* scratch beyond the 4 inputs and 3 outputs, as jac_wheelset_conical_rhs_all uses it: the callee may write there */
+  const casadi_real** arg1 = arg + 4;
+  casadi_real** res1 = res + 3;
+  arg1[0] = arg[0];
+  arg1[1] = arg[1];
+  arg1[2] = arg[2];
+  if (res[0]) { res1[0] = res[0]; if (wheelset_conical_jac_x(arg1, res1, iw, w, 0)) return 1; }
+  if (res[1]) { res1[0] = res[1]; if (wheelset_conical_jac_u(arg1, res1, iw, w, 0)) return 1; }
+  if (res[2]) { res1[0] = res[2]; if (wheelset_conical_jac_p(arg1, res1, iw, w, 0)) return 1; }
+  return 0;
+}
+CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_checkout(void) { return jac_wheelset_conical_rhs_all_checkout(); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_release(int mem) { jac_wheelset_conical_rhs_all_release(mem); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_incref(void) { jac_wheelset_conical_rhs_all_incref(); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_conical_rhs_decref(void) { jac_wheelset_conical_rhs_all_decref(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_conical_rhs_n_in(void) { return jac_wheelset_conical_rhs_all_n_in(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_conical_rhs_n_out(void) { return jac_wheelset_conical_rhs_all_n_out(); }
+CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_conical_rhs_default_in(casadi_int i) { return jac_wheelset_conical_rhs_all_default_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_conical_rhs_name_in(casadi_int i) { return jac_wheelset_conical_rhs_all_name_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_conical_rhs_name_out(casadi_int i) { return jac_wheelset_conical_rhs_all_name_out(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_conical_rhs_sparsity_in(casadi_int i) { return jac_wheelset_conical_rhs_all_sparsity_in(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_conical_rhs_sparsity_out(casadi_int i) { return jac_wheelset_conical_rhs_all_sparsity_out(i); }
+CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_wheelset_conical_rhs_all_work(sz_arg, sz_res, sz_iw, sz_w);
+}
+CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_work_bytes(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_wheelset_conical_rhs_all_work_bytes(sz_arg, sz_res, sz_iw, sz_w);
+}
+#ifdef __cplusplus
+}
+#endif

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 312a0fea785862563bc1595b8784c3192356fb24601ea6833f1252f5ea650b74 */
+/* railhunt generated model "wheelset_conical" -- source sha256: b83294b2f9f3f76c3331d2236d8adb25f7020565024cb183cc76f174371584f2 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 8d9ac4edd330514015a95362dea8bf63c08dbfc0eb1221cf90b72bab7eb6b3eb */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 3b6cf9d3dc1d3bd4338161089893cd8626935a6593dd900e4baf158750066dde */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: dbe9cfaf3ac4387aa74260281c3a2c3e07717227f158a9ad5504864ea13125eb */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 9174c8db325132b6f8c0e74a4ed16c67ceab10fd485d3ce946fa3c85c7104b8a */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: b27d2a26133093904ffbb8ec002d1648d58cb704a49c7c2de179179bd7ffc52c
+ * source sha256: 3bb38fb5ae82a56854a8949b5af9496ca78fcf961177df168520fc1cc6d7332d
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -15072,7 +15072,7 @@ CASADI_SYMBOL_EXPORT int wheelset_new_table_outputs_work_bytes(casadi_int *sz_ar
   return 0;
 }
 
-/* jac_wheelset_new_table_rhs:(x[6],u[6],p[23],out_xdot[6])->(jac_xdot_x[6x6],jac_xdot_u[6x6],jac_xdot_p[6x23]) */
+/* jac_wheelset_new_table_rhs_all:(x[6],u[6],p[23],out_xdot[6])->(jac_xdot_x[6x6],jac_xdot_u[6x6],jac_xdot_p[6x23]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w0=w+437, *w1=w+443, *w3=w+449, *w4=w+485;
   const casadi_real **arg1=arg+4, *wr2;
@@ -15109,34 +15109,34 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f8(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_all_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_all_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_all_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_new_table_rhs_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_new_table_rhs_all_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_new_table_rhs_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_new_table_rhs_all_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_new_table_rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_new_table_rhs_all_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_wheelset_new_table_rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_new_table_rhs_all_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -15146,7 +15146,7 @@ CASADI_SYMBOL_EXPORT const char* jac_wheelset_new_table_rhs_name_in(casadi_int i
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_wheelset_new_table_rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_new_table_rhs_all_name_out(casadi_int i) {
   switch (i) {
     case 0: return "jac_xdot_x";
     case 1: return "jac_xdot_u";
@@ -15155,7 +15155,7 @@ CASADI_SYMBOL_EXPORT const char* jac_wheelset_new_table_rhs_name_out(casadi_int 
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_new_table_rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_new_table_rhs_all_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
     case 1: return casadi_s5;
@@ -15165,7 +15165,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_new_table_rhs_sparsity_in(ca
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_new_table_rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_new_table_rhs_all_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
     case 1: return casadi_s9;
@@ -15174,7 +15174,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_new_table_rhs_sparsity_out(c
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 16;
   if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 8;
@@ -15182,7 +15182,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work(casadi_int *sz_arg, cas
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 8*sizeof(casadi_int);
@@ -15199,4 +15199,44 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "b27d2a26133093904ffbb8ec002d1648d58cb704a49c7c2de179179bd7ffc52c"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "3bb38fb5ae82a56854a8949b5af9496ca78fcf961177df168520fc1cc6d7332d"; }
+
+/* jac_wheelset_new_table_rhs: the Jacobian of wheelset_new_table_rhs under CasADi's naming convention for externals, with the
+ * signature, sparsity and work sizes of jac_wheelset_new_table_rhs_all.  It computes only the blocks its caller asks
+ * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
+ * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  /* scratch beyond the 4 inputs and 3 outputs, as jac_wheelset_new_table_rhs_all uses it: the callee may write there */
+  const casadi_real** arg1 = arg + 4;
+  casadi_real** res1 = res + 3;
+  arg1[0] = arg[0];
+  arg1[1] = arg[1];
+  arg1[2] = arg[2];
+  if (res[0]) { res1[0] = res[0]; if (wheelset_new_table_jac_x(arg1, res1, iw, w, 0)) return 1; }
+  if (res[1]) { res1[0] = res[1]; if (wheelset_new_table_jac_u(arg1, res1, iw, w, 0)) return 1; }
+  if (res[2]) { res1[0] = res[2]; if (wheelset_new_table_jac_p(arg1, res1, iw, w, 0)) return 1; }
+  return 0;
+}
+CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_checkout(void) { return jac_wheelset_new_table_rhs_all_checkout(); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_release(int mem) { jac_wheelset_new_table_rhs_all_release(mem); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_incref(void) { jac_wheelset_new_table_rhs_all_incref(); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_new_table_rhs_decref(void) { jac_wheelset_new_table_rhs_all_decref(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_new_table_rhs_n_in(void) { return jac_wheelset_new_table_rhs_all_n_in(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_new_table_rhs_n_out(void) { return jac_wheelset_new_table_rhs_all_n_out(); }
+CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_new_table_rhs_default_in(casadi_int i) { return jac_wheelset_new_table_rhs_all_default_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_new_table_rhs_name_in(casadi_int i) { return jac_wheelset_new_table_rhs_all_name_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_new_table_rhs_name_out(casadi_int i) { return jac_wheelset_new_table_rhs_all_name_out(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_new_table_rhs_sparsity_in(casadi_int i) { return jac_wheelset_new_table_rhs_all_sparsity_in(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_new_table_rhs_sparsity_out(casadi_int i) { return jac_wheelset_new_table_rhs_all_sparsity_out(i); }
+CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_wheelset_new_table_rhs_all_work(sz_arg, sz_res, sz_iw, sz_w);
+}
+CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_work_bytes(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_wheelset_new_table_rhs_all_work_bytes(sz_arg, sz_res, sz_iw, sz_w);
+}
+#ifdef __cplusplus
+}
+#endif

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: b27d2a26133093904ffbb8ec002d1648d58cb704a49c7c2de179179bd7ffc52c */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 3bb38fb5ae82a56854a8949b5af9496ca78fcf961177df168520fc1cc6d7332d */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: 9552e875163f145cb7410c0ea9a9b82314e3df4111b9865aad8c5bc22734dd17
+ * source sha256: 76727d593d5db9a769a395af3f76ab2a8102fd635312de4350fa955aa2884526
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -29946,7 +29946,7 @@ CASADI_SYMBOL_EXPORT int wheelset_s1002_outputs_work_bytes(casadi_int *sz_arg, c
   return 0;
 }
 
-/* jac_wheelset_s1002_rhs:(x[6],u[6],p[14],out_xdot[6])->(jac_xdot_x[6x6],jac_xdot_u[6x6],jac_xdot_p[6x14]) */
+/* jac_wheelset_s1002_rhs_all:(x[6],u[6],p[14],out_xdot[6])->(jac_xdot_x[6x6],jac_xdot_u[6x6],jac_xdot_p[6x14]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+3, *w0=w+778, *w1=w+784, *w3=w+790, *w4=w+826;
   const casadi_real **arg1=arg+4, *wr2;
@@ -29983,34 +29983,34 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f8(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_checkout(void) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_release(int mem) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_all_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_incref(void) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_all_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_decref(void) {
+CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_all_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_s1002_rhs_n_in(void) { return 4;}
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_s1002_rhs_all_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_s1002_rhs_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_s1002_rhs_all_n_out(void) { return 3;}
 
-CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_s1002_rhs_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_s1002_rhs_all_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_wheelset_s1002_rhs_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_s1002_rhs_all_name_in(casadi_int i) {
   switch (i) {
     case 0: return "x";
     case 1: return "u";
@@ -30020,7 +30020,7 @@ CASADI_SYMBOL_EXPORT const char* jac_wheelset_s1002_rhs_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* jac_wheelset_s1002_rhs_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_s1002_rhs_all_name_out(casadi_int i) {
   switch (i) {
     case 0: return "jac_xdot_x";
     case 1: return "jac_xdot_u";
@@ -30029,7 +30029,7 @@ CASADI_SYMBOL_EXPORT const char* jac_wheelset_s1002_rhs_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_s1002_rhs_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_s1002_rhs_all_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
     case 1: return casadi_s5;
@@ -30039,7 +30039,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_s1002_rhs_sparsity_in(casadi
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_s1002_rhs_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_s1002_rhs_all_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s9;
     case 1: return casadi_s9;
@@ -30048,7 +30048,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_s1002_rhs_sparsity_out(casad
   }
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 16;
   if (sz_res) *sz_res = 7;
   if (sz_iw) *sz_iw = 8;
@@ -30056,7 +30056,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_work(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 16*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 7*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 8*sizeof(casadi_int);
@@ -30073,4 +30073,44 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_work_bytes(casadi_int *sz_arg, c
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "9552e875163f145cb7410c0ea9a9b82314e3df4111b9865aad8c5bc22734dd17"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "76727d593d5db9a769a395af3f76ab2a8102fd635312de4350fa955aa2884526"; }
+
+/* jac_wheelset_s1002_rhs: the Jacobian of wheelset_s1002_rhs under CasADi's naming convention for externals, with the
+ * signature, sparsity and work sizes of jac_wheelset_s1002_rhs_all.  It computes only the blocks its caller asks
+ * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
+ * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  /* scratch beyond the 4 inputs and 3 outputs, as jac_wheelset_s1002_rhs_all uses it: the callee may write there */
+  const casadi_real** arg1 = arg + 4;
+  casadi_real** res1 = res + 3;
+  arg1[0] = arg[0];
+  arg1[1] = arg[1];
+  arg1[2] = arg[2];
+  if (res[0]) { res1[0] = res[0]; if (wheelset_s1002_jac_x(arg1, res1, iw, w, 0)) return 1; }
+  if (res[1]) { res1[0] = res[1]; if (wheelset_s1002_jac_u(arg1, res1, iw, w, 0)) return 1; }
+  if (res[2]) { res1[0] = res[2]; if (wheelset_s1002_jac_p(arg1, res1, iw, w, 0)) return 1; }
+  return 0;
+}
+CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_checkout(void) { return jac_wheelset_s1002_rhs_all_checkout(); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_release(int mem) { jac_wheelset_s1002_rhs_all_release(mem); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_incref(void) { jac_wheelset_s1002_rhs_all_incref(); }
+CASADI_SYMBOL_EXPORT void jac_wheelset_s1002_rhs_decref(void) { jac_wheelset_s1002_rhs_all_decref(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_s1002_rhs_n_in(void) { return jac_wheelset_s1002_rhs_all_n_in(); }
+CASADI_SYMBOL_EXPORT casadi_int jac_wheelset_s1002_rhs_n_out(void) { return jac_wheelset_s1002_rhs_all_n_out(); }
+CASADI_SYMBOL_EXPORT casadi_real jac_wheelset_s1002_rhs_default_in(casadi_int i) { return jac_wheelset_s1002_rhs_all_default_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_s1002_rhs_name_in(casadi_int i) { return jac_wheelset_s1002_rhs_all_name_in(i); }
+CASADI_SYMBOL_EXPORT const char* jac_wheelset_s1002_rhs_name_out(casadi_int i) { return jac_wheelset_s1002_rhs_all_name_out(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_s1002_rhs_sparsity_in(casadi_int i) { return jac_wheelset_s1002_rhs_all_sparsity_in(i); }
+CASADI_SYMBOL_EXPORT const casadi_int* jac_wheelset_s1002_rhs_sparsity_out(casadi_int i) { return jac_wheelset_s1002_rhs_all_sparsity_out(i); }
+CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_work(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_wheelset_s1002_rhs_all_work(sz_arg, sz_res, sz_iw, sz_w);
+}
+CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_work_bytes(casadi_int* sz_arg, casadi_int* sz_res, casadi_int* sz_iw, casadi_int* sz_w) {
+  return jac_wheelset_s1002_rhs_all_work_bytes(sz_arg, sz_res, sz_iw, sz_w);
+}
+#ifdef __cplusplus
+}
+#endif

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 9552e875163f145cb7410c0ea9a9b82314e3df4111b9865aad8c5bc22734dd17 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 76727d593d5db9a769a395af3f76ab2a8102fd635312de4350fa955aa2884526 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
