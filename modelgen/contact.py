@@ -235,13 +235,9 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
             # a tabulated patch can carry nothing (outside its branch): keep the saturation finite and smooth there
             lim = sp.Max(scale[k], 1) if tabulated else scale[k]
             floor = 1e-3 if tabulated else None
-            if opts.creep_law == "polach":
-                eps = creep.polach_factor(fx, fy, lim, p["k_A"], p["k_S"], floor_n=floor)
-            elif opts.creep_law == "vermeulen_johnson":
-                eps = creep.vermeulen_johnson_factor(fx, fy, lim, floor_n=floor)
-            else:
-                raise ValueError(f"unknown creep_law {opts.creep_law!r}")
-            fx, fy, mz = eps * fx, eps * fy, eps * mz
+            polach = opts.creep_law == "polach"
+            fx, fy, mz = creep.saturate(opts.creep_law, fx, fy, mz, lim, p["k_A"] if polach else None,
+                                        p["k_S"] if polach else None, floor_n=floor)
         vec = fx * sp.Matrix([1, 0, 0]) + fy * t
         mvec = mz * n
         return {Cx[k]: vec[0], Cy[k]: vec[1], Cz[k]: vec[2], My[k]: mvec[1], Mz[k]: mvec[2]}, (fx, fy, mz)

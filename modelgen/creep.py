@@ -1,4 +1,5 @@
-"""Kalker linear creep (eq 2.9) and the modified Vermeulen-Johnson saturation (eqs 2.10, 2.11)."""
+"""Kalker linear creep (eq 2.9) and its saturation: the modified Vermeulen-Johnson law (eqs 2.10, 2.11),
+Shen-Hedrick-Elkins' heuristic and Polach's method."""
 
 from __future__ import annotations
 
@@ -41,6 +42,30 @@ def polach_factor(fx, fy, limit, k_a, k_s, floor_n=None):
     x = k_s * e
     atan_over = sp.Piecewise((k_s * (1 - x**2 / 3 + x**4 / 5), x < sp.Float(1e-3)), (sp.atan(x) / e, True))
     return k_a / (2 * (1 + (k_a * e) ** 2)) + atan_over / 2
+
+
+#: The saturation laws ``saturate`` knows (``Options.creep_law``; ``options.CHOICES`` lists the same).
+CREEP_LAWS = ("vermeulen_johnson", "shen_hedrick_elkins", "polach")
+
+
+def saturate(law: str, fx, fy, mz, limit, k_a=None, k_s=None, floor_n=None):
+    """Saturated patch forces (N) and spin moment (N m) from Kalker's linear ones (eq 2.9) by ``law``:
+
+    * "vermeulen_johnson": the thesis's modified Vermeulen-Johnson law, eqs 2.10-2.11: the cubic's factor of the
+      resultant |(fx, fy)| / limit scales both forces and the spin moment;
+    * "shen_hedrick_elkins": the heuristic of Shen, Hedrick and Elkins (*A comparison of alternative creep force
+      models for rail vehicle dynamic analysis*, Proc. 8th IAVSD Symposium, 1983, 591-605) as it is usually
+      stated: the same cubic on the resultant of Kalker's linear forces, spin included, scaling the two forces;
+      the spin moment stays Kalker's linear one;
+    * "polach": Polach's factor (``polach_factor``) scaling forces and moment alike.
+    """
+    if law == "polach":
+        eps = polach_factor(fx, fy, limit, k_a, k_s, floor_n=floor_n)
+    elif law in ("vermeulen_johnson", "shen_hedrick_elkins"):
+        eps = vermeulen_johnson_factor(fx, fy, limit, floor_n=floor_n)
+    else:
+        raise ValueError(f"unknown creep_law {law!r}; choose one of {', '.join(CREEP_LAWS)}")
+    return eps * fx, eps * fy, (mz if law == "shen_hedrick_elkins" else eps * mz)
 
 
 def load_scaled_coefficients(f11, f12, f22, f33, fn, fn_star):

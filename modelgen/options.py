@@ -42,9 +42,10 @@ class Options:
     #: with F_N from the normal balance evaluated with the unsaturated creep forces (one fixed-point step; the
     #: thesis notes the exact coupling needs iteration).
     adhesion_limit: str = "constant"
-    #: Creep-force saturation: "vermeulen_johnson" (eqs 2.10, 2.11, the thesis's) or "polach" (Polach 2005:
-    #: F = 2 mu N / pi (k_A e / (1 + (k_A e)^2) + atan(k_S e)) on the resultant of Kalker's linear forces, with the
-    #: stress gradient e = pi |F_Kalker| / (4 mu N); the spin moment scaled alike).
+    #: Creep-force saturation (``creep.saturate``): "vermeulen_johnson" (eqs 2.10, 2.11, the thesis's),
+    #: "shen_hedrick_elkins" (the same cubic scaling the two forces only; the spin moment stays Kalker's linear
+    #: one) or "polach" (Polach 2005: F = 2 mu N / pi (k_A e / (1 + (k_A e)^2) + atan(k_S e)) on the resultant of
+    #: Kalker's linear forces, with the stress gradient e = pi |F_Kalker| / (4 mu N); the spin moment scaled alike).
     creep_law: str = "vermeulen_johnson"
     #: Scale the creep coefficients with the patch load (eq 2.8); the code keeps them constant.
     creep_load_scaling: bool = False
@@ -94,6 +95,22 @@ class Options:
         """Fields where ``other`` differs from ``self``: {name: (self value, other value)}."""
         return {f.name: (getattr(self, f.name), getattr(other, f.name)) for f in fields(self)
                 if getattr(self, f.name) != getattr(other, f.name)}
+
+
+#: The values each string option accepts (a spec's [derivation] table is checked against them before anything
+#: is derived).
+CHOICES: dict[str, tuple[str, ...]] = {
+    "pitch_rate": ("nominal",),
+    "lateral_creepage": ("tangent", "projection"),
+    "roll_rate_slope": ("contact_angle", "radius_derivative"),
+    "adhesion_limit": ("constant", "normal_force"),
+    "creep_law": ("vermeulen_johnson", "shen_hedrick_elkins", "polach"),
+    "gravity_term": ("conicity", "roll", "none"),
+    "right_two_point": ("mirror", "thesis_bug"),
+    "truck_bolster_moment": ("bolster", "frame"),
+    "centre_plate": ("coulomb", "tanh"),
+    "two_point_entry": ("sliding", "excursion"),
+}
 
 
 THESIS = Options()

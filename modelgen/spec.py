@@ -170,7 +170,7 @@ def load_spec(path: str | Path) -> VehicleSpec:
     derivation = data.get("derivation", {})
     from dataclasses import fields as _fields
 
-    from .options import Options
+    from .options import CHOICES, Options
 
     valid = {f.name: f for f in _fields(Options)}
     for k, v in derivation.items():
@@ -179,6 +179,8 @@ def load_spec(path: str | Path) -> VehicleSpec:
         default = getattr(Options(), k)
         if type(v) is not type(default):
             raise _err(src, f"derivation.{k}", f"must be a {type(default).__name__} like the default {default!r}")
+        if k in CHOICES and v not in CHOICES[k]:
+            raise _err(src, f"derivation.{k}", f"{v!r}: choose one of {', '.join(CHOICES[k])}")
     track = data.get("track", "flexible")
     if track not in TRACKS:
         raise _err(src, "track", f"{track!r}: choose {' or '.join(TRACKS)}")

@@ -71,3 +71,62 @@ def test_a_polach_wheelset_is_generated_from_its_spec_and_hunts_near_the_vj_one(
     # both laws have Kalker's slope at small creepage; they differ in the spin-dominated saturation of the centred
     # wheelset (VJ's 1 - beta/3 against Polach's 1 - O(e^2))
     assert out["wheelset_polach"] == pytest.approx(out["wheelset"], rel=0.10)
+
+
+def test_shen_hedrick_elkins_scales_the_forces_as_eq_2_10_and_leaves_the_spin_moment_linear():
+    """Shen-Hedrick-Elkins and the thesis's modified Vermeulen-Johnson law share the cubic on the resultant of
+    Kalker's linear forces; the thesis (eq 2.11) scales the spin moment by the same factor, SHE keeps it."""
+    mz, lim = sp.Symbol("mz"), 12000.0
+    for fx, fy, m in ((3000.0, -4000.0, 25.0), (30000.0, 10000.0, -40.0), (50.0, 20.0, 3.0)):
+        vj = [float(v.subs({FX: fx, FY: fy, mz: m})) for v in creep.saturate("vermeulen_johnson", FX, FY, mz, lim)]
+        she = [float(v.subs({FX: fx, FY: fy, mz: m})) for v in creep.saturate("shen_hedrick_elkins", FX, FY, mz, lim)]
+        beta = math.hypot(fx, fy) / lim
+        eps = 1 - beta / 3 + beta**2 / 27 if beta < 3 else 1 / beta        # eq 2.10
+        assert vj == pytest.approx([eps * fx, eps * fy, eps * m], rel=1e-12)
+        assert she[:2] == pytest.approx(vj[:2], rel=1e-12) and she[2] == m
+    with pytest.raises(ValueError, match="unknown creep_law 'kalker'.*shen_hedrick_elkins"):
+        creep.saturate("kalker", FX, FY, mz, lim)
+
+
+@pytest.mark.slow
+def test_a_shen_hedrick_elkins_wheelset_tends_to_the_thesis_law_as_saturation_vanishes(tmp_path, monkeypatch):
+    """Generated from a spec.  Both laws tend to Kalker's linear theory as the adhesion limit grows, so the two
+    models' right-hand sides approach each other as 1/muN; at the thesis's muN they differ (the spin moment of a
+    centred wheelset is already saturated, MODEL_NOTES.md), and the linear critical speed stays near the VJ one."""
+    import json
+
+    from railhunt.modelgen.emit import generate_into
+    from railhunt.modelgen.spec import load_spec
+    from railhunt.solvers import load_model
+    from railhunt.solvers.critical import critical_speeds
+    from railhunt.solvers.model import Model
+
+    spec = tmp_path / "ws_she.toml"
+    spec.write_text('extends = "wheelset"\nname = "wheelset_she"\n[derivation]\ncreep_law = "shen_hedrick_elkins"\n')
+    out = tmp_path / "models" / "wheelset_she"
+    out.mkdir(parents=True)
+    generate_into(load_spec(spec), None, out)
+    assert json.loads((out / "manifest.json").read_text())["options"]["creep_law"] == "shen_hedrick_elkins"
+    monkeypatch.setenv("RAILHUNT_MODELS", str(tmp_path / "models"))
+    she, vj = Model("wheelset_she"), load_model("wheelset")
+    rng = np.random.default_rng(3)
+    x0 = vj.initial_state()
+    gaps = []
+    for mu_n in (1e5, 1e6, 1e7):
+        worst = 0.0
+        for _ in range(5):
+            x = x0 * rng.uniform(0.2, 1.0) + 1e-4 * rng.standard_normal(vj.nx) * (np.abs(x0) > 0)
+            a = she.rhs(x, she.u_default, she.parameters({"muN": mu_n}))
+            b = vj.rhs(x, vj.u_default, vj.parameters({"muN": mu_n}))
+            worst = max(worst, np.max(np.abs(a - b)) / np.max(np.abs(b)))
+        gaps.append(worst)
+    assert gaps[0] > 0 and gaps[1] < 0.2 * gaps[0] and gaps[2] < 0.2 * gaps[1], gaps
+    x = vj.initial_state()
+    assert not np.allclose(she.rhs(x), vj.rhs(x), rtol=1e-9, atol=0)
+    assert critical_speeds(she).critical_speed_mps == pytest.approx(critical_speeds(vj).critical_speed_mps, rel=0.10)
+
+
+def test_the_option_choices_name_every_creep_law():
+    from railhunt.modelgen.options import CHOICES
+
+    assert CHOICES["creep_law"] == creep.CREEP_LAWS

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from railhunt.modelgen.assembly import TOPOLOGIES, assemble, build_functions
-from railhunt.modelgen.emit import derive, generate_into, resolve, sx_from_sympy
+from railhunt.modelgen.emit import _input_scope, derive, generate_into, resolve, sx_from_sympy
 from railhunt.modelgen.options import THESIS
 from railhunt.modelgen.spec import SPEC_DIR, SpecError, load_spec
 from railhunt.solvers import load_model
@@ -115,6 +115,8 @@ BAD = [
      "derivation.gravity"),
     ("derivation-type", 'extends = "wheelset"\nname = "v"\n[derivation]\nsmall_angles = "yes"\n',
      "derivation.small_angles"),
+    ("derivation-choice", 'extends = "wheelset"\nname = "v"\n[derivation]\ncreep_law = "kalker"\n',
+     "derivation.creep_law"),
 ]
 
 
@@ -357,3 +359,57 @@ def test_a_locked_centre_plate_is_the_bolsterless_bogie():
     gaps = [abs(critical_speeds(veh, veh.parameters(T_0=1e8, C_0=c0)).critical_speed_mps / v_bl - 1)
             for c0 in (1e9, 1e11)]
     assert gaps[1] < 1e-5 and gaps[1] < gaps[0], gaps
+
+
+@pytest.mark.slow
+def test_a_three_axle_bogie_with_its_middle_axle_uncoupled_keeps_free_wheelsets_and_nears_the_two_axle_one(
+        tmp_path):
+    """vehicle_3axle with the thesis vehicle's carbody and frames, and the middle axle's primary springs and
+    dampers set to zero (k_px, k_py inputs; c_px, c_py per body).  The middle wheelsets then feel nothing of
+    their frames, so the Jacobian is block-triangular and its spectrum holds, exactly and twice, that of a
+    wheelset without suspension on the same flexible rails.  The frames still feel the middle wheelsets: a
+    frame rolls with the mean of its wheelsets' rolls (the gravity term of its lateral balance), so the rest
+    of the spectrum is close to the thesis vehicle's, not equal (1/3 instead of 1/2 of each outer roll)."""
+    from scipy.optimize import linear_sum_assignment
+
+    from railhunt.modelgen import registry
+
+    def linear(spec_text, name, zero_inputs, V=30.0):
+        path = tmp_path / f"{name}.toml"
+        path.write_text(spec_text)
+        vspec = load_spec(path)
+        aspec = derive(vspec, THESIS)
+        funcs, pnames, _ = build_functions(aspec, sx_from_sympy)
+        p = np.array([V if n == "V" else registry.default(n, vspec.values) for n in pnames])
+        track = {s.name for t in aspec.tracks for s in t.symbols.values()}   # perfect track: zero inputs
+        u = np.array([0.0 if s.name in track or s.name in zero_inputs
+                      else registry.default(_input_scope(s.name), vspec.values) for s in aspec.inputs])
+        x = np.zeros(len(aspec.states))
+        for _ in range(30):   # the centred equilibrium (the rails sit a few um out), by Newton
+            f = np.array(funcs["rhs"](x, u, p)).ravel()
+            x = x - np.linalg.solve(np.array(funcs["jac_x"](x, u, p)), f)
+        assert np.max(np.abs(np.array(funcs["rhs"](x, u, p)))) < 1e-8
+        return np.linalg.eigvals(np.array(funcs["jac_x"](x, u, p)))
+
+    def match(a, b):
+        """Pairs (i, j) of a[i] and b[j] nearest overall, and their relative distances."""
+        cost = np.abs(a[:, None] - b[None, :]) / (1.0 + np.abs(b[None, :]))
+        rows, cols = linear_sum_assignment(cost)
+        return rows, cols, cost[rows, cols]
+
+    thesis = 'm_c = 31900.0\nm_f = 4041.0\nI_fz = 3371.0\n'
+    three = linear('extends = "vehicle_3axle"\nname = "v3_uncoupled"\n[values]\n' + thesis +
+                   '"c_px@w2" = 0.0\n"c_py@w2" = 0.0\n"c_px@w5" = 0.0\n"c_py@w5" = 0.0\n', "v3_uncoupled",
+                   {"k_px2", "k_py2", "k_px5", "k_py5"})
+    ws = load_model("wheelset")     # the same contact and parameters; its suspension to ground set to zero
+    p = ws.parameters({"V": 30.0, "c_px": 0.0, "c_py": 0.0})
+    u = ws.u_default.copy()
+    u[ws.input_indices("k_px") + ws.input_indices("k_py")] = 0.0
+    free = np.linalg.eigvals(ws.jac_x(equilibrium(ws, p, u), u, p))
+    rows, _, err = match(three, np.concatenate([free, free]))
+    assert err.max() < 1e-9, err.max()
+    rest = np.delete(three, rows)
+    two = linear('extends = "vehicle"\nname = "v2_same"\n', "v2_same", set())
+    assert len(rest) == len(two)
+    _, _, err = match(rest, two)
+    assert err.max() < 1e-3, err.max()

@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: fbba92aa45ef61f1574659c2a300f192a2839b7838b3e8e0d885af7277105501
+ * source sha256: 22ab72fb7fee795a6cda7c098a2361f3b8199440d8c19cf86478acab4fa3a9e8
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -13557,7 +13557,7 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "fbba92aa45ef61f1574659c2a300f192a2839b7838b3e8e0d885af7277105501"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "22ab72fb7fee795a6cda7c098a2361f3b8199440d8c19cf86478acab4fa3a9e8"; }
 
 /* jac_bogie_bumpstops_rhs: the Jacobian of bogie_bumpstops_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_bogie_bumpstops_rhs_all.  It computes only the blocks its caller asks

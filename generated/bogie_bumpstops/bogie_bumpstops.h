@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: fbba92aa45ef61f1574659c2a300f192a2839b7838b3e8e0d885af7277105501 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 22ab72fb7fee795a6cda7c098a2361f3b8199440d8c19cf86478acab4fa3a9e8 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: fbba92aa45ef61f1574659c2a300f192a2839b7838b3e8e0d885af7277105501 */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 22ab72fb7fee795a6cda7c098a2361f3b8199440d8c19cf86478acab4fa3a9e8 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

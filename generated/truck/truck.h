@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: f11da37f575d3c93318e953cbf8073b80de4131bb0b6d55074714d9ef72d2064 */
+/* railhunt generated model "truck" -- source sha256: 52f02b9eb3c3583c6f32337595cf9204a80fb5367027a928e8f727303d367584 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model truck_conical_rigid`.
- * source sha256: 4e5e6913da7a84a9e462f81712b0f5f89323a54e49bcdb1143e4a7a783fe85e3
+ * source sha256: cee9e8885f37554a0b738419ad6c880d15c1b6749da87a0316ef30f1a12557d4
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_conical_rigid_rhs, truck_conical_rigid_jac_x, truck_conical_rigid_jac_u, truck_conical_rigid_jac_p, truck_conical_rigid_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -6344,7 +6344,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_conical_rigid_source_hash(void) { return "4e5e6913da7a84a9e462f81712b0f5f89323a54e49bcdb1143e4a7a783fe85e3"; }
+const char* railhunt_truck_conical_rigid_source_hash(void) { return "cee9e8885f37554a0b738419ad6c880d15c1b6749da87a0316ef30f1a12557d4"; }
 
 /* jac_truck_conical_rigid_rhs: the Jacobian of truck_conical_rigid_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_truck_conical_rigid_rhs_all.  It computes only the blocks its caller asks

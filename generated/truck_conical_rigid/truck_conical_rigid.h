@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: 4e5e6913da7a84a9e462f81712b0f5f89323a54e49bcdb1143e4a7a783fe85e3 */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: cee9e8885f37554a0b738419ad6c880d15c1b6749da87a0316ef30f1a12557d4 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_s1002" -- do not edit; rebuild with `railhunt regenerate-model truck_s1002`.
- * source sha256: ac0cd09a75ce0fd6d0611dbf7e389704431f8f3164a28f3f753c6520c4f85204
+ * source sha256: d626f974e6afe52267bb5690519352caa8f309042fc34c0dfd72b7e78f37223b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_s1002_rhs, truck_s1002_jac_x, truck_s1002_jac_u, truck_s1002_jac_p, truck_s1002_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -34617,7 +34617,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_all_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_s1002_source_hash(void) { return "ac0cd09a75ce0fd6d0611dbf7e389704431f8f3164a28f3f753c6520c4f85204"; }
+const char* railhunt_truck_s1002_source_hash(void) { return "d626f974e6afe52267bb5690519352caa8f309042fc34c0dfd72b7e78f37223b"; }
 
 /* jac_truck_s1002_rhs: the Jacobian of truck_s1002_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_truck_s1002_rhs_all.  It computes only the blocks its caller asks

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: ac0cd09a75ce0fd6d0611dbf7e389704431f8f3164a28f3f753c6520c4f85204 */
+/* railhunt generated model "truck_s1002" -- source sha256: d626f974e6afe52267bb5690519352caa8f309042fc34c0dfd72b7e78f37223b */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: e4c41a783f5772acffa7e7bff2c0bb677ee4b8b38177597e2a5843df2844d426 */
+/* railhunt generated model "vehicle" -- source sha256: 8ca218b1f3806d9010b7714e6173cfb2dc1276f0280d3ba3141109567cdca033 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

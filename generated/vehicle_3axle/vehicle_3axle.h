@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 27ab5d640235fea4b8cb32ade4b19b1a7b9832ff16d966f0006f56b4cc2955fe */
+/* railhunt generated model "vehicle_3axle" -- source sha256: b06e254a530d9adaf11cfa01a7a6e2ecb98b2a8ee4fc298146067f4c24457f5a */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

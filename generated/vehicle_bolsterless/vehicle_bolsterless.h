@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: f5c93e2d23d11101db3197ab9d716487dc4c89ddb5b96ae5c5cc7706f0842a5b */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: e961aba213c462f3629e560d8e5c20c0412feb35a5e32520b61e76e5e44ba9d0 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: cd0b77f1b4c8907f123f25fb316d2db55ec987e04f47cf5f0a34a91c621b15c0 */
+/* railhunt generated model "vehicle_consistent" -- source sha256: 81ebb690a1d0647685ce93b93f81cb77d8cdd28dca5c5018717e5725bc244962 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: b3528be6857d35d9212a83355950caacd8f7ccb505966697fae0edcd90c3ecba */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 9dc8d8c2b6220aa1ecc7e8c8743544e8a18bcd2342f160d48fdce5771dbdc3d2 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

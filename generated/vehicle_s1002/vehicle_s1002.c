@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_s1002" -- do not edit; rebuild with `railhunt regenerate-model vehicle_s1002`.
- * source sha256: 1761452946b24b129cf7f66becdf3af673e340fb52e0d92da59e68d9c2737f27
+ * source sha256: 1ed2ae1262ab06a3a8244b2d7113a6da6a1b464d2281bdcae6d960e2d64292a8
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_s1002_rhs, vehicle_s1002_jac_x, vehicle_s1002_jac_u, vehicle_s1002_jac_p, vehicle_s1002_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -37552,7 +37552,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_all_work_bytes(casadi_int *sz_arg
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_s1002_source_hash(void) { return "1761452946b24b129cf7f66becdf3af673e340fb52e0d92da59e68d9c2737f27"; }
+const char* railhunt_vehicle_s1002_source_hash(void) { return "1ed2ae1262ab06a3a8244b2d7113a6da6a1b464d2281bdcae6d960e2d64292a8"; }
 
 /* jac_vehicle_s1002_rhs: the Jacobian of vehicle_s1002_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_vehicle_s1002_rhs_all.  It computes only the blocks its caller asks

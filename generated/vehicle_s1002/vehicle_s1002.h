@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 1761452946b24b129cf7f66becdf3af673e340fb52e0d92da59e68d9c2737f27 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 1ed2ae1262ab06a3a8244b2d7113a6da6a1b464d2281bdcae6d960e2d64292a8 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wagon_2axle" -- do not edit; rebuild with `railhunt regenerate-model wagon_2axle`.
- * source sha256: 27b6b3f157c8b2978147983ba84b8a3855d6d03b54244445f00cf3e9737e13bb
+ * source sha256: 2ab7753e2ca1f89edcb85a857921d1190162fc9d614d0d1d3e57aad5e9a4ff3a
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wagon_2axle_rhs, wagon_2axle_jac_x, wagon_2axle_jac_u, wagon_2axle_jac_p, wagon_2axle_outputs
  * states (16): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_c, psi_c, yd_c, psid_c
@@ -26153,7 +26153,7 @@ CASADI_SYMBOL_EXPORT int jac_wagon_2axle_rhs_all_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wagon_2axle_source_hash(void) { return "27b6b3f157c8b2978147983ba84b8a3855d6d03b54244445f00cf3e9737e13bb"; }
+const char* railhunt_wagon_2axle_source_hash(void) { return "2ab7753e2ca1f89edcb85a857921d1190162fc9d614d0d1d3e57aad5e9a4ff3a"; }
 
 /* jac_wagon_2axle_rhs: the Jacobian of wagon_2axle_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_wagon_2axle_rhs_all.  It computes only the blocks its caller asks

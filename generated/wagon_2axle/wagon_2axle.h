@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 27b6b3f157c8b2978147983ba84b8a3855d6d03b54244445f00cf3e9737e13bb */
+/* railhunt generated model "wagon_2axle" -- source sha256: 2ab7753e2ca1f89edcb85a857921d1190162fc9d614d0d1d3e57aad5e9a4ff3a */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

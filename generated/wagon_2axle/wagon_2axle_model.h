@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 27b6b3f157c8b2978147983ba84b8a3855d6d03b54244445f00cf3e9737e13bb */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 2ab7753e2ca1f89edcb85a857921d1190162fc9d614d0d1d3e57aad5e9a4ff3a */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

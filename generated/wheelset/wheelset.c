@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: ee23eb124174e4e81a6134b3ec0bd8c7ba22696d63631aa25b098115b6906ef0
+ * source sha256: f1e1e1332e10fb35923babfb7b3d093f9e11dcdf67698abaeed1dcade051f974
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -27679,7 +27679,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_all_work_bytes(casadi_int *sz_arg, cas
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "ee23eb124174e4e81a6134b3ec0bd8c7ba22696d63631aa25b098115b6906ef0"; }
+const char* railhunt_wheelset_source_hash(void) { return "f1e1e1332e10fb35923babfb7b3d093f9e11dcdf67698abaeed1dcade051f974"; }
 
 /* jac_wheelset_rhs: the Jacobian of wheelset_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_wheelset_rhs_all.  It computes only the blocks its caller asks

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: ee23eb124174e4e81a6134b3ec0bd8c7ba22696d63631aa25b098115b6906ef0 */
+/* Named indices of railhunt model "wheelset" -- source sha256: f1e1e1332e10fb35923babfb7b3d093f9e11dcdf67698abaeed1dcade051f974 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

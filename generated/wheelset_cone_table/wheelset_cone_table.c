@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: ec11215bd4fa06763c0cc46cec816793bed5f86b27593ff3ef4e6206f1129187
+ * source sha256: ff5e5e3ef60c490fdfbd71c19c7f91662005e738fa7d9e23eb44f188ca590e3e
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -9609,7 +9609,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "ec11215bd4fa06763c0cc46cec816793bed5f86b27593ff3ef4e6206f1129187"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "ff5e5e3ef60c490fdfbd71c19c7f91662005e738fa7d9e23eb44f188ca590e3e"; }
 
 /* jac_wheelset_cone_table_rhs: the Jacobian of wheelset_cone_table_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_wheelset_cone_table_rhs_all.  It computes only the blocks its caller asks

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: ec11215bd4fa06763c0cc46cec816793bed5f86b27593ff3ef4e6206f1129187 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: ff5e5e3ef60c490fdfbd71c19c7f91662005e738fa7d9e23eb44f188ca590e3e */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: b83294b2f9f3f76c3331d2236d8adb25f7020565024cb183cc76f174371584f2
+ * source sha256: 75837ad2e0268122623aa7ce43b5802ea4ac3a8d8562afbb174c669f7074ca14
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4841,7 +4841,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_work_bytes(casadi_int *sz_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "b83294b2f9f3f76c3331d2236d8adb25f7020565024cb183cc76f174371584f2"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "75837ad2e0268122623aa7ce43b5802ea4ac3a8d8562afbb174c669f7074ca14"; }
 
 /* jac_wheelset_conical_rhs: the Jacobian of wheelset_conical_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_wheelset_conical_rhs_all.  It computes only the blocks its caller asks

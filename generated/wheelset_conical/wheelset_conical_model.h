@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: b83294b2f9f3f76c3331d2236d8adb25f7020565024cb183cc76f174371584f2 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 75837ad2e0268122623aa7ce43b5802ea4ac3a8d8562afbb174c669f7074ca14 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 3b6cf9d3dc1d3bd4338161089893cd8626935a6593dd900e4baf158750066dde
+ * source sha256: 5a3a7f77235f66baf651cec545ea4685349971331aa814b17c1524c9d3848067
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4035,7 +4035,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_all_work_bytes(casadi_in
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "3b6cf9d3dc1d3bd4338161089893cd8626935a6593dd900e4baf158750066dde"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "5a3a7f77235f66baf651cec545ea4685349971331aa814b17c1524c9d3848067"; }
 
 /* jac_wheelset_conical_rigid_rhs: the Jacobian of wheelset_conical_rigid_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_wheelset_conical_rigid_rhs_all.  It computes only the blocks its caller asks

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 3b6cf9d3dc1d3bd4338161089893cd8626935a6593dd900e4baf158750066dde */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 5a3a7f77235f66baf651cec545ea4685349971331aa814b17c1524c9d3848067 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

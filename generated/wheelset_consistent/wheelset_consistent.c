@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: 9174c8db325132b6f8c0e74a4ed16c67ceab10fd485d3ce946fa3c85c7104b8a
+ * source sha256: 4cabbee5e7ac6d3038900f5af69da6e7637818acc1cf7ccb7f929ae6fda2706d
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -36279,7 +36279,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "9174c8db325132b6f8c0e74a4ed16c67ceab10fd485d3ce946fa3c85c7104b8a"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "4cabbee5e7ac6d3038900f5af69da6e7637818acc1cf7ccb7f929ae6fda2706d"; }
 
 /* jac_wheelset_consistent_rhs: the Jacobian of wheelset_consistent_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_wheelset_consistent_rhs_all.  It computes only the blocks its caller asks

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 9174c8db325132b6f8c0e74a4ed16c67ceab10fd485d3ce946fa3c85c7104b8a */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 4cabbee5e7ac6d3038900f5af69da6e7637818acc1cf7ccb7f929ae6fda2706d */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

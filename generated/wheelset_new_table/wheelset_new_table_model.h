@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 3bb38fb5ae82a56854a8949b5af9496ca78fcf961177df168520fc1cc6d7332d */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: bc1b86b3381edc96930c788a4a1b1dd792cd82d2cd88741958e9a7bc0e090f30 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: 76727d593d5db9a769a395af3f76ab2a8102fd635312de4350fa955aa2884526
+ * source sha256: 1bef7f050cf247aa739f8163109637fe71482819146df796b70316b98174bb99
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -30073,7 +30073,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "76727d593d5db9a769a395af3f76ab2a8102fd635312de4350fa955aa2884526"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "1bef7f050cf247aa739f8163109637fe71482819146df796b70316b98174bb99"; }
 
 /* jac_wheelset_s1002_rhs: the Jacobian of wheelset_s1002_rhs under CasADi's naming convention for externals, with the
  * signature, sparsity and work sizes of jac_wheelset_s1002_rhs_all.  It computes only the blocks its caller asks

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 76727d593d5db9a769a395af3f76ab2a8102fd635312de4350fa955aa2884526 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 1bef7f050cf247aa739f8163109637fe71482819146df796b70316b98174bb99 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
