@@ -76,7 +76,7 @@ def _compiler() -> str | None:
     return None
 
 
-def _cached_library_ok(lib: Path) -> bool:
+def cached_library_ok(lib: Path) -> bool:
     """True if ``lib`` exists and equals the sha256 recorded when it was built; a damaged one is removed."""
     sums = lib.with_name(lib.name + ".sha256")
     if not lib.exists():
@@ -95,11 +95,17 @@ def _cached_library_ok(lib: Path) -> bool:
     return ok
 
 
-def compile_library(c_file: Path, c_sha: str, model: str) -> Path | None:
-    """Compile ``c_file`` into the cache (atomic renames, checksum beside it); None without a compiler."""
-    target_dir = cache_root() / f"{model}-{c_sha[:20]}"
-    lib = target_dir / f"lib{model}.so"
-    if _cached_library_ok(lib):
+def library_path(c_sha: str, model: str) -> Path:
+    """Where the compile cache keeps the library of ``model`` built from the C source of sha256 ``c_sha``."""
+    return cache_root() / f"{model}-{c_sha[:20]}" / f"lib{model}.so"
+
+
+def compile_library(c_file: Path, c_sha: str, model: str, link: tuple[str, ...] = ()) -> Path | None:
+    """Compile ``c_file`` into the cache (atomic renames, checksum beside it); None without a compiler.
+    ``link``: further libraries (paths) the code calls into."""
+    lib = library_path(c_sha, model)
+    target_dir = lib.parent
+    if cached_library_ok(lib):
         return lib
     cc = _compiler()
     if cc is None:
@@ -108,7 +114,8 @@ def compile_library(c_file: Path, c_sha: str, model: str) -> Path | None:
     fd, tmp = tempfile.mkstemp(suffix=".so", dir=target_dir)
     os.close(fd)
     try:
-        subprocess.run([cc, *CFLAGS, str(c_file), "-o", tmp, "-lm"], check=True, capture_output=True, text=True)
+        subprocess.run([cc, *CFLAGS, str(c_file), *link, "-o", tmp, "-lm"], check=True, capture_output=True,
+                       text=True)
         # the checksum goes first: a library without a valid one is never trusted
         sums_tmp = Path(tmp + ".sha256")
         sums_tmp.write_text(_sha256(Path(tmp)) + "\n")

@@ -39,7 +39,7 @@ import casadi as ca
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from . import batch
+from . import batch, track_ode
 from .interrupt import reraise_interrupt
 from .model import Model
 from .structure import Structure
@@ -173,8 +173,9 @@ def _excursions(model: Model, x: np.ndarray, u: np.ndarray | None = None) -> np.
 
 
 class _Cvodes:
-    """CVODES integrators on the model's compiled rhs (differentiable through the generated ``jac_<model>_rhs``),
-    cached by (number of output intervals, step bound)."""
+    """CVODES integrators on the model's compiled rhs (differentiable through the generated ``jac_<model>_rhs``;
+    on a track, the rhs with the track inputs compiled by ``track_ode``), cached by (number of output intervals,
+    step bound)."""
 
     def __init__(self, model: Model, rtol: float, atol: float, max_steps: int, dt: float, track=None):
         f = model.functions["rhs"] if model.backend == "c" else model._vm_functions()["rhs"]
@@ -185,11 +186,9 @@ class _Cvodes:
             self.dae = {"x": x, "p": up, "ode": f(x, u, p)}
         else:  # the last parameter is the reference position at the chunk's start; s = s_c + V t
             t = ca.MX.sym("t")
-            nt = len(track.indices)
-            # a structural 0/1 selection: a dense one costs a full nu x nt product at every rhs call
-            sel = ca.DM(ca.Sparsity.triplet(nu, nt, [int(i) for i in track.indices], list(range(nt))), 1.0)
-            s = up[nu + npar] + p[model.params["V"].index] * t
-            self.dae = {"x": x, "t": t, "p": up, "ode": f(x, u + ca.mtimes(sel, track.fn(s)), p)}
+            compiled = track_ode.compiled_ode(model, track) if COMPILE_TRACK else None
+            ode = compiled(x, t, up) if compiled is not None else track_ode.ode_expression(model, f, track, x, t, up)
+            self.dae = {"x": x, "t": t, "p": up, "ode": ode}
         # failures are handled (bounded-step retry, then scipy), so CVODES's own messages are noise
         self.opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps, "disable_internal_warnings": True,
                      "linear_solver": LINEAR_SOLVER}
@@ -233,6 +232,9 @@ _CVODES: dict = {}
 #: CVODES's Newton systems are dense enough (42 states, every wheelset coupled through its frame) that LAPACK's
 #: dense LU beats CSparse's sparse one (benchmarks/RESULTS.md: 1.5x on the vehicle's flange run)
 LINEAR_SOLVER = "lapacklu"
+#: Compile a track run's rhs with the track inputs into one library (``solvers.track_ode``; 1.3x faster on the
+#: thesis vehicle, benchmarks/RESULTS.md); False evaluates the same expression in CasADi's VM.
+COMPILE_TRACK = True
 #: CVODES step budget per simulated second of a track run (ten times what flange hunting takes, 2300 per s)
 TRACK_STEPS_PER_S = 20000
 

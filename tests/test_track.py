@@ -358,3 +358,50 @@ def test_track_inputs_have_their_own_ranges(capsys):
     m = load_model("wheelset")
     u, _ = m.split_settings({"trk_yL_w1": -0.004})  # negative offsets are valid track inputs
     assert u[m.structure.track_input("w1", "rail_left")] == -0.004
+
+
+def test_compiled_track_ode_is_the_mx_graph_and_refuses_derivatives_it_does_not_provide():
+    """solvers.track_ode: the track's inputs and the model's rhs in one compiled library.  Its rhs and its d/dx
+    are the MX graph's bit for bit (the same operations in C); d/dt and d/d(inputs, parameters) are not in the
+    library, and asking for them is an error, never a number."""
+    import casadi as ca
+
+    from railhunt.solvers import batch, track_ode
+
+    m = load_model("vehicle")
+    p = m.parameters({"V": 30.0})
+    track = track_inputs(m, p, tangent(400.0), ir.synthesise("erri_high", 400.0, seed=2))
+    f = track_ode.compiled_ode(m, track)
+    assert f is not None
+    x, t, up = ca.MX.sym("x", m.nx), ca.MX.sym("t"), ca.MX.sym("up", m.nu + m.np + 1)
+    mx = track_ode.ode_expression(m, m.functions["rhs"], track, x, t, up)
+    rng = np.random.default_rng(4)
+    n = 50
+    X = m.initial_state() * rng.uniform(-1.0, 1.0, (n, m.nx))
+    T = rng.uniform(0.0, 2.0, (n, 1))
+    u = m.u_default.copy()
+    u[track.indices] = 0.0
+    P = np.concatenate([u, p, [track.s_start + 50.0]])
+    for a, b in ((f(x, t, up), mx), (ca.jacobian(f(x, t, up), x), ca.jacobian(mx, x))):
+        fa = ca.Function("fa", [x, t, up], [ca.vec(ca.densify(a))])
+        fb = ca.Function("fb", [x, t, up], [ca.vec(ca.densify(b))])
+        np.testing.assert_array_equal(batch.rows(fa, X, T, P), batch.rows(fb, X, T, P))
+    dp = ca.Function("dp", [x, t, up], [ca.jacobian(f(x, t, up), up)])
+    with pytest.raises(RuntimeError):
+        dp(X[0], T[0], P)
+
+
+def test_a_track_run_gives_the_same_answer_compiled_or_in_the_vm(monkeypatch):
+    from railhunt.solvers import simulate as S
+    from railhunt.solvers.track_test import run_track_test
+
+    m = load_model("vehicle")
+    p = m.parameters({"V": 30.0})
+    track = track_inputs(m, p, tangent(300.0), ir.synthesise("erri_high", 300.0, seed=3))
+    runs = []
+    for compiled in (True, False):
+        monkeypatch.setattr(S, "COMPILE_TRACK", compiled)
+        S._CVODES.clear()
+        runs.append(run_track_test(m, p, m.u_default.copy(), track))
+    np.testing.assert_array_equal(runs[0].sim.x, runs[1].sim.x)
+    assert runs[0].criteria == runs[1].criteria

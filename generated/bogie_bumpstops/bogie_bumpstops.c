@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: 22ab72fb7fee795a6cda7c098a2361f3b8199440d8c19cf86478acab4fa3a9e8
+ * source sha256: 3d3e1533d8f2057b6f7f01fba342f703c3675eb89e06737567414a9b9642f86a
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -13557,12 +13557,13 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "22ab72fb7fee795a6cda7c098a2361f3b8199440d8c19cf86478acab4fa3a9e8"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "3d3e1533d8f2057b6f7f01fba342f703c3675eb89e06737567414a9b9642f86a"; }
 
-/* jac_bogie_bumpstops_rhs: the Jacobian of bogie_bumpstops_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_bogie_bumpstops_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_bogie_bumpstops_rhs: the Jacobian of bogie_bumpstops_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_bogie_bumpstops_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 22ab72fb7fee795a6cda7c098a2361f3b8199440d8c19cf86478acab4fa3a9e8 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 3d3e1533d8f2057b6f7f01fba342f703c3675eb89e06737567414a9b9642f86a */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 52f02b9eb3c3583c6f32337595cf9204a80fb5367027a928e8f727303d367584 */
+/* Named indices of railhunt model "truck" -- source sha256: 46a7b36499810bb3395199427257f16e335f3f8f796516280b1d324b8dc0c6fb */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

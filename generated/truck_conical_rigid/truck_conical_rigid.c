@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model truck_conical_rigid`.
- * source sha256: cee9e8885f37554a0b738419ad6c880d15c1b6749da87a0316ef30f1a12557d4
+ * source sha256: 0789d1296a98d94620ea60a5e814bdc9b37c9a31d729160026d7f7299e9f51ad
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_conical_rigid_rhs, truck_conical_rigid_jac_x, truck_conical_rigid_jac_u, truck_conical_rigid_jac_p, truck_conical_rigid_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -6344,12 +6344,13 @@ CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_conical_rigid_source_hash(void) { return "cee9e8885f37554a0b738419ad6c880d15c1b6749da87a0316ef30f1a12557d4"; }
+const char* railhunt_truck_conical_rigid_source_hash(void) { return "0789d1296a98d94620ea60a5e814bdc9b37c9a31d729160026d7f7299e9f51ad"; }
 
-/* jac_truck_conical_rigid_rhs: the Jacobian of truck_conical_rigid_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_truck_conical_rigid_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_truck_conical_rigid_rhs: the Jacobian of truck_conical_rigid_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_truck_conical_rigid_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: cee9e8885f37554a0b738419ad6c880d15c1b6749da87a0316ef30f1a12557d4 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 0789d1296a98d94620ea60a5e814bdc9b37c9a31d729160026d7f7299e9f51ad */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_s1002" -- do not edit; rebuild with `railhunt regenerate-model truck_s1002`.
- * source sha256: d626f974e6afe52267bb5690519352caa8f309042fc34c0dfd72b7e78f37223b
+ * source sha256: bb2be1efb956baf94306b788cfba60646d6b54127d114a1e4a646edb15b673d2
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_s1002_rhs, truck_s1002_jac_x, truck_s1002_jac_u, truck_s1002_jac_p, truck_s1002_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -34617,12 +34617,13 @@ CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_all_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_s1002_source_hash(void) { return "d626f974e6afe52267bb5690519352caa8f309042fc34c0dfd72b7e78f37223b"; }
+const char* railhunt_truck_s1002_source_hash(void) { return "bb2be1efb956baf94306b788cfba60646d6b54127d114a1e4a646edb15b673d2"; }
 
-/* jac_truck_s1002_rhs: the Jacobian of truck_s1002_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_truck_s1002_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_truck_s1002_rhs: the Jacobian of truck_s1002_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_truck_s1002_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: d626f974e6afe52267bb5690519352caa8f309042fc34c0dfd72b7e78f37223b */
+/* railhunt generated model "truck_s1002" -- source sha256: bb2be1efb956baf94306b788cfba60646d6b54127d114a1e4a646edb15b673d2 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 8ca218b1f3806d9010b7714e6173cfb2dc1276f0280d3ba3141109567cdca033 */
+/* railhunt generated model "vehicle" -- source sha256: 2bd2b1f86b60ea7561ef4db7055e686c5e315f9ba91756ee3b5fb505e9782168 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: b06e254a530d9adaf11cfa01a7a6e2ecb98b2a8ee4fc298146067f4c24457f5a */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 5a2ec8012a09d7a75aa8f5eccd8243d04fcc0a1e762d46deef365db3c6980944 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: e961aba213c462f3629e560d8e5c20c0412feb35a5e32520b61e76e5e44ba9d0 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: c79e669fa19bf1c017e4597c38b9bd14d2b4c92e17487c4562ae8e7e7ce024a5 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

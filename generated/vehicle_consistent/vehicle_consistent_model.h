@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 81ebb690a1d0647685ce93b93f81cb77d8cdd28dca5c5018717e5725bc244962 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: a0440c71399ed4c820c1aade512c014eb399b2755147266d2b2ccbf20fc61c5b */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 9dc8d8c2b6220aa1ecc7e8c8743544e8a18bcd2342f160d48fdce5771dbdc3d2 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 8a30ccbde43132553d733787628a38d949c9882c3b7afaa4ffd1dcff28e106e3 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

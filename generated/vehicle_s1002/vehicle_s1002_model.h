@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 1ed2ae1262ab06a3a8244b2d7113a6da6a1b464d2281bdcae6d960e2d64292a8 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: bd47648134238424a72bc2ab9d91a691138e84fa7b8c96751c9ac25b60efe45f */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,5 +1,5 @@
 /* railhunt generated model "wagon_2axle" -- do not edit; rebuild with `railhunt regenerate-model wagon_2axle`.
- * source sha256: 2ab7753e2ca1f89edcb85a857921d1190162fc9d614d0d1d3e57aad5e9a4ff3a
+ * source sha256: 0e72bc07362648a588109eb474ac4f0aa52bfe7592f5f0615e93dc3152625daf
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wagon_2axle_rhs, wagon_2axle_jac_x, wagon_2axle_jac_u, wagon_2axle_jac_p, wagon_2axle_outputs
  * states (16): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_c, psi_c, yd_c, psid_c
@@ -26153,12 +26153,13 @@ CASADI_SYMBOL_EXPORT int jac_wagon_2axle_rhs_all_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wagon_2axle_source_hash(void) { return "2ab7753e2ca1f89edcb85a857921d1190162fc9d614d0d1d3e57aad5e9a4ff3a"; }
+const char* railhunt_wagon_2axle_source_hash(void) { return "0e72bc07362648a588109eb474ac4f0aa52bfe7592f5f0615e93dc3152625daf"; }
 
-/* jac_wagon_2axle_rhs: the Jacobian of wagon_2axle_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_wagon_2axle_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_wagon_2axle_rhs: the Jacobian of wagon_2axle_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_wagon_2axle_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

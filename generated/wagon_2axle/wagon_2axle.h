@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 2ab7753e2ca1f89edcb85a857921d1190162fc9d614d0d1d3e57aad5e9a4ff3a */
+/* railhunt generated model "wagon_2axle" -- source sha256: 0e72bc07362648a588109eb474ac4f0aa52bfe7592f5f0615e93dc3152625daf */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

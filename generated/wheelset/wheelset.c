@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: f1e1e1332e10fb35923babfb7b3d093f9e11dcdf67698abaeed1dcade051f974
+ * source sha256: cb9a9b5447a89080a2680cc6d117bd6e9184d45269d85c72711b550a1d86287f
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -27679,12 +27679,13 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_all_work_bytes(casadi_int *sz_arg, cas
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "f1e1e1332e10fb35923babfb7b3d093f9e11dcdf67698abaeed1dcade051f974"; }
+const char* railhunt_wheelset_source_hash(void) { return "cb9a9b5447a89080a2680cc6d117bd6e9184d45269d85c72711b550a1d86287f"; }
 
-/* jac_wheelset_rhs: the Jacobian of wheelset_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_wheelset_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_wheelset_rhs: the Jacobian of wheelset_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_wheelset_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

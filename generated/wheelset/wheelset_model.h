@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: f1e1e1332e10fb35923babfb7b3d093f9e11dcdf67698abaeed1dcade051f974 */
+/* Named indices of railhunt model "wheelset" -- source sha256: cb9a9b5447a89080a2680cc6d117bd6e9184d45269d85c72711b550a1d86287f */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

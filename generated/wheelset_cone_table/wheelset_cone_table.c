@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: ff5e5e3ef60c490fdfbd71c19c7f91662005e738fa7d9e23eb44f188ca590e3e
+ * source sha256: 6a5f081cf04e53d3c2e8abcad13f6b54b422c4a01214d5f571b9846ca33fd38b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -9609,12 +9609,13 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "ff5e5e3ef60c490fdfbd71c19c7f91662005e738fa7d9e23eb44f188ca590e3e"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "6a5f081cf04e53d3c2e8abcad13f6b54b422c4a01214d5f571b9846ca33fd38b"; }
 
-/* jac_wheelset_cone_table_rhs: the Jacobian of wheelset_cone_table_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_wheelset_cone_table_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_wheelset_cone_table_rhs: the Jacobian of wheelset_cone_table_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_wheelset_cone_table_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

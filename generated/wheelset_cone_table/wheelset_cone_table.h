@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: ff5e5e3ef60c490fdfbd71c19c7f91662005e738fa7d9e23eb44f188ca590e3e */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 6a5f081cf04e53d3c2e8abcad13f6b54b422c4a01214d5f571b9846ca33fd38b */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

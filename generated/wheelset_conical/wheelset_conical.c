@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: 75837ad2e0268122623aa7ce43b5802ea4ac3a8d8562afbb174c669f7074ca14
+ * source sha256: b31ba5e18d2a3762ee49db3c22979594b742d58458d5c2c65f55d591e61d7fb9
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4841,12 +4841,13 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_work_bytes(casadi_int *sz_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "75837ad2e0268122623aa7ce43b5802ea4ac3a8d8562afbb174c669f7074ca14"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "b31ba5e18d2a3762ee49db3c22979594b742d58458d5c2c65f55d591e61d7fb9"; }
 
-/* jac_wheelset_conical_rhs: the Jacobian of wheelset_conical_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_wheelset_conical_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_wheelset_conical_rhs: the Jacobian of wheelset_conical_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_wheelset_conical_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

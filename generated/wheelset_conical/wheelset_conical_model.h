@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 75837ad2e0268122623aa7ce43b5802ea4ac3a8d8562afbb174c669f7074ca14 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: b31ba5e18d2a3762ee49db3c22979594b742d58458d5c2c65f55d591e61d7fb9 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

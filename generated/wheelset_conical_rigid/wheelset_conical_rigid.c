@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 5a3a7f77235f66baf651cec545ea4685349971331aa814b17c1524c9d3848067
+ * source sha256: 64e3c90f4819c85e75fee153b3e4203f53b0d6d65c5e3447b6bee7d4f51f8d0b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4035,12 +4035,13 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_all_work_bytes(casadi_in
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "5a3a7f77235f66baf651cec545ea4685349971331aa814b17c1524c9d3848067"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "64e3c90f4819c85e75fee153b3e4203f53b0d6d65c5e3447b6bee7d4f51f8d0b"; }
 
-/* jac_wheelset_conical_rigid_rhs: the Jacobian of wheelset_conical_rigid_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_wheelset_conical_rigid_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_wheelset_conical_rigid_rhs: the Jacobian of wheelset_conical_rigid_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_wheelset_conical_rigid_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 5a3a7f77235f66baf651cec545ea4685349971331aa814b17c1524c9d3848067 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 64e3c90f4819c85e75fee153b3e4203f53b0d6d65c5e3447b6bee7d4f51f8d0b */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: 4cabbee5e7ac6d3038900f5af69da6e7637818acc1cf7ccb7f929ae6fda2706d
+ * source sha256: 00ec1dd11b1089c6247d7b8288b3f895f3bc486752a29723b6745ce6ccc85876
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -36279,12 +36279,13 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "4cabbee5e7ac6d3038900f5af69da6e7637818acc1cf7ccb7f929ae6fda2706d"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "00ec1dd11b1089c6247d7b8288b3f895f3bc486752a29723b6745ce6ccc85876"; }
 
-/* jac_wheelset_consistent_rhs: the Jacobian of wheelset_consistent_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_wheelset_consistent_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_wheelset_consistent_rhs: the Jacobian of wheelset_consistent_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_wheelset_consistent_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

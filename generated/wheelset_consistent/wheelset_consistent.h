@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 4cabbee5e7ac6d3038900f5af69da6e7637818acc1cf7ccb7f929ae6fda2706d */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 00ec1dd11b1089c6247d7b8288b3f895f3bc486752a29723b6745ce6ccc85876 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: bc1b86b3381edc96930c788a4a1b1dd792cd82d2cd88741958e9a7bc0e090f30
+ * source sha256: 9e5952766b23e9c88f0b7d35b2c99222aadf486a28a6d340058b744416ab0a76
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -15199,12 +15199,13 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "bc1b86b3381edc96930c788a4a1b1dd792cd82d2cd88741958e9a7bc0e090f30"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "9e5952766b23e9c88f0b7d35b2c99222aadf486a28a6d340058b744416ab0a76"; }
 
-/* jac_wheelset_new_table_rhs: the Jacobian of wheelset_new_table_rhs under CasADi's naming convention for externals, with the
- * signature, sparsity and work sizes of jac_wheelset_new_table_rhs_all.  It computes only the blocks its caller asks
- * for (CasADi passes NULL for outputs it does not need): an integrator's Newton matrix needs d xdot/dx alone,
- * and on the thesis vehicle the other two blocks cost 3.6 times as much as it (benchmarks/RESULTS.md). */
+
+/* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */
+/* jac_wheelset_new_table_rhs: the Jacobian of wheelset_new_table_rhs under CasADi's naming convention for externals, with the signature,
+ * sparsity and work sizes of jac_wheelset_new_table_rhs_all.  It computes only the blocks its caller asks for (CasADi passes
+ * NULL for outputs it does not need): an integrator's Newton matrix needs the block of the states alone. */
 #ifdef __cplusplus
 extern "C" {
 #endif

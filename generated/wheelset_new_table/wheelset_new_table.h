@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: bc1b86b3381edc96930c788a4a1b1dd792cd82d2cd88741958e9a7bc0e090f30 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 9e5952766b23e9c88f0b7d35b2c99222aadf486a28a6d340058b744416ab0a76 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

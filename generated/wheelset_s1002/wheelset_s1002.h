@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 1bef7f050cf247aa739f8163109637fe71482819146df796b70316b98174bb99 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: b2d49cdf769c5ea90bacdc4d3f241e2a21d1c616e99c5043f5b49ea5424d634f */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
