@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import hashlib
 import tempfile
+import warnings
 from pathlib import Path
 
 import casadi as ca
@@ -59,7 +60,7 @@ def compiled_ode(model: Model, track) -> ca.Function | None:
     tag = f"{model.name}_on_track_{key[:16]}"
     lib = library_path(key, tag)
     if cached_library_ok(lib):     # generated and compiled by an earlier run on the same track
-        return ca.external(tag, str(lib))
+        return _load(tag, lib)
     x, t = ca.MX.sym("x", model.nx), ca.MX.sym("t")
     up = ca.MX.sym("up", model.nu + model.np + 1)
     out = ca.MX.sym("out_xdot", model.nx)
@@ -87,4 +88,15 @@ def compiled_ode(model: Model, track) -> ca.Function | None:
         c_text = c_file.read_text() + "\n" + wrapper.render(fn=tag, blocks=[jx.name(), None, None])
         c_file.write_text(c_text)
         lib = compile_library(c_file, key, tag, link=(str(model_lib),))
-    return None if lib is None else ca.external(tag, str(lib))
+    return None if lib is None else _load(tag, lib)
+
+
+def _load(tag: str, lib: Path) -> ca.Function | None:
+    """The compiled ODE, or None (with a warning: the run goes on in the VM) if its library will not load, for
+    example when the model library it calls into has moved."""
+    try:
+        return ca.external(tag, str(lib))
+    except RuntimeError as e:
+        warnings.warn(f"compiled track rhs {lib} does not load ({str(e).splitlines()[-1][:200]}); "
+                      f"integrating in CasADi's VM", stacklevel=3)
+        return None
