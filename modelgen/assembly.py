@@ -491,11 +491,25 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
 
     branches = {kind: [] for kind in ("w", "jq", "jp")}
     for r in order:
-        vals = sx_from_sympy([spec.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc)
+        held: list = []
+        vals = sx_from_sympy([spec.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc,
+                             spline_arguments=held)
         w_r = ca.vertcat(*vals)
+        if held:
+            # A tabulated contact's splines depend on q only through their wheel's excursion: differentiated
+            # with respect to q directly, each spline's derivative would be evaluated once per direction of q
+            # (8); through its argument (chain rule) once.
+            a = ca.vertcat(*[s for s, _ in held])
+            args = ca.vertcat(*[e for _, e in held])
+            dw_da = ca.jacobian(w_r, a)
+            jq = ca.jacobian(w_r, q) + ca.mtimes(dw_da, ca.jacobian(args, q))
+            jp = ca.jacobian(w_r, pc) + ca.mtimes(dw_da, ca.jacobian(args, pc))
+            w_r, jq, jp = ca.substitute([w_r, jq, jp], [a], [args])
+        else:
+            jq, jp = ca.jacobian(w_r, q), ca.jacobian(w_r, pc)
         branches["w"].append(ca.Function(f"{name}_contact_{r}", [q, pc], [w_r]))
-        branches["jq"].append(ca.Function(f"{name}_contact_{r}_jq", [q, pc], [ca.densify(ca.jacobian(w_r, q))]))
-        branches["jp"].append(ca.Function(f"{name}_contact_{r}_jp", [q, pc], [ca.densify(ca.jacobian(w_r, pc))]))
+        branches["jq"].append(ca.Function(f"{name}_contact_{r}_jq", [q, pc], [ca.densify(jq)]))
+        branches["jp"].append(ca.Function(f"{name}_contact_{r}_jp", [q, pc], [ca.densify(jp)]))
     # the sliding rule's rates (tread contact), bound to the placeholders of the conditions: from the tread
     # branch's rail forces (eq 2.36), not converted from sympy a second time
     rsyms = [s for s, _ in spec.sliding_rates]

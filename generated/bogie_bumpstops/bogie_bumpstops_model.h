@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 3d3e1533d8f2057b6f7f01fba342f703c3675eb89e06737567414a9b9642f86a */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 5c201eb92f4a201661e5e674aaa07505ad479a3a6ffe2e8053aab6a1b1808f1c */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 46a7b36499810bb3395199427257f16e335f3f8f796516280b1d324b8dc0c6fb */
+/* railhunt generated model "truck" -- source sha256: b16757833779e8af5d754276539fbc18e9db58e7f850be2d8d06288f6cecc2e5 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: 0789d1296a98d94620ea60a5e814bdc9b37c9a31d729160026d7f7299e9f51ad */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 7aede0e57f06d46652a8578764cc3cb39bb6fae321dc6e6bbab9ca970e6a0259 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

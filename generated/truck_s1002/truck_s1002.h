@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: bb2be1efb956baf94306b788cfba60646d6b54127d114a1e4a646edb15b673d2 */
+/* railhunt generated model "truck_s1002" -- source sha256: 7e67d0124ee9fedefefa6dda481324840e29b81e6ab10da909c3ce9dccb2d1e6 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

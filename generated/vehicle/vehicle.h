@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 2bd2b1f86b60ea7561ef4db7055e686c5e315f9ba91756ee3b5fb505e9782168 */
+/* railhunt generated model "vehicle" -- source sha256: eac1be8ad72081a8d94e42af9f1b7d459937fab5bb51bdde44ead90be20c6846 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 5a2ec8012a09d7a75aa8f5eccd8243d04fcc0a1e762d46deef365db3c6980944 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: ad33440cc33c18c99caa60f8dcfe8e0fc1297aab4e31c1a373bf1481bf59582d */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: c79e669fa19bf1c017e4597c38b9bd14d2b4c92e17487c4562ae8e7e7ce024a5 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 548d6dd0e007b4d8fef731a8d790ae61cdfdaca7d64cbd16a9e956db6621a636 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

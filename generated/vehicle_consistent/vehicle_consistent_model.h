@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: a0440c71399ed4c820c1aade512c014eb399b2755147266d2b2ccbf20fc61c5b */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 71b2561c08517bd9f034cbe2f6eb67d5fb813f2a3270e5c7dc810ac67657b989 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

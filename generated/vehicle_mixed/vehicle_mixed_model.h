@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 8a30ccbde43132553d733787628a38d949c9882c3b7afaa4ffd1dcff28e106e3 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 392bcd6e7c69682763267428c11f071fa3257b80d85286bf507fa89a318e0f2a */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

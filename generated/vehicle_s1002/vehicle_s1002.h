@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: bd47648134238424a72bc2ab9d91a691138e84fa7b8c96751c9ac25b60efe45f */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 6771e1714beb651c1e3d06f980c562aca0831620e088f2ba5b18e33274361637 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 0e72bc07362648a588109eb474ac4f0aa52bfe7592f5f0615e93dc3152625daf */
+/* railhunt generated model "wagon_2axle" -- source sha256: dad194ded6db2d18435a5060ce651b4504d7d04ca50912bd12b9ccf56bd18b93 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: cb9a9b5447a89080a2680cc6d117bd6e9184d45269d85c72711b550a1d86287f
+ * source sha256: bc4a136d6def9ba2e1454026d4943410f1438451c846b95c5ac7118266017e43
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -27679,7 +27679,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_all_work_bytes(casadi_int *sz_arg, cas
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "cb9a9b5447a89080a2680cc6d117bd6e9184d45269d85c72711b550a1d86287f"; }
+const char* railhunt_wheelset_source_hash(void) { return "bc4a136d6def9ba2e1454026d4943410f1438451c846b95c5ac7118266017e43"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: cb9a9b5447a89080a2680cc6d117bd6e9184d45269d85c72711b550a1d86287f */
+/* Named indices of railhunt model "wheelset" -- source sha256: bc4a136d6def9ba2e1454026d4943410f1438451c846b95c5ac7118266017e43 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 6a5f081cf04e53d3c2e8abcad13f6b54b422c4a01214d5f571b9846ca33fd38b */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: f151a52aed04b8a845c8d26c3d333086aa527bb069b3ab096c1b3bca147c4d40 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: b31ba5e18d2a3762ee49db3c22979594b742d58458d5c2c65f55d591e61d7fb9 */
+/* railhunt generated model "wheelset_conical" -- source sha256: d44638a2139c508f1f30d584c9b5389c03267965c185b5ebec69b978bb219f6d */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

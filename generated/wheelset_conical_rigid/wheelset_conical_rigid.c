@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 64e3c90f4819c85e75fee153b3e4203f53b0d6d65c5e3447b6bee7d4f51f8d0b
+ * source sha256: 79216621669df69df58e28a47e9db8a39681128791bf8644315bb7b0d616c561
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4035,7 +4035,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_all_work_bytes(casadi_in
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "64e3c90f4819c85e75fee153b3e4203f53b0d6d65c5e3447b6bee7d4f51f8d0b"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "79216621669df69df58e28a47e9db8a39681128791bf8644315bb7b0d616c561"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 64e3c90f4819c85e75fee153b3e4203f53b0d6d65c5e3447b6bee7d4f51f8d0b */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 79216621669df69df58e28a47e9db8a39681128791bf8644315bb7b0d616c561 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

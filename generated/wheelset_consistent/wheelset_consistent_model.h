@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 00ec1dd11b1089c6247d7b8288b3f895f3bc486752a29723b6745ce6ccc85876 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: e2a4f73686cae04a9f98e59ab166af7ef829d9616c4083d3d4bc0878c3b7e5ae */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 9e5952766b23e9c88f0b7d35b2c99222aadf486a28a6d340058b744416ab0a76 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: c433d2eb958899ba12786ef3ad3abd4926513e7968617d26a271881081510b53 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

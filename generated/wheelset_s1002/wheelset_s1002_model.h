@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: b2d49cdf769c5ea90bacdc4d3f241e2a21d1c616e99c5043f5b49ea5424d634f */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 39bc87deb8d77a5820fdff8cce968e8482396f6607b33e0e8f2c73ab0e58631a */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
