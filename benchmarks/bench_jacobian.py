@@ -18,7 +18,6 @@ import casadi as ca
 import numpy as np
 
 from railhunt.solvers import load_model
-from railhunt.solvers.model import compile_library
 
 
 def per_call(f: ca.Function, args: list[np.ndarray], outputs: list[int], repeat: int = 5000) -> float:
@@ -47,7 +46,7 @@ def main() -> None:
     print("|---|---|---|---|---|---|")
     for name in ("wheelset", "truck", "vehicle"):
         m = load_model(name)
-        lib = compile_library(m.folder / f"{name}.c", m.manifest["c_sha256"], name)   # the cached library
+        lib = m.library
         x = m.initial_state()
         args = [x, m.u_default, m.p_default, np.zeros(m.nx)]
         t_all = per_call(ca.external(f"jac_{name}_rhs_all", str(lib)), args, [0, 1, 2])

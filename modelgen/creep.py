@@ -44,7 +44,7 @@ def polach_factor(fx, fy, limit, k_a, k_s, floor_n=None):
     return k_a / (2 * (1 + (k_a * e) ** 2)) + atan_over / 2
 
 
-#: The saturation laws ``saturate`` knows (``Options.creep_law``; ``options.CHOICES`` lists the same).
+#: The saturation laws ``saturate`` knows (``Options.creep_law``, ``options.CHOICES``).
 CREEP_LAWS = ("vermeulen_johnson", "shen_hedrick_elkins", "polach")
 
 

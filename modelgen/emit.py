@@ -279,24 +279,24 @@ def sx_from_sympy(exprs: list, inputs: dict[str, list[sp.Symbol]], *vectors, spl
 
     With ``spline_arguments`` (a list, filled here) every tabulated-contact spline is called on a fresh scalar
     symbol instead of its argument, and the list receives the (symbol, argument) pairs, one per distinct
-    argument: a caller can then differentiate through each spline once (``chain_jacobian``)."""
+    argument: a caller can then differentiate through each spline once (as ``assembly.build_functions`` does)."""
     src = casadi_source(list(exprs), inputs)
-    if spline_arguments is None:
-        ns: dict = {"tab": {k: f for k, (f, _) in INTERPOLANTS.items()},
-                    "tabd": {k: d for k, (_, d) in INTERPOLANTS.items()}}
-    else:
-        def on_symbol(fn):
-            def call(arg):
-                key = str(arg)
-                hit = next((s for s, a in spline_arguments if str(a) == key), None)
-                if hit is None:
-                    hit = ca.SX.sym(f"spline_arg{len(spline_arguments)}")
-                    spline_arguments.append((hit, arg))
-                return fn(hit)
-            return call
 
-        ns = {"tab": {k: on_symbol(f) for k, (f, _) in INTERPOLANTS.items()},
-              "tabd": {k: on_symbol(d) for k, (_, d) in INTERPOLANTS.items()}}
+    def on_symbol(fn):
+        if spline_arguments is None:
+            return fn
+
+        def call(arg):
+            key = str(arg)
+            hit = next((s for s, a in spline_arguments if str(a) == key), None)
+            if hit is None:
+                hit = ca.SX.sym(f"spline_arg{len(spline_arguments)}")
+                spline_arguments.append((hit, arg))
+            return fn(hit)
+        return call
+
+    ns: dict = {"tab": {k: on_symbol(f) for k, (f, _) in INTERPOLANTS.items()},
+                "tabd": {k: on_symbol(d) for k, (_, d) in INTERPOLANTS.items()}}
     exec(compile(src, "<casadi-build>", "exec"), ns)  # noqa: S102 - our own generated source
     return ns["build"](ca, *vectors)
 

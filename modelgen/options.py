@@ -18,6 +18,8 @@ import hashlib
 import json
 from dataclasses import asdict, dataclass, fields, replace
 
+from .creep import CREEP_LAWS
+
 
 @dataclass(frozen=True)
 class Options:
@@ -104,7 +106,7 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "lateral_creepage": ("tangent", "projection"),
     "roll_rate_slope": ("contact_angle", "radius_derivative"),
     "adhesion_limit": ("constant", "normal_force"),
-    "creep_law": ("vermeulen_johnson", "shen_hedrick_elkins", "polach"),
+    "creep_law": CREEP_LAWS,
     "gravity_term": ("conicity", "roll", "none"),
     "right_two_point": ("mirror", "thesis_bug"),
     "truck_bolster_moment": ("bolster", "frame"),

@@ -206,6 +206,9 @@ class Model:
         return funcs
 
     def _load(self, backend: str, library: Path | None):
+        #: the compiled library the functions come from (None on the VM): code compiled against the model
+        #: (``track_ode``) links to it
+        self.library: Path | None = None
         c_file = self.folder / f"{self.name}.c"
         if backend in ("auto", "c"):
             if library is None:
@@ -216,6 +219,7 @@ class Model:
                 if got != self.source_hash:
                     raise ModelError(f"library {library} was built from model source {got[:12]}, the manifest "
                                      f"says {self.source_hash[:12]}: refusing to load it; delete it or rebuild")
+                self.library = Path(library)
                 return {f: ca.external(f"{self.name}_{f}", str(library)) for f in FUNCTIONS}, "c"
             if backend == "c":
                 raise ModelError("backend 'c' requested but no C compiler is available")

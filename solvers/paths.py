@@ -17,6 +17,9 @@ from pathlib import Path
 
 #: The models shipped with the package (the repository's ``generated/`` in a checkout).
 PACKAGED_MODELS = Path(__file__).resolve().parent.parent / "generated"
+#: The code templates shipped with the package (the repository's ``templates/``); the runtime renders the
+#: Jacobian wrapper of its compiled track rhs from them (``track_ode``).
+PACKAGED_TEMPLATES = PACKAGED_MODELS.parent / "templates"
 
 
 def _xdg(var: str, fallback: str) -> Path:

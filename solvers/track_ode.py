@@ -22,9 +22,7 @@ import jinja2
 import numpy as np
 
 from .model import Model, cached_library_ok, compile_library, library_path
-from .paths import PACKAGED_MODELS
-
-TEMPLATES = PACKAGED_MODELS.parent / "templates"
+from .paths import PACKAGED_TEMPLATES as TEMPLATES
 
 
 def _arguments(model: Model, track, t: ca.MX, up: ca.MX) -> tuple[ca.MX, ca.MX]:
@@ -47,10 +45,7 @@ def ode_expression(model: Model, f: ca.Function, track, x: ca.MX, t: ca.MX, up: 
 def compiled_ode(model: Model, track) -> ca.Function | None:
     """``ode(x, t, up) -> xdot`` of ``model`` on ``track`` from a compiled library (cached by content); None when
     the model runs on the CasADi VM or no compiler is available (the caller keeps the MX graph then)."""
-    if model.backend != "c":
-        return None
-    model_lib = compile_library(model.folder / f"{model.name}.c", model.manifest["c_sha256"], model.name)
-    if model_lib is None:
+    if model.backend != "c" or model.library is None:
         return None
     # everything the library is made from: this generator, the template, CasADi, the model and the track
     template = (TEMPLATES / "jacobian.c.j2").read_text()
@@ -87,7 +82,7 @@ def compiled_ode(model: Model, track) -> ca.Function | None:
         c_file = Path(td) / f"{tag}.c"
         c_text = c_file.read_text() + "\n" + wrapper.render(fn=tag, blocks=[jx.name(), None, None])
         c_file.write_text(c_text)
-        lib = compile_library(c_file, key, tag, link=(str(model_lib),))
+        lib = compile_library(c_file, key, tag, link=(str(model.library),))
     return None if lib is None else _load(tag, lib)
 
 

@@ -91,8 +91,9 @@ def test_shen_hedrick_elkins_scales_the_forces_as_eq_2_10_and_leaves_the_spin_mo
 @pytest.mark.slow
 def test_a_shen_hedrick_elkins_wheelset_tends_to_the_thesis_law_as_saturation_vanishes(tmp_path, monkeypatch):
     """Generated from a spec.  Both laws tend to Kalker's linear theory as the adhesion limit grows, so the two
-    models' right-hand sides approach each other as 1/muN; at the thesis's muN they differ (the spin moment of a
-    centred wheelset is already saturated, MODEL_NOTES.md), and the linear critical speed stays near the VJ one."""
+    models' right-hand sides approach each other at least as fast as 1/muN; at the thesis's muN they differ (the
+    spin moment of a centred wheelset is already saturated, MODEL_NOTES.md), and the linear critical speed stays
+    near the VJ one."""
     import json
 
     from railhunt.modelgen.emit import generate_into

@@ -191,10 +191,8 @@ def test_library_jacobian_computes_exactly_the_blocks_asked_for(name):
     (what the skipping saves is measured in benchmarks/bench_jacobian.py)."""
     import casadi as ca
 
-    from railhunt.solvers.model import compile_library
-
     m = Model(name)
-    lib = str(compile_library(m.folder / f"{name}.c", m.manifest["c_sha256"], name))
+    lib = str(m.library)
     fast, full = ca.external(f"jac_{name}_rhs", lib), ca.external(f"jac_{name}_rhs_all", lib)
     rng = np.random.default_rng(1)
     x = m.initial_state() * rng.uniform(0.5, 1.5, m.nx)

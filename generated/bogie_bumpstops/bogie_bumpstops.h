@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 5c201eb92f4a201661e5e674aaa07505ad479a3a6ffe2e8053aab6a1b1808f1c */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 79e2c288bd0dfd2e81ef5d600b98d8ea5185859e594e5206a1a6f276d38b6143 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: b16757833779e8af5d754276539fbc18e9db58e7f850be2d8d06288f6cecc2e5 */
+/* railhunt generated model "truck" -- source sha256: fc3604b6c9eb4eeac78d4fcaa2ba4331e3ecc74f1a3586ad8f82d13037d88b1d */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 7aede0e57f06d46652a8578764cc3cb39bb6fae321dc6e6bbab9ca970e6a0259 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: c6a5d35028785c78f2ad90b6d4a4b271a6920a88c4e424058b8b6cbb770a0ddd */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

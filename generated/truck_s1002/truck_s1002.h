@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: 7e67d0124ee9fedefefa6dda481324840e29b81e6ab10da909c3ce9dccb2d1e6 */
+/* railhunt generated model "truck_s1002" -- source sha256: b38b20d0a371e2e4f7480d1896b752deb9c06a68bd21dc87664ad369d7c8143c */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: eac1be8ad72081a8d94e42af9f1b7d459937fab5bb51bdde44ead90be20c6846 */
+/* Named indices of railhunt model "vehicle" -- source sha256: f63b6cf020f4abd7684f1d99777621e6bd69059f1386b35433d5b9f10cd7fbbd */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

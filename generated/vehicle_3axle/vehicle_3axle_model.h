@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: ad33440cc33c18c99caa60f8dcfe8e0fc1297aab4e31c1a373bf1481bf59582d */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: b386ce79835bf9d91ece1c6d70ed84abe900fe2fa346558fa6c15423f9ecc432 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 548d6dd0e007b4d8fef731a8d790ae61cdfdaca7d64cbd16a9e956db6621a636 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: e8813fe83a6019bc784e3e127f222d9ce0c6993394de0894d27e045068c3febc */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

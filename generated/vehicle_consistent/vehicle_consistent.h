@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 71b2561c08517bd9f034cbe2f6eb67d5fb813f2a3270e5c7dc810ac67657b989 */
+/* railhunt generated model "vehicle_consistent" -- source sha256: 8bdf066cf5ecd9e9291208e79a90b116115c8699cdb5964aaa8eb214476ba769 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 392bcd6e7c69682763267428c11f071fa3257b80d85286bf507fa89a318e0f2a */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 06bdeb1f74fde47ecb0fa72d4abb09b4a0fe3153a68d399e83306d0c80cb07df */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

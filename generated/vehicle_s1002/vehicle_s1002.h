@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 6771e1714beb651c1e3d06f980c562aca0831620e088f2ba5b18e33274361637 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 4eda8ee94144de882de060036dc75cd0d8ca7ab107fc3f55d6b6051368c68886 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

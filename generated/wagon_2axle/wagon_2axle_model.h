@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: dad194ded6db2d18435a5060ce651b4504d7d04ca50912bd12b9ccf56bd18b93 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: a2c31804477c6fa3bc06be63d25a12eae2722457d9a8098a27c4cdb17823bd7e */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

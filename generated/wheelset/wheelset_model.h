@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: bc4a136d6def9ba2e1454026d4943410f1438451c846b95c5ac7118266017e43 */
+/* Named indices of railhunt model "wheelset" -- source sha256: 4722ce4e4a37a62547d0ed898b98cb7c02fa1c341eb498cc6c0e5c58b3f7156b */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: f151a52aed04b8a845c8d26c3d333086aa527bb069b3ab096c1b3bca147c4d40 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 51f9848c9d8e1047c8e0059dbfad603572f6bb3165e16f2079215aa3bccc02d6 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

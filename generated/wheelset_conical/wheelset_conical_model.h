@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: d44638a2139c508f1f30d584c9b5389c03267965c185b5ebec69b978bb219f6d */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 1585486bbce9f3360cde20c0d95f97d000bcf755b217567a57d5df4d49709b70 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

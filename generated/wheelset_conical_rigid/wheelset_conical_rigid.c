@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 79216621669df69df58e28a47e9db8a39681128791bf8644315bb7b0d616c561
+ * source sha256: 532bd929797a5d8a90e3f1a12db79f6ccfec4ad30ae1efe4f595872f0d27d90d
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4035,7 +4035,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_all_work_bytes(casadi_in
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "79216621669df69df58e28a47e9db8a39681128791bf8644315bb7b0d616c561"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "532bd929797a5d8a90e3f1a12db79f6ccfec4ad30ae1efe4f595872f0d27d90d"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 79216621669df69df58e28a47e9db8a39681128791bf8644315bb7b0d616c561 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 532bd929797a5d8a90e3f1a12db79f6ccfec4ad30ae1efe4f595872f0d27d90d */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: e2a4f73686cae04a9f98e59ab166af7ef829d9616c4083d3d4bc0878c3b7e5ae */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 509292e1d4e885a6ea6dcd3fdfcf98ccd13aca883aefab63f41be6dfd1ecf904 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

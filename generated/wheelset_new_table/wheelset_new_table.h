@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: c433d2eb958899ba12786ef3ad3abd4926513e7968617d26a271881081510b53 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: a58d2721ea9a911622f0c851158f788b8f91dd40beb869fc5e4a60e1692801dd */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 39bc87deb8d77a5820fdff8cce968e8482396f6607b33e0e8f2c73ab0e58631a */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 7da76530a3208f262fc2aa5e241598f0e7cd4cade74864ead82376904b4a978a */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
