@@ -11,6 +11,8 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
+from . import interrupt
+
 _MAPS: dict = {}
 
 
@@ -46,6 +48,9 @@ def rows(fn: ca.Function, *args: np.ndarray) -> np.ndarray:
             raise ValueError(f"argument {i} of {fn.name()} has shape {a.shape}, expected {ins[i].shape}")
         ins[i][:] = a
     trigger()
+    # CasADi polls the signal handlers during the evaluation; through a buffer the interrupt it met may come back
+    # only as a return code, or not at all
+    interrupt.check()
     if buf.ret() != 0:
         raise RuntimeError(f"evaluation of {fn.name()} at {n} points failed (return code {buf.ret()})")
     return out.copy()

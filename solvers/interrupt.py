@@ -22,6 +22,13 @@ def requested() -> bool:
     return _requested
 
 
+def check() -> None:
+    """Raise KeyboardInterrupt if an interrupt was requested: after a buffered CasADi evaluation, which reports
+    an interrupt it met only by its return code, if at all."""
+    if _requested:
+        raise KeyboardInterrupt("interrupted")
+
+
 def reraise_interrupt(e: BaseException) -> None:
     """Raise KeyboardInterrupt if ``e`` is (or was caused by) an interrupt; otherwise return."""
     if _requested or "KeyboardInterrupt" in str(e) or isinstance(e, KeyboardInterrupt):

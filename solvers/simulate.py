@@ -40,6 +40,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from . import batch, track_ode
+from .interrupt import check as check_interrupt
 from .interrupt import reraise_interrupt
 from .model import Model
 from .structure import Structure
@@ -223,6 +224,7 @@ class _Cvodes:
         if len(pa) > len(u) + len(p):
             pa[-1] = s_chunk
         trigger()
+        check_interrupt()   # an interrupt CVODES met may come back from the buffer only as a return code
         if buf.ret() != 0:
             raise RuntimeError(f"CVODES failed (return code {buf.ret()})")
         return out.copy()
