@@ -29,6 +29,7 @@ from .contact import (
     tabulated_regime_outputs,
     tread_excursion_rates,
 )
+from .elements import BodyMotion, generalised_forces
 from .options import Options
 from .profiles import profile_object
 from .structure import AxleLayout
@@ -62,6 +63,8 @@ class Topology:
     #: trucks with a bolster and the Coulomb centre plate of eq 3.8 (the thesis's); without, the secondary yaw
     #: spring-damper k_spsi, c_spsi acts between frame and carbody directly (a bolsterless bogie)
     bolster: bool = True
+    #: the spec's own suspension elements (``modelgen/elements.py``), on top of the layout's
+    elements: tuple = ()
 
     def axles_of(self, j: int) -> tuple[float, ...]:
         return self.truck_axles[j] if self.truck_axles else self.axles
@@ -211,6 +214,21 @@ def _moved(body: PlanarBody, track: BodyTrack) -> PlanarBody:
     return PlanarBody(body.y + track.get("lateral"), body.psi + track.get("heading"), body.yd, body.psid, body.x0)
 
 
+def _element_forces(elements, motions: dict[str, BodyMotion], p: dict, opts: Options) -> dict:
+    """Generalised forces of a spec's elements on the state coordinates; each element's parameters get their own
+    symbols (``k_e@<element>``)."""
+    if not elements:
+        return {}
+
+    def param(base, el):
+        name = registry.scoped(base, el.name)
+        if name not in p:
+            p[name] = sp.Symbol(f"{base}__{el.name}", real=True)  # a Python identifier for the CasADi printer
+        return p[name]
+
+    return generalised_forces(elements, motions, param, centre_plate_torque, opts.centre_plate)
+
+
 def _mirror(n_states: int, axle_states: list[list[int]]) -> dict:
     """S: every coordinate negated and each wheelset's rails exchanged (MODEL_NOTES.md)."""
     perm, sign = list(range(n_states)), [-1] * n_states
@@ -221,7 +239,7 @@ def _mirror(n_states: int, axle_states: list[list[int]]) -> dict:
 
 
 def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: Options,
-                   profile_name="new_wheel", rigid_track: bool = False) -> AssemblySpec:
+                   profile_name="new_wheel", rigid_track: bool = False, elements: tuple = ()) -> AssemblySpec:
     """Wheelsets suspended from the carbody itself (a two-axle wagon without bogies).
 
     The carbody has lateral and yaw motion; each wheelset's primary suspension (the spring-dampers of eqs
@@ -256,6 +274,11 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     ydC = add("yd_c", "m/s", "carbody lateral velocity")
     psidC = add("psid_c", "rad/s", "carbody yaw rate")
     car = PlanarBody(yC, psiC, ydC, psidC)
+    zero = sp.Integer(0)
+    motions = {f"w{a + 1}": BodyMotion(q[0], q[1], zero, q[2], q[3], zero, tracks[a].get("lateral"),
+                                       tracks[a].get("heading")) for a, q in enumerate(wheelsets)}
+    motions["c"] = BodyMotion(yC, psiC, zero, ydC, psidC, zero)
+    Q = _element_forces(elements, motions, p, opts)
     xdot: dict[sp.Symbol, sp.Expr] = {}
     forces: dict[str, sp.Expr] = {}
     F_c = M_c = 0
@@ -269,13 +292,14 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
         forces[f"F_SUSPYW{i}"], forces[f"M_SUSPZW{i}"] = Fw, Mw
         F_c += Fc
         M_c += Mc
-        _wheelset_balances(xdot, q, w, Fw, Mw, p, opts, tracks[a])
+        _wheelset_balances(xdot, q, w, Fw + Q.get(q[0], 0), Mw + Q.get(q[1], 0), p, opts, tracks[a])
         phis.append(w["phi"])
     forces["F_SUSPYC"], forces["M_SUSPZC"] = F_c, M_c
     xdot[yC] = ydC
     xdot[psiC] = psidC
-    xdot[ydC] = (-p["m_c"] * p["g"] * sum(phis) / n + F_c + unbalanced_force(p["m_c"], tracks[-1], p)) / p["m_c"]
-    xdot[psidC] = M_c / p["I_cz"]
+    xdot[ydC] = (-p["m_c"] * p["g"] * sum(phis) / n + F_c + Q.get(yC, 0) + unbalanced_force(p["m_c"], tracks[-1], p)
+                 ) / p["m_c"]
+    xdot[psidC] = (M_c + Q.get(psiC, 0)) / p["I_cz"]
     st, contact, conditions, rule = _shared_contact(p, profile_name, opts)
     x0 = [0.0] * len(syms)
     for a, idx in enumerate(axle_states):  # the thesis's disturbance on the leading axle, 3 mm on the others
@@ -358,6 +382,18 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         car = RigidBody(yC, psiC, ydC, psidC, phiC, phidC)
     else:
         car = RigidBody(*(sp.Integer(0),) * 6)
+    motions = {"c": BodyMotion(car.y, car.psi, car.phi, car.yd, car.psid, car.phid)}
+    for a, q in enumerate(wheelsets):
+        motions[f"w{a + 1}"] = BodyMotion(q[0], q[1], sp.Integer(0), q[2], q[3], sp.Integer(0),
+                                          tracks[a].get("lateral"), tracks[a].get("heading"))
+    for j, fr in enumerate(frames):
+        ft = frame_track[j]
+        motions[f"f{j + 1}"] = BodyMotion(fr.y, fr.psi, sp.Integer(0), fr.yd, fr.psid, sp.Integer(0),
+                                          ft.get("lateral"), ft.get("heading"))
+        if topo.bolster:
+            motions[f"b{j + 1}"] = BodyMotion(fr.y, bolsters[j][0], sp.Integer(0), fr.yd, bolsters[j][1],
+                                              sp.Integer(0), ft.get("lateral"), ft.get("heading"))
+    Q = _element_forces(topo.elements, motions, p, opts)
 
     xdot: dict[sp.Symbol, sp.Expr] = {}
     forces: dict[str, sp.Expr] = {}
@@ -382,7 +418,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
             forces[f"F_SUSPYW{i}"], forces[f"M_SUSPZW{i}"] = Fw, Mw
             F_f += Ff
             M_f += Mf
-            _wheelset_balances(xdot, q, w, Fw, Mw, p, opts, tracks[axle])
+            _wheelset_balances(xdot, q, w, Fw + Q.get(q[0], 0), Mw + Q.get(q[1], 0), p, opts, tracks[axle])
             phis.append(w["phi"])
             axle += 1
         # secondary lateral: frame centre <-> carbody point (x_t l_s, 0, -h_cs), two springs/dampers
@@ -422,12 +458,13 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         mfb = pb("m_f", fb) + pb("m_b", fb) if topo.bolster else pb("m_f", fb)
         xdot[fr.y] = fr.yd
         xdot[fr.psi] = fr.psid
-        xdot[fr.yd] = (-mfb * p["g"] * sum(phis) / len(phis) + F_frame + unbalanced_force(mfb, ft, p)) / mfb
-        xdot[fr.psid] = M_frame / pb("I_fz", fb)
+        xdot[fr.yd] = (-mfb * p["g"] * sum(phis) / len(phis) + F_frame + Q.get(fr.y, 0)
+                       + unbalanced_force(mfb, ft, p)) / mfb
+        xdot[fr.psid] = (M_frame + Q.get(fr.psi, 0)) / pb("I_fz", fb)
         if topo.bolster:
             xdot[psiB] = psidB
             bolster_moment = M_frame if opts.truck_bolster_moment == "frame" else M_bolster
-            xdot[psidB] = bolster_moment / pb("I_bz", fb)
+            xdot[psidB] = (bolster_moment + Q.get(psiB, 0)) / pb("I_bz", fb)
         # carbody side
         Fc = sp.expand(f_car_lat)
         Mzc = sp.expand(X * f_car_yaw + k_spsi * (psiB_abs - car.psi) + c_spsi * (psidB - car.psid))
@@ -441,9 +478,10 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         xdot[car.y] = car.yd
         xdot[car.psi] = car.psid
         xdot[car.phi] = car.phid
-        xdot[car.yd] = (-p["m_c"] * p["g"] * car.phi + car_F + unbalanced_force(p["m_c"], tracks[-1], p)) / p["m_c"]
-        xdot[car.psid] = car_Mz / p["I_cz"]
-        xdot[car.phid] = car_Mx / p["I_cx"]
+        xdot[car.yd] = (-p["m_c"] * p["g"] * car.phi + car_F + Q.get(car.y, 0)
+                        + unbalanced_force(p["m_c"], tracks[-1], p)) / p["m_c"]
+        xdot[car.psid] = (car_Mz + Q.get(car.psi, 0)) / p["I_cz"]
+        xdot[car.phid] = (car_Mx + Q.get(car.phi, 0)) / p["I_cx"]
 
     body_rhs = [xdot[s] for s in syms]
     st, contact, conditions, rule = _shared_contact(p, profile_name, opts)

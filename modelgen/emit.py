@@ -91,13 +91,13 @@ def derive(spec: VehicleSpec, opts: Options):
     if spec.layout == "single_wheelset":
         return wheelset_model(spec.name, opts, profile, rigid)
     if spec.layout == "wagon":
-        return assemble_wagon(spec.name, spec.description, spec.trucks[0][1], opts, profile, rigid)
+        return assemble_wagon(spec.name, spec.description, spec.trucks[0][1], opts, profile, rigid, spec.elements)
     scoped = frozenset(k for k in spec.values if "@" in k and k.partition("@")[0] not in registry.INPUTS)
     axle_sets = {a for _, a in spec.trucks}
     topo = Topology(spec.name, spec.description, tuple(x for x, _ in spec.trucks),
                     axles=spec.trucks[0][1], carbody_free=spec.carbody_free,
                     truck_axles=() if len(axle_sets) == 1 else tuple(a for _, a in spec.trucks), scoped=scoped,
-                    rigid_track=rigid, bump_stops=spec.bump_stops, bolster=spec.bolster)
+                    rigid_track=rigid, bump_stops=spec.bump_stops, bolster=spec.bolster, elements=spec.elements)
     return assemble(topo, opts, profile)
 
 
@@ -112,7 +112,8 @@ def smooth_rhs(vspec: VehicleSpec, opts: Options, funcs: dict[str, ca.Function])
     regularised = {}
     rhs = funcs["rhs"]
     # centre plates exist only on the bolsters of a trucks layout (a bolsterless truck's T_COUL force is zero)
-    if vspec.layout == "trucks" and vspec.bolster and opts.centre_plate != "tanh":
+    plates = (vspec.layout == "trucks" and vspec.bolster) or any(e.kind == "centre_plate" for e in vspec.elements)
+    if plates and opts.centre_plate != "tanh":
         smooth_opts = replace(opts, centre_plate="tanh", two_point_entry="excursion")
         rhs = build_functions(derive(vspec, smooth_opts), sx_from_sympy)[0]["rhs"]
         regularised["centre_plate"] = "T_0 tanh(C_0 rate / T_0)"

@@ -151,6 +151,17 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in [
        False, "spec bump_stops"),
     _p("C_0", "C_0", "centre-plate viscous yaw damping of the Coulomb band", "N m s/rad", 3.5e7, 0.0, _BIG, True,
        "Table 3-1"),
+    # a spec's own suspension elements ([[elements]], modelgen/elements.py); each has its own, k_e@<element>
+    _p("k_e", "k_e", "stiffness of a spec suspension element (spring-damper, bump stop)", "N/m", 0.0, 0.0, _BIG,
+       False, "spec [[elements]]"),
+    _p("c_e", "c_e", "damping of a spec suspension element (spring-damper)", "N s/m", 0.0, 0.0, _BIG, False,
+       "spec [[elements]]"),
+    _p("k_e_yaw", "k_{e\\psi}", "yaw stiffness of a spec suspension element (yaw spring-damper)", "N m/rad", 0.0, 0.0,
+       _BIG, False, "spec [[elements]]"),
+    _p("c_e_yaw", "c_{e\\psi}", "yaw damping of a spec suspension element (yaw spring-damper)", "N m s/rad", 0.0,
+       0.0, _BIG, False, "spec [[elements]]"),
+    _p("d_e", "d_e", "clearance of a spec bump stop (dead band either side)", "m", 0.0, 0.0, 0.5, False,
+       "spec [[elements]]"),
 ]}
 
 #: Parameters a spec may give per body: (body kind, names).  ``m_f@f2`` is the frame mass of truck 2 only.
@@ -159,6 +170,8 @@ PER_BODY = {
     # share: they stay one value per model
     "wheelset": ("c_px", "c_py", "d_p"),
     "truck": ("m_f", "m_b", "I_fz", "I_bz", "b", "k_sy", "c_sy", "k_spsi", "c_spsi", "T_0", "C_0", "k_bs", "d_bs"),
+    # a spec's [[elements]] (modelgen/elements.py): every element has its own
+    "element": ("k_e", "c_e", "k_e_yaw", "c_e_yaw", "d_e", "T_0", "C_0"),
 }
 #: Time-varying inputs of every wheelset (their defaults may be given per wheelset: ``k_px@w3``).
 INPUTS = ("k_px", "k_py")

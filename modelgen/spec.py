@@ -36,7 +36,7 @@ PROFILES = ("new_wheel", "conical", "conical_flange")
 TRACKS = ("flexible", "rigid")
 KEYS = {"name": str, "description": str, "extends": str, "layout": str, "profile": (str, dict), "options": str,
         "carbody": dict, "trucks": list, "axles": list, "track": str, "bump_stops": bool, "bolster": bool,
-        "values": dict, "derivation": dict}
+        "values": dict, "derivation": dict, "elements": list}
 TRUCK_KEYS = {"x": (int, float), "axles": list}
 CARBODY_KEYS = {"free": bool}
 MAX_AXLES_PER_TRUCK = 6
@@ -68,16 +68,33 @@ class VehicleSpec:
     derivation: tuple = ()
     #: folder of the spec file, for profile files named relative to it (not hashed: the content is)
     folder: str = ""
+    #: the spec's own suspension elements ([[elements]], modelgen/elements.py)
+    elements: tuple = ()
 
     @property
     def n_wheelsets(self) -> int:
         return 1 if self.layout == "single_wheelset" else sum(len(a) for _, a in self.trucks)
 
     def bodies(self) -> dict[str, str]:
-        """Body name -> kind, in the structure block's naming (w1.., f1..)."""
+        """Body name -> kind, in the structure block's naming (w1.., f1..), and the elements (kind "element"):
+        the names ``[values]`` may scope a parameter to."""
         out = {f"w{i + 1}": "wheelset" for i in range(self.n_wheelsets)}
         if self.layout == "trucks":
             out.update({f"f{j + 1}": "truck" for j in range(len(self.trucks))})
+        out.update({e.name: "element" for e in self.elements})
+        return out
+
+    def attachable(self) -> dict[str, str]:
+        """Bodies an element may connect (name -> what it is): the wheelsets, truck frames and bolsters, and the
+        carbody (a fixed one in the truck model of chapter 3 is the ground)."""
+        out = {f"w{i + 1}": "wheelset" for i in range(self.n_wheelsets)}
+        if self.layout == "trucks":
+            for j in range(len(self.trucks)):
+                out[f"f{j + 1}"] = "truck frame"
+                if self.bolster:
+                    out[f"b{j + 1}"] = "bolster"
+        if self.layout != "single_wheelset":
+            out["c"] = "carbody" if self.carbody_free else "fixed carbody (ground)"
         return out
 
 
@@ -261,7 +278,11 @@ def load_spec(path: str | Path) -> VehicleSpec:
     extra = dict(contact_pair=pair, derivation=tuple(sorted(derivation.items())), folder=str(path.parent))
     spec = VehicleSpec(name, data.get("description", name), layout, profile, options, free, tuple(trucks), {},
                        src, hashlib.sha256("\n".join(texts).encode()).hexdigest(), track, bump, bolster, **extra)
-    values = _check_values(spec, data.get("values", {}), src)
+    elements, element_values = _check_elements(spec, data.get("elements", []), src)
+    extra["elements"] = elements
+    spec = VehicleSpec(name, spec.description, layout, profile, options, free, tuple(trucks), {}, src,
+                       spec.text_sha256, track, bump, bolster, **extra)
+    values = {**element_values, **_check_values(spec, data.get("values", {}), src)}
     spec = VehicleSpec(spec.name, spec.description, layout, profile, options, free, tuple(trucks), values, src,
                        spec.text_sha256, track, bump, bolster, **extra)
     _check_restoring(spec, src)
@@ -280,7 +301,7 @@ def _check_values(spec: VehicleSpec, raw: dict, src: str) -> dict[str, float]:
             except KeyError as e:
                 raise _err(src, key, str(e).strip('"')) from None
         if body:
-            if spec.layout != "trucks":
+            if spec.layout != "trucks" and bodies.get(body) != "element":
                 raise _err(src, key, f"per-body values need the trucks layout; the {spec.layout} layout takes "
                                      f"model-wide values only")
             if body not in bodies:
@@ -299,6 +320,84 @@ def _check_values(spec: VehicleSpec, raw: dict, src: str) -> dict[str, float]:
     return out
 
 
+ELEMENT_KEYS = ("name", "kind", "between", "at", "axis", "k", "c", "clearance", "T_0", "C_0")
+#: how far from a body's centre an attachment point may be (m)
+MAX_ARM = 50.0
+
+
+def _check_elements(spec: VehicleSpec, raw: list, src: str) -> tuple[tuple, dict[str, float]]:
+    """The ``[[elements]]`` list as ``elements.Element`` objects, and their parameter values (``k_e@<name>``)."""
+    from .elements import AXES, KEYS, KINDS, PARAMETERS, Element
+
+    if raw and spec.layout == "single_wheelset":
+        raise _err(src, "elements", "the single_wheelset layout has one body on a fixed frame; elements connect "
+                                    "the bodies of a trucks or wagon layout")
+    bodies = spec.attachable()
+    taken = set(spec.bodies()) | set(bodies)
+    out, values = [], {}
+    for i, e in enumerate(raw):
+        key = f"elements[{i}]"
+        if not isinstance(e, dict):
+            raise _err(src, key, f"must be a table ([[elements]]) with name, kind and between, got {e!r}")
+        for k in e:
+            if k not in ELEMENT_KEYS:
+                raise _err(src, f"{key}.{k}", f"unknown key (known: {', '.join(ELEMENT_KEYS)})")
+        name = e.get("name")
+        if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9_]{0,30}", name):
+            raise _err(src, f"{key}.name", f"missing or not lower-case letters, digits and _: {name!r}")
+        key = f"elements.{name}"
+        if name in taken:
+            raise _err(src, f"{key}.name", f"{name!r} is already a body or element name")
+        taken.add(name)
+        kind = e.get("kind")
+        if kind not in KINDS:
+            raise _err(src, f"{key}.kind", f"{kind!r}: choose one of {', '.join(KINDS)}")
+        pair = e.get("between")
+        if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(b, str) for b in pair)):
+            raise _err(src, f"{key}.between", f"must name two bodies, e.g. [\"f1\", \"c\"], got {pair!r}")
+        for b in pair:
+            if b not in bodies:
+                raise _err(src, f"{key}.between", f"unknown body {b!r} (this vehicle has {', '.join(bodies)})")
+        if pair[0] == pair[1]:
+            raise _err(src, f"{key}.between", f"connects {pair[0]!r} to itself")
+        at = e.get("at", [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
+        if not (isinstance(at, list) and len(at) == 2 and all(isinstance(r, list) and len(r) == 3 for r in at)):
+            raise _err(src, f"{key}.at", f"must be two points [[x, y, z], [x, y, z]] (m, in each body's frame), "
+                                         f"got {at!r}")
+        points = tuple(tuple(_number(src, f"{key}.at", v) for v in r) for r in at)
+        if any(abs(v) > MAX_ARM for r in points for v in r):
+            raise _err(src, f"{key}.at", f"attachment points must lie within {MAX_ARM:g} m of the body's centre")
+        axis = e.get("axis", "y")
+        if kind != "spring_damper" and "axis" in e and not (kind == "bump_stop" and axis == "y"):
+            raise _err(src, f"{key}.axis", f"a {kind} has no axis to choose" + (" (bump stops are lateral, axis "
+                                                                                 "\"y\")" if kind == "bump_stop"
+                                                                                 else ""))
+        if axis not in AXES:
+            raise _err(src, f"{key}.axis", f"{axis!r}: choose x (longitudinal), y (lateral) or z (vertical)")
+        if axis == "z" and not (spec.layout == "trucks" and spec.carbody_free and "c" in pair):
+            raise _err(src, f"{key}.axis", "a vertical element needs a body that rolls (only the free carbody "
+                                           "of a trucks layout does)")
+        given = {}
+        for base in PARAMETERS[kind]:
+            k = KEYS[base]
+            if k in e:
+                try:
+                    given[base] = registry.get(base).check(_number(src, f"{key}.{k}", e[k]))
+                except ValueError as err:
+                    raise _err(src, f"{key}.{k}", str(err)) from None
+        for k in ELEMENT_KEYS[5:]:
+            if k in e and k not in {KEYS[b] for b in PARAMETERS[kind]}:
+                raise _err(src, f"{key}.{k}", f"a {kind} takes {', '.join(KEYS[b] for b in PARAMETERS[kind])}")
+        if kind == "centre_plate" and len(given) < 2:
+            raise _err(src, key, "a centre_plate needs T_0 (N m) and C_0 (N m s/rad)")
+        if not any(given.get(b, 0.0) > 0 for b in PARAMETERS[kind] if b != "d_e"):
+            units = " / ".join(f"{KEYS[b]} ({registry.get(b).unit})" for b in PARAMETERS[kind] if b != "d_e")
+            raise _err(src, key, f"does nothing: give a positive {units}")
+        values.update({registry.scoped(b, name): v for b, v in given.items()})
+        out.append(Element(name, kind, (pair[0], pair[1]), points, axis))
+    return tuple(out), values
+
+
 def _check_restoring(spec: VehicleSpec, src: str) -> None:
     """A body with nothing holding it laterally or in yaw has a singular equilibrium."""
     if spec.layout != "trucks":
@@ -307,15 +406,35 @@ def _check_restoring(spec: VehicleSpec, src: str) -> None:
     def val(base, body=None):
         return registry.default(registry.scoped(base, body) if body else base, spec.values)
 
+    def held(body, dof, stiff=False):
+        """An element on ``body`` that acts in ``dof`` ("lateral" or "yaw"); ``stiff``: with a stiffness."""
+        for e in spec.elements:
+            if body not in e.bodies or e.kind == "bump_stop":
+                continue
+            r = e.points[e.bodies.index(body)]
+            if e.kind == "spring_damper":
+                acts = e.axis == "y" if dof == "lateral" else (e.axis == "x" and r[1] != 0) or (
+                    e.axis == "y" and r[0] != 0)
+                force = val("k_e", e.name) if stiff else val("k_e", e.name) + val("c_e", e.name)
+            else:
+                acts = dof == "yaw"
+                force = 1.0 if e.kind == "centre_plate" else val("k_e_yaw", e.name) + (
+                    0 if stiff else val("c_e_yaw", e.name))
+            if acts and force > 0:
+                return True
+        return False
+
     for j in range(len(spec.trucks)):
         f = f"f{j + 1}"
-        if spec.carbody_free and val("k_sy", f) == 0 and val("c_sy", f) == 0:
+        if spec.carbody_free and val("k_sy", f) == 0 and val("c_sy", f) == 0 and not held(f, "lateral"):
             raise _err(src, f"values.k_sy@{f}", "truck frame and carbody are not connected laterally (k_sy = c_sy = "
                                                  "0): the carbody has no restoring connection")
-        if spec.bolster and val("k_spsi", f) == 0 and val("c_spsi", f) == 0 and val("T_0", f) == 0:
+        if spec.bolster and val("k_spsi", f) == 0 and val("c_spsi", f) == 0 and val("T_0", f) == 0 and not held(
+                f"b{j + 1}", "yaw"):
             raise _err(src, f"values.k_spsi@{f}", "the bolster has no yaw connection (k_spsi = c_spsi = T_0 = 0): "
                                                    "singular equilibrium")
-    if spec.carbody_free and all(val("k_sy", f"f{j + 1}") == 0 for j in range(len(spec.trucks))):
+    if spec.carbody_free and all(val("k_sy", f"f{j + 1}") == 0 for j in range(len(spec.trucks))) and not held(
+            "c", "lateral", stiff=True):
         raise _err(src, "values.k_sy", "k_sy = 0 on every truck: the free carbody has no lateral stiffness "
                                        "(singular equilibrium)")
 

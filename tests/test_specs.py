@@ -12,7 +12,7 @@ import pytest
 
 from railhunt.modelgen.assembly import TOPOLOGIES, assemble, build_functions
 from railhunt.modelgen.emit import _input_scope, derive, generate_into, resolve, sx_from_sympy
-from railhunt.modelgen.options import THESIS
+from railhunt.modelgen.options import CONSISTENT, THESIS
 from railhunt.modelgen.spec import SPEC_DIR, SpecError, load_spec
 from railhunt.solvers import load_model
 from railhunt.solvers.critical import critical_speeds
@@ -73,6 +73,80 @@ def test_equivalent_attachment_geometry_gives_the_same_model(tmp_path):
                                    atol=1e-12)
 
 
+def _element(name, kind, between, at=None, axis=None, **values) -> str:
+    lines = ["[[elements]]", f'name = "{name}"', f'kind = "{kind}"', f"between = {list(between)!r}".replace("'", '"')]
+    if axis:
+        lines.append(f'axis = "{axis}"')
+    if at:
+        lines.append(f"at = {[list(map(float, r)) for r in at]!r}")
+    lines += [f"{k} = {v!r}" for k, v in values.items()]
+    return "\n".join(lines) + "\n"
+
+
+def test_elements_at_the_thesis_attachment_points_are_the_thesis_suspension(tmp_path):
+    """The thesis's suspension of the vehicle (consistent option set: reciprocal forces; a cone, so that the
+    derivation is quick), written as [[elements]] at its attachment points with the built-in elements switched
+    off: the primary springs and dampers of wheelset 1 (four at +-d_p), the secondary yaw of truck 1 as two
+    longitudinal spring-dampers at +-1 m (k = k_spsi / 2), of truck 2 as a yaw spring-damper, truck 1's
+    secondary lateral at h_cs below the carbody's centre of mass, every secondary vertical spring (at +-d_s),
+    truck 1's centre plate and a bump stop, gives the same rhs and Jacobian at random states on a curved,
+    irregular track (so with the track's offsets and headings at every body)."""
+    from railhunt.modelgen import registry
+
+    d = {n: registry.get(n).default for n in ("d_p", "b", "l_s", "h_cs", "d_s", "k_px", "c_px", "k_py", "c_py",
+                                              "k_spsi", "c_spsi", "k_sy", "c_sy", "k_sz", "c_sz", "T_0", "C_0")}
+    k_bs, d_bs = 2.0e6, 0.01
+    base = 'extends = "vehicle_consistent"\nprofile = "conical"\nbump_stops = true\n'
+    ref = tmp_path / "ref.toml"
+    ref.write_text(base + f'name = "ref"\n[values]\nk_bs = {k_bs}\nd_bs = {d_bs}\n')
+    text = base + ('name = "el"\n[values]\n"c_px@w1" = 0.0\n"c_py@w1" = 0.0\n"k_spsi@f1" = 0.0\n"c_spsi@f1" = 0.0\n'
+                   '"k_spsi@f2" = 0.0\n"c_spsi@f2" = 0.0\n"k_sy@f1" = 0.0\n"c_sy@f1" = 0.0\nk_sz = 0.0\nc_sz = 0.0\n'
+                   f'"T_0@f1" = 0.0\n"k_bs@f1" = 0.0\nk_bs = {k_bs}\nd_bs = {d_bs}\n')
+    X = d["l_s"]
+    for s, side in ((1, "l"), (-1, "r")):
+        y = s * d["d_p"]
+        text += _element(f"px_{side}", "spring_damper", ("w1", "f1"), [(0, y, 0), (d["b"], y, 0)], "x",
+                         k=d["k_px"], c=d["c_px"])
+        text += _element(f"py_{side}", "spring_damper", ("f1", "w1"), [(d["b"], y, 0), (0, y, 0)], "y",
+                         k=d["k_py"], c=d["c_py"])
+        text += _element(f"sx_{side}", "spring_damper", ("b1", "c"), [(0, s, 0), (X, s, 0)], "x",
+                         k=d["k_spsi"] / 2, c=d["c_spsi"] / 2)
+        for j, xt in ((1, X), (2, -X)):
+            text += _element(f"sz{j}_{side}", "spring_damper", ("c", f"f{j}"), [(xt, s * d["d_s"], 0),
+                             (0, s * d["d_s"], 0)], "z", k=d["k_sz"], c=d["c_sz"])
+    text += _element("yaw2", "yaw_spring_damper", ("c", "b2"), k=d["k_spsi"], c=d["c_spsi"])
+    text += _element("sy1", "spring_damper", ("f1", "c"), [(0, 0, 0), (X, 0, -d["h_cs"])], "y", k=2 * d["k_sy"],
+                     c=2 * d["c_sy"])
+    text += _element("cp1", "centre_plate", ("f1", "b1"), T_0=d["T_0"], C_0=d["C_0"])
+    text += _element("bs1", "bump_stop", ("c", "f1"), [(X, 0, -d["h_cs"]), (0, 0, 0)], k=k_bs, clearance=d_bs)
+    el = tmp_path / "el.toml"
+    el.write_text(text)
+    a_spec, b_spec = load_spec(ref), load_spec(el)
+    assert len(b_spec.elements) == 14
+    fa, pa, _ = build_functions(derive(a_spec, CONSISTENT), sx_from_sympy)
+    fb, pb, _ = build_functions(derive(b_spec, CONSISTENT), sx_from_sympy)
+    ma = load_model("vehicle_consistent")
+    assert {"k_e@px_l", "T_0@cp1", "d_e@bs1", "k_e_yaw@yaw2"} <= set(pb)
+    vals = {**{n: registry.default(n, a_spec.values) for n in pa}, **{n: registry.default(n, b_spec.values)
+                                                                      for n in pb}}
+    va = np.array([registry.default(n, a_spec.values) for n in pa])
+    vb = np.array([vals[n] for n in pb])
+    rng = np.random.default_rng(17)
+    names = [s for s in ma.input_names]
+    track = [i for i, n in enumerate(names) if n.startswith("trk_")]
+    for trial in range(6):
+        x = rng.normal(0, 2e-3, ma.nx)
+        ua = ma.u_default.copy()
+        ua[track] = rng.normal(0, 2e-3, len(track))
+        ub = ua.copy()
+        ub[ma.input_indices("k_px")[0]] = ub[ma.input_indices("k_py")[0]] = 0.0
+        if trial % 2:  # the bump stop and the centre plate's slipping branch
+            x[ma.structure.bodies_of("truck_frame")[0].coordinates["y"]] = 0.02 * (1 if trial % 4 == 1 else -1)
+        for f in ("rhs", "jac_x"):
+            a, b = np.array(fa[f](x, ua, va)), np.array(fb[f](x, ub, vb))
+            assert np.max(np.abs(a - b)) <= 1e-12 * max(1.0, np.max(np.abs(a))), (f, trial)
+
+
 BAD = [
     ("unknown-key", 'name = "v"\nwheels = 4\n', "wheels: unknown key"),
     ("missing-name", 'layout = "trucks"\n', "name: missing"),
@@ -117,6 +191,24 @@ BAD = [
      "derivation.small_angles"),
     ("derivation-choice", 'extends = "wheelset"\nname = "v"\n[derivation]\ncreep_law = "kalker"\n',
      "derivation.creep_law"),
+    ("element-unknown-body", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
+     'axis = "x"\nbetween = ["f3", "c"]\nc = 1e5\n', "elements.yd.between: unknown body 'f3'"),
+    ("element-itself", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
+     'between = ["f1", "f1"]\nc = 1e5\n', "connects 'f1' to itself"),
+    ("element-kind", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "damper"\n'
+     'between = ["f1", "c"]\n', "elements.yd.kind: 'damper'"),
+    ("element-negative", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
+     'between = ["f1", "c"]\nc = -1e5\n', "elements.yd.c"),
+    ("element-duplicate", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "f1"\nkind = "spring_damper"\n'
+     'between = ["f1", "c"]\nc = 1e5\n', "'f1' is already a body or element name"),
+    ("element-vertical-no-roll", 'extends = "wagon_2axle"\nname = "v"\n[[elements]]\nname = "z1"\n'
+     'kind = "spring_damper"\naxis = "z"\nbetween = ["w1", "c"]\nk = 1e5\n', "needs a body that rolls"),
+    ("element-does-nothing", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\n'
+     'kind = "yaw_spring_damper"\nbetween = ["b1", "c"]\n', "does nothing"),
+    ("element-points", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
+     'between = ["f1", "c"]\nat = [[0.0, 1.2], [7.2, 1.2, 0.0]]\nc = 1e5\n', "elements.yd.at"),
+    ("element-key", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
+     'between = ["f1", "c"]\ndamping = 1e5\n', "elements[0].damping: unknown key"),
 ]
 
 

@@ -1,0 +1,123 @@
+"""Suspension elements of a spec between attachment points of two bodies (``[[elements]]``, docs/spec.md).
+
+Each element connects a point of body A to a point of body B; its force follows from the relative motion of
+the two points, and its generalised forces on the bodies' coordinates from virtual work (the force times the
+derivative of its point's displacement with respect to each coordinate), so that every element is reciprocal
+by construction.  The kinematics are those of the thesis's suspensions, to first order in the small
+coordinates (``suspension.PlanarBody``, eqs 3.1-3.4, 4.1-4.11): a body has lateral y, yaw psi and roll phi
+(each possibly absent), the track's lateral offset and heading at the body are added (curved suspension
+geometry, ``modelgen/track.py``), and a point at body coordinates (x, y, z) -- x forward, y to the left, z up,
+metres from the body's centre of mass -- moves by
+
+    longitudinal  dx = -psi y
+    lateral       dy = y_body + psi x - phi z
+    vertical      dz = phi y          (bounce and pitch are not modelled)
+
+The thesis's secondary lateral attachment h_cs below the carbody's centre of mass is the point z = -h_cs, and
+its secondary vertical springs at +-d_s are two z elements at y = +-d_s (-2 k_sz d_s^2 phi, eq 4.11).
+
+Kinds (their parameters are per element, ``k_e@<name>``):
+
+* ``spring_damper`` along ``axis`` x, y or z: F = -k_e s - c_e s' with s the stretch d_A - d_B (N/m, N s/m);
+* ``bump_stop``, lateral: no force within +-d_e of the stretch, then k_e beyond it;
+* ``yaw_spring_damper``: moment -k_e_yaw (psi_A - psi_B) - c_e_yaw (psi_A' - psi_B') (N m/rad, N m s/rad);
+* ``centre_plate``: the Coulomb-viscous yaw friction of eq 3.8 (T_0, C_0) on the relative yaw rate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+KINDS = ("spring_damper", "bump_stop", "yaw_spring_damper", "centre_plate")
+AXES = ("x", "y", "z")
+#: the parameters of each kind (registry bases; each element has its own, ``k_e@<name>``)
+PARAMETERS = {
+    "spring_damper": ("k_e", "c_e"),
+    "bump_stop": ("k_e", "d_e"),
+    "yaw_spring_damper": ("k_e_yaw", "c_e_yaw"),
+    "centre_plate": ("T_0", "C_0"),
+}
+#: the element table's key for each parameter
+KEYS = {"k_e": "k", "c_e": "c", "d_e": "clearance", "k_e_yaw": "k", "c_e_yaw": "c", "T_0": "T_0", "C_0": "C_0"}
+
+
+@dataclass(frozen=True)
+class Element:
+    name: str
+    kind: str
+    bodies: tuple[str, str]
+    points: tuple[tuple[float, float, float], tuple[float, float, float]]  # m, in each body's frame
+    axis: str = "y"
+
+
+@dataclass(frozen=True)
+class BodyMotion:
+    """A body's coordinates (sympy; 0 where it lacks the freedom) and the track's offset and heading at it."""
+
+    y: sp.Expr
+    psi: sp.Expr
+    phi: sp.Expr
+    yd: sp.Expr
+    psid: sp.Expr
+    phid: sp.Expr
+    lateral: sp.Expr = sp.Integer(0)
+    heading: sp.Expr = sp.Integer(0)
+
+    def point(self, axis: str, r) -> tuple[sp.Expr, sp.Expr]:
+        """Displacement (m) and velocity (m/s) along ``axis`` of the body point ``r`` = (x, y, z)."""
+        rx, ry, rz = (sp.nsimplify(v) for v in r)
+        psi = self.psi + self.heading
+        if axis == "x":
+            return -psi * ry, -self.psid * ry
+        if axis == "y":
+            return self.y + self.lateral + psi * rx - self.phi * rz, self.yd + self.psid * rx - self.phid * rz
+        return self.phi * ry, self.phid * ry
+
+
+FIXED = BodyMotion(*(sp.Integer(0),) * 6)
+
+
+def _coordinates(m: BodyMotion) -> set:
+    return {s for e in (m.y, m.psi, m.phi) for s in sp.sympify(e).free_symbols}
+
+
+def generalised_forces(elements, bodies: dict[str, BodyMotion], param, centre_plate_torque, law: str) -> dict:
+    """{coordinate symbol: generalised force} of ``elements`` (N on a lateral coordinate, N m on an angle).
+
+    ``param(base, element)`` gives an element's parameter symbol; ``centre_plate_torque(rate, T_0, C_0, law)``
+    is eq 3.8's law (``assembly.centre_plate_torque``)."""
+    q: dict = {}
+
+    def add(sym, f):
+        q[sym] = q.get(sym, 0) + f
+
+    for el in elements:
+        a, b = bodies[el.bodies[0]], bodies[el.bodies[1]]
+        if el.kind in ("yaw_spring_damper", "centre_plate"):
+            angle = (a.psi + a.heading) - (b.psi + b.heading)
+            rate = a.psid - b.psid
+            if el.kind == "yaw_spring_damper":
+                moment = -param("k_e_yaw", el) * angle - param("c_e_yaw", el) * rate
+            else:
+                moment = -centre_plate_torque(rate, param("T_0", el), param("C_0", el), law)
+            pairs = ((a, a.psi, 1), (b, b.psi, -1))
+            for _, psi, sign in pairs:
+                for s in sp.sympify(psi).free_symbols:
+                    add(s, sign * moment * sp.diff(psi, s))
+            continue
+        axis = "y" if el.kind == "bump_stop" else el.axis
+        da, va = a.point(axis, el.points[0])
+        db, vb = b.point(axis, el.points[1])
+        stretch, rate = da - db, va - vb
+        if el.kind == "spring_damper":
+            force = -param("k_e", el) * stretch - param("c_e", el) * rate
+        else:
+            k, d = param("k_e", el), param("d_e", el)
+            force = -sp.Piecewise((k * (stretch - d), stretch > d), (k * (stretch + d), stretch < -d), (0, True))
+        for s in _coordinates(a):
+            add(s, sp.expand(force * sp.diff(da, s)))
+        for s in _coordinates(b):
+            add(s, sp.expand(-force * sp.diff(db, s)))
+    return q
