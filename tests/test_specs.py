@@ -258,7 +258,8 @@ def test_per_body_values_and_names(capsys):
     assert "m_f@f1" in capsys.readouterr().out
 
 
-NEW = ["vehicle_3axle", "vehicle_mixed", "wagon_2axle", "bogie_bumpstops", "vehicle_bolsterless"]
+NEW = ["vehicle_3axle", "vehicle_mixed", "wagon_2axle", "bogie_bumpstops", "vehicle_bolsterless",
+       "vehicle_yaw_dampers"]
 
 
 @pytest.mark.parametrize("name", NEW)

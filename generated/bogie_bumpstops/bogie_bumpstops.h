@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 79e2c288bd0dfd2e81ef5d600b98d8ea5185859e594e5206a1a6f276d38b6143 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: e3fb943f879cfcf4b4d75670c667d65e1e89eba89aa7146713bd52154f5a767d */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck" -- do not edit; rebuild with `railhunt regenerate-model truck`.
- * source sha256: fc3604b6c9eb4eeac78d4fcaa2ba4331e3ecc74f1a3586ad8f82d13037d88b1d
+ * source sha256: 08aea7dba2f1c64aad25941379cbefae5e101bda1e66f7bc61fab157f18cc35b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_rhs, truck_jac_x, truck_jac_u, truck_jac_p, truck_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -26604,7 +26604,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_rhs_all_work_bytes(casadi_int *sz_arg, casadi
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_source_hash(void) { return "fc3604b6c9eb4eeac78d4fcaa2ba4331e3ecc74f1a3586ad8f82d13037d88b1d"; }
+const char* railhunt_truck_source_hash(void) { return "08aea7dba2f1c64aad25941379cbefae5e101bda1e66f7bc61fab157f18cc35b"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

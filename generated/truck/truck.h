@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: fc3604b6c9eb4eeac78d4fcaa2ba4331e3ecc74f1a3586ad8f82d13037d88b1d */
+/* railhunt generated model "truck" -- source sha256: 08aea7dba2f1c64aad25941379cbefae5e101bda1e66f7bc61fab157f18cc35b */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: c6a5d35028785c78f2ad90b6d4a4b271a6920a88c4e424058b8b6cbb770a0ddd */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 9c2c5d31d869ec3fda01249d99b747a0829205e680912c924611371470bdfe38 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: c6a5d35028785c78f2ad90b6d4a4b271a6920a88c4e424058b8b6cbb770a0ddd */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 9c2c5d31d869ec3fda01249d99b747a0829205e680912c924611371470bdfe38 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: b38b20d0a371e2e4f7480d1896b752deb9c06a68bd21dc87664ad369d7c8143c */
+/* railhunt generated model "truck_s1002" -- source sha256: d1a3855ddf149b3e93d8f88f389bccf7b041190920698351e51139885e088768 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

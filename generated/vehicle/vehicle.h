@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: f63b6cf020f4abd7684f1d99777621e6bd69059f1386b35433d5b9f10cd7fbbd */
+/* railhunt generated model "vehicle" -- source sha256: a5b52c589d3df76b02bb622515a2656fe71a067bdf0e38c7de9d95c040bb2c6c */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

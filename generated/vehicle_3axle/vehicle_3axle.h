@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: b386ce79835bf9d91ece1c6d70ed84abe900fe2fa346558fa6c15423f9ecc432 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 1dcf75cb7a8241fb3f8d0f2d908bcf3a11748287306c645e2db690c554846900 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

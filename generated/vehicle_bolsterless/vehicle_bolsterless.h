@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: e8813fe83a6019bc784e3e127f222d9ce0c6993394de0894d27e045068c3febc */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 318a6511a1d47d5a8a6fe2e853c05f75cac243ee8e427901de35c0ade2dfac37 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

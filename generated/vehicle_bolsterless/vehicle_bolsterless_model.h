@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: e8813fe83a6019bc784e3e127f222d9ce0c6993394de0894d27e045068c3febc */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 318a6511a1d47d5a8a6fe2e853c05f75cac243ee8e427901de35c0ade2dfac37 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 8bdf066cf5ecd9e9291208e79a90b116115c8699cdb5964aaa8eb214476ba769 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 83e01b42b742fe11098d6712db64ae8b9116abaac9a3c73a1c5f5778605e95fb */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 06bdeb1f74fde47ecb0fa72d4abb09b4a0fe3153a68d399e83306d0c80cb07df */
+/* railhunt generated model "vehicle_mixed" -- source sha256: ef296c29f9cce27975609ee689ca45e8a9404177616dfbc720e6d4f3b39bc9ee */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

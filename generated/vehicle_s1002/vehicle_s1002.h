@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 4eda8ee94144de882de060036dc75cd0d8ca7ab107fc3f55d6b6051368c68886 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 46bf1cc514beb1ac6cb500d92271ba238d66ee101e760e363b3f673b18d58ab8 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

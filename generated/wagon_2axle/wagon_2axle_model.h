@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: a2c31804477c6fa3bc06be63d25a12eae2722457d9a8098a27c4cdb17823bd7e */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: fb14ab017e27bbd494d51fb85b2bc641b92c67e4466da06cbcd740045838a6d0 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 4722ce4e4a37a62547d0ed898b98cb7c02fa1c341eb498cc6c0e5c58b3f7156b */
+/* railhunt generated model "wheelset" -- source sha256: 5411f4d83f6aac948b6affde902d74793cea7e5ef7fa116c438e6906a3c4d37a */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

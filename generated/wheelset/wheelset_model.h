@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 4722ce4e4a37a62547d0ed898b98cb7c02fa1c341eb498cc6c0e5c58b3f7156b */
+/* Named indices of railhunt model "wheelset" -- source sha256: 5411f4d83f6aac948b6affde902d74793cea7e5ef7fa116c438e6906a3c4d37a */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 51f9848c9d8e1047c8e0059dbfad603572f6bb3165e16f2079215aa3bccc02d6 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: c6a076552916ceb644a1cba4756e5959d729b1ad57c905c5dcb86f96a7825a43 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

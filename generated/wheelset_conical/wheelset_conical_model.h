@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 1585486bbce9f3360cde20c0d95f97d000bcf755b217567a57d5df4d49709b70 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 5d3ca3430fe88df2389afac7182e800c6c6ebca164720173433dae8951397cae */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

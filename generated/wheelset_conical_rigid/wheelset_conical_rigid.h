@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 532bd929797a5d8a90e3f1a12db79f6ccfec4ad30ae1efe4f595872f0d27d90d */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 7d8ccf71d46288d91de22263961af191513d024429978ce97d420285bea37af9 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

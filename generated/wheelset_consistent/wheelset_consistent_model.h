@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 509292e1d4e885a6ea6dcd3fdfcf98ccd13aca883aefab63f41be6dfd1ecf904 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: f903cf93fd5f1175b88cf9a358970eb312fda1244c31692df2d790abb7f79d1b */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: a58d2721ea9a911622f0c851158f788b8f91dd40beb869fc5e4a60e1692801dd */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 8d88c5fc310499575974408faa5b5fa014c468d645cefeb6e13db907d14e9b0c */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

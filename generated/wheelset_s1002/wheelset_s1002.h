@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 7da76530a3208f262fc2aa5e241598f0e7cd4cade74864ead82376904b4a978a */
+/* railhunt generated model "wheelset_s1002" -- source sha256: f2e1654e6d4d90b527cd58679d889bb12a009b78919bf5a32e68e34368adbb31 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
