@@ -65,6 +65,8 @@ class Topology:
     bolster: bool = True
     #: the spec's own suspension elements (``modelgen/elements.py``), on top of the layout's
     elements: tuple = ()
+    #: the free carbody's degrees of freedom (a dropped one is held at zero)
+    carbody_dofs: tuple = ("lateral", "yaw", "roll")
 
     def axles_of(self, j: int) -> tuple[float, ...]:
         return self.truck_axles[j] if self.truck_axles else self.axles
@@ -373,12 +375,14 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         frames.append(RigidBody(yF, psiF, ydF, psidF))
         bolsters.append((psiB, psidB))
     if topo.carbody_free:
-        yC = add("y_c", "m", "carbody lateral displacement")
-        psiC = add("psi_c", "rad", "carbody yaw angle")
-        phiC = add("phi_c", "rad", "carbody roll angle")
-        ydC = add("yd_c", "m/s", "carbody lateral velocity")
-        psidC = add("psid_c", "rad/s", "carbody yaw rate")
-        phidC = add("phid_c", "rad/s", "carbody roll rate")
+        has = topo.carbody_dofs
+        zero = sp.Integer(0)
+        yC = add("y_c", "m", "carbody lateral displacement") if "lateral" in has else zero
+        psiC = add("psi_c", "rad", "carbody yaw angle") if "yaw" in has else zero
+        phiC = add("phi_c", "rad", "carbody roll angle") if "roll" in has else zero
+        ydC = add("yd_c", "m/s", "carbody lateral velocity") if "lateral" in has else zero
+        psidC = add("psid_c", "rad/s", "carbody yaw rate") if "yaw" in has else zero
+        phidC = add("phid_c", "rad/s", "carbody roll rate") if "roll" in has else zero
         car = RigidBody(yC, psiC, ydC, psidC, phiC, phidC)
     else:
         car = RigidBody(*(sp.Integer(0),) * 6)
@@ -474,7 +478,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         car_F += Fc
         car_Mz += Mzc
         car_Mx += Mxc
-    if topo.carbody_free:
+    if topo.carbody_free:  # (a dropped degree of freedom's balance is left out: it is held at zero)
         xdot[car.y] = car.yd
         xdot[car.psi] = car.psid
         xdot[car.phi] = car.phid

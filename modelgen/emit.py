@@ -97,7 +97,8 @@ def derive(spec: VehicleSpec, opts: Options):
     topo = Topology(spec.name, spec.description, tuple(x for x, _ in spec.trucks),
                     axles=spec.trucks[0][1], carbody_free=spec.carbody_free,
                     truck_axles=() if len(axle_sets) == 1 else tuple(a for _, a in spec.trucks), scoped=scoped,
-                    rigid_track=rigid, bump_stops=spec.bump_stops, bolster=spec.bolster, elements=spec.elements)
+                    rigid_track=rigid, bump_stops=spec.bump_stops, bolster=spec.bolster, elements=spec.elements,
+                    carbody_dofs=spec.carbody_dofs)
     return assemble(topo, opts, profile)
 
 

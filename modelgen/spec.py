@@ -38,7 +38,9 @@ KEYS = {"name": str, "description": str, "extends": str, "layout": str, "profile
         "carbody": dict, "trucks": list, "axles": list, "track": str, "bump_stops": bool, "bolster": bool,
         "values": dict, "derivation": dict, "elements": list}
 TRUCK_KEYS = {"x": (int, float), "axles": list}
-CARBODY_KEYS = {"free": bool}
+CARBODY_KEYS = {"free": bool, "dofs": list}
+#: a free carbody's degrees of freedom (the thesis's, chapter 4: all three)
+CARBODY_DOFS = ("lateral", "yaw", "roll")
 MAX_AXLES_PER_TRUCK = 6
 MAX_TRUCKS = 4
 
@@ -70,6 +72,8 @@ class VehicleSpec:
     folder: str = ""
     #: the spec's own suspension elements ([[elements]], modelgen/elements.py)
     elements: tuple = ()
+    #: the free carbody's degrees of freedom, a subset of CARBODY_DOFS in that order
+    carbody_dofs: tuple = CARBODY_DOFS
 
     @property
     def n_wheelsets(self) -> int:
@@ -211,9 +215,20 @@ def load_spec(path: str | Path) -> VehicleSpec:
     for k, v in car.items():
         if k not in CARBODY_KEYS:
             raise _err(src, f"carbody.{k}", f"unknown key (known: {', '.join(CARBODY_KEYS)})")
-        if not isinstance(v, bool):
-            raise _err(src, f"carbody.{k}", f"must be true or false, got {v!r}")
+        if not isinstance(v, CARBODY_KEYS[k]):
+            raise _err(src, f"carbody.{k}", "must be true or false" if k == "free" else
+                       f"must be a list of {', '.join(CARBODY_DOFS)}" + f", got {v!r}")
     free = bool(car.get("free", False))
+    dofs = CARBODY_DOFS
+    if "dofs" in car:
+        given = car["dofs"]
+        if layout != "trucks" or not free:
+            raise _err(src, "carbody.dofs", "only a free carbody of a trucks layout chooses its degrees of freedom")
+        bad = [d for d in given if d not in CARBODY_DOFS]
+        if bad or not given or len(set(given)) != len(given):
+            raise _err(src, "carbody.dofs", f"{given!r}: a non-empty list of distinct names from "
+                                            f"{', '.join(CARBODY_DOFS)}")
+        dofs = tuple(d for d in CARBODY_DOFS if d in given)
     trucks: list[tuple[float, tuple[float, ...]]] = []
     if "axles" in data and layout != "wagon":
         raise _err(src, "axles", "only a wagon layout lists axles directly; trucks list theirs in [[trucks]]")
@@ -275,7 +290,8 @@ def load_spec(path: str | Path) -> VehicleSpec:
     if bump and layout != "trucks":
         raise _err(src, "bump_stops", f"bump stops sit between truck frames and the carbody; the {layout} layout "
                                       f"has no truck")
-    extra = dict(contact_pair=pair, derivation=tuple(sorted(derivation.items())), folder=str(path.parent))
+    extra = dict(contact_pair=pair, derivation=tuple(sorted(derivation.items())), folder=str(path.parent),
+                 carbody_dofs=dofs)
     spec = VehicleSpec(name, data.get("description", name), layout, profile, options, free, tuple(trucks), {},
                        src, hashlib.sha256("\n".join(texts).encode()).hexdigest(), track, bump, bolster, **extra)
     elements, element_values = _check_elements(spec, data.get("elements", []), src)
@@ -374,7 +390,8 @@ def _check_elements(spec: VehicleSpec, raw: list, src: str) -> tuple[tuple, dict
                                                                                  else ""))
         if axis not in AXES:
             raise _err(src, f"{key}.axis", f"{axis!r}: choose x (longitudinal), y (lateral) or z (vertical)")
-        if axis == "z" and not (spec.layout == "trucks" and spec.carbody_free and "c" in pair):
+        if axis == "z" and not (spec.layout == "trucks" and spec.carbody_free and "roll" in spec.carbody_dofs
+                                and "c" in pair):
             raise _err(src, f"{key}.axis", "a vertical element needs a body that rolls (only the free carbody "
                                            "of a trucks layout does)")
         given = {}
@@ -426,15 +443,16 @@ def _check_restoring(spec: VehicleSpec, src: str) -> None:
 
     for j in range(len(spec.trucks)):
         f = f"f{j + 1}"
-        if spec.carbody_free and val("k_sy", f) == 0 and val("c_sy", f) == 0 and not held(f, "lateral"):
+        lateral = spec.carbody_free and "lateral" in spec.carbody_dofs
+        if lateral and val("k_sy", f) == 0 and val("c_sy", f) == 0 and not held(f, "lateral"):
             raise _err(src, f"values.k_sy@{f}", "truck frame and carbody are not connected laterally (k_sy = c_sy = "
                                                  "0): the carbody has no restoring connection")
         if spec.bolster and val("k_spsi", f) == 0 and val("c_spsi", f) == 0 and val("T_0", f) == 0 and not held(
                 f"b{j + 1}", "yaw"):
             raise _err(src, f"values.k_spsi@{f}", "the bolster has no yaw connection (k_spsi = c_spsi = T_0 = 0): "
                                                    "singular equilibrium")
-    if spec.carbody_free and all(val("k_sy", f"f{j + 1}") == 0 for j in range(len(spec.trucks))) and not held(
-            "c", "lateral", stiff=True):
+    unheld = all(val("k_sy", f"f{j + 1}") == 0 for j in range(len(spec.trucks))) and not held("c", "lateral", True)
+    if spec.carbody_free and "lateral" in spec.carbody_dofs and unheld:
         raise _err(src, "values.k_sy", "k_sy = 0 on every truck: the free carbody has no lateral stiffness "
                                        "(singular equilibrium)")
 

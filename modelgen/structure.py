@@ -81,7 +81,7 @@ def structure_block(states: list[str], inputs: list[str], outputs: list[str], pa
         if f"psi_b{ft}" in states:
             bodies.append(_body(f"b{j + 1}", "bolster", f"bolster {j + 1}", {"psi": f"psi_b{ft}"},
                                 {"psi": f"psid_b{ft}"}, states))
-    if "y_c" in states:
+    if {"y_c", "psi_c", "phi_c"} & set(states):
         bodies.append(_body("c", "carbody", "carbody", {"y": "y_c", "psi": "psi_c", "phi": "phi_c"},
                             {"y": "yd_c", "psi": "psid_c", "phi": "phid_c"}, states))
     covered = set()

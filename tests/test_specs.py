@@ -207,6 +207,7 @@ BAD = [
      'kind = "yaw_spring_damper"\nbetween = ["b1", "c"]\n', "does nothing"),
     ("element-points", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
      'between = ["f1", "c"]\nat = [[0.0, 1.2], [7.2, 1.2, 0.0]]\nc = 1e5\n', "elements.yd.at"),
+    ("carbody-dofs", 'extends = "vehicle"\nname = "v"\n[carbody]\ndofs = ["lateral", "pitch"]\n', "carbody.dofs"),
     ("element-key", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
      'between = ["f1", "c"]\ndamping = 1e5\n', "elements[0].damping: unknown key"),
 ]
@@ -508,3 +509,18 @@ def test_a_three_axle_bogie_with_its_middle_axle_uncoupled_keeps_free_wheelsets_
     assert len(rest) == len(two)
     _, _, err = match(rest, two)
     assert err.max() < 1e-3, err.max()
+
+
+@pytest.mark.slow
+def test_a_carbody_without_roll_is_the_limit_of_ever_stiffer_roll_springs(tmp_path):
+    """``[carbody] dofs`` without roll holds the carbody's roll at zero: what the free carbody tends to as its
+    secondary vertical springs (the roll stiffness 2 k_sz d_s^2 per truck) stiffen, the gap in the linear critical
+    speed falling as 1/k_sz (a cone, so that the derivation is quick)."""
+    base = 'extends = "vehicle"\nprofile = "conical"\n'
+    no_roll = _generate(tmp_path, base + 'name = "cone_noroll"\n[carbody]\nfree = true\ndofs = ["yaw", "lateral"]\n')
+    roll = _generate(tmp_path, base + 'name = "cone_roll"\n')
+    assert roll.nx == no_roll.nx + 2 and "phi" not in no_roll.structure.carbody.coordinates
+    assert set(no_roll.structure.carbody.coordinates) == {"y", "psi"}
+    v0 = critical_speeds(no_roll).critical_speed_mps
+    gaps = [abs(critical_speeds(roll, roll.parameters(k_sz=k)).critical_speed_mps / v0 - 1) for k in (3.8e7, 3.8e9)]
+    assert gaps[1] < 1e-3 and gaps[1] < 0.03 * gaps[0], gaps

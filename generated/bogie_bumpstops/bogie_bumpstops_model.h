@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: e3fb943f879cfcf4b4d75670c667d65e1e89eba89aa7146713bd52154f5a767d */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 2c6c873cdc538033792d7ef993cb72bea01dd140ee9bb13c90b699016bc481b8 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 08aea7dba2f1c64aad25941379cbefae5e101bda1e66f7bc61fab157f18cc35b */
+/* Named indices of railhunt model "truck" -- source sha256: 57edf278b28a89f92999abcdce14261bab74cae09e99205f1d045870debda786 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

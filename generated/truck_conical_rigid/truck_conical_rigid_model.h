@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 9c2c5d31d869ec3fda01249d99b747a0829205e680912c924611371470bdfe38 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 4cb74b647d5c3178f97c94283ecc22c19edc0af7e8523be81b5b1b94ff9763a1 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

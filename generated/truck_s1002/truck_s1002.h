@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: d1a3855ddf149b3e93d8f88f389bccf7b041190920698351e51139885e088768 */
+/* railhunt generated model "truck_s1002" -- source sha256: a7e32cb3b03c5b45ddba0d2e2cd678be12cd4c7691d41c92bd604df1f46cd44b */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

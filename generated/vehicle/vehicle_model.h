@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: a5b52c589d3df76b02bb622515a2656fe71a067bdf0e38c7de9d95c040bb2c6c */
+/* Named indices of railhunt model "vehicle" -- source sha256: 2c564204a4baacd5aa28a2e925eac2d5a387758ac751386bfbc7b50b5cc9e4b0 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 1dcf75cb7a8241fb3f8d0f2d908bcf3a11748287306c645e2db690c554846900 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 8ad93c2b42d98062ac358ff25e55dc39d0e4c75d73eacc307c8a768249d8a8dd */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

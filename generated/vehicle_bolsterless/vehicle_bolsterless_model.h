@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 318a6511a1d47d5a8a6fe2e853c05f75cac243ee8e427901de35c0ade2dfac37 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: c7692edf3692b4b3abdb29c681e5ab9b6ee1b1d9b3e195834c4c6f0dfadcb012 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 83e01b42b742fe11098d6712db64ae8b9116abaac9a3c73a1c5f5778605e95fb */
+/* railhunt generated model "vehicle_consistent" -- source sha256: 37ef493fe19418400a0db3eb3780398efbd0443c2567fce611480cb126e5dde7 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

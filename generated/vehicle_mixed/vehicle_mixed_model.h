@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: ef296c29f9cce27975609ee689ca45e8a9404177616dfbc720e6d4f3b39bc9ee */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 02ca560c816fc0504bffeb889647cad0f5512a76edb8f8298074add066eb9c99 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 46bf1cc514beb1ac6cb500d92271ba238d66ee101e760e363b3f673b18d58ab8 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 02d1c6dcbacffa31e69c2152ed755aca9cf463c1ba33201d50531a24b5b6a0dd */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

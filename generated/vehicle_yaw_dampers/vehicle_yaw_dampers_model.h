@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 029c49cf3e505f67d3c080d8149f88b8c62dbe2a03fa4e631457aca200920601 */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 5d575e014d306cee2292aaa1b2779ce7a8b0eae7c98842ed40757037d7fbfb74 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: fb14ab017e27bbd494d51fb85b2bc641b92c67e4466da06cbcd740045838a6d0 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 13f2efddf73641e3dd79c3b84513dd16f25260f70cd82821084fbfa4c8505846 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

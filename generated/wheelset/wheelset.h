@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 5411f4d83f6aac948b6affde902d74793cea7e5ef7fa116c438e6906a3c4d37a */
+/* railhunt generated model "wheelset" -- source sha256: 564b41a4b3eb68f1baf303e9e1d75dd02e276a395e6069e345957ffc85324988 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: c6a076552916ceb644a1cba4756e5959d729b1ad57c905c5dcb86f96a7825a43 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 215294deefec8a1ed37555dbe03b59221f0f2fcc76702588fd8c7466ae58e263 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

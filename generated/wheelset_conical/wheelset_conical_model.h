@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 5d3ca3430fe88df2389afac7182e800c6c6ebca164720173433dae8951397cae */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 584b74d0a9b2451dd3267dd9111e767487255bbb4fa3250b3c6ea8f3456ca02c */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

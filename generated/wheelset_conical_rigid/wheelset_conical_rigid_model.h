@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 7d8ccf71d46288d91de22263961af191513d024429978ce97d420285bea37af9 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 1af767d0c1f6e3bdca1209ccfa2ba1dd8c986e5f69c7912bc9e29c5d0553a103 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: f903cf93fd5f1175b88cf9a358970eb312fda1244c31692df2d790abb7f79d1b */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 58d58e7f107847845e6e982a313e065999c38f1f5744cf22d2fa2eb91a97b392 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 8d88c5fc310499575974408faa5b5fa014c468d645cefeb6e13db907d14e9b0c */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 3429c63e1aa0628ec8ed89d6bce819a9922542466505c4742433227ee908a1d3 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: f2e1654e6d4d90b527cd58679d889bb12a009b78919bf5a32e68e34368adbb31 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: e35cbf2b31249d909a9a636de8bc92e7e796168471abcb01d7979e232aca126b */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
