@@ -135,6 +135,10 @@ class AssemblySpec:
     sliding_layers: list = field(default_factory=list)
     #: [(placeholder, value)] of the tread-contact excursion rates in the conditions (``contact.RATE_SYMBOLS``)
     sliding_rates: list = field(default_factory=list)
+    #: the contact of each further profile when wheelsets differ (``ContactGroup``), and each axle's group (0: the
+    #: contact above); empty: every axle has the contact above
+    extra_groups: list = field(default_factory=list)
+    axle_group: list = field(default_factory=list)
 
     def track_block(self) -> list[dict]:
         return manifest_block(self.tracks, [s.name for s in self.inputs], self.param_symbols)
@@ -143,9 +147,10 @@ class AssemblySpec:
         free = set()
         for e in self.body_rhs + [e for _, e in self.extra_outputs]:
             free |= sp.sympify(e).free_symbols
-        for r in self.contact.values():
-            for k in CONTACT_OUTPUTS + AXLE_REPORT:
-                free |= sp.sympify(r[k]).free_symbols
+        for g in [self, *self.extra_groups]:
+            for r in g.contact.values():
+                for k in CONTACT_OUTPUTS + AXLE_REPORT:
+                    free |= sp.sympify(r[k]).free_symbols
         ins = {s.name for s in self.input_symbols}
         names = {n for n, s in self.param_symbols.items() if s in free and n not in ins} | {"V"}
         return registry.ordered(names)
@@ -204,6 +209,34 @@ def _shared_contact(p: dict, profile_name, opts: Options):
     return (st, contact, regime_conditions(st, p, profile, opts, contact["tread"]),
             {"excursion_conditions": regime_conditions(st, p, profile) if layers else [], "sliding_layers": layers,
              "sliding_rates": sliding_rates(st, p, profile, opts, contact["tread"])})
+
+
+@dataclass
+class ContactGroup:
+    """The contact of one profile in an assembly whose wheelsets differ (the fields of ``AssemblySpec``)."""
+
+    contact: dict
+    contact_state: WheelsetState
+    contact_conditions: list
+    excursion_conditions: list
+    sliding_layers: list
+    sliding_rates: list
+
+
+def _contact_groups(p: dict, profiles: list, opts: Options) -> tuple:
+    """(state, contact, conditions, rule) of the first axle's profile as ``_shared_contact`` gives them, and the
+    ``extra_groups`` and ``axle_group`` of the others: one contact per distinct profile, shared by its axles."""
+    distinct: list = []
+    for prof in profiles:
+        if not any(prof is d or prof == d for d in distinct):
+            distinct.append(prof)
+    axle_group = [next(i for i, d in enumerate(distinct) if prof is d or prof == d) for prof in profiles]
+    first = _shared_contact(p, distinct[0], opts)
+    extra = []
+    for prof in distinct[1:]:
+        st, contact, conditions, rule = _shared_contact(p, prof, opts)
+        extra.append(ContactGroup(contact, st, conditions, **rule))
+    return first, (extra, axle_group if extra else [])
 
 
 def _track_inputs(tracks: list[BodyTrack]) -> tuple[list[Signal], list[sp.Symbol]]:
@@ -302,7 +335,8 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     xdot[ydC] = (-p["m_c"] * p["g"] * sum(phis) / n + F_c + Q.get(yC, 0) + unbalanced_force(p["m_c"], tracks[-1], p)
                  ) / p["m_c"]
     xdot[psidC] = (M_c + Q.get(psiC, 0)) / p["I_cz"]
-    st, contact, conditions, rule = _shared_contact(p, profile_name, opts)
+    (st, contact, conditions, rule), (extra_groups, axle_group) = _contact_groups(
+        p, profile_name if isinstance(profile_name, list) else [profile_name] * n, opts)
     x0 = [0.0] * len(syms)
     for a, idx in enumerate(axle_states):  # the thesis's disturbance on the leading axle, 3 mm on the others
         x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if a == 0 else 0.003), 0.001, 0.01
@@ -312,6 +346,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
         input_symbols=k_px + k_py + t_syms, param_symbols=p, tracks=tracks, body_rhs=[xdot[s] for s in syms],
         w_symbols=w_syms,
         axle_states=axle_states, contact=contact, contact_state=st, contact_conditions=conditions, **rule,
+        extra_groups=extra_groups, axle_group=axle_group,
         extra_outputs=[], forces=forces, initial_states={"thesis": x0}, mirror=_mirror(len(syms), axle_states),
         axle_layout=layout, kind="vehicle")
 
@@ -488,7 +523,8 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         xdot[car.phid] = (car_Mx + Q.get(car.phi, 0)) / p["I_cx"]
 
     body_rhs = [xdot[s] for s in syms]
-    st, contact, conditions, rule = _shared_contact(p, profile_name, opts)
+    (st, contact, conditions, rule), (extra_groups, axle_group) = _contact_groups(
+        p, profile_name if isinstance(profile_name, list) else [profile_name] * n_axles, opts)
     extra = [(Signal(f"T_coul{j + 1}", "N m", f"centre-plate torque on bolster {j + 1} (eq 3.8)"),
               forces[f"T_COUL{j + 1}"]) for j in range(len(topo.trucks))] if topo.bolster else []
 
@@ -508,7 +544,8 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         state_symbols=syms, input_symbols=k_px + k_py + t_syms, param_symbols=p, body_rhs=body_rhs, w_symbols=w_syms,
         tracks=tracks,
         axle_states=axle_states, contact=contact, contact_state=st, contact_conditions=conditions, **rule,
-        extra_outputs=extra, forces=forces, initial_states={"thesis": x0}, mirror=_mirror(len(syms), axle_states),
+        extra_groups=extra_groups, axle_group=axle_group, extra_outputs=extra, forces=forces,
+        initial_states={"thesis": x0}, mirror=_mirror(len(syms), axle_states),
         axle_layout=layout,
         kind="vehicle" if topo.carbody_free else "truck",
     )
@@ -522,86 +559,93 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
     name = spec.name
     pnames = spec.used_parameters()
     psyms = [spec.param_symbols[n] for n in pnames]
-    st = spec.contact_state
-    qsyms = [st.y, st.psi, st.yd, st.psid, st.yr_l, st.yr_r, st.rest_l, st.rest_r]
-    # One wheelset's contact, shared by every axle: one Function per contact regime, selected by a Switch on
-    # the regime index of eq 2.44, so that only the active regime is evaluated (an if_else over the five regimes
-    # would evaluate all of them, and their Jacobians, at every call).
-    q = ca.SX.sym("q", 8)
-    pc = ca.SX.sym("p", len(psyms))
-    order = [r for r, _ in spec.contact_conditions]  # right_flange, right_two_point, left_flange, left_two_point, tread
+    def contact_functions(g, cname):
+        """(W, dW/dq, dW/dp, report) of one profile's contact (``g``: the assembly, or one of its
+        ``extra_groups``), its CasADi Functions named ``cname``..."""
+        st = g.contact_state
+        qsyms = [st.y, st.psi, st.yd, st.psid, st.yr_l, st.yr_r, st.rest_l, st.rest_r]
+        # One wheelset's contact, shared by every axle: one Function per contact regime, selected by a Switch on
+        # the regime index of eq 2.44, so that only the active regime is evaluated (an if_else over the five regimes
+        # would evaluate all of them, and their Jacobians, at every call).
+        q = ca.SX.sym("q", 8)
+        pc = ca.SX.sym("p", len(psyms))
+        order = [r for r, _ in g.contact_conditions]  # right flange, right two-point, left flange, ..., tread
 
-    branches = {kind: [] for kind in ("w", "jq", "jp")}
-    for r in order:
-        held: list = []
-        vals = sx_from_sympy([spec.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc,
-                             spline_arguments=held)
-        w_r = ca.vertcat(*vals)
-        if held:
-            # A tabulated contact's splines depend on q only through their wheel's excursion: differentiated
-            # with respect to q directly, each spline's derivative would be evaluated once per direction of q
-            # (8); through its argument (chain rule) once.
-            a = ca.vertcat(*[s for s, _ in held])
-            args = ca.vertcat(*[e for _, e in held])
-            dw_da = ca.jacobian(w_r, a)
-            jq = ca.jacobian(w_r, q) + ca.mtimes(dw_da, ca.jacobian(args, q))
-            jp = ca.jacobian(w_r, pc) + ca.mtimes(dw_da, ca.jacobian(args, pc))
-            w_r, jq, jp = ca.substitute([w_r, jq, jp], [a], [args])
+        branches = {kind: [] for kind in ("w", "jq", "jp")}
+        for r in order:
+            held: list = []
+            vals = sx_from_sympy([g.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc,
+                                 spline_arguments=held)
+            w_r = ca.vertcat(*vals)
+            if held:
+                # A tabulated contact's splines depend on q only through their wheel's excursion: differentiated
+                # with respect to q directly, each spline's derivative would be evaluated once per direction of q
+                # (8); through its argument (chain rule) once.
+                a = ca.vertcat(*[s for s, _ in held])
+                args = ca.vertcat(*[e for _, e in held])
+                dw_da = ca.jacobian(w_r, a)
+                jq = ca.jacobian(w_r, q) + ca.mtimes(dw_da, ca.jacobian(args, q))
+                jp = ca.jacobian(w_r, pc) + ca.mtimes(dw_da, ca.jacobian(args, pc))
+                w_r, jq, jp = ca.substitute([w_r, jq, jp], [a], [args])
+            else:
+                jq, jp = ca.jacobian(w_r, q), ca.jacobian(w_r, pc)
+            branches["w"].append(ca.Function(f"{cname}_{r}", [q, pc], [w_r]))
+            branches["jq"].append(ca.Function(f"{cname}_{r}_jq", [q, pc], [ca.densify(jq)]))
+            branches["jp"].append(ca.Function(f"{cname}_{r}_jp", [q, pc], [ca.densify(jp)]))
+        # the sliding rule's rates (tread contact), bound to the placeholders of the conditions: from the tread
+        # branch's rail forces (eq 2.36), not converted from sympy a second time
+        rsyms = [s for s, _ in g.sliding_rates]
+        rates = ca.SX(0, 1)
+        if rsyms:
+            w_tread = branches["w"][order.index("tread")](q, pc)
+            tread = [w_tread[CONTACT_OUTPUTS.index(k)] for k in ("F_rail_L", "F_rail_R")]
+            k_r, c_r = (pc[pnames.index(k)] for k in ("k_rail", "c_rail"))
+            qv = {s: q[i] for i, s in enumerate(qsyms)}
+            r_l, r_r = tread_excursion_rates(qv[st.yd], *tread, qv[st.yr_l], qv[st.yr_r], qv[st.rest_l], qv[st.rest_r],
+                                             k_r, c_r)
+            rate = {RATE_SYMBOLS["left_two_point"]: r_l, RATE_SYMBOLS["right_two_point"]: r_r}
+            rates = ca.vertcat(*[rate[s] for s in rsyms])
+
+        def with_rates(exprs):
+            return sx_from_sympy(exprs, {"q": qsyms, "p": psyms, "r": rsyms}, q, pc, rates)
+
+        def index_fn(fname, conds):
+            k = with_rates([sp.Piecewise(*[(sp.Integer(j), c) for j, (_, c) in enumerate(conds)])])[0]
+            return ca.Function(fname, [q, pc], [k], ["q", "p"], ["k"])
+
+        regime_fn = index_fn(f"{cname}_regime", g.contact_conditions)
+        if g.sliding_layers:
+            # the sliding-mode rule needs the tread contact's rail force, but only inside the thin layers about y_FC;
+            # elsewhere it is eq 2.44 by the excursions, so that a call outside them evaluates no contact twice
+            inside = sx_from_sympy([sp.Piecewise((sp.Integer(1), sp.Or(*g.sliding_layers)), (sp.Integer(0), True))],
+                                   {"q": qsyms, "p": psyms}, q, pc)[0]
+            pick = ca.Function.conditional(f"{cname}_regime_rule",
+                                           [index_fn(f"{cname}_regime_excursion", g.excursion_conditions)],
+                                           regime_fn)
+            qm, pm = ca.MX.sym("q", 8), ca.MX.sym("p", len(psyms))
+            in_layer = ca.Function(f"{cname}_in_layer", [q, pc], [inside])
+            regime_fn = ca.Function(f"{cname}_regime_sliding", [qm, pm], [pick(in_layer(qm, pm), qm, pm)],
+                                    ["q", "p"], ["k"])
+        if len(order) == 1:  # a profile with one regime (the cone): no switch to build
+            switch = {kind: (lambda k, q, p, f=fs[0]: f(q, p)) for kind, fs in branches.items()}
         else:
-            jq, jp = ca.jacobian(w_r, q), ca.jacobian(w_r, pc)
-        branches["w"].append(ca.Function(f"{name}_contact_{r}", [q, pc], [w_r]))
-        branches["jq"].append(ca.Function(f"{name}_contact_{r}_jq", [q, pc], [ca.densify(jq)]))
-        branches["jp"].append(ca.Function(f"{name}_contact_{r}_jp", [q, pc], [ca.densify(jp)]))
-    # the sliding rule's rates (tread contact), bound to the placeholders of the conditions: from the tread
-    # branch's rail forces (eq 2.36), not converted from sympy a second time
-    rsyms = [s for s, _ in spec.sliding_rates]
-    rates = ca.SX(0, 1)
-    if rsyms:
-        w_tread = branches["w"][order.index("tread")](q, pc)
-        tread = [w_tread[CONTACT_OUTPUTS.index(k)] for k in ("F_rail_L", "F_rail_R")]
-        k_r, c_r = (pc[pnames.index(k)] for k in ("k_rail", "c_rail"))
-        qv = {s: q[i] for i, s in enumerate(qsyms)}
-        r_l, r_r = tread_excursion_rates(qv[st.yd], *tread, qv[st.yr_l], qv[st.yr_r], qv[st.rest_l], qv[st.rest_r],
-                                         k_r, c_r)
-        rate = {RATE_SYMBOLS["left_two_point"]: r_l, RATE_SYMBOLS["right_two_point"]: r_r}
-        rates = ca.vertcat(*[rate[s] for s in rsyms])
+            switch = {kind: ca.Function.conditional(f"{cname}_{kind}", fs[:-1], fs[-1])
+                      for kind, fs in branches.items()}
+        r_exprs = [_select(g.contact_conditions, g.contact, k) for k in AXLE_REPORT]
+        Wr = ca.Function(f"{cname}_report", [q, pc], [ca.vertcat(*with_rates(r_exprs))], ["q", "p"], ["y"])
 
-    def with_rates(exprs):
-        return sx_from_sympy(exprs, {"q": qsyms, "p": psyms, "r": rsyms}, q, pc, rates)
+        def W(qi, pi):
+            return switch["w"](regime_fn(qi, pi), qi, pi)
 
-    def index_fn(fname, conds):
-        k = with_rates([sp.Piecewise(*[(sp.Integer(j), c) for j, (_, c) in enumerate(conds)])])[0]
-        return ca.Function(fname, [q, pc], [k], ["q", "p"], ["k"])
+        def Wq(qi, pi):
+            return switch["jq"](regime_fn(qi, pi), qi, pi)
 
-    regime_fn = index_fn(f"{name}_contact_regime", spec.contact_conditions)
-    if spec.sliding_layers:
-        # the sliding-mode rule needs the tread contact's rail force, but only inside the thin layers about y_FC;
-        # elsewhere it is eq 2.44 by the excursions, so that a call outside them evaluates no contact twice
-        inside = sx_from_sympy([sp.Piecewise((sp.Integer(1), sp.Or(*spec.sliding_layers)), (sp.Integer(0), True))],
-                               {"q": qsyms, "p": psyms}, q, pc)[0]
-        pick = ca.Function.conditional(f"{name}_contact_regime_rule",
-                                       [index_fn(f"{name}_contact_regime_excursion", spec.excursion_conditions)],
-                                       regime_fn)
-        qm, pm = ca.MX.sym("q", 8), ca.MX.sym("p", len(psyms))
-        in_layer = ca.Function(f"{name}_contact_in_layer", [q, pc], [inside])
-        regime_fn = ca.Function(f"{name}_contact_regime_sliding", [qm, pm], [pick(in_layer(qm, pm), qm, pm)],
-                                ["q", "p"], ["k"])
-    if len(order) == 1:  # a profile with one regime (the cone): no switch to build
-        switch = {kind: (lambda k, q, p, f=fs[0]: f(q, p)) for kind, fs in branches.items()}
-    else:
-        switch = {kind: ca.Function.conditional(f"{name}_contact_{kind}", fs[:-1], fs[-1])
-                  for kind, fs in branches.items()}
-    r_exprs = [_select(spec.contact_conditions, spec.contact, k) for k in AXLE_REPORT]
-    Wr = ca.Function(f"{name}_contact_report", [q, pc], [ca.vertcat(*with_rates(r_exprs))], ["q", "p"], ["y"])
+        def Wp(qi, pi):
+            return switch["jp"](regime_fn(qi, pi), qi, pi)
+        return W, Wq, Wp, Wr
 
-    def W(qi, pi):
-        return switch["w"](regime_fn(qi, pi), qi, pi)
-
-    def Wq(qi, pi):
-        return switch["jq"](regime_fn(qi, pi), qi, pi)
-
-    def Wp(qi, pi):
-        return switch["jp"](regime_fn(qi, pi), qi, pi)
+    groups = [contact_functions(g, f"{name}_contact" + (str(i + 1) if i else ""))
+              for i, g in enumerate([spec, *spec.extra_groups])]
 
     # body balances G(x, u, p, w) in SX
     n, nu, na = len(spec.state_symbols), len(spec.input_symbols), len(spec.axle_states)
@@ -642,6 +686,7 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
         Dp[3, i_V] = u[iu["curvature"]]
         dqu.append(Du)
         dqp.append(Dp)
+        W, Wq, Wp, Wr = groups[spec.axle_group[a] if spec.axle_group else 0]
         w_list.append(W(qi, p))
         dwq.append(Wq(qi, p))
         dwp.append(Wp(qi, p))

@@ -68,11 +68,36 @@ def options_of(spec: VehicleSpec, opts: Options | None = None) -> Options:
     return replace(base, **dict(spec.derivation)) if spec.derivation else base
 
 
-def profile_of(spec: VehicleSpec):
-    """The spec's profile: a closed form's name, or the tabulated pair's profile object (built once)."""
-    if spec.contact_pair is None:
-        return spec.profile
-    return _tabulated(spec.contact_pair, spec.folder, tuple(sorted(spec.values.items())))
+def profile_of(spec: VehicleSpec, wheelset: int | None = None):
+    """The spec's profile (of wheelset ``wheelset``, 0-based, if given): a closed form's name, or the tabulated
+    pair's profile object (built once)."""
+    name, pair = (spec.profile, spec.contact_pair) if wheelset is None else spec.profile_of_wheelset(wheelset)
+    if pair is None:
+        return name
+    return _tabulated(pair, spec.folder, tuple(sorted(spec.values.items())))
+
+
+def profiles_of(spec: VehicleSpec):
+    """Every wheelset's profile (a list, front first) if they differ, else the one profile."""
+    if not spec.wheelset_profiles:
+        return profile_of(spec)
+    return [profile_of(spec, i) for i in range(spec.n_wheelsets)]
+
+
+#: flange clearance and two-point band of the closed-form profiles (parameter names in the structure block)
+CLOSED_FORM_FLANGE = {"new_wheel": ("y_fc", "y_fctol"), "conical_flange": ("y_fc", None), "conical": (None, None)}
+
+
+def flange_of(profile) -> tuple:
+    """The structure block's (flange clearance, two-point band[, derailment excursion]) of one profile: parameter
+    names for a closed form, metres for a table (None where it has none)."""
+    if isinstance(profile, str):
+        return CLOSED_FORM_FLANGE[profile]
+    fc = profile.flange_clearance()
+    if fc == float("inf"):
+        return (None, None, None)
+    climb = profile.derailment_excursion()
+    return (fc, profile.two_point_band(), climb if climb != float("inf") else None)
 
 
 @functools.lru_cache(maxsize=8)
@@ -87,7 +112,7 @@ def _tabulated(pair, folder: str, values: tuple):
 def derive(spec: VehicleSpec, opts: Options):
     """The symbolic model of a spec: a ``ModelSpec`` (single wheelset) or an ``AssemblySpec`` (trucks)."""
     rigid = spec.track == "rigid"
-    profile = profile_of(spec)
+    profile = profiles_of(spec)
     if spec.layout == "single_wheelset":
         return wheelset_model(spec.name, opts, profile, rigid)
     if spec.layout == "wagon":
@@ -376,7 +401,8 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
     timing["derive_s"] = time.perf_counter() - t0
     log(f"  derived {model} equations in {timing['derive_s']:.2f} s")
     t0 = time.perf_counter()
-    profile = vspec.profile
+    profile = vspec.profile if not vspec.wheelset_profiles else ", ".join(
+        f"w{i + 1} {vspec.profile_of_wheelset(i)[0]}" for i in range(vspec.n_wheelsets))
     if vspec.layout != "single_wheelset":
         funcs, pnames, out_signals = build_functions(spec, sx_from_sympy)
     else:
@@ -385,15 +411,11 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
         out_signals = [s for s, _ in spec.outputs]
     smooth, regularised = smooth_rhs(vspec, opts, funcs)
     timing["casadi_s"] = time.perf_counter() - t0
-    flange = None
-    if vspec.contact_pair is not None:
-        prof = profile_of(vspec)
-        fc = prof.flange_clearance()
-        climb = prof.derailment_excursion()
-        flange = ((fc, prof.two_point_band(), climb if climb != float("inf") else None) if fc != float("inf")
-                  else (None, None, None))
+    n_w = len(spec.axle_layout)
+    profiles = profiles_of(vspec)
+    flanges = [flange_of(prof) for prof in (profiles if isinstance(profiles, list) else [profiles] * n_w)]
     structure = structure_block([s.name for s in spec.states], [s.name for s in spec.inputs],
-                                [s.name for s in out_signals], list(pnames), spec.axle_layout, spec.kind, flange)
+                                [s.name for s in out_signals], list(pnames), spec.axle_layout, spec.kind, flanges)
     structure["track"] = spec.track_block()
     track_inputs = {s.name for t in spec.tracks for s in t.symbols.values()}
     log(f"  built CasADi functions in {timing['casadi_s']:.2f} s")

@@ -36,7 +36,8 @@ PROFILES = ("new_wheel", "conical", "conical_flange")
 TRACKS = ("flexible", "rigid")
 KEYS = {"name": str, "description": str, "extends": str, "layout": str, "profile": (str, dict), "options": str,
         "carbody": dict, "trucks": list, "axles": list, "track": str, "bump_stops": bool, "bolster": bool,
-        "values": dict, "derivation": dict, "elements": list}
+        "values": dict, "derivation": dict, "elements": list,
+        "wheelset_profiles": dict}
 TRUCK_KEYS = {"x": (int, float), "axles": list}
 CARBODY_KEYS = {"free": bool, "dofs": list}
 #: a free carbody's degrees of freedom (the thesis's, chapter 4: all three)
@@ -74,6 +75,15 @@ class VehicleSpec:
     elements: tuple = ()
     #: the free carbody's degrees of freedom, a subset of CARBODY_DOFS in that order
     carbody_dofs: tuple = CARBODY_DOFS
+    #: wheelsets with another profile than ``profile``: (wheelset, profile name, tabulated pair or None), sorted
+    wheelset_profiles: tuple = ()
+
+    def profile_of_wheelset(self, i: int) -> tuple[str, object]:
+        """(profile name, tabulated pair or None) of wheelset ``i`` (0-based, from the front)."""
+        for w, name, pair in self.wheelset_profiles:
+            if w == f"w{i + 1}":
+                return name, pair
+        return self.profile, self.contact_pair
 
     @property
     def n_wheelsets(self) -> int:
@@ -142,6 +152,23 @@ def _read(path: Path, seen: tuple[Path, ...] = ()) -> tuple[dict, list[str]]:
     return merged, ptexts + texts
 
 
+def _profile(src: str, key: str, value, folder: Path) -> tuple[str, object]:
+    """(profile name, tabulated pair or None) of a spec's ``profile`` (or one wheelset's)."""
+    if isinstance(value, dict):
+        from .tabulated import check_files, check_pair
+
+        def err(k, why):
+            return _err(src, key + k[len("profile"):], why)
+
+        pair = check_pair(src, value, err)
+        check_files(pair, str(folder), err)
+        return "tabulated", pair
+    if value not in PROFILES:
+        raise _err(src, key, f"{value!r}: choose one of {', '.join(PROFILES)}, or a table naming a wheel and a rail "
+                             f"profile (docs/spec.md)")
+    return value, None
+
+
 def _number(src: str, key: str, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise _err(src, key, f"must be a number (SI units), got {v!r}")
@@ -177,17 +204,7 @@ def load_spec(path: str | Path) -> VehicleSpec:
     layout = data.get("layout", "trucks")
     if layout not in LAYOUTS:
         raise _err(src, "layout", f"{layout!r}: choose {' or '.join(LAYOUTS)}")
-    profile = data.get("profile", "new_wheel")
-    pair = None
-    if isinstance(profile, dict):
-        from .tabulated import check_files, check_pair
-
-        pair = check_pair(src, profile, lambda key, why: _err(src, key, why))
-        check_files(pair, str(path.parent), lambda key, why: _err(src, key, why))
-        profile = "tabulated"
-    elif profile not in PROFILES:
-        raise _err(src, "profile", f"{profile!r}: choose one of {', '.join(PROFILES)}, or a table naming a wheel and "
-                                   f"a rail profile (docs/spec.md)")
+    profile, pair = _profile(src, "profile", data.get("profile", "new_wheel"), path.parent)
     derivation = data.get("derivation", {})
     from dataclasses import fields as _fields
 
@@ -202,12 +219,19 @@ def load_spec(path: str | Path) -> VehicleSpec:
             raise _err(src, f"derivation.{k}", f"must be a {type(default).__name__} like the default {default!r}")
         if k in CHOICES and v not in CHOICES[k]:
             raise _err(src, f"derivation.{k}", f"{v!r}: choose one of {', '.join(CHOICES[k])}")
+    per_wheelset = []
+    for w, v in sorted(data.get("wheelset_profiles", {}).items()):
+        if layout == "single_wheelset":
+            raise _err(src, "wheelset_profiles", "a single wheelset has one profile: give it as profile")
+        per_wheelset.append((w, *_profile(src, f"wheelset_profiles.{w}", v, path.parent)))
     track = data.get("track", "flexible")
     if track not in TRACKS:
         raise _err(src, "track", f"{track!r}: choose {' or '.join(TRACKS)}")
-    if track == "rigid" and (profile == "new_wheel" or (pair is not None and pair.get("closed_form") == "new_wheel")):
-        raise _err(src, "track", "rigid track needs a profile without two-point contact (profile = \"conical\"): "
-                                 "the new wheel's flange contact moves the rail (eq 2.36)")
+    for prof, prof_pair in [(profile, pair)] + [(n, q) for _, n, q in per_wheelset]:
+        two_point = prof == "new_wheel" or (prof_pair is not None and prof_pair.get("closed_form") == "new_wheel")
+        if track == "rigid" and two_point:
+            raise _err(src, "track", "rigid track needs a profile without two-point contact (profile = "
+                                     "\"conical\"): the new wheel's flange contact moves the rail (eq 2.36)")
     options = data.get("options", "thesis")
     if options not in OPTION_SETS:
         raise _err(src, "options", f"{options!r}: choose one of {', '.join(sorted(OPTION_SETS))}")
@@ -291,9 +315,14 @@ def load_spec(path: str | Path) -> VehicleSpec:
         raise _err(src, "bump_stops", f"bump stops sit between truck frames and the carbody; the {layout} layout "
                                       f"has no truck")
     extra = dict(contact_pair=pair, derivation=tuple(sorted(derivation.items())), folder=str(path.parent),
-                 carbody_dofs=dofs)
+                 carbody_dofs=dofs, wheelset_profiles=tuple(per_wheelset))
     spec = VehicleSpec(name, data.get("description", name), layout, profile, options, free, tuple(trucks), {},
                        src, hashlib.sha256("\n".join(texts).encode()).hexdigest(), track, bump, bolster, **extra)
+    wheelsets = {f"w{i + 1}" for i in range(spec.n_wheelsets)}
+    for w, _, _ in per_wheelset:
+        if w not in wheelsets:
+            raise _err(src, f"wheelset_profiles.{w}", f"unknown wheelset (this vehicle has "
+                                                      f"{', '.join(sorted(wheelsets))})")
     elements, element_values = _check_elements(spec, data.get("elements", []), src)
     extra["elements"] = elements
     spec = VehicleSpec(name, spec.description, layout, profile, options, free, tuple(trucks), {}, src,
@@ -461,8 +490,11 @@ def spec_hash_blob(spec: VehicleSpec) -> bytes:
     """What of a spec enters the model's source hash: its resolved content (and the content of the profile files
     and contact-geometry code a tabulated profile is built from), not where the files live."""
     blob = {"text": spec.text_sha256, "values": spec.values}
-    if spec.contact_pair is not None:
-        from .tabulated import source_digest
+    from .tabulated import source_digest
 
+    if spec.contact_pair is not None:
         blob["contact"] = source_digest(spec.contact_pair, spec.folder)
+    for w, _, pair in spec.wheelset_profiles:
+        if pair is not None:
+            blob[f"contact@{w}"] = source_digest(pair, spec.folder)
     return json.dumps(blob, sort_keys=True).encode()

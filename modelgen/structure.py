@@ -34,10 +34,11 @@ def _body(name, kind, label, coords: dict, rates: dict, states: list[str]) -> di
 
 
 def structure_block(states: list[str], inputs: list[str], outputs: list[str], params: list[str],
-                    axles: list[AxleLayout], kind: str, flange: tuple | None = None) -> dict:
+                    axles: list[AxleLayout], kind: str, flanges: list[tuple]) -> dict:
     """The structure of a model whose states, inputs and outputs follow the generator's naming (``y_w1``,
     ``k_px1``, ``regime_w1``, ...).  ``kind`` ("wheelset", "truck", "vehicle") chooses the thesis run length;
-    ``flange`` (flange clearance, two-point band; m) replaces the parameters y_fc, y_fctol of a tabulated profile."""
+    ``flanges`` gives each wheelset's (flange clearance, two-point band[, derailment excursion]): parameter names
+    (y_fc, y_fctol) for a closed-form profile, metres for a tabulated one, None where the profile has none."""
     bodies, wheelsets = [], []
     trucks = []
     for k, ax in enumerate(axles):
@@ -71,9 +72,9 @@ def structure_block(states: list[str], inputs: list[str], outputs: list[str], pa
             "outputs": {r: out(r) for r in ("Y_L", "Q_L", "Y_R", "Q_R", "YQ_L", "YQ_R", "TG_L", "TG_R")
                         if out(r) is not None},
             "inputs": {r: i for r in ("k_px", "k_py") if (i := _index(inputs, f"{r}{t}")) is not None},
-            "flange_clearance": flange[0] if flange else ("y_fc" if "y_fc" in params else None),
-            "two_point_band": flange[1] if flange else ("y_fctol" if "y_fctol" in params else None),
-            **({"derailment_excursion": flange[2]} if flange else {}),
+            "flange_clearance": flanges[k][0],
+            "two_point_band": flanges[k][1],
+            **({"derailment_excursion": flanges[k][2]} if len(flanges[k]) == 3 else {}),
         })
     for j, ft in enumerate(trucks):
         bodies.append(_body(f"f{j + 1}", "truck_frame", f"truck frame {j + 1}", {"y": f"y_f{ft}", "psi": f"psi_f{ft}"},

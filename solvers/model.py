@@ -238,35 +238,41 @@ class Model:
                                  f"run `railhunt regenerate-model {self.name}`") from None
         return self._structure
 
-    def flange_clearance(self, p: np.ndarray | None = None) -> float:
-        """Flange clearance (m) of the first wheelset with a flange; inf for flangeless profiles."""
+    def _flange_value(self, v, p: np.ndarray, missing: float) -> float:
+        """A structure entry: metres (a tabulated profile), a parameter's name (a closed form), or None."""
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            return float(v)
+        return float(p[self.params[v].index]) if v else missing
+
+    def _flange_wheelsets(self, p: np.ndarray | None):
+        """(clearance, band, wheelset) of every wheelset, nearest flange first (m; inf without a flange)."""
         p = self.p_default if p is None else p
-        for w in self.structure.wheelsets:
-            if isinstance(w.flange_clearance, (int, float)) and not isinstance(w.flange_clearance, bool):
-                return float(w.flange_clearance)
-            if w.flange_clearance:
-                return float(p[self.params[w.flange_clearance].index])
-        return float("inf")
+        rows = [(self._flange_value(w.flange_clearance, p, float("inf")), self._flange_value(w.two_point_band, p, 0.0),
+                 w) for w in self.structure.wheelsets]
+        return sorted(rows, key=lambda r: r[0])
+
+    def flange_clearance(self, p: np.ndarray | None = None) -> float:
+        """Flange clearance (m): the smallest of the wheelsets' (they differ only when a spec gives wheelsets
+        their own profiles); inf for flangeless profiles."""
+        return self._flange_wheelsets(p)[0][0]
 
     def two_point_band(self, p: np.ndarray | None = None) -> float:
-        """Width (m) of the two-point band beyond the flange clearance; 0 without one."""
-        p = self.p_default if p is None else p
-        for w in self.structure.wheelsets:
-            if isinstance(w.two_point_band, (int, float)) and not isinstance(w.two_point_band, bool):
-                return float(w.two_point_band)
-            if w.two_point_band:
-                return float(p[self.params[w.two_point_band].index])
-        return 0.0
+        """Width (m) of the two-point band beyond the flange clearance, of the wheelset with the smallest
+        clearance; 0 without one."""
+        return self._flange_wheelsets(p)[0][1]
 
     def derailment_excursion(self, p: np.ndarray | None = None) -> float:
         """Wheel excursion (m) beyond which the model no longer describes the wheel on its rail: the end of the
         new wheel's flange region (y_FC + y_FCTOL, eq 2.44), a tabulated profile's flange-climbing excursion (its
-        steepest flange contact); inf for profiles whose flange is a spring or absent."""
-        for w in self.structure.wheelsets:
+        steepest flange contact); inf for profiles whose flange is a spring or absent.  The smallest of the
+        wheelsets'."""
+        out = float("inf")
+        for fc, band, w in self._flange_wheelsets(p):
             if w.derailment_excursion is not None:
-                return float(w.derailment_excursion)
-        band = self.two_point_band(p)
-        return self.flange_clearance(p) + band if band > 0 else float("inf")
+                out = min(out, float(w.derailment_excursion))
+            elif band > 0:
+                out = min(out, fc + band)
+        return out
 
     def smooth_rhs(self) -> ca.Function:
         """The serialized right-hand side with the friction kinks regularised (manifest ``smooth_rhs``: which

@@ -208,6 +208,10 @@ BAD = [
     ("element-points", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
      'between = ["f1", "c"]\nat = [[0.0, 1.2], [7.2, 1.2, 0.0]]\nc = 1e5\n', "elements.yd.at"),
     ("carbody-dofs", 'extends = "vehicle"\nname = "v"\n[carbody]\ndofs = ["lateral", "pitch"]\n', "carbody.dofs"),
+    ("wheelset-profile-body", 'extends = "truck"\nname = "v"\n[wheelset_profiles]\nw3 = "conical"\n',
+     "wheelset_profiles.w3: unknown wheelset"),
+    ("wheelset-profile-table", 'extends = "truck"\nname = "v"\n[wheelset_profiles]\nw2 = { wheel = "S1002" }\n',
+     "wheelset_profiles.w2.rail"),
     ("element-key", 'extends = "vehicle"\nname = "v"\n[[elements]]\nname = "yd"\nkind = "spring_damper"\n'
      'between = ["f1", "c"]\ndamping = 1e5\n', "elements[0].damping: unknown key"),
 ]
@@ -524,3 +528,38 @@ def test_a_carbody_without_roll_is_the_limit_of_ever_stiffer_roll_springs(tmp_pa
     v0 = critical_speeds(no_roll).critical_speed_mps
     gaps = [abs(critical_speeds(roll, roll.parameters(k_sz=k)).critical_speed_mps / v0 - 1) for k in (3.8e7, 3.8e9)]
     assert gaps[1] < 1e-3 and gaps[1] < 0.03 * gaps[0], gaps
+
+
+@pytest.mark.slow
+def test_wheelsets_with_their_own_profiles(tmp_path):
+    """``wheelset_profiles``: a truck whose leading wheelset has a cone and whose trailing one the thesis's new wheel.
+    Each wheelset's balances (and the rails under it) are those of the truck with that profile on every axle, the
+    frame's yaw balance (suspension only) that of both; the structure gives each wheelset its own flange."""
+    mixed = _generate(tmp_path, 'extends = "truck"\nname = "truck_mixed_profiles"\n'
+                                '[wheelset_profiles]\nw1 = "conical"\n')
+    cone_spec = tmp_path / "cone.toml"
+    cone_spec.write_text('extends = "truck"\nname = "truck_cone"\nprofile = "conical"\n')
+    cone_f, cone_p, _ = build_functions(derive(load_spec(cone_spec), THESIS), sx_from_sympy)
+    new = load_model("truck")
+    w1, w2 = mixed.structure.wheelsets
+    assert w1.flange_clearance is None and w2.flange_clearance == "y_fc"
+    assert mixed.flange_clearance() == pytest.approx(new.flange_clearance())
+    assert mixed.param_names == new.param_names
+    rows = {"cone": [w1.lateral_rate, w1.yaw_rate, w1.rail_left, w1.rail_right],
+            "new": [w2.lateral_rate, w2.yaw_rate, w2.rail_left, w2.rail_right]}
+    frame_yaw = mixed.structure.bodies_of("truck_frame")[0].rates["psi"]
+    rng = np.random.default_rng(23)
+    pc = np.array([new.p_default[new.params[n].index] for n in cone_p])
+    for x in _regime_states(new, rng, n=1):
+        u = new.u_default
+        a = mixed.rhs(x, u)
+        b = np.array(cone_f["rhs"](x, u, pc)).ravel()
+        c = new.rhs(x, u)
+        np.testing.assert_allclose(a[rows["cone"]], b[rows["cone"]], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(a[rows["new"]], c[rows["new"]], rtol=1e-12, atol=1e-12)
+        assert a[frame_yaw] == pytest.approx(c[frame_yaw], rel=1e-12, abs=1e-12)
+        assert mixed.outputs(x, u)["regime_w1"] == 0  # a cone knows no flange
+    J = mixed.jac_x(x, u)
+    h = 1e-7
+    fd = np.column_stack([(mixed.rhs(x + h * e, u) - mixed.rhs(x - h * e, u)) / (2 * h) for e in np.eye(mixed.nx)])
+    assert np.max(np.abs(J - fd)) <= 1e-5 * max(1.0, np.max(np.abs(J)))

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 2c6c873cdc538033792d7ef993cb72bea01dd140ee9bb13c90b699016bc481b8 */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: c92ef3556fad39faf1e260bfcf7bbdb8bdb6b68ef4656df638e3cf7481f11f09 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

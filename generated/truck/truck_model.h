@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 57edf278b28a89f92999abcdce14261bab74cae09e99205f1d045870debda786 */
+/* Named indices of railhunt model "truck" -- source sha256: 7d97e60c9bb9ef2e8e6a32bca7b4657598d5ecae388d1f197888e0e7b04e4b72 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

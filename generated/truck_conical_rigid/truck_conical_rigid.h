@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: 4cb74b647d5c3178f97c94283ecc22c19edc0af7e8523be81b5b1b94ff9763a1 */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 527743ad37719e842e500b85ccb3e51b8b5e4d14f76aa5dca8b101e9f79a158e */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: a7e32cb3b03c5b45ddba0d2e2cd678be12cd4c7691d41c92bd604df1f46cd44b */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 139d14fcda2b9c3fb5ca22e212092c0285fd0e764c878611e8f7908c5dd0b20d */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

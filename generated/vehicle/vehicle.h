@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 2c564204a4baacd5aa28a2e925eac2d5a387758ac751386bfbc7b50b5cc9e4b0 */
+/* railhunt generated model "vehicle" -- source sha256: 64ed2f4a44e7c3eefaacf8583eb850d48f1c2f5a4ea3a348827952c1cac146a5 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 8ad93c2b42d98062ac358ff25e55dc39d0e4c75d73eacc307c8a768249d8a8dd */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 8a3a10646c4424050a50cf8a63aa35285e774fa065c87d4ed518abab8e4dcfe5 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

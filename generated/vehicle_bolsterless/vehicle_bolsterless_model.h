@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: c7692edf3692b4b3abdb29c681e5ab9b6ee1b1d9b3e195834c4c6f0dfadcb012 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 7b81fff4f12500ad760a5951a22eb4eeada6102c7e434c1507827680782fac6d */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 37ef493fe19418400a0db3eb3780398efbd0443c2567fce611480cb126e5dde7 */
+/* railhunt generated model "vehicle_consistent" -- source sha256: 73d3dd45fb4e867f8f46cd80228c1dd27442fc2f2c7268e0b77265772b07ddb5 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 02ca560c816fc0504bffeb889647cad0f5512a76edb8f8298074add066eb9c99 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 3cef0bd4f7ff4d106da8db1184146b5a0c6fc0e2e69a22d16af0d311341b5b82 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

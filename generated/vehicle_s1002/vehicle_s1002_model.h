@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 02d1c6dcbacffa31e69c2152ed755aca9cf463c1ba33201d50531a24b5b6a0dd */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 985f55074dbfa8c1898bf8f1c894623fd87e421f07b5359b0a862cc3d6de1edf */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

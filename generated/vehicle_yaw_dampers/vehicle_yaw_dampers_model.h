@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 5d575e014d306cee2292aaa1b2779ce7a8b0eae7c98842ed40757037d7fbfb74 */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 6bf7183b94a7c732ef04d50e45a2feadef4f19e506d5bf6f4e11a417b3b12d0d */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 13f2efddf73641e3dd79c3b84513dd16f25260f70cd82821084fbfa4c8505846 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 989a19d98c3d476fd661c8f0d91f0528df10ea0106115ff6656cff0a839cfe1e */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

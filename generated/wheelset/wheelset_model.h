@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 564b41a4b3eb68f1baf303e9e1d75dd02e276a395e6069e345957ffc85324988 */
+/* Named indices of railhunt model "wheelset" -- source sha256: 9a7c7f8d8b0b8e947f6ad5321a7590b42d3fd154e4cb41c8d3cfe0f5a9879453 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 215294deefec8a1ed37555dbe03b59221f0f2fcc76702588fd8c7466ae58e263 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: fffae60f96aaac27e38e256c3ee98e32cbc99601672b146927aef4dccb14f910 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 584b74d0a9b2451dd3267dd9111e767487255bbb4fa3250b3c6ea8f3456ca02c */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: db06dc3d9dbfc98ba0f9c0dd3a9828066bc7c01798de722df0245abe5f988317 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 1af767d0c1f6e3bdca1209ccfa2ba1dd8c986e5f69c7912bc9e29c5d0553a103 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: e6548b2664c01b82bf58f12eb6a14d6bf368eaff8ad195c071364e060bea31a0 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

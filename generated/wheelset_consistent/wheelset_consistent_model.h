@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 58d58e7f107847845e6e982a313e065999c38f1f5744cf22d2fa2eb91a97b392 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 51b4321fe534b00491e8fea360dd512da0ce7d7c21950e64900c8d4509e63142 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

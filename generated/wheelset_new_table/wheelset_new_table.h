@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 3429c63e1aa0628ec8ed89d6bce819a9922542466505c4742433227ee908a1d3 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 91e2cd8cce230e3f6343bf443d4fec022cef9e604179f806ba4ca6e0ca36fa11 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

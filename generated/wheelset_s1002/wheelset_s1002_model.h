@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: e35cbf2b31249d909a9a636de8bc92e7e796168471abcb01d7979e232aca126b */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 830a79d3da8b41725a8eecd62d39c5de904703842932832f8431593c49c6b715 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
