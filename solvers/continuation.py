@@ -33,7 +33,7 @@ from .interrupt import reraise_interrupt
 from .model import Model
 from .quiet import failure_dumps_silenced
 from .saltation import PiecewiseFlow
-from .stability import equilibrium, modes
+from .stability import equilibrium, modes, reference_wheelset
 
 #: Newton on the shooting equations has converged when its residual (m, rad, m/s, rad/s of the periodicity
 #: defect) is below this, whatever its step: the shooting integrates at rtol 1e-9, and on a branch that stands
@@ -63,11 +63,15 @@ class Branch:
     secondary: list[tuple[float, str]] = field(default_factory=list)
     nonlinear_critical_speed_mps: float | None = None
     status: str = ""
+    #: body name of the wheelset whose lateral motion sets the amplitudes and the phase condition
+    #: (``stability.reference_wheelset`` of the Hopf mode)
+    amplitude_wheelset: str = ""
+
 
 
 #: CVODES step cap of one shooting integration: a hunting period takes 1-3 thousand steps at rtol 1e-9; an
-#: orbit that needs several times that is stuck in a stick-slip band, and is reported as a failed shooting
-#: (vehicle_mixed's first orbit: 24 s with 10000, 47 s with 20000)
+#: orbit that needs several times that is reported as a failed shooting (vehicle_mixed's first orbit did, 24 s
+#: with 10000, while it was normalised on a leading wheelset that barely moves: 15 mm on its rear bogie)
 SHOOTING_MAX_STEPS = 10000
 
 
@@ -127,8 +131,6 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     Vh = lin.critical_speed_mps
     n = model.nx
     iv = model.params["V"].index
-    lead = model.structure.wheelsets[0]
-    iy, iyd = lead.lateral, lead.lateral_rate
     through = parametrisation == "amplitude"
     if max_amplitude is None:  # through two-point contact: the band is 1 mm of rail deflection (146 kN) here
         y_fc = model.flange_clearance(p)
@@ -164,6 +166,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     md = modes(model, model.jac_x(xe, u, q))
     hop = min((m for m in md if m.frequency_hz > 0), key=lambda m: abs(m.eigenvalue.real))
     v = np.array([hop.shape[s] for s in model.state_names])
+    ref = reference_wheelset(model, v)
+    iy, iyd = ref.lateral, ref.lateral_rate
     theta = -np.angle(v[iyd]) + np.pi / 2
     w = (v * np.exp(1j * theta)).real
     w = w / w[iy]
@@ -240,7 +244,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         return z[iy] - xe_v[iy] - amplitude0, dg
 
     z, J, ok = newton(z, amp_cond)
-    branch = Branch(model.name, Vh, "unknown")
+    branch = Branch(model.name, Vh, "unknown", amplitude_wheelset=ref.body)
     if not ok:
         why = stats.get("integration_error")
         branch.status = ("Newton failed on the first orbit near the Hopf point"

@@ -28,7 +28,7 @@ import numpy as np
 
 from .model import Model
 from .simulate import simulate
-from .stability import equilibrium
+from .stability import equilibrium, hunting_wheelset
 
 
 def run_length_s(model: Model) -> float:
@@ -71,15 +71,16 @@ def classify(model: Model, p: np.ndarray, u: np.ndarray | None = None, t_end: fl
              window_s: float = 0.5, decay_ratio: float = 0.995, floor_m: float = 1e-5,
              state: int | None = None, x0=None) -> Classification:
     """Simulate from the thesis's initial disturbance for ``t_end`` s (default ``run_length_s``) and classify
-    the motion of state index ``state`` (default the leading wheelset's lateral displacement, m) by the
-    module's rule."""
+    the motion of state index ``state`` (default the lateral displacement of the leading wheelset, m, or of the
+    wheelset that hunts if the least-damped mode leaves the leading one nearly still: ``hunting_wheelset``) by
+    the module's rule."""
     t_end = run_length_s(model) if t_end is None else float(t_end)
-    k = model.structure.wheelsets[0].lateral if state is None else int(state)
     r = simulate(model, p, x0=x0, t_end=t_end, inputs=u)
     V = float(p[model.params["V"].index])
     if r.status == "derailed":
         return Classification(V, "derailed", [], float("nan"), None)
     xe = equilibrium(model, p, u)
+    k = hunting_wheelset(model, p, u, xe).lateral if state is None else int(state)
     y = np.abs(r.x[:, k] - xe[k])
     n_w = max(1, int(round(window_s / (r.t[1] - r.t[0]))))
     amps = [float(y[k:k + n_w].max()) for k in range(0, len(y) - n_w + 1, n_w)]

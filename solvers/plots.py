@@ -149,7 +149,7 @@ def bifurcation_diagram(branch, path: str) -> None:
         sym, name = marks[kind]
         ax.plot(V[k], A[k], sym, color="m", ms=7, label=f"{name} {v:.2f} m/s")
     ax.set_xlabel("speed V (m/s)")
-    ax.set_ylabel("limit-cycle amplitude of y_w (mm)")
+    ax.set_ylabel(f"limit-cycle amplitude of wheelset {branch.amplitude_wheelset or 'w1'} lateral (mm)")
     ax.set_title(f"{branch.model}: periodic orbits (solid stable, dashed unstable)")
     ax.grid(True)
     ax.legend(fontsize=8)

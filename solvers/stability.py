@@ -88,6 +88,37 @@ def modes(model: Model, J: np.ndarray) -> list[Mode]:
     return out
 
 
+#: the leading wheelset measures a motion (as in the thesis) unless the mode moves it less than this share of the
+#: wheelset that moves most: vehicle_mixed's rear bogie hunts, and its leading wheelset moves 1.3 % as much; in
+#: the thesis's trucks and vehicles every wheelset moves at least 90 % as much as the largest
+REFERENCE_SHARE = 0.1
+
+
+def reference_wheelset(model: Model, mode: np.ndarray):
+    """The wheelset (``model.structure.wheelsets`` entry) whose lateral displacement measures a motion of the
+    shape ``mode`` (complex, over the states): the leading one, unless the mode leaves it nearly still (under
+    REFERENCE_SHARE of the largest wheelset amplitude); then the one that moves most, which reaches its flange
+    first."""
+    ws = model.structure.wheelsets
+    amps = [abs(mode[w.lateral]) for w in ws]
+    if amps[0] >= REFERENCE_SHARE * max(amps):
+        return ws[0]
+    return ws[int(np.argmax(amps))]
+
+
+def hunting_wheelset(model: Model, p: np.ndarray, u: np.ndarray | None = None, x: np.ndarray | None = None):
+    """``reference_wheelset`` of the least-damped oscillatory mode about the centred equilibrium (or ``x``)."""
+    if len(model.structure.wheelsets) == 1:
+        return model.structure.wheelsets[0]
+    x = equilibrium(model, p, u) if x is None else x
+    lam, vec = np.linalg.eig(model.jac_x(x, u, p))
+    osc = [k for k in range(len(lam)) if lam[k].imag > 1e-9]
+    if not osc:
+        return model.structure.wheelsets[0]
+    k = max(osc, key=lambda k: lam[k].real)
+    return reference_wheelset(model, vec[:, k])
+
+
 def linearise(model: Model, p: np.ndarray, u: np.ndarray | None = None):
     """(x*, J(x*), modes) at the centred equilibrium."""
     x = equilibrium(model, p, u)

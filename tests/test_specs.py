@@ -315,11 +315,36 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
 
 
 @pytest.mark.slow
+def test_a_vehicle_whose_rear_bogie_hunts_is_measured_on_the_rear_bogie():
+    """vehicle_mixed's heavier, stiffer front bogie stays nearly still in the hunting mode (its leading wheelset
+    moves 1.3 % as much as the rear bogie's), so the analyses measure the wheelset that hunts.  Above the linear
+    onset the centred equilibrium is unstable: the response to the thesis disturbance cannot be called decaying
+    (watching the leading wheelset, below the 10 um floor, it was, up to 35.9 m/s); and the branch's first orbit
+    is the small one asked for, 0.2 mm on that wheelset (normalised on the leading wheelset it was 15 mm on the
+    rear bogie, in flange contact, and CVODES gave up on it)."""
+    from railhunt.solvers.continuation import continue_orbits
+    from railhunt.solvers.nonlinear import classify
+    from railhunt.solvers.stability import hunting_wheelset
+
+    m = load_model("vehicle_mixed")
+    vc = critical_speeds(m).critical_speed_mps
+    q = m.p_default.copy()
+    q[m.params["V"].index] = 1.05 * vc
+    assert hunting_wheelset(m, q, m.u_default).body == "w3"
+    assert classify(m, q, m.u_default).verdict == "sustained"
+    b = continue_orbits(m, n_points=1)
+    assert b.amplitude_wheelset == "w3" and b.points, b.status
+    assert b.points[0].amplitude_m == pytest.approx(2e-4, rel=0.05)
+    # the thesis's vehicle keeps its leading wheelset
+    veh = load_model("vehicle")
+    assert hunting_wheelset(veh, veh.parameters(V=31.0), veh.u_default).body == "w1"
+
+
+@pytest.mark.slow
 def test_a_failed_shooting_integration_is_a_result_not_a_crash(capfd, monkeypatch):
-    """vehicle_mixed's first orbit crawls through the centre plate's stick-slip band until the shooting's step
-    cap stops it (24 s at the shipped cap of 10000 steps; a cap of 200, far below one hunting period's 1-3
-    thousand steps, fails the same way at once): the command reports it in the branch status with exit status 0,
-    and CasADi's dump of the failed call's inputs stays off the terminal."""
+    """A shooting integration that hits CVODES's step cap (forced here by a cap of 200, far below one hunting
+    period's 1-3 thousand steps): the command reports it in the branch status with exit status 0, and CasADi's
+    dump of the failed call's inputs stays off the terminal."""
     import json
 
     from railhunt.solvers import continuation

@@ -364,6 +364,7 @@ def cmd_bifurcation(args) -> int:
         "status": b.status,
         "orbits": len(b.points),
         "stable_orbits": sum(q.stable for q in b.points),
+        "amplitude_wheelset": b.amplitude_wheelset,
         "branch": [{"speed_mps": q.speed_mps, "amplitude_m": q.amplitude_m, "period_s": q.period_s,
                     "stable": q.stable, "max_nontrivial_multiplier": float(sorted(abs(q.multipliers))[-2])}
                    for q in b.points],
