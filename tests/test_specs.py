@@ -287,7 +287,7 @@ def test_new_vehicle_invariants(name):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["vehicle_3axle", "wagon_2axle", "bogie_bumpstops"])  # vehicle_mixed: see below
+@pytest.mark.parametrize("name", ["vehicle_3axle", "wagon_2axle", "bogie_bumpstops", "vehicle_mixed"])
 def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
     """A bifurcation start, a thesis-method run each side of the linear onset, a semi-active run and the speed
     schedule, each through the same entry points as the thesis's vehicles."""
@@ -303,6 +303,9 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
     # the branch's start (the command's ramp fallback for a subcritical branch is tested on the thesis models)
     b = continue_orbits(m, n_points=1)
     assert b.hopf_speed_mps == pytest.approx(vc, rel=1e-6) and len(b.points) >= 1, b.status
+    # the first orbit is as small as asked on the wheelset that hunts (vehicle_mixed: the rear bogie's w3)
+    assert b.points[0].amplitude_m == pytest.approx(2e-4, rel=0.05)
+    assert b.amplitude_wheelset == ("w3" if name == "vehicle_mixed" else "w1")
     q = m.p_default.copy()
     q[m.params["V"].index] = 0.7 * vc
     low = classify(m, q, m.u_default, t_end=4.0)
@@ -322,7 +325,6 @@ def test_a_vehicle_whose_rear_bogie_hunts_is_measured_on_the_rear_bogie():
     (watching the leading wheelset, below the 10 um floor, it was, up to 35.9 m/s); and the branch's first orbit
     is the small one asked for, 0.2 mm on that wheelset (normalised on the leading wheelset it was 15 mm on the
     rear bogie, in flange contact, and CVODES gave up on it)."""
-    from railhunt.solvers.continuation import continue_orbits
     from railhunt.solvers.nonlinear import classify
     from railhunt.solvers.stability import hunting_wheelset
 
@@ -332,9 +334,7 @@ def test_a_vehicle_whose_rear_bogie_hunts_is_measured_on_the_rear_bogie():
     q[m.params["V"].index] = 1.05 * vc
     assert hunting_wheelset(m, q, m.u_default).body == "w3"
     assert classify(m, q, m.u_default).verdict == "sustained"
-    b = continue_orbits(m, n_points=1)
-    assert b.amplitude_wheelset == "w3" and b.points, b.status
-    assert b.points[0].amplitude_m == pytest.approx(2e-4, rel=0.05)
+    # the branch's first orbit: test_new_vehicle_through_the_nonlinear_analyses
     # the thesis's vehicle keeps its leading wheelset
     veh = load_model("vehicle")
     assert hunting_wheelset(veh, veh.parameters(V=31.0), veh.u_default).body == "w1"
