@@ -19,7 +19,7 @@ from railhunt.solvers import load_model
 def main() -> None:
     rows = []
     base = None
-    for name in ("vehicle", "vehicle_mixed", "vehicle_3axle"):
+    for name in ("vehicle", "vehicle_mixed", "vehicle_3axle", "vehicle_yaw_dampers", "wagon_2axle"):
         with tempfile.TemporaryDirectory() as td:
             t0 = time.perf_counter()
             timing = generate_into(name, None, Path(td))

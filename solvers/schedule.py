@@ -86,8 +86,8 @@ def _state_scale(model: Model) -> np.ndarray:
     return d
 
 
-def _node_constraints(model: Model, p: np.ndarray, Xn, Zn, t_nodes: np.ndarray, dx0: np.ndarray, d: np.ndarray,
-                      horizon_s: float, decay_fraction: float, decay_nodes: range):
+def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_nodes: np.ndarray, dx0: np.ndarray,
+                      d: np.ndarray, horizon_s: float, decay_fraction: float, decay_nodes: range):
     """Tread regime at every node (each wheel's excursion towards its flange below y_FC, eq 2.44) and decay:
     every wheelset's lateral displacement and yaw within ``decay_fraction`` of the initial ones at the nodes of
     the last 0.3 s (about half a hunting period, so that a bound at one node cannot be met by passing through
@@ -98,10 +98,18 @@ def _node_constraints(model: Model, p: np.ndarray, Xn, Zn, t_nodes: np.ndarray, 
     late = [k for k in decay_nodes if t_nodes[k] > horizon_s - 0.3 + 1e-9]
     rest = list(range(1, len(t_nodes)))
     g, lbg, ubg = [], [], []
-    for axle in model.structure.wheelsets:
+    st = model.structure
+
+    def rail(axle, side, state):
+        if state is not None:
+            return Xn[state, rest]
+        i = st.track_input(axle.body, side)  # rigid rails sit at their rest positions, the track inputs
+        return float(u[i]) if i is not None else 0.0
+
+    for axle in st.wheelsets:
         iy, ipsi = axle.lateral, axle.yaw
-        g += [ca.vec(Xn[iy, rest] - Xn[axle.rail_left, rest]) / yfc,
-              ca.vec(Xn[axle.rail_right, rest] - Xn[iy, rest]) / yfc]
+        g += [ca.vec(Xn[iy, rest] - rail(axle, "rail_left", axle.rail_left)) / yfc,
+              ca.vec(rail(axle, "rail_right", axle.rail_right) - Xn[iy, rest]) / yfc]
         lbg += [-np.inf * np.ones(len(rest))] * 2
         ubg += [np.ones(len(rest))] * 2
         ay = max(abs(dx0[iy]), abs(dx0[lead.lateral])) / d[iy]
@@ -216,7 +224,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         # collocation: the decay at one point per interval, the first Radau point; checked at the interval ends
         # or at every point instead, IPOPT stalled on the vehicle at 30 m/s (500 iterations, measured)
         decay_nodes = range(1, n_nodes, degree) if method == "collocation" else range(1, n_nodes)
-        gn, lbn, ubn = _node_constraints(model, p, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction, decay_nodes)
+        gn, lbn, ubn = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction,
+                                         decay_nodes)
         obj = control_dt_s * ca.sum1(ca.sum2(W)) + ride_weight * ride
         if nc > 1 and switch_weight > 0:
             obj += switch_weight * control_dt_s * ca.sumsqr(W[:, 1:] - W[:, :-1])

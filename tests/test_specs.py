@@ -318,6 +318,23 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
 
 
 @pytest.mark.slow
+def test_time_schedules_on_new_vehicles(capsys):
+    """``schedule-stiffness time`` on the two-axle wagon converges (IPOPT Solve_Succeeded) and its answer decays on
+    the exact model; on the bump-stop bogie, whose rigid rails have no states, the tread constraints take the
+    rails' rest positions from the track inputs (they indexed a missing rail state and stopped)."""
+    import json
+
+    assert main(["schedule-stiffness", "time", "--model", "wagon_2axle", "--control-dt", "0.2", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["success"] and d["ipopt_status"] == "Solve_Succeeded", d["ipopt_status"]
+    assert d["comparison"][0]["name"] == "optimal schedule" and d["comparison"][0]["decayed"]
+    assert main(["schedule-stiffness", "time", "--model", "bogie_bumpstops", "--control-dt", "0.2", "--max-iter", "5",
+                 "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["ipopt_iterations"] <= 5 and d["comparison"][0]["name"] == "optimal schedule"
+
+
+@pytest.mark.slow
 def test_a_vehicle_whose_rear_bogie_hunts_is_measured_on_the_rear_bogie():
     """vehicle_mixed's heavier, stiffer front bogie stays nearly still in the hunting mode (its leading wheelset
     moves 1.3 % as much as the rear bogie's), so the analyses measure the wheelset that hunts.  Above the linear
