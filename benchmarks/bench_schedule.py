@@ -6,7 +6,7 @@ transcription (smooth rhs, exact Hessian), the re-simulation on the exact model 
 the passive yardstick with the same share of stiffness.  Baseline in the same process: the multiple-shooting
 transcription on the exact model for a few IPOPT iterations (wall time per iteration).
 
-Usage: python benchmarks/bench_schedule.py [--speeds 25 30 40 ...] [--shooting-iter N]
+Usage: python benchmarks/bench_schedule.py [--speeds 25 30 40 ...] [--shooting-iter N] [--disturbance F]
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ from railhunt.solvers import load_model
 from railhunt.solvers.control import SwitchingLaw
 from railhunt.solvers.critical import critical_speeds
 from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule
+from railhunt.solvers.stability import equilibrium
 from railhunt.solvers.tables import uniform_inputs
 
 K_LO, K_HI = 2.85e5, 2.85e6
@@ -29,10 +30,13 @@ def main() -> None:
     ap.add_argument("--speeds", type=float, nargs="+", default=[30.0], help="speeds in m/s")
     ap.add_argument("--shooting-iter", type=int, default=5, help="IPOPT iterations of the shooting baseline")
     ap.add_argument("--max-cpu", type=float, default=180.0, help="IPOPT CPU-time limit per speed in s")
+    ap.add_argument("--disturbance", type=float, default=1.0,
+                    help="scale of the thesis initial disturbance (1: 6.35 mm on the leading wheelsets)")
     a = ap.parse_args()
     m = load_model("vehicle")
     u0 = uniform_inputs(m, K_LO, 5.84e5)
-    x0 = m.initial_state()
+    xe = equilibrium(m, m.parameters({"V": a.speeds[0]}), u0)
+    x0 = xe + a.disturbance * (m.initial_state() - xe)
     print(f"machine: {platform.machine()} python {platform.python_version()}")
     if a.shooting_iter > 0:
         p = m.parameters({"V": a.speeds[0]})

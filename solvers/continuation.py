@@ -29,6 +29,7 @@ import casadi as ca
 import numpy as np
 
 from .critical import critical_speeds
+from .interrupt import check as interrupt_check
 from .interrupt import reraise_interrupt
 from .model import Model
 from .quiet import failure_dumps_silenced
@@ -73,6 +74,16 @@ class Branch:
 #: orbit that needs several times that is reported as a failed shooting (vehicle_mixed's first orbit did, 24 s
 #: with 10000, while it was normalised on a leading wheelset that barely moves: 15 mm on its rear bogie)
 SHOOTING_MAX_STEPS = 10000
+#: central-difference steps of the flow Jacobian by differences (``_Shooting.jac_differences``): 1e-6 in each
+#: state (m, rad, m/s, rad/s) and in the period (s), 1e-4 m/s in the speed, so that the flow's integration error
+#: (rtol 1e-9, about 1e-9 of the state) over the step stays near 1e-3 of each column (with 1e-6 m/s the speed
+#: column was 1.5 % off)
+FD_STEP = 1e-6
+FD_STEP_V = 1e-4
+#: above this many states a switching orbit's Jacobian comes from differences of the flow rather than from
+#: segment sensitivities and saltation matrices (``monodromy="auto"``): the vehicle's (42 states, about 16
+#: switches per period) took minutes per Jacobian, its differences take 2-3 s
+FD_ABOVE_STATES = 20
 
 
 class _Shooting:
@@ -95,6 +106,33 @@ class _Shooting:
         self.phi = ca.Function("phi", [z], [xf])
         self.jac = ca.Function("phi_jac", [z], [xf, ca.jacobian(xf, z)])
         self.n = n
+        self._model, self._u, self._p, self._tol = model, u, p, (rtol, atol)
+        self._fd = None
+
+    def jac_differences(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """phi(z) and its Jacobian by central differences of the plain flow (steps FD_STEP in x0 and T,
+        FD_STEP_V in V of z = (x0, T, V)), the 2 (n + 2) flows mapped on two threads through the compiled rhs.
+        The flow is continuous across contact switches, so the differences see the saltation without locating
+        any switch; their error is about rtol / h (within 5e-3 of the largest entry of the saltation
+        sensitivities on the wheelset's flange orbit, ``tests/test_saltation.py``)."""
+        n = self.n
+        if self._fd is None:
+            m, (rtol, atol) = self._model, self._tol
+            x, par = ca.MX.sym("x", n), ca.MX.sym("par", 2)
+            iv = m.params["V"].index
+            pm = ca.vertcat(*[par[1] if i == iv else self._p[i] for i in range(m.np)])
+            ode = par[0] * m.functions["rhs"](x, ca.DM(self._u), pm)
+            integ = ca.integrator("orbit_fd", "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
+                                  {"abstol": atol, "reltol": rtol, "max_num_steps": SHOOTING_MAX_STEPS})
+            self._fd = integ.map(2 * (n + 2) + 1, "thread", 2)
+        h = np.full(n + 2, FD_STEP)
+        h[n + 1] = FD_STEP_V
+        H = np.diag(h)
+        Z = np.hstack([z[:, None], z[:, None] + H, z[:, None] - H])
+        with failure_dumps_silenced():
+            X = np.array(self._fd(x0=Z[:n], p=Z[n:])["xf"])
+        interrupt_check()
+        return X[:, 0], (X[:, 1:n + 3] - X[:, n + 3:]) / (2 * h)
 
 
 def _amplitude(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int, xe: np.ndarray) -> float:
@@ -113,16 +151,22 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                     amplitude0: float = 2e-4, ds: float = 5e-4, n_points: int = 40, v_range=(1.0, 200.0),
                     max_amplitude: float | None = None, newton_tol: float = 1e-9, ds_max: float = 1.0,
                     progress: Callable[[OrbitPoint, int, int], None] | None = None,
-                    parametrisation: str = "arclength", da_max: float = 1e-3) -> Branch:
+                    parametrisation: str = "arclength", da_max: float = 1e-3, monodromy: str = "auto") -> Branch:
     """Follow the branch of limit cycles born at the (hunting) Hopf point; amplitudes in m, speeds in m/s.
 
     ``progress(point, step, n_points)`` is called after every orbit found.  ``parametrisation``: "arclength"
     (pseudo-arclength in (x0, T, V), steps ``ds`` up to ``ds_max``) or "amplitude" (natural continuation in the
     leading wheelset's turning-point amplitude, steps up to ``da_max`` m): the latter is well posed where the
     branch stands vertical in speed (a conical tread's family of cycles, on which pseudo-arclength steps
-    shrink to nothing) and through the flange, but cannot pass a fold in amplitude."""
+    shrink to nothing) and through the flange, but cannot pass a fold in amplitude.
+
+    ``monodromy``: how the Jacobian of an orbit that switches contact regimes is found: "saltation" (CVODES
+    sensitivities between the switches, saltation matrices at them), "differences" (central differences of the
+    flow, ``_Shooting.jac_differences``), or "auto": differences above FD_ABOVE_STATES states."""
     if parametrisation not in ("arclength", "amplitude"):
         raise ValueError(f"parametrisation must be 'arclength' or 'amplitude', not {parametrisation!r}")
+    if monodromy not in ("auto", "saltation", "differences"):
+        raise ValueError(f"monodromy must be 'auto', 'saltation' or 'differences', not {monodromy!r}")
     p = model.p_default.copy() if p is None else np.asarray(p, dtype=float).copy()
     u = model.u_default.copy() if u is None else np.asarray(u, dtype=float)
     lin = critical_speeds(model, p, u, n_grid=80, v_max=v_range[1])
@@ -140,6 +184,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     # period costs minutes); pseudo-arclength alone stops at the flange clearance, as before
     switching = through and any(w.regime_output is not None for w in model.structure.wheelsets)
     pw = PiecewiseFlow(model, u, p, rtol=1e-9, atol=1e-12) if switching else None
+    differences = monodromy == "differences" or (monodromy == "auto" and n > FD_ABOVE_STATES)
 
     def flow_jacobian(z):
         """phi(x0, T, V) and its Jacobian (n x (n+2)) with respect to (x0, T, V): CVODES sensitivities over the
@@ -149,6 +194,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             with failure_dumps_silenced():   # a failed integration is reported as a failed orbit
                 xf, J = sh.jac(z)
             return np.array(xf).ravel(), np.array(J)
+        if differences:
+            return sh.jac_differences(z)
         s = pw.sensitivity(z[:n], z[n], z[n + 1])
         q = p.copy()
         q[iv] = z[n + 1]

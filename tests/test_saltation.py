@@ -66,3 +66,20 @@ def test_saltation_matrix_of_a_transversal_entry_is_the_textbook_one(flange_orbi
     relax = q[m.params["k_rail"].index] / q[m.params["c_rail"].index]
     assert n @ f_minus > 100 * relax * layer
     assert n @ (sw.saltation @ f_minus) == pytest.approx(relax * layer, rel=0.15)
+
+
+def test_jacobian_by_differences_of_the_flow_matches_the_saltation_sensitivities(flange_orbit):
+    """The shooting's Jacobian by central differences of the compiled flow (``monodromy="differences"``, the
+    vehicle's default), against the saltation sensitivities on the same switching orbit: d x_end / d x0, the
+    field at the end (d / dT) and d x_end / dV."""
+    from railhunt.solvers.continuation import _Shooting
+
+    m, pf, x0, s = flange_orbit
+    sh = _Shooting(m, m.u_default, m.parameters(V=V))
+    xf, J = sh.jac_differences(np.concatenate([x0, [T, V]]))
+    assert np.abs(xf - s.x_end).max() < 1e-7 * np.abs(s.x_end).max()   # rtol 1e-9 against 1e-10
+    scale = np.abs(s.monodromy).max()
+    assert np.abs(J[:, :m.nx] - s.monodromy).max() < 5e-3 * scale
+    f_end = m.rhs(s.x_end, m.u_default, m.parameters(V=V))
+    assert np.abs(J[:, m.nx] - f_end).max() < 1e-3 * np.abs(f_end).max()
+    assert np.abs(J[:, m.nx + 1] - s.d_speed).max() < 5e-3 * np.abs(s.d_speed).max()
