@@ -337,7 +337,7 @@ def cmd_bifurcation(args) -> int:
     print(f"{m.name}: following the limit cycles from the Hopf point ...", file=sys.stderr)
     try:
         b = continue_orbits(m, p, u, amplitude0=args.amplitude0, ds=args.ds, n_points=args.points, progress=progress,
-                            parametrisation=args.parametrisation, da_max=args.da_max)
+                            parametrisation=args.parametrisation, da_max=args.da_max, monodromy=args.monodromy)
     finally:
         print(file=sys.stderr)
     if plot and b.points:
@@ -524,6 +524,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "conical tread, and through the flange; cannot pass a fold in amplitude)")
     bf.add_argument("--da-max", type=number("m", 0.0, 0.005, lo_open=True), default=1e-3,
                     help="largest amplitude step, m, (0, 0.005] (default 1e-3)")
+    bf.add_argument("--monodromy", choices=["auto", "saltation", "differences"], default="auto",
+                    help="Jacobian of an orbit that switches contact regimes: CVODES sensitivities with saltation "
+                         "matrices at the switches, central differences of the flow, or auto (differences above "
+                         "20 states; default)")
     bf.add_argument("--json", action="store_true", help="print one JSON object")
     bf.add_argument("--plot", metavar="FILE", help="write the bifurcation diagram (PNG, PDF, SVG)")
     bf.set_defaults(func=cmd_bifurcation)
