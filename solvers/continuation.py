@@ -162,7 +162,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
     ``monodromy``: how the Jacobian of an orbit that switches contact regimes is found: "saltation" (CVODES
     sensitivities between the switches, saltation matrices at them), "differences" (central differences of the
-    flow, ``_Shooting.jac_differences``), or "auto": differences above FD_ABOVE_STATES states."""
+    flow, ``_Shooting.jac_differences``), or "auto": differences above FD_ABOVE_STATES states.  With
+    differences, a tread orbit whose CVODES sensitivities fail gets its Jacobian by differences too."""
     if parametrisation not in ("arclength", "amplitude"):
         raise ValueError(f"parametrisation must be 'arclength' or 'amplitude', not {parametrisation!r}")
     if monodromy not in ("auto", "saltation", "differences"):
@@ -191,9 +192,19 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         whole period on a tread orbit, segment by segment with saltation matrices on one that switches."""
         stats["switching"] = pw is not None and pw.switches_on(z[:n], z[n], z[n + 1])
         if not stats["switching"]:
-            with failure_dumps_silenced():   # a failed integration is reported as a failed orbit
-                xf, J = sh.jac(z)
-            return np.array(xf).ravel(), np.array(J)
+            try:
+                with failure_dumps_silenced():   # a failed integration is reported as a failed orbit
+                    xf, J = sh.jac(z)
+                return np.array(xf).ravel(), np.array(J)
+            except RuntimeError as e:
+                # the vehicle's sensitivities can fail where the plain flow does not (CV_TOO_MUCH_WORK at the
+                # centre plate's band edges, measured on Table 4-3's (2.85e6, 1.84e6) cell at 49 m/s: 25 s to
+                # fail, its differences 3-6 s)
+                reraise_interrupt(e)
+                if not differences:
+                    raise
+                stats["difference_fallbacks"] = stats.get("difference_fallbacks", 0) + 1
+                return sh.jac_differences(z)
         if differences:
             return sh.jac_differences(z)
         s = pw.sensitivity(z[:n], z[n], z[n + 1])
