@@ -310,6 +310,8 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
     q[m.params["V"].index] = 0.7 * vc
     low = classify(m, q, m.u_default, t_end=4.0)
     assert low.verdict == "decaying", low
+    q[m.params["V"].index] = 1.3 * vc   # above the onset the centred equilibrium is unstable
+    assert classify(m, q, m.u_default).verdict != "decaying"
     law = SwitchingLaw("relative_yaw", 2.85e5, 2.85e6, threshold=0.001)
     run = run_law(m, m.p_default, m.u_default, law, 0.9 * vc, t_end=2.0)
     assert 0.0 <= run.fraction_stiff <= 1.0 and run.switches_per_s >= 0.0
