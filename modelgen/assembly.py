@@ -223,14 +223,16 @@ class ContactGroup:
     sliding_rates: list
 
 
-def _contact_groups(p: dict, profiles: list, opts: Options) -> tuple:
+def _contact_groups(p: dict, profiles, n_axles: int, opts: Options) -> tuple:
     """(state, contact, conditions, rule) of the first axle's profile as ``_shared_contact`` gives them, and the
-    ``extra_groups`` and ``axle_group`` of the others: one contact per distinct profile, shared by its axles."""
+    ``extra_groups`` and ``axle_group`` of the others: one contact per distinct profile, shared by its axles.
+    ``profiles``: one profile for every axle, or a list with each axle's."""
+    profiles = profiles if isinstance(profiles, list) else [profiles] * n_axles
     distinct: list = []
     for prof in profiles:
-        if not any(prof is d or prof == d for d in distinct):
+        if prof not in distinct:
             distinct.append(prof)
-    axle_group = [next(i for i, d in enumerate(distinct) if prof is d or prof == d) for prof in profiles]
+    axle_group = [distinct.index(prof) for prof in profiles]
     first = _shared_contact(p, distinct[0], opts)
     extra = []
     for prof in distinct[1:]:
@@ -247,6 +249,13 @@ def _moved(body: PlanarBody, track: BodyTrack) -> PlanarBody:
     """A body's motion in the vehicle reference frame: its track-following coordinates plus the track's own
     offset and heading at the body (curved suspension geometry, ``modelgen/track.py``)."""
     return PlanarBody(body.y + track.get("lateral"), body.psi + track.get("heading"), body.yd, body.psid, body.x0)
+
+
+def _wheelset_motions(wheelsets: list, tracks: list[BodyTrack]) -> dict[str, BodyMotion]:
+    """The elements' view of each wheelset (``w1``, ...): lateral and yaw, no roll, on its track."""
+    zero = sp.Integer(0)
+    return {f"w{a + 1}": BodyMotion(q[0], q[1], zero, q[2], q[3], zero, tracks[a].get("lateral"),
+                                    tracks[a].get("heading")) for a, q in enumerate(wheelsets)}
 
 
 def _element_forces(elements, motions: dict[str, BodyMotion], p: dict, opts: Options) -> dict:
@@ -309,10 +318,8 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     ydC = add("yd_c", "m/s", "carbody lateral velocity")
     psidC = add("psid_c", "rad/s", "carbody yaw rate")
     car = PlanarBody(yC, psiC, ydC, psidC)
-    zero = sp.Integer(0)
-    motions = {f"w{a + 1}": BodyMotion(q[0], q[1], zero, q[2], q[3], zero, tracks[a].get("lateral"),
-                                       tracks[a].get("heading")) for a, q in enumerate(wheelsets)}
-    motions["c"] = BodyMotion(yC, psiC, zero, ydC, psidC, zero)
+    motions = _wheelset_motions(wheelsets, tracks)
+    motions["c"] = BodyMotion(yC, psiC, sp.Integer(0), ydC, psidC, sp.Integer(0))
     Q = _element_forces(elements, motions, p, opts)
     xdot: dict[sp.Symbol, sp.Expr] = {}
     forces: dict[str, sp.Expr] = {}
@@ -335,8 +342,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     xdot[ydC] = (-p["m_c"] * p["g"] * sum(phis) / n + F_c + Q.get(yC, 0) + unbalanced_force(p["m_c"], tracks[-1], p)
                  ) / p["m_c"]
     xdot[psidC] = (M_c + Q.get(psiC, 0)) / p["I_cz"]
-    (st, contact, conditions, rule), (extra_groups, axle_group) = _contact_groups(
-        p, profile_name if isinstance(profile_name, list) else [profile_name] * n, opts)
+    (st, contact, conditions, rule), (extra_groups, axle_group) = _contact_groups(p, profile_name, n, opts)
     x0 = [0.0] * len(syms)
     for a, idx in enumerate(axle_states):  # the thesis's disturbance on the leading axle, 3 mm on the others
         x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if a == 0 else 0.003), 0.001, 0.01
@@ -421,10 +427,8 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         car = RigidBody(yC, psiC, ydC, psidC, phiC, phidC)
     else:
         car = RigidBody(*(sp.Integer(0),) * 6)
-    motions = {"c": BodyMotion(car.y, car.psi, car.phi, car.yd, car.psid, car.phid)}
-    for a, q in enumerate(wheelsets):
-        motions[f"w{a + 1}"] = BodyMotion(q[0], q[1], sp.Integer(0), q[2], q[3], sp.Integer(0),
-                                          tracks[a].get("lateral"), tracks[a].get("heading"))
+    motions = _wheelset_motions(wheelsets, tracks)
+    motions["c"] = BodyMotion(car.y, car.psi, car.phi, car.yd, car.psid, car.phid)
     for j, fr in enumerate(frames):
         ft = frame_track[j]
         motions[f"f{j + 1}"] = BodyMotion(fr.y, fr.psi, sp.Integer(0), fr.yd, fr.psid, sp.Integer(0),
@@ -523,8 +527,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         xdot[car.phid] = (car_Mx + Q.get(car.phi, 0)) / p["I_cx"]
 
     body_rhs = [xdot[s] for s in syms]
-    (st, contact, conditions, rule), (extra_groups, axle_group) = _contact_groups(
-        p, profile_name if isinstance(profile_name, list) else [profile_name] * n_axles, opts)
+    (st, contact, conditions, rule), (extra_groups, axle_group) = _contact_groups(p, profile_name, n_axles, opts)
     extra = [(Signal(f"T_coul{j + 1}", "N m", f"centre-plate torque on bolster {j + 1} (eq 3.8)"),
               forces[f"T_COUL{j + 1}"]) for j in range(len(topo.trucks))] if topo.bolster else []
 

@@ -17,7 +17,7 @@ import hashlib
 import json
 import re
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from . import registry
@@ -324,12 +324,8 @@ def load_spec(path: str | Path) -> VehicleSpec:
             raise _err(src, f"wheelset_profiles.{w}", f"unknown wheelset (this vehicle has "
                                                       f"{', '.join(sorted(wheelsets))})")
     elements, element_values = _check_elements(spec, data.get("elements", []), src)
-    extra["elements"] = elements
-    spec = VehicleSpec(name, spec.description, layout, profile, options, free, tuple(trucks), {}, src,
-                       spec.text_sha256, track, bump, bolster, **extra)
-    values = {**element_values, **_check_values(spec, data.get("values", {}), src)}
-    spec = VehicleSpec(spec.name, spec.description, layout, profile, options, free, tuple(trucks), values, src,
-                       spec.text_sha256, track, bump, bolster, **extra)
+    spec = replace(spec, elements=elements)
+    spec = replace(spec, values={**element_values, **_check_values(spec, data.get("values", {}), src)})
     _check_restoring(spec, src)
     return spec
 
@@ -431,7 +427,7 @@ def _check_elements(spec: VehicleSpec, raw: list, src: str) -> tuple[tuple, dict
                     given[base] = registry.get(base).check(_number(src, f"{key}.{k}", e[k]))
                 except ValueError as err:
                     raise _err(src, f"{key}.{k}", str(err)) from None
-        for k in ELEMENT_KEYS[5:]:
+        for k in set(KEYS.values()):
             if k in e and k not in {KEYS[b] for b in PARAMETERS[kind]}:
                 raise _err(src, f"{key}.{k}", f"a {kind} takes {', '.join(KEYS[b] for b in PARAMETERS[kind])}")
         if kind == "centre_plate" and len(given) < 2:

@@ -69,7 +69,6 @@ class Branch:
     amplitude_wheelset: str = ""
 
 
-
 #: CVODES step cap of one shooting integration: a hunting period takes 1-3 thousand steps at rtol 1e-9; an
 #: orbit that needs several times that is reported as a failed shooting (vehicle_mixed's first orbit did, 24 s
 #: with 10000, while it was normalised on a leading wheelset that barely moves: 15 mm on its rear bogie)
@@ -82,22 +81,27 @@ FD_STEP = 1e-6
 FD_STEP_V = 1e-4
 #: above this many states a switching orbit's Jacobian comes from differences of the flow rather than from
 #: segment sensitivities and saltation matrices (``monodromy="auto"``): the vehicle's (42 states, about 16
-#: switches per period) took minutes per Jacobian, its differences take 2-3 s
+#: switches per period) took minutes per Jacobian, its differences 3-6 s
 FD_ABOVE_STATES = 20
+
+
+def _orbit_integrator(name: str, model: Model, rhs: ca.Function, u: np.ndarray, p: np.ndarray, rtol: float,
+                      atol: float) -> ca.Function:
+    """CVODES over the unit time interval of x' = T f(x, u, p(V)), with parameters (T, V) (s, m/s)."""
+    x = ca.MX.sym("x", model.nx)
+    par = ca.MX.sym("par", 2)  # T, V
+    iv = model.params["V"].index
+    pm = ca.vertcat(*[par[1] if i == iv else p[i] for i in range(model.np)])
+    ode = par[0] * rhs(x, ca.DM(u), pm)
+    return ca.integrator(name, "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
+                         {"abstol": atol, "reltol": rtol, "max_num_steps": SHOOTING_MAX_STEPS})
 
 
 class _Shooting:
     def __init__(self, model: Model, u: np.ndarray, p: np.ndarray, rtol: float = 1e-9, atol: float = 1e-12):
         n = model.nx
         # the serialized functions: CVODES forward sensitivities need second derivatives of the rhs
-        f = model._vm_functions()["rhs"]
-        x = ca.MX.sym("x", n)
-        par = ca.MX.sym("par", 2)  # T, V
-        iv = model.params["V"].index
-        pm = ca.vertcat(*[par[1] if i == iv else p[i] for i in range(model.np)])
-        ode = par[0] * f(x, ca.DM(u), pm)
-        integ = ca.integrator("orbit", "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
-                              {"abstol": atol, "reltol": rtol, "max_num_steps": SHOOTING_MAX_STEPS})
+        integ = _orbit_integrator("orbit", model, model._vm_functions()["rhs"], u, p, rtol, atol)
         x0 = ca.MX.sym("x0", n)
         T = ca.MX.sym("T")
         V = ca.MX.sym("V")
@@ -117,13 +121,8 @@ class _Shooting:
         sensitivities on the wheelset's flange orbit, ``tests/test_saltation.py``)."""
         n = self.n
         if self._fd is None:
-            m, (rtol, atol) = self._model, self._tol
-            x, par = ca.MX.sym("x", n), ca.MX.sym("par", 2)
-            iv = m.params["V"].index
-            pm = ca.vertcat(*[par[1] if i == iv else self._p[i] for i in range(m.np)])
-            ode = par[0] * m.functions["rhs"](x, ca.DM(self._u), pm)
-            integ = ca.integrator("orbit_fd", "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
-                                  {"abstol": atol, "reltol": rtol, "max_num_steps": SHOOTING_MAX_STEPS})
+            m = self._model
+            integ = _orbit_integrator("orbit_fd", m, m.functions["rhs"], self._u, self._p, *self._tol)
             self._fd = integ.map(2 * (n + 2) + 1, "thread", 2)
         h = np.full(n + 2, FD_STEP)
         h[n + 1] = FD_STEP_V
@@ -156,7 +155,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
     ``progress(point, step, n_points)`` is called after every orbit found.  ``parametrisation``: "arclength"
     (pseudo-arclength in (x0, T, V), steps ``ds`` up to ``ds_max``) or "amplitude" (natural continuation in the
-    leading wheelset's turning-point amplitude, steps up to ``da_max`` m): the latter is well posed where the
+    turning-point amplitude of the branch's wheelset, ``stability.reference_wheelset``, steps up to ``da_max``
+    m): the latter is well posed where the
     branch stands vertical in speed (a conical tread's family of cycles, on which pseudo-arclength steps
     shrink to nothing) and through the flange, but cannot pass a fold in amplitude.
 
@@ -189,7 +189,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
     def flow_jacobian(z):
         """phi(x0, T, V) and its Jacobian (n x (n+2)) with respect to (x0, T, V): CVODES sensitivities over the
-        whole period on a tread orbit, segment by segment with saltation matrices on one that switches."""
+        whole period on a tread orbit; on one that switches, segment by segment with saltation matrices, or by
+        differences of the flow (``monodromy``)."""
         stats["switching"] = pw is not None and pw.switches_on(z[:n], z[n], z[n + 1])
         if not stats["switching"]:
             try:

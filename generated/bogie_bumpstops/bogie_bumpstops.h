@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: c92ef3556fad39faf1e260bfcf7bbdb8bdb6b68ef4656df638e3cf7481f11f09 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 1ddbcae793ad7862178a0837c748341fb17ad790cec00565c1ef167988fde301 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 7d97e60c9bb9ef2e8e6a32bca7b4657598d5ecae388d1f197888e0e7b04e4b72 */
+/* railhunt generated model "truck" -- source sha256: e44f66bd3760dd9145efc3cfaa8f59ce72032cd84088b4c8a21f642d82e31dc5 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: 527743ad37719e842e500b85ccb3e51b8b5e4d14f76aa5dca8b101e9f79a158e */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: b7a46680248e012b08efd2c4b7aff6cc3c7517cde1f804af51509d53cb48b66c */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

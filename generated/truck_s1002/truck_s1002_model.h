@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 139d14fcda2b9c3fb5ca22e212092c0285fd0e764c878611e8f7908c5dd0b20d */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 0c491509b22c8b957ee92ff19ff7ced73dc9ffcf578231f9bd36b5e182f77998 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 64ed2f4a44e7c3eefaacf8583eb850d48f1c2f5a4ea3a348827952c1cac146a5 */
+/* railhunt generated model "vehicle" -- source sha256: 5fbef94c0b7ba43e4aca0db02581539d9d5c20aac4379faedd880fcaf21049c9 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 8a3a10646c4424050a50cf8a63aa35285e774fa065c87d4ed518abab8e4dcfe5 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 464ee4329f5222ba6fafe9aef90061f63c10628c96d7c41951dde23c854fc775 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

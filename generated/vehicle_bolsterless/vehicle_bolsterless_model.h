@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 7b81fff4f12500ad760a5951a22eb4eeada6102c7e434c1507827680782fac6d */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: f24c337fce494e960ec13d20b655d97e503cab8f07b7f1c62a74b27a28546383 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

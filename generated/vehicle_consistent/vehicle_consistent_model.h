@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 73d3dd45fb4e867f8f46cd80228c1dd27442fc2f2c7268e0b77265772b07ddb5 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 3b6eb07d0a834622fe59317ae296cd30099ff87ccbece2ccdcddca231b10ca28 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

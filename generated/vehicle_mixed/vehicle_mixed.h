@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 3cef0bd4f7ff4d106da8db1184146b5a0c6fc0e2e69a22d16af0d311341b5b82 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: b121145eb34a047eb377d8d095605ba1db8e1ad79aeef51c1ded208d00c686b8 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

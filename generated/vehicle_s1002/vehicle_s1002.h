@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 985f55074dbfa8c1898bf8f1c894623fd87e421f07b5359b0a862cc3d6de1edf */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 4dce5e8ea61ba2587fcae1a9d3b4a00fcb207f5d4d85acdcb48e54dfd81732ac */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

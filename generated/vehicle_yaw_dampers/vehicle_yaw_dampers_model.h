@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 6bf7183b94a7c732ef04d50e45a2feadef4f19e506d5bf6f4e11a417b3b12d0d */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 49deeaed2322c976bf3e047d391ffa88c9b6ff92cf4c6b06a5174359911a80b6 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 989a19d98c3d476fd661c8f0d91f0528df10ea0106115ff6656cff0a839cfe1e */
+/* railhunt generated model "wagon_2axle" -- source sha256: 8eba522bc7bbcb62f0a7c745d0f64c2ffaa4018b1bab4608ff97ff013962c90b */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

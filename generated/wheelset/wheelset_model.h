@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 9a7c7f8d8b0b8e947f6ad5321a7590b42d3fd154e4cb41c8d3cfe0f5a9879453 */
+/* Named indices of railhunt model "wheelset" -- source sha256: cc1f89c8ecb3dd3d257bfc8f4428215923be50c75f5f13efa849125667a75891 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: fffae60f96aaac27e38e256c3ee98e32cbc99601672b146927aef4dccb14f910
+ * source sha256: 1c1954eab68648bb1274116d3d882cf09fe7efa8a977c9f53ac3b706edda3546
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -9609,7 +9609,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "fffae60f96aaac27e38e256c3ee98e32cbc99601672b146927aef4dccb14f910"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "1c1954eab68648bb1274116d3d882cf09fe7efa8a977c9f53ac3b706edda3546"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

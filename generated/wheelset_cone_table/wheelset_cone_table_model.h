@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: fffae60f96aaac27e38e256c3ee98e32cbc99601672b146927aef4dccb14f910 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 1c1954eab68648bb1274116d3d882cf09fe7efa8a977c9f53ac3b706edda3546 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

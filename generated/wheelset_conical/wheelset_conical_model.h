@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: db06dc3d9dbfc98ba0f9c0dd3a9828066bc7c01798de722df0245abe5f988317 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 2200228b19dcfde19fc6a7bc6816a08429dabdc52d780059b7abe426af1faa1c */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: e6548b2664c01b82bf58f12eb6a14d6bf368eaff8ad195c071364e060bea31a0 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 6de79d9d21d01472bca1a0f4c901475507b06414b2fc6ffaa558e3794b72e7ee */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 51b4321fe534b00491e8fea360dd512da0ce7d7c21950e64900c8d4509e63142 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 0997f366a0d2ca26ff54be299278f58d8348af09158f3bafd3783ab160c1c810 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

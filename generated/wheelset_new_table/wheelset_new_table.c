@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: 91e2cd8cce230e3f6343bf443d4fec022cef9e604179f806ba4ca6e0ca36fa11
+ * source sha256: 4e2388270e648a072b5cfc8310a57cba30d37a5448a1a63f860b878fc28b6fe3
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -15199,7 +15199,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "91e2cd8cce230e3f6343bf443d4fec022cef9e604179f806ba4ca6e0ca36fa11"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "4e2388270e648a072b5cfc8310a57cba30d37a5448a1a63f860b878fc28b6fe3"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

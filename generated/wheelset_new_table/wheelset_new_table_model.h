@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 91e2cd8cce230e3f6343bf443d4fec022cef9e604179f806ba4ca6e0ca36fa11 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 4e2388270e648a072b5cfc8310a57cba30d37a5448a1a63f860b878fc28b6fe3 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: 830a79d3da8b41725a8eecd62d39c5de904703842932832f8431593c49c6b715
+ * source sha256: b4cb718110d1ff8a7a58b605770e45741db481a5f59a6453fcd6e29283f1df8d
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -30073,7 +30073,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "830a79d3da8b41725a8eecd62d39c5de904703842932832f8431593c49c6b715"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "b4cb718110d1ff8a7a58b605770e45741db481a5f59a6453fcd6e29283f1df8d"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 830a79d3da8b41725a8eecd62d39c5de904703842932832f8431593c49c6b715 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: b4cb718110d1ff8a7a58b605770e45741db481a5f59a6453fcd6e29283f1df8d */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
