@@ -26,7 +26,10 @@ from .contact import (
     regime_expressions,
     sliding_layers,
     sliding_rates,
+    tabulated_combination,
     tabulated_regime_outputs,
+    tabulated_roll,
+    tabulated_wheel_terms,
     tread_excursion_rates,
 )
 from .elements import BodyMotion, generalised_forces
@@ -37,6 +40,7 @@ from .suspension import PlanarBody, primary_suspension
 from .topology import Signal, _select, parameter_symbols
 from .track import BodyTrack, body_track, manifest_block, unbalanced_force
 from .track import signals as track_signals
+from .wheel_terms import jacobians, split_contact_functions
 
 #: Contact outputs of one wheelset used by the body balances.
 CONTACT_OUTPUTS = ("Fy", "Mz", "F_rail_L", "F_rail_R", "phi")
@@ -138,6 +142,8 @@ class AssemblySpec:
     #: the contact of each further profile when wheelsets differ (``ContactGroup``), and each axle's group (0: the
     #: contact above); empty: every axle has the contact above
     extra_groups: list = field(default_factory=list)
+    #: a tabulated contact wheel by wheel (``_wheel_cases``, ``modelgen/wheel_terms.py``); empty otherwise
+    wheel_cases: dict = field(default_factory=dict)
     axle_group: list = field(default_factory=list)
 
     def track_block(self) -> list[dict]:
@@ -208,7 +214,21 @@ def _shared_contact(p: dict, profile_name, opts: Options):
     layers = [layer for _, layer, _ in sliding_layers(st, p, profile, opts, contact["tread"])]
     return (st, contact, regime_conditions(st, p, profile, opts, contact["tread"]),
             {"excursion_conditions": regime_conditions(st, p, profile) if layers else [], "sliding_layers": layers,
-             "sliding_rates": sliding_rates(st, p, profile, opts, contact["tread"])})
+             "sliding_rates": sliding_rates(st, p, profile, opts, contact["tread"]),
+             "wheel_cases": _wheel_cases(st, p, profile, opts)})
+
+
+def _wheel_cases(st: WheelsetState, p: dict, profile, opts: Options) -> dict:
+    """A tabulated contact wheel by wheel (``modelgen/wheel_terms.py``): per wheel its intervals of excursion
+    with the terms of their loaded branches; empty for a closed form, or where the patches' adhesion limits need
+    the normal-force solve (load-scaled creep coefficients)."""
+    if profile.name != "tabulated" or opts.creep_load_scaling:
+        return {}
+    out = {"roll": tabulated_roll(st, p, profile), "loads": tabulated_combination(st, p, opts)}
+    for side in ("left", "right"):
+        out[side] = [(lo, hi, tabulated_wheel_terms(side, list(active), st, p, profile, opts))
+                     for lo, hi, active in profile.branch_cases(side)]
+    return out
 
 
 @dataclass
@@ -221,6 +241,7 @@ class ContactGroup:
     excursion_conditions: list
     sliding_layers: list
     sliding_rates: list
+    wheel_cases: dict
 
 
 def _contact_groups(p: dict, profiles, n_axles: int, opts: Options) -> tuple:
@@ -554,10 +575,13 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
     )
 
 
-def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Function], list[str], list[Signal]]:
+def build_functions(spec: AssemblySpec, sx_from_sympy, split_wheels: bool = True
+                    ) -> tuple[dict[str, ca.Function], list[str], list[Signal]]:
     """CasADi Functions of an assembly: nested contact Function per axle, chain-rule Jacobians.
 
-    ``sx_from_sympy(exprs, inputs) -> list[SX]`` is the emitter's printer (sympy -> SX).
+    ``sx_from_sympy(exprs, inputs) -> list[SX]`` is the emitter's printer (sympy -> SX).  ``split_wheels``: a
+    tabulated contact is evaluated wheel by wheel with its loaded branches only (``modelgen/wheel_terms.py``);
+    False evaluates every branch (the reference the split is tested against).
     """
     name = spec.name
     pnames = spec.used_parameters()
@@ -573,25 +597,14 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
         q = ca.SX.sym("q", 8)
         pc = ca.SX.sym("p", len(psyms))
         order = [r for r, _ in g.contact_conditions]  # right flange, right two-point, left flange, ..., tread
+        split = split_wheels and bool(g.wheel_cases)
 
         branches = {kind: [] for kind in ("w", "jq", "jp")}
-        for r in order:
+        for r in ([] if split else order):
             held: list = []
             vals = sx_from_sympy([g.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc,
                                  spline_arguments=held)
-            w_r = ca.vertcat(*vals)
-            if held:
-                # A tabulated contact's splines depend on q only through their wheel's excursion: differentiated
-                # with respect to q directly, each spline's derivative would be evaluated once per direction of q
-                # (8); through its argument (chain rule) once.
-                a = ca.vertcat(*[s for s, _ in held])
-                args = ca.vertcat(*[e for _, e in held])
-                dw_da = ca.jacobian(w_r, a)
-                jq = ca.jacobian(w_r, q) + ca.mtimes(dw_da, ca.jacobian(args, q))
-                jp = ca.jacobian(w_r, pc) + ca.mtimes(dw_da, ca.jacobian(args, pc))
-                w_r, jq, jp = ca.substitute([w_r, jq, jp], [a], [args])
-            else:
-                jq, jp = ca.jacobian(w_r, q), ca.jacobian(w_r, pc)
+            w_r, (jq, jp) = jacobians(ca.vertcat(*vals), held, [q, pc])
             branches["w"].append(ca.Function(f"{cname}_{r}", [q, pc], [w_r]))
             branches["jq"].append(ca.Function(f"{cname}_{r}_jq", [q, pc], [ca.densify(jq)]))
             branches["jp"].append(ca.Function(f"{cname}_{r}_jp", [q, pc], [ca.densify(jp)]))
@@ -629,19 +642,23 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
             in_layer = ca.Function(f"{cname}_in_layer", [q, pc], [inside])
             regime_fn = ca.Function(f"{cname}_regime_sliding", [qm, pm], [pick(in_layer(qm, pm), qm, pm)],
                                     ["q", "p"], ["k"])
-        if len(order) == 1:  # a profile with one regime (the cone): no switch to build
+        if split:
+            switch = None
+        elif len(order) == 1:  # a profile with one regime (the cone): no switch to build
             switch = {kind: (lambda k, q, p, f=fs[0]: f(q, p)) for kind, fs in branches.items()}
         else:
             switch = {kind: ca.Function.conditional(f"{cname}_{kind}", fs[:-1], fs[-1])
                       for kind, fs in branches.items()}
         r_exprs = [_select(g.contact_conditions, g.contact, k) for k in AXLE_REPORT]
         Wr = ca.Function(f"{cname}_report", [q, pc], [ca.vertcat(*with_rates(r_exprs))], ["q", "p"], ["y"])
+        if split:
+            return (*split_contact_functions(g.wheel_cases, cname, qsyms, psyms, sx_from_sympy), Wr)
 
         def W(qi, pi):
             return switch["w"](regime_fn(qi, pi), qi, pi)
 
-        def Wq(qi, pi):
-            return switch["jq"](regime_fn(qi, pi), qi, pi)
+        def Wq(qi, pi):  # (contact values if the Jacobian gives them, else None; the Jacobian)
+            return None, switch["jq"](regime_fn(qi, pi), qi, pi)
 
         def Wp(qi, pi):
             return switch["jp"](regime_fn(qi, pi), qi, pi)
@@ -667,7 +684,7 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
 
     # MX assembly
     x, u, p = ca.MX.sym("x", n), ca.MX.sym("u", nu), ca.MX.sym("p", len(psyms))
-    w_list, dwq, dwp, reps, dqu, dqp = [], [], [], [], [], []
+    w_list, wq_list, dwq, dwp, reps, dqu, dqp = [], [], [], [], [], [], []
     i_V = pnames.index("V")
     for a, idx in enumerate(spec.axle_states):
         # the contact takes (y, psi, yd, psid, y_rail_L, y_rail_R, rest_L, rest_R) on the actual track
@@ -691,14 +708,19 @@ def build_functions(spec: AssemblySpec, sx_from_sympy) -> tuple[dict[str, ca.Fun
         dqp.append(Dp)
         W, Wq, Wp, Wr = groups[spec.axle_group[a] if spec.axle_group else 0]
         w_list.append(W(qi, p))
-        dwq.append(Wq(qi, p))
+        w_q, j_q = Wq(qi, p)
+        wq_list.append(w_list[-1] if w_q is None else w_q)
+        dwq.append(j_q)
         dwp.append(Wp(qi, p))
         reps.append(Wr(qi, p))
     wv = ca.vertcat(*w_list)
+    # the Jacobians take the contact values from the Jacobian's own call where it gives them (a wheel-by-wheel
+    # contact, ``wheel_terms``), so that jac_x evaluates no contact twice
+    wv_q = ca.vertcat(*wq_list)
     g_, ex = G(x, u, p, wv)
-    gx, gw = G_x(x, u, p, wv)
-    gp, gw_p = G_p(x, u, p, wv)
-    gu = G_u(x, u, p, wv)
+    gx, gw = G_x(x, u, p, wv_q)
+    gp, gw_p = G_p(x, u, p, wv_q)
+    gu = G_u(x, u, p, wv_q)
     nw = len(CONTACT_OUTPUTS)
     # dw/dx is block-sparse: the contact outputs of axle i depend only on its own states
     blocks = []

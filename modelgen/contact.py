@@ -131,6 +131,93 @@ def _coefficients(kind: str, p):
     return tuple(p[f"{c}_{sfx}"] for c in ("f11", "f12", "f22", "f33"))
 
 
+class _PatchTerms:
+    """The balances of a set of patches in symbols (thesis 2.1.3): per patch its normal force FN_k, creep force
+    (Cx, Cy, Cz)_k and spin moment (My, Mz)_k as placeholders, their sums in the vertical, roll and yaw balances
+    and the lateral forces, with the wheelset roll phi and its rate phid as the symbols ``phi``, ``phid``;
+    ``geo`` binds each patch's radius, effective angle and lateral position to the profile's expressions."""
+
+    def __init__(self, patches: list, st: WheelsetState, p, opts: Options):
+        self.patches, self.st, self.p, self.opts = patches, st, p, opts
+        phi, phid = self.phi, self.phid = sp.Symbol("phi_w"), sp.Symbol("phid_w")
+        n_p = len(patches)
+        Rs = sp.symbols(f"R_0:{n_p}")
+        Ds = sp.symbols(f"de_0:{n_p}")
+        As = [sp.Symbol(f"A_{k}") if pt.lateral is not None else None for k, (_, pt, _) in enumerate(patches)]
+        self.FN = sp.symbols(f"FN_0:{n_p}")
+        # creep force components (track frame) and spin moment components of each patch, as symbols
+        self.Cx = sp.symbols(f"Cx_0:{n_p}")
+        self.Cy = sp.symbols(f"Cy_0:{n_p}")
+        self.Cz = sp.symbols(f"Cz_0:{n_p}")
+        self.My = sp.symbols(f"My_0:{n_p}")
+        self.Mz = sp.symbols(f"Mz_0:{n_p}")
+
+        self.gyro_roll, self.gyro_yaw = wheelset_gyroscopic(st, phi, phid, p, opts)
+        Rres, _ = resal_frame(st.psi, phi, small=opts.small_angles)
+        i1, k1 = Rres[:, 0], Rres[:, 2]
+        ez = sp.Matrix([0, 0, 1])
+
+        self.kin = []
+        self.roll = self.yaw = self.vert = 0
+        self.lat = []
+        for k, (side, _pt, _u) in enumerate(patches):
+            xis, n, t, arm = _patch_kinematics(side, Rs[k], Ds[k], st, phi, phid, p, opts, As[k])
+            self.kin.append((xis, n, t))
+            F = self.FN[k] * n + sp.Matrix([self.Cx[k], self.Cy[k], self.Cz[k]])
+            Mspin = sp.Matrix([0, self.My[k], self.Mz[k]])
+            m = cross(arm, F)
+            self.roll += truncate((i1.T * (m + Mspin))[0], [st.psi, phi])
+            spin_axis = k1 if opts.spin_moment_on_wheelset_axis else ez
+            self.yaw += truncate(m[2] + (spin_axis.T * Mspin)[0], [st.psi, phi])
+            self.vert += F[2]
+            self.lat.append(F[1])
+
+        self.geo = {}
+        for k, (side, pt, _u) in enumerate(patches):
+            self.geo[Rs[k]] = pt.radius
+            self.geo[Ds[k]] = pt.angle + side * phi
+            if As[k] is not None:
+                self.geo[As[k]] = pt.lateral
+
+    def creep(self, k: int, scale, fn0=None, tabulated: bool = False):
+        """Patch k's creep substitutions {Cx_k: ..} and its (fx, fy, mz) (N, N m), saturated at ``scale[k]`` (N)
+        unless ``scale`` is None; ``fn0`` the patches' normal forces for eq 2.8's load scaling."""
+        p, opts = self.p, self.opts
+        (xi_x, xi_y, xi_sp), n, t = self.kin[k]
+        pt = self.patches[k][1]
+        f11, f12, f22, f33 = pt.creep if pt.creep is not None else _coefficients(pt.kind, p)
+        if opts.creep_load_scaling and pt.creep is None and fn0 is not None:
+            # (the normal forces fn0 come from the unscaled coefficients: eq 2.8 by one fixed-point step)
+            f11, f12, f22, f33 = creep.load_scaled_coefficients(f11, f12, f22, f33, fn0[k], p["F_N_star"])
+        fx, fy, mz = creep.kalker_linear(xi_x, xi_y, xi_sp, f11, f12, f22, f33)
+        if scale is not None:
+            # a tabulated patch can carry nothing (outside its branch): keep the saturation finite and smooth there
+            lim = sp.Max(scale[k], 1) if tabulated else scale[k]
+            floor = 1e-3 if tabulated else None
+            polach = opts.creep_law == "polach"
+            fx, fy, mz = creep.saturate(opts.creep_law, fx, fy, mz, lim, p["k_A"] if polach else None,
+                                        p["k_S"] if polach else None, floor_n=floor)
+        vec = fx * sp.Matrix([1, 0, 0]) + fy * t
+        mvec = mz * n
+        return ({self.Cx[k]: vec[0], self.Cy[k]: vec[1], self.Cz[k]: vec[2], self.My[k]: mvec[1],
+                 self.Mz[k]: mvec[2]}, (fx, fy, mz))
+
+    def static_limits(self):
+        """Adhesion limits that need no normal-force solve (N), or None: "constant" muN, or, for a tabulated
+        patch, mu times its tabulated share of the wheel's static load.  The one fixed-point step through the
+        normal balance would couple every patch's limit to every patch's creep force, which grows as n_patch^3
+        in the symbolic derivation of a multi-branch table."""
+        p = self.p
+        if self.opts.adhesion_limit == "constant":
+            return [p["muN"]] * len(self.patches)
+        if self.opts.adhesion_limit == "normal_force" and all(pt.share is not None for _, pt, _ in self.patches):
+            q_static = (p["N_axle"] + p["m_w"] * p["g"]) / 2
+            return [p["mu"] * pt.share * q_static for _, pt, _ in self.patches]
+        if self.opts.adhesion_limit != "normal_force":
+            raise ValueError(f"unknown adhesion_limit {self.opts.adhesion_limit!r}")
+        return None
+
+
 def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options, yfc_sign: int = 1) -> dict:
     """Contact forces of one wheelset with the left wheel in ``wheel_regime`` and the right wheel on its tread.
 
@@ -160,50 +247,19 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
             return sp.diff(pt.radius, u)
         raise ValueError(f"unknown roll_rate_slope {opts.roll_rate_slope!r}")
 
-    if tabulated:  # each wheel's centre height over its rail (continuous across contact jumps)
-        phi_expr = (profile.roll_radius(u_l, p, "left") - profile.roll_radius(u_r, p, "right")) / (2 * a)
-        phid_expr = (profile.roll_slope(u_l, p, "left") + profile.roll_slope(u_r, p, "right")) * yd / (2 * a)
+    if tabulated:
+        phi_expr, phid_expr = tabulated_roll(st, p, profile)
     else:
         phi_expr = (left[0].radius - right[0].radius) / (2 * a)
         phid_expr = (slope(left[-1], u_l) + slope(right[-1], u_r)) * yd / (2 * a)
-    phi, phid = sp.Symbol("phi_w"), sp.Symbol("phid_w")
 
+    T = _PatchTerms(patches, st, p, opts)
+    phi, phid = T.phi, T.phid
+    FN, Cx, Cy, Mz, lat = T.FN, T.Cx, T.Cy, T.Mz, T.lat
     n_p = len(patches)
-    Rs = sp.symbols(f"R_0:{n_p}")
-    Ds = sp.symbols(f"de_0:{n_p}")
-    As = [sp.Symbol(f"A_{k}") if pt.lateral is not None else None for k, (_, pt, _) in enumerate(patches)]
-    FN = sp.symbols(f"FN_0:{n_p}")
-    # creep force components (track frame) and spin moment components of each patch, as symbols
-    Cx = sp.symbols(f"Cx_0:{n_p}")
-    Cy = sp.symbols(f"Cy_0:{n_p}")
-    Cz = sp.symbols(f"Cz_0:{n_p}")
-    My = sp.symbols(f"My_0:{n_p}")
-    Mz = sp.symbols(f"Mz_0:{n_p}")
-
-    gyro_roll, gyro_yaw = wheelset_gyroscopic(st, phi, phid, p, opts)
-    Rres, _ = resal_frame(st.psi, phi, small=opts.small_angles)
-    i1, k1 = Rres[:, 0], Rres[:, 2]
-    ez = sp.Matrix([0, 0, 1])
-
-    kin = []
-    roll_sum = 0
-    yaw_sum = 0
-    vert_sum = 0
-    lat = []
-    for k, (side, _pt, _u) in enumerate(patches):
-        xis, n, t, arm = _patch_kinematics(side, Rs[k], Ds[k], st, phi, phid, p, opts, As[k])
-        kin.append((xis, n, t))
-        F = FN[k] * n + sp.Matrix([Cx[k], Cy[k], Cz[k]])
-        Mspin = sp.Matrix([0, My[k], Mz[k]])
-        m = cross(arm, F)
-        roll_sum += truncate((i1.T * (m + Mspin))[0], [st.psi, phi])
-        spin_axis = k1 if opts.spin_moment_on_wheelset_axis else ez
-        yaw_sum += truncate(m[2] + (spin_axis.T * Mspin)[0], [st.psi, phi])
-        vert_sum += F[2]
-        lat.append(F[1])
 
     # Unknown normal forces: vertical and roll balances (+ the flanging rail in two-point contact).
-    eqs = [sp.Eq(vert_sum, p["N_axle"] + p["m_w"] * p["g"]), sp.Eq(roll_sum, gyro_roll)]
+    eqs = [sp.Eq(T.vert, p["N_axle"] + p["m_w"] * p["g"]), sp.Eq(T.roll, T.gyro_roll)]
     if wheel_regime == "two_point":
         left_lat = sum(lat[k] for k, (side, _, _) in enumerate(patches) if side > 0)
         # the flanging rail moves with the wheel (eq 2.36): its deflection from its rest position
@@ -217,66 +273,28 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     else:
         sol = _solve_linear(eqs, FN)
 
-    geo = {}
-    for k, (side, pt, _u) in enumerate(patches):
-        geo[Rs[k]] = pt.radius
-        geo[Ds[k]] = pt.angle + side * phi
-        if As[k] is not None:
-            geo[As[k]] = pt.lateral
-
-    def creep_components(k, scale):
-        (xi_x, xi_y, xi_sp), n, t = kin[k]
-        pt = patches[k][1]
-        f11, f12, f22, f33 = pt.creep if pt.creep is not None else _coefficients(pt.kind, p)
-        if opts.creep_load_scaling and pt.creep is None:
-            f11, f12, f22, f33 = creep.load_scaled_coefficients(f11, f12, f22, f33, fn0[k], p["F_N_star"])
-        fx, fy, mz = creep.kalker_linear(xi_x, xi_y, xi_sp, f11, f12, f22, f33)
-        if scale is not None:
-            # a tabulated patch can carry nothing (outside its branch): keep the saturation finite and smooth there
-            lim = sp.Max(scale[k], 1) if tabulated else scale[k]
-            floor = 1e-3 if tabulated else None
-            polach = opts.creep_law == "polach"
-            fx, fy, mz = creep.saturate(opts.creep_law, fx, fy, mz, lim, p["k_A"] if polach else None,
-                                        p["k_S"] if polach else None, floor_n=floor)
-        vec = fx * sp.Matrix([1, 0, 0]) + fy * t
-        mvec = mz * n
-        return {Cx[k]: vec[0], Cy[k]: vec[1], Cz[k]: vec[2], My[k]: mvec[1], Mz[k]: mvec[2]}, (fx, fy, mz)
-
     fn0 = None
-    if opts.adhesion_limit == "constant":
-        limits = [p["muN"]] * n_p
-    elif opts.adhesion_limit == "normal_force" and tabulated:
-        # mu times the patch's tabulated share of the wheel's static load: the one fixed-point step through the
-        # normal balance couples every patch's limit to every patch's creep force, which grows as n_patch^3 in
-        # the symbolic derivation of a multi-branch table
-        q_static = (p["N_axle"] + p["m_w"] * p["g"]) / 2
-        limits = [p["mu"] * pt.share * q_static for _, pt, _ in patches]
-    elif opts.adhesion_limit == "normal_force":
+    limits = T.static_limits()
+    if limits is None or opts.creep_load_scaling:
         raw = {}
         for k in range(n_p):
-            raw.update(creep_components(k, None)[0])
+            raw.update(T.creep(k, None)[0])
         fn0 = [sol[FN[k]].xreplace(raw) for k in range(n_p)]
+    if limits is None:
         limits = [p["mu"] * f for f in fn0]
-    else:
-        raise ValueError(f"unknown adhesion_limit {opts.adhesion_limit!r}")
-    if opts.creep_load_scaling and fn0 is None:
-        raw = {}
-        for k in range(n_p):
-            raw.update(creep_components(k, None)[0])
-        fn0 = [sol[FN[k]].xreplace(raw) for k in range(n_p)]
 
     comp = {}
     patch_forces = []
     for k in range(n_p):
-        c, cp = creep_components(k, limits)
+        c, cp = T.creep(k, limits, fn0, tabulated)
         comp.update(c)
         patch_forces.append(cp)
 
     def finish(e):
-        return sp.sympify(e).xreplace(sol).xreplace(comp).xreplace(geo).xreplace({phi: phi_expr, phid: phid_expr})
+        return sp.sympify(e).xreplace(sol).xreplace(comp).xreplace(T.geo).xreplace({phi: phi_expr, phid: phid_expr})
 
     # Yaw: the code drops the non-flanging wheel's spin moment in two-point contact.
-    yaw_total = yaw_sum
+    yaw_total = T.yaw
     if wheel_regime == "two_point" and not opts.two_point_all_spin_moments:
         for k, (side, _, _) in enumerate(patches):
             if side < 0:
@@ -285,7 +303,7 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     fy_total = sum(lat)
     out = {
         "Fy": finish(fy_total),
-        "Mz": finish(yaw_total - gyro_yaw),
+        "Mz": finish(yaw_total - T.gyro_yaw),
         "F_rail_L": finish(-sum(lat[k] for k, (s, _, _) in enumerate(patches) if s > 0)),
         "F_rail_R": finish(-sum(lat[k] for k, (s, _, _) in enumerate(patches) if s < 0)),
         "phi": phi_expr,
@@ -301,15 +319,15 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     for k, (side, pt, _u) in enumerate(patches):
         # wear number T gamma = Tx gamma_x + Ty gamma_y of the patch (J/m = N; Pearce and Sherratt 1991), the
         # creep forces on the wheel opposing the creepages
-        (xi_x, xi_y, _), (fx, fy, _) = kin[k][0], patch_forces[k]
+        (xi_x, xi_y, _), (fx, fy, _) = T.kin[k][0], patch_forces[k]
         wear[side] = wear[side] - finish(fx * xi_x + fy * xi_y)
         slot = ("L" if side > 0 else "R") + ("T" if pt.kind == "tread" else "F")
-        n, t = kin[k][1], kin[k][2]
+        n = T.kin[k][1]
         # a tabulated wheel can have several patches of one kind: their forces add up in its slot
         out[f"FN_{slot}"] = out[f"FN_{slot}"] + finish(FN[k])
         out[f"FCX_{slot}"] = out[f"FCX_{slot}"] + finish(Cx[k])
         out[f"FCY_{slot}"] = out[f"FCY_{slot}"] + finish(Cy[k])
-        fz = finish(FN[k] * n[2] + Cz[k])
+        fz = finish(FN[k] * n[2] + T.Cz[k])
         fyk = finish(lat[k])
         if side > 0:
             q_l, y_l = q_l + fz, y_l - fyk
@@ -318,6 +336,74 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     out["Y_L"], out["Q_L"], out["Y_R"], out["Q_R"] = y_l, q_l, y_r, q_r
     out["TG_L"], out["TG_R"] = wear[+1], wear[-1]
     return out
+
+
+def tabulated_roll(st: WheelsetState, p, profile) -> tuple:
+    """Roll angle (rad) and rate (rad/s) of a wheelset on a tabulated pair (eqs 2.1, 2.2): from each wheel's centre
+    height over its rail, continuous across contact jumps."""
+    u_l, u_r = st.y - st.yr_l, st.yr_r - st.y
+    phi = (profile.roll_radius(u_l, p, "left") - profile.roll_radius(u_r, p, "right")) / (2 * p["a"])
+    phid = (profile.roll_slope(u_l, p, "left") + profile.roll_slope(u_r, p, "right")) * st.yd / (2 * p["a"])
+    return phi, phid
+
+
+#: The per-wheel balance terms of a tabulated wheel (``tabulated_wheel_terms``): each is linear in the wheel's
+#: normal load FN_w (N), given as its coefficient ``_a`` and its value at FN_w = 0 ``_b``.
+WHEEL_TERMS = ("vert", "roll", "yaw", "lat")
+
+
+def tabulated_wheel_terms(side: str, branches: list[int], st: WheelsetState, p, profile, opts: Options) -> list:
+    """One wheel's contribution to the balances of ``left_regime`` (tabulated pair, thesis 2.1.3), with only its
+    branches ``branches`` as patches: [vert_a, vert_b, roll_a, roll_b, yaw_a, yaw_b, lat_a, lat_b] (N, N m per N
+    of the wheel's load FN_w for ``_a``; N, N m for ``_b``), in the wheelset state and the roll symbols
+    ``phi_w``, ``phid_w``.
+
+    A tabulated patch carries its share of FN_w and saturates at a limit independent of the normal-force solve
+    (``_PatchTerms.static_limits``), so every balance is linear in FN_w and the two wheels are coupled only by the
+    2x2 solve of eqs 2.14-2.15 for their loads (``tabulated_combination``): a wheel whose other branches carry
+    nothing can be evaluated with its loaded ones alone."""
+    s = +1 if side == "left" else -1
+    u = st.y - st.yr_l if side == "left" else st.yr_r - st.y
+    pts = profile.patches("tread", u, p, side=side)
+    patches = [(s, pts[b], u) for b in branches]
+    T = _PatchTerms(patches, st, p, opts)
+    limits = T.static_limits()
+    if limits is None or opts.creep_load_scaling:
+        raise ValueError("per-wheel tabulated contact needs normal-force-free adhesion limits and no load scaling")
+    fn_w = sp.Symbol("FN_wheel")
+    sub = {T.FN[k]: pt.share * fn_w for k, (_, pt, _) in enumerate(patches)}
+    comp = {}
+    for k in range(len(patches)):
+        comp.update(T.creep(k, limits, None, True)[0])
+    out = []
+    for e in (T.vert, T.roll, T.yaw, sum(T.lat)):
+        full = sp.sympify(e).xreplace(sub).xreplace(comp).xreplace(T.geo)
+        out += [sp.diff(full, fn_w), full.xreplace({fn_w: 0})]
+    return out
+
+
+def tabulated_combination(st: WheelsetState, p, opts: Options) -> tuple:
+    """What ``combine_wheel_terms`` needs besides the wheels' terms: the wheelset's vertical load (N) and its
+    gyroscopic roll and yaw moments (N m, ``bodies.wheelset_gyroscopic``) in the roll symbols ``phi_w``,
+    ``phid_w``."""
+    phi, phid = sp.Symbol("phi_w"), sp.Symbol("phid_w")
+    gyro_roll, gyro_yaw = wheelset_gyroscopic(st, phi, phid, p, opts)
+    load = p["N_axle"] + p["m_w"] * p["g"]
+    return load, gyro_roll, gyro_yaw
+
+
+def combine_wheel_terms(tl, tr, load, gyro_roll, gyro_yaw) -> tuple:
+    """(Fy, Mz, F_rail_L, F_rail_R) (N, N m, N, N) from the two wheels' terms (``tabulated_wheel_terms``) and the
+    wheelset's vertical load (N) and gyroscopic moments (N m): the wheel loads from the vertical and roll balances
+    (eqs 2.14-2.15, Cramer's rule), then every balance at them; for sympy and CasADi expressions alike."""
+    va_l, vb_l, ra_l, rb_l, ya_l, yb_l, la_l, lb_l = tl
+    va_r, vb_r, ra_r, rb_r, ya_r, yb_r, la_r, lb_r = tr
+    b0, b1 = load - vb_l - vb_r, gyro_roll - rb_l - rb_r
+    det = va_l * ra_r - va_r * ra_l
+    fn_l = (b0 * ra_r - va_r * b1) / det
+    fn_r = (va_l * b1 - b0 * ra_l) / det
+    lat_l, lat_r = la_l * fn_l + lb_l, la_r * fn_r + lb_r
+    return lat_l + lat_r, ya_l * fn_l + yb_l + ya_r * fn_r + yb_r - gyro_yaw, -lat_l, -lat_r
 
 
 #: How each output transforms under the mirror map: (name it comes from, sign).

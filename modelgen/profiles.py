@@ -98,13 +98,14 @@ class Tabulated:
         self.tables = tables
         self._fns = {}
         for side, t in tables.items():
-            # every tabulated quantity of one wheel in one vector spline: column 0 the roll rise, then per
-            # branch radius, angle, lateral position, share and (Kalker) four creep coefficients
-            cols = [t.roll_rise]
+            # every tabulated quantity of one wheel's branches in one vector spline: per branch radius, angle,
+            # lateral position, share and (Kalker) four creep coefficients; the roll rise in a scalar one, whose
+            # first and second derivatives (the roll rate and its Jacobian) then cost one column, not all
+            cols = []
             for b in t.branches:
                 cols += [b.radius - t.radius0, b.angle, b.lateral, b.share] + list(b.creep or ())
             comps = iter(interpolant(f"w{t.digest[:8]}", t.u, np.column_stack(cols)))
-            fns = {"rise": next(comps), "branches": []}
+            fns = {"rise": interpolant(f"r{t.digest[:8]}", t.u, t.roll_rise)[0], "branches": []}
             for b in t.branches:
                 fns["branches"].append({
                     "kind": b.kind, "radius": next(comps), "angle": next(comps), "lateral": next(comps),
@@ -132,6 +133,28 @@ class Tabulated:
                               for c, e in zip(("f11", "f12", "f22", "f33"), self.load_exponents, strict=True))
             out.append(Patch(b["kind"], p["r0"] + b["radius"](u), b["angle"](u), share, b["lateral"](u), creep))
         return out
+
+    def branch_cases(self, side: str) -> list[tuple[float, float, tuple]]:
+        """[(u_lo, u_hi, branch indices)] (m): where along its excursion each of the ``side`` wheel's branches
+        carries anything (``tabulated.branch_cases``, on the splines themselves, 4 points per table step)."""
+        from .tabulated import INTERPOLANTS, branch_cases
+
+        t = self.tables[side]
+        fns = self._fns[side]
+        key = fns["branches"][0]["share"].__name__.rpartition("__")[0]
+        grid = np.linspace(t.u[0], t.u[-1], 4 * (len(t.u) - 1) + 1)
+        vals = np.array(INTERPOLANTS[key][0].map(len(grid))(grid.reshape(1, -1))).reshape(-1, len(grid))
+
+        def col(fn):
+            return vals[int(fn.__name__.rpartition("__")[2])]
+
+        share = np.array([col(b["share"]) for b in fns["branches"]])
+        has_creep = all(b["creep"] is not None for b in fns["branches"])
+        creep = np.array([[col(c) for c in b["creep"]] for b in fns["branches"]]) if has_creep else None
+        cases = branch_cases(grid, share, creep)
+        if any(not active for _, _, active in cases):
+            raise ValueError(f"the {side} wheel's table has excursions where no branch carries load")
+        return cases
 
     def roll_radius(self, u, p, side: str = "left"):
         return p["r0"] + self._fns[side]["rise"](u)

@@ -60,6 +60,12 @@ CLUSTER_M = 3.0e-3
 #: hand-over is resolved and the shares still add up to 1 (the smoothing is linear).  The geometry is not smoothed.
 SHARE_SMOOTHING_STEPS = 1.0
 EXTEND_M = 5e-4
+#: A branch whose spline values (share, and creep coefficients relative to their largest) are all below this is
+#: left out of its wheel's evaluation (``branch_cases``): an interpolating cubic spline through a branch's zeros
+#: is not exactly zero, its ringing decays by about 0.27 per knot, and cut at 1e-9 the force it drops is below
+#: 1e-9 of the wheel load (0.03 mN on a 29 kN wheel).  Evaluating only the loaded branches is what makes a
+#: tabulated model about as cheap as the closed form (benchmarks/RESULTS.md).
+BRANCH_CUT = 1.0e-9
 FLANGE_ANGLE_RAD = math.radians(30.0)
 
 
@@ -107,6 +113,40 @@ class WheelTable:
 
 
 # -- building ----------------------------------------------------------------------------------------------------
+
+def branch_cases(u: np.ndarray, share, creep, cut: float = BRANCH_CUT) -> list[tuple[float, float, tuple]]:
+    """The intervals of a wheel's excursion (m) with the branches that carry anything there: [(u_lo, u_hi,
+    branch indices)], the first from -inf and the last to +inf.  ``share(u)``, ``creep(u)``: per branch the
+    spline values on a grid (arrays n_branch x n_u; creep None or n_branch x 4 x n_u).  A branch is kept on the
+    hull of where any of its values exceeds ``cut`` (``BRANCH_CUT``), widened by one grid step."""
+    du = float(u[1] - u[0])
+    spans = []
+    for k in range(share.shape[0]):
+        # without tabulated creep coefficients a patch's come from its share to the power 2/3 (eq 2.8's f11):
+        # the cut applies to that
+        on = np.abs(share[k]) > (cut if creep is not None else cut**1.5)
+        if creep is not None:
+            c = np.abs(creep[k])
+            on |= np.any(c > cut * np.maximum(c.max(axis=1, keepdims=True), 1e-300), axis=0)
+        idx = np.flatnonzero(on)
+        if idx.size == 0:
+            continue
+        lo = -math.inf if idx[0] == 0 else float(u[idx[0]]) - du
+        hi = math.inf if idx[-1] == len(u) - 1 else float(u[idx[-1]]) + du
+        spans.append((k, lo, hi))
+    edges = sorted({e for _, lo, hi in spans for e in (lo, hi) if math.isfinite(e)})
+    bounds = [-math.inf, *edges, math.inf]
+    cases: list[tuple[float, float, tuple]] = []
+    for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+        mid = (lo + hi) / 2 if math.isfinite(lo) and math.isfinite(hi) else (hi - 1.0 if math.isfinite(hi) else
+                                                                             lo + 1.0 if math.isfinite(lo) else 0.0)
+        active = tuple(k for k, a, b in spans if a <= mid <= b)
+        if cases and cases[-1][2] == active:
+            cases[-1] = (cases[-1][0], hi, active)
+        else:
+            cases.append((lo, hi, active))
+    return cases
+
 
 def _extend(values: np.ndarray, first: int, last: int, u: np.ndarray) -> np.ndarray:
     out = values.copy()
