@@ -63,6 +63,17 @@ def main() -> None:
     print(f"| vehicle (closed-form new wheel) | {base.nx} | {1e6 * tb:.2f} | 1.00 |")
     print(f"| vehicle_s1002 (tabulated S1002/UIC60, 4 branches per wheel) | {tab.nx} | {1e6 * tt:.2f} | "
           f"{tt / tb:.2f} |")
+    # the cost of a tabulated contact depends on how many branches carry load where it is evaluated: at the
+    # thesis disturbance (leading wheelsets 6.35 mm, trailing 3 mm) 1-2 per wheel, at the centred equilibrium
+    # two on each wheel (S1002's tread branches overlap about y = 0)
+    print()
+    print("| state | vehicle us | vehicle_s1002 us | ratio |")
+    print("|---|---|---|---|")
+    for label, fb, ft in (("thesis disturbance", base.initial_state(), tab.initial_state()),
+                          ("centred equilibrium", np.zeros(base.nx), np.zeros(tab.nx))):
+        b = min(base.timing(repeat=3000, x=fb) for _ in range(5))
+        t = min(tab.timing(repeat=3000, x=ft) for _ in range(5))
+        print(f"| {label} | {1e6 * b:.2f} | {1e6 * t:.2f} | {t / b:.2f} |")
     if "--table" in sys.argv:
         import dataclasses
 

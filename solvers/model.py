@@ -420,9 +420,11 @@ class Model:
         x = np.asarray(x, dtype=float)
         return np.array(m["sign"]) * x[np.array(m["perm"])]
 
-    def timing(self, fn: str = "rhs+jac_x", repeat: int = 2000) -> float:
-        """Mean wall time (s) of one evaluation from Python, using the buffered call path."""
-        x = self.initial_state() if "thesis" in self.manifest["initial_states"] else np.zeros(self.nx)
+    def timing(self, fn: str = "rhs+jac_x", repeat: int = 2000, x: np.ndarray | None = None) -> float:
+        """Mean wall time (s) of one evaluation from Python, using the buffered call path, at state ``x`` (default
+        the thesis disturbance where the model has one, else zero)."""
+        if x is None:
+            x = self.initial_state() if "thesis" in self.manifest["initial_states"] else np.zeros(self.nx)
         names = ["rhs", "jac_x"] if fn == "rhs+jac_x" else [fn]
         calls = []
         for n in names:

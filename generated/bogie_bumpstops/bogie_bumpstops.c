@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: 1ddbcae793ad7862178a0837c748341fb17ad790cec00565c1ef167988fde301
+ * source sha256: 7e7ce6ee23a730a31556a17deb1869b7d83a774f3a92951659ad87c2149c4714
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -13557,7 +13557,7 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "1ddbcae793ad7862178a0837c748341fb17ad790cec00565c1ef167988fde301"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "7e7ce6ee23a730a31556a17deb1869b7d83a774f3a92951659ad87c2149c4714"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 1ddbcae793ad7862178a0837c748341fb17ad790cec00565c1ef167988fde301 */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 7e7ce6ee23a730a31556a17deb1869b7d83a774f3a92951659ad87c2149c4714 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: e44f66bd3760dd9145efc3cfaa8f59ce72032cd84088b4c8a21f642d82e31dc5 */
+/* Named indices of railhunt model "truck" -- source sha256: 9935c52ed64240a485c071387ac1d7507adb1f2be8c39f5d188d26a735dc3946 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: b7a46680248e012b08efd2c4b7aff6cc3c7517cde1f804af51509d53cb48b66c */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 762026c6cbd4cf332e3a4b6c78be9036329f56fa02dac8bc8d394093675f9494 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 0c491509b22c8b957ee92ff19ff7ced73dc9ffcf578231f9bd36b5e182f77998 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 763779a7ed17a724fd116cfe89b25499abef53829f296216068023087ac4ad9e */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 5fbef94c0b7ba43e4aca0db02581539d9d5c20aac4379faedd880fcaf21049c9 */
+/* Named indices of railhunt model "vehicle" -- source sha256: 6538728640f5df26630b738874918709d3b679f44ed6d1cac0155ff7233eac33 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

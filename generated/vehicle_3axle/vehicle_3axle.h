@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 464ee4329f5222ba6fafe9aef90061f63c10628c96d7c41951dde23c854fc775 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 98decf4242a38cf383e59db2293f48a3633ecf2cea29a671690f6c3ba1dbc310 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 464ee4329f5222ba6fafe9aef90061f63c10628c96d7c41951dde23c854fc775 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 98decf4242a38cf383e59db2293f48a3633ecf2cea29a671690f6c3ba1dbc310 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

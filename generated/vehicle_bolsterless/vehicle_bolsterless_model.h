@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: f24c337fce494e960ec13d20b655d97e503cab8f07b7f1c62a74b27a28546383 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 0d2b987863921a2e1ab8d9cad93f175dfe250fd26ea9f65d5c3daa68495a5097 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 3b6eb07d0a834622fe59317ae296cd30099ff87ccbece2ccdcddca231b10ca28 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 13587537f6bf4168d8160d9f2fa742a8374574cd0b673d9fc30c355905f2cc9f */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

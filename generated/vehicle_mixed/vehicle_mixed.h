@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: b121145eb34a047eb377d8d095605ba1db8e1ad79aeef51c1ded208d00c686b8 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: d22755772788456b5e6a77ceb7d881fdb76bd52cbe3ec816d3e3c55a54c59cb7 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

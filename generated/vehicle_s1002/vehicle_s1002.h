@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 4dce5e8ea61ba2587fcae1a9d3b4a00fcb207f5d4d85acdcb48e54dfd81732ac */
+/* railhunt generated model "vehicle_s1002" -- source sha256: c75bf5654c1d133ef73c30e99cd1d03f1363b06c4dbf6a19a2c1235e9579a78c */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 49deeaed2322c976bf3e047d391ffa88c9b6ff92cf4c6b06a5174359911a80b6 */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: eef96b8b39cb73a04b7af52c3c8a808caef7c4d1b8bedfc182d584832e143f68 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 8eba522bc7bbcb62f0a7c745d0f64c2ffaa4018b1bab4608ff97ff013962c90b */
+/* railhunt generated model "wagon_2axle" -- source sha256: 304bfe297de41f8c060adb530a0c0ce9d44f67ddf640201ce084ef42a09d7688 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: cc1f89c8ecb3dd3d257bfc8f4428215923be50c75f5f13efa849125667a75891 */
+/* Named indices of railhunt model "wheelset" -- source sha256: ca2740ae338c9ff556abc6dbc733b97af6af265bac2bef2c629ff802665a648c */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

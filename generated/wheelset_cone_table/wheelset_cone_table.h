@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: 1c1954eab68648bb1274116d3d882cf09fe7efa8a977c9f53ac3b706edda3546 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: d4043727a5623b4cb53328f811697d9e06e2655266913283a2e50adebaca88ac */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 2200228b19dcfde19fc6a7bc6816a08429dabdc52d780059b7abe426af1faa1c */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 6cbe92b15e3bd98ffbfd3fc7e8ca29428d3441961ad12b929a699bcbfdf42d3e */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 6de79d9d21d01472bca1a0f4c901475507b06414b2fc6ffaa558e3794b72e7ee */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 3813cb7fc5c2d0534bf3b82f96dc01feac0af47a4807fdb01526385e71a51000 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

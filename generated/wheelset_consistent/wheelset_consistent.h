@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 0997f366a0d2ca26ff54be299278f58d8348af09158f3bafd3783ab160c1c810 */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 28c0e476199590bc493985a54e91401726f30a81779e2efdd27605ba77ed0a36 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

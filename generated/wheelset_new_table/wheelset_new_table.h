@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 4e2388270e648a072b5cfc8310a57cba30d37a5448a1a63f860b878fc28b6fe3 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: fa5a829061b3b765a905cd0e9f3a821816535c14de55d91ac72d85206d66c178 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: b4cb718110d1ff8a7a58b605770e45741db481a5f59a6453fcd6e29283f1df8d */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 47783405e47d402a4ad1a70a28eb1f3d913049877c2db30cd945a24db56f0472 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"

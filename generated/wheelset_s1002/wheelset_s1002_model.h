@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: b4cb718110d1ff8a7a58b605770e45741db481a5f59a6453fcd6e29283f1df8d */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 47783405e47d402a4ad1a70a28eb1f3d913049877c2db30cd945a24db56f0472 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
