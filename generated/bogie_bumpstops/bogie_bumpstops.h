@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 7e7ce6ee23a730a31556a17deb1869b7d83a774f3a92951659ad87c2149c4714 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 717320ef18fac72840ce45018115725c0979514184c6114408c1fd7e2d927835 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 9935c52ed64240a485c071387ac1d7507adb1f2be8c39f5d188d26a735dc3946 */
+/* railhunt generated model "truck" -- source sha256: 1732022413c707f08e712f1bdb395ed1c5f6de6b54360c231cdbf7507f493983 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: 762026c6cbd4cf332e3a4b6c78be9036329f56fa02dac8bc8d394093675f9494 */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 8003aaa690f80072e7da0d8be06b993e00fc517be241a968836621d572021618 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: 763779a7ed17a724fd116cfe89b25499abef53829f296216068023087ac4ad9e */
+/* railhunt generated model "truck_s1002" -- source sha256: efa6daa3ddd7ca9f524d0240f760fbbfb28f02e0ca2331f0517184c3f1a78723 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

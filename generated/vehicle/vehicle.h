@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 6538728640f5df26630b738874918709d3b679f44ed6d1cac0155ff7233eac33 */
+/* railhunt generated model "vehicle" -- source sha256: cbf8d0130387b65abc8b38836311aa35aa726aad9559753a5047a6f83d3ffaa4 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

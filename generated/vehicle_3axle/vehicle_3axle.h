@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 98decf4242a38cf383e59db2293f48a3633ecf2cea29a671690f6c3ba1dbc310 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 549960af812bb7683b53ff6357a40c3f657b43a0255e8b827a5319708233518b */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

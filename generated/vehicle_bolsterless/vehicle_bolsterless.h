@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: 0d2b987863921a2e1ab8d9cad93f175dfe250fd26ea9f65d5c3daa68495a5097 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 97b065b1b0dfea93b1ff9b041999bd745da3882bdf1993c3be070201063836de */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

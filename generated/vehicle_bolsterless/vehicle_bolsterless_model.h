@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 0d2b987863921a2e1ab8d9cad93f175dfe250fd26ea9f65d5c3daa68495a5097 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 97b065b1b0dfea93b1ff9b041999bd745da3882bdf1993c3be070201063836de */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

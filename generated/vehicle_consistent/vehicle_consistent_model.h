@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 13587537f6bf4168d8160d9f2fa742a8374574cd0b673d9fc30c355905f2cc9f */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 30c1d673e0943372de77ac9af2af5440ead188549095ea87d088fd5e0bab979e */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: d22755772788456b5e6a77ceb7d881fdb76bd52cbe3ec816d3e3c55a54c59cb7 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 7543541736db5bbe9014e47bcffb42d9910a0e7129a1ce91a1f6cca9d1b7e015 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

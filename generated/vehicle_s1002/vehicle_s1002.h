@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: c75bf5654c1d133ef73c30e99cd1d03f1363b06c4dbf6a19a2c1235e9579a78c */
+/* railhunt generated model "vehicle_s1002" -- source sha256: e35582a72b5b92d38a4ca35f49425e72d8bcf0fe2d595afe9ea6de1b35a168ae */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: eef96b8b39cb73a04b7af52c3c8a808caef7c4d1b8bedfc182d584832e143f68 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 3bb1d1b2376813bf06e34383247ea9e96d1e12188421ca3cdad8132e72be3940 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

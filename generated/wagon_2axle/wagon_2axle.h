@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 304bfe297de41f8c060adb530a0c0ce9d44f67ddf640201ce084ef42a09d7688 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 9f27a0bbb01e22705cb5c89f618e9cb0222abc2dfef3d5cdb4d42f670bb36a62 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: ca2740ae338c9ff556abc6dbc733b97af6af265bac2bef2c629ff802665a648c */
+/* Named indices of railhunt model "wheelset" -- source sha256: a297c418c7bd0c33f591a9f0daa427f37e1fc750b808134795f3d2ae9c651419 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: d4043727a5623b4cb53328f811697d9e06e2655266913283a2e50adebaca88ac */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: fa4c618e8029a7ff23977c5ed1f6c714031b5fee05065a4e85426f9995924a05 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

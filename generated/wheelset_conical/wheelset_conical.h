@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 6cbe92b15e3bd98ffbfd3fc7e8ca29428d3441961ad12b929a699bcbfdf42d3e */
+/* railhunt generated model "wheelset_conical" -- source sha256: acba090c017e844a85648a0808438e2d93513674f57ae59ecc5e2e27f0c1347a */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 3813cb7fc5c2d0534bf3b82f96dc01feac0af47a4807fdb01526385e71a51000 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: e213047c216eeeedd03c252e0a931fa8ff6c23b7ba7a8f41fd66fcacec4d79c4 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

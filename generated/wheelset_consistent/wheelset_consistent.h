@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 28c0e476199590bc493985a54e91401726f30a81779e2efdd27605ba77ed0a36 */
+/* railhunt generated model "wheelset_consistent" -- source sha256: f00a5bcbeed68262c617ba406132833874671fced39b2ee3100284c191eafa99 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 28c0e476199590bc493985a54e91401726f30a81779e2efdd27605ba77ed0a36 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: f00a5bcbeed68262c617ba406132833874671fced39b2ee3100284c191eafa99 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

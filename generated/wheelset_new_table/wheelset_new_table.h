@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: fa5a829061b3b765a905cd0e9f3a821816535c14de55d91ac72d85206d66c178 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 7d715bc06837be3e857d05fb6910ecf9f844953e586009576ca62e1ae9339732 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 47783405e47d402a4ad1a70a28eb1f3d913049877c2db30cd945a24db56f0472 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: dfc01d1b75842c4f5f37d753fac86436c6a76526a43f21416631fa21f6327ba8 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
