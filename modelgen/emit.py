@@ -26,6 +26,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from . import registry
 from .assembly import Topology, assemble, assemble_wagon, build_functions
+from .elements import PARAMETERS as ELEMENT_PARAMETERS
 from .options import Options, option_set
 from .spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
 from .structure import structure_block
@@ -107,6 +108,13 @@ def _tabulated(pair, folder: str, values: tuple):
 
     p = {n: registry.default(n, dict(values)) for n in ("lambda_", "r0", "y_fc", "y_fctol", "a")}
     return Tabulated(build(pair, p, folder))
+
+
+def element_entry(e) -> dict:
+    """The manifest's description of one spec suspension element (``modelgen/elements.py``): its bodies, its two
+    attachment points (m, each in its body's frame), its axis and its parameters' names in the model."""
+    return {"name": e.name, "kind": e.kind, "bodies": list(e.bodies), "points_m": [list(pt) for pt in e.points],
+            "axis": e.axis, "parameters": {base: registry.scoped(base, e.name) for base in ELEMENT_PARAMETERS[e.kind]}}
 
 
 def derive(spec: VehicleSpec, opts: Options):
@@ -417,6 +425,7 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
     structure = structure_block([s.name for s in spec.states], [s.name for s in spec.inputs],
                                 [s.name for s in out_signals], list(pnames), spec.axle_layout, spec.kind, flanges)
     structure["track"] = spec.track_block()
+    structure["elements"] = [element_entry(e) for e in vspec.elements]
     track_inputs = {s.name for t in spec.tracks for s in t.symbols.values()}
     log(f"  built CasADi functions in {timing['casadi_s']:.2f} s")
 

@@ -12,6 +12,7 @@ This module is pure Python on purpose: no sympy, so it is cheap to import anywhe
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import asdict, dataclass
 
 
@@ -199,8 +200,11 @@ def get(name: str) -> Parameter:
     base, _, body = name.partition("@")
     if body:
         p = get(base)
-        return Parameter(name, f"{p.latex}^{{({body})}}", f"{p.meaning}, body {body}", p.unit, p.default, p.lower,
-                         p.upper, p.lower_open, p.source)
+        # bodies are named w<i>, f<j>, b<j> and c (the structure block's naming); any other scope is a spec's
+        # suspension element
+        what = "body" if re.fullmatch(r"[wfb]\d+|c", body) else "element"
+        return Parameter(name, f"{p.latex}^{{({body})}}", f"{p.meaning}, {what} {body}", p.unit, p.default,
+                         p.lower, p.upper, p.lower_open, p.source)
     try:
         return PARAMETERS[name]
     except KeyError:

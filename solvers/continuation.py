@@ -51,6 +51,9 @@ class OrbitPoint:
     stable: bool
     multipliers: np.ndarray
     x0: np.ndarray
+    #: how far from the unit circle a multiplier must be to count as inside or outside it: the resolution of the
+    #: Jacobian the multipliers came from (``MULTIPLIER_TOL``)
+    multiplier_tol: float = 1e-6
 
 
 @dataclass
@@ -67,6 +70,8 @@ class Branch:
     #: body name of the wheelset whose lateral motion sets the amplitudes and the phase condition
     #: (``stability.reference_wheelset`` of the Hopf mode)
     amplitude_wheelset: str = ""
+    #: the branch stopped because it left its amplitude or speed range (not because its steps ran out or failed)
+    left_range: bool = False
 
 
 #: CVODES step cap of one shooting integration: a hunting period takes 1-3 thousand steps at rtol 1e-9; an
@@ -83,6 +88,15 @@ FD_STEP_V = 1e-4
 #: segment sensitivities and saltation matrices (``monodromy="auto"``): the vehicle's (42 states, about 16
 #: switches per period) took minutes per Jacobian, its differences 3-6 s
 FD_ABOVE_STATES = 20
+#: the first orbits of a branch decide its Hopf type (``hopf_kind``); their multipliers sit within about 1e-4 of
+#: the unit circle, so their Jacobians come from CVODES sensitivities, and only the later tread orbits of a
+#: large model take differences (``monodromy="auto"``; 7x faster on a 2 mm vehicle orbit, equal to 3e-5)
+CLASSIFY_ORBITS = 4
+#: the multipliers' resolution by Jacobian source: CVODES sensitivities (with saltation matrices) resolve the
+#: unit circle to the integration tolerance; central differences of the flow carry about rtol / FD_STEP = 1e-3
+#: per column, and a complex pair that close to the circle flickered across it from orbit to orbit (14 spurious
+#: "torus" crossings on Table 4-3's (2.85e6, 1.84e6) vehicle branch with the sensitivities' 1e-6)
+MULTIPLIER_TOL = {"sensitivities": 1e-6, "differences": 2e-3}
 
 
 def _orbit_integrator(name: str, model: Model, rhs: ca.Function, u: np.ndarray, p: np.ndarray, rtol: float,
@@ -150,7 +164,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                     amplitude0: float = 2e-4, ds: float = 5e-4, n_points: int = 40, v_range=(1.0, 200.0),
                     max_amplitude: float | None = None, newton_tol: float = 1e-9, ds_max: float = 1.0,
                     progress: Callable[[OrbitPoint, int, int], None] | None = None,
-                    parametrisation: str = "arclength", da_max: float = 1e-3, monodromy: str = "auto") -> Branch:
+                    parametrisation: str = "arclength", da_max: float = 1e-3, monodromy: str = "auto",
+                    da_min: float = 1e-7) -> Branch:
     """Follow the branch of limit cycles born at the (hunting) Hopf point; amplitudes in m, speeds in m/s.
 
     ``progress(point, step, n_points)`` is called after every orbit found.  ``parametrisation``: "arclength"
@@ -162,8 +177,10 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
     ``monodromy``: how the Jacobian of an orbit that switches contact regimes is found: "saltation" (CVODES
     sensitivities between the switches, saltation matrices at them), "differences" (central differences of the
-    flow, ``_Shooting.jac_differences``), or "auto": differences above FD_ABOVE_STATES states.  With
-    differences, a tread orbit whose CVODES sensitivities fail gets its Jacobian by differences too."""
+    flow, ``_Shooting.jac_differences``, for every orbit), or "auto": differences above FD_ABOVE_STATES states, for
+    switching orbits and for tread orbits after the first CLASSIFY_ORBITS.  With differences, a tread orbit whose
+    CVODES sensitivities fail gets its Jacobian by differences too.  ``da_min`` (m): amplitude steps that fail
+    below it hand over to pseudo-arclength (where the measured wheelset's amplitude turns back)."""
     if parametrisation not in ("arclength", "amplitude"):
         raise ValueError(f"parametrisation must be 'arclength' or 'amplitude', not {parametrisation!r}")
     if monodromy not in ("auto", "saltation", "differences"):
@@ -186,16 +203,21 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     switching = through and any(w.regime_output is not None for w in model.structure.wheelsets)
     pw = PiecewiseFlow(model, u, p, rtol=1e-9, atol=1e-12) if switching else None
     differences = monodromy == "differences" or (monodromy == "auto" and n > FD_ABOVE_STATES)
+    tread_differences_after = 0 if monodromy == "differences" else CLASSIFY_ORBITS
 
     def flow_jacobian(z):
         """phi(x0, T, V) and its Jacobian (n x (n+2)) with respect to (x0, T, V): CVODES sensitivities over the
         whole period on a tread orbit; on one that switches, segment by segment with saltation matrices, or by
         differences of the flow (``monodromy``)."""
         stats["switching"] = pw is not None and pw.switches_on(z[:n], z[n], z[n + 1])
+        stats["jacobian"] = "differences"
+        if not stats["switching"] and differences and stats["orbits"] >= tread_differences_after:
+            return sh.jac_differences(z)
         if not stats["switching"]:
             try:
                 with failure_dumps_silenced():   # a failed integration is reported as a failed orbit
                     xf, J = sh.jac(z)
+                stats["jacobian"] = "sensitivities"
                 return np.array(xf).ravel(), np.array(J)
             except RuntimeError as e:
                 # the vehicle's sensitivities can fail where the plain flow does not (CV_TOO_MUCH_WORK at the
@@ -209,6 +231,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         if differences:
             return sh.jac_differences(z)
         s = pw.sensitivity(z[:n], z[n], z[n + 1])
+        stats["jacobian"] = "sensitivities"
         q = p.copy()
         q[iv] = z[n + 1]
         return s.x_end, np.hstack([s.monodromy, model.rhs(s.x_end, u, q)[:, None], s.d_speed[:, None]])
@@ -248,7 +271,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             xf = np.array(sh.phi(z)).ravel()
         return defect(xf, z, extra(z)[0])
 
-    stats = {"iterations": 0, "switching": False}
+    stats = {"iterations": 0, "switching": False, "orbits": 0, "jacobian": "sensitivities"}
 
     def newton(z, extra, it=25, guard=False):
         try:
@@ -311,12 +334,14 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         return branch
 
     def point(z, J):
+        stats["orbits"] += 1
         mult = np.linalg.eigvals(J[:, :n])
         nontriv = np.delete(mult, np.argmin(np.abs(mult - 1)))
-        stable = bool(np.all(np.abs(nontriv) < 1 - 1e-6))
+        tol = MULTIPLIER_TOL[stats["jacobian"]]
+        stable = bool(np.all(np.abs(nontriv) < 1 - tol))
         V = z[n + 1]
         a = _amplitude(model, p, u, z, iy, eq_at(V))
-        return OrbitPoint(float(V), float(z[n]), a, stable, mult, z[:n].copy())
+        return OrbitPoint(float(V), float(z[n]), a, stable, mult, z[:n].copy(), tol)
 
     branch.points.append(point(z, J))
     if progress:
@@ -328,8 +353,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         def touches(zz):
             return pw is not None and pw.switches_on(zz[:n], zz[n], zz[n + 1])
 
-        z, step0, go_on = _amplitude_steps(branch, z, n, iy, iv, amplitude0, max_amplitude, da_max, n_points,
-                                           v_range, eq_at, newton, point, stats, progress, touches,
+        z, step0, go_on = _amplitude_steps(branch, z, n, iy, iv, amplitude0, max_amplitude, (da_min, da_max),
+                                           n_points, v_range, eq_at, newton, point, stats, progress, touches,
                                            model.flange_clearance(p))
         if not go_on or step0 >= n_points:
             branch.hopf = hopf_kind(branch.points, Vh)
@@ -369,11 +394,12 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             progress(pt, step + 1, n_points)
         if np.sign(tan[n + 1]) != dir_v_prev and dir_v_prev != 0:
             branch.folds_mps.append(pt.speed_mps)
-        for kind in secondary_bifurcations(branch.points[-2].multipliers, pt.multipliers):
+        for kind in secondary_bifurcations(branch.points[-2], pt):
             branch.secondary.append((pt.speed_mps, kind))
         dir_v_prev = np.sign(tan[n + 1])
         if pt.amplitude_m > max_amplitude or not (v_range[0] < pt.speed_mps < v_range[1]):
             branch.status = f"{len(branch.points)} orbits; stopped: left the range (amplitude or speed)"
+            branch.left_range = True
             break
     else:
         branch.status = f"{len(branch.points)} orbits in {n_points} continuation steps"
@@ -383,7 +409,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     return branch
 
 
-def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_max, n_points, v_range, eq_at, newton, point,
+def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_range, n_points, v_range, eq_at, newton, point,
                      stats, progress, handover, a_flange=np.inf) -> tuple[np.ndarray, int, bool]:
     """Natural continuation in the turning-point amplitude a = x0[y] - x*[y](V) (m) from the first orbit z, until
     the amplitude steps fail: then (last orbit, steps taken, True) for pseudo-arclength to go on from; (.., False)
@@ -393,6 +419,7 @@ def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_max, n_points, 
     two-point band (about 1 mm) while its speed changes by metres per second.  Amplitude is a good parameter
     there (V(a) has its folds as extrema, found by the vertex of a parabola through three orbits); where the
     amplitude itself turns back the steps fail and pseudo-arclength takes over."""
+    da_min, da_max = da_range
     a, da = a0, min(da_max, max(a0, 1e-5))
     z_prev = a_prev = None
     cap = da_max
@@ -410,7 +437,7 @@ def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_max, n_points, 
             if ok:
                 break
             da = 0.5 * min(da, cap)
-            if da < 1e-7:
+            if da < da_min:
                 return z, step - 1, True
         z_prev, a_prev, z, a = z, a, zn, a_new
         if stats["iterations"] <= 3:
@@ -424,10 +451,11 @@ def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_max, n_points, 
             v0, v1, v2 = (q.speed_mps for q in pts[-3:])
             if (v1 - v0) * (v2 - v1) < 0:   # V(a) has an extremum at the middle orbit: a fold in speed
                 branch.folds_mps.append(_vertex([q.amplitude_m for q in pts[-3:]], [v0, v1, v2]))
-        for kind in secondary_bifurcations(pts[-2].multipliers, pt.multipliers):
+        for kind in secondary_bifurcations(pts[-2], pt):
             branch.secondary.append((pt.speed_mps, kind))
         if a >= a_max or not (v_range[0] < pt.speed_mps < v_range[1]):
             branch.status = f"{len(pts)} orbits; stopped: reached the amplitude limit or left the speed range"
+            branch.left_range = True
             return z, step, False
         if cap == da_max and (a >= a_flange or handover(z)):
             cap = da_max / 20
@@ -451,10 +479,13 @@ def _unstable_counts(mult: np.ndarray, tol: float = 1e-6) -> tuple[int, int]:
     return int(np.sum(real & out & (nontriv.real < 0))), int(np.sum(~real & out))
 
 
-def secondary_bifurcations(before: np.ndarray, after: np.ndarray) -> list[str]:
+def secondary_bifurcations(before: OrbitPoint, after: OrbitPoint) -> list[str]:
     """Secondary bifurcations between two orbits from their Floquet multipliers: "period_doubling" when a real
-    multiplier crosses -1, "torus" (Neimark-Sacker) when a complex pair crosses the unit circle."""
-    (pd0, ns0), (pd1, ns1) = _unstable_counts(np.asarray(before)), _unstable_counts(np.asarray(after))
+    multiplier crosses -1, "torus" (Neimark-Sacker) when a complex pair crosses the unit circle, each by more than
+    the coarser of the two orbits' multiplier resolutions."""
+    tol = max(before.multiplier_tol, after.multiplier_tol)
+    (pd0, ns0) = _unstable_counts(np.asarray(before.multipliers), tol)
+    (pd1, ns1) = _unstable_counts(np.asarray(after.multipliers), tol)
     return (["period_doubling"] if pd0 != pd1 else []) + (["torus"] if ns0 != ns1 else [])
 
 
@@ -463,7 +494,7 @@ def hopf_kind(points: list[OrbitPoint], v_hopf: float) -> str:
     speed with stable orbits, a subcritical one towards lower speed with unstable orbits.  Orbits that say
     otherwise (say, towards higher speed but unstable) give "undetermined" rather than a verdict the data
     contradict."""
-    first = points[: min(4, len(points))]
+    first = points[: min(CLASSIFY_ORBITS, len(points))]
     if len(first) < 2:
         return "undetermined"
     forward = first[-1].speed_mps > v_hopf
@@ -483,11 +514,18 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
     A supercritical branch, or one that folds, gives it directly (lowest stable cycle).  A subcritical branch
     that ends without a fold (the continuation stopped, or left its amplitude range before turning) does not:
     the stable large-amplitude cycle is then found by the ramp method from 1.3 x ``v_linear`` (m/s) at
-    ``rate_mps2`` (m/s^2) instead."""
+    ``rate_mps2`` (m/s^2) instead.  Nor does a branch whose steps ran out on unstable orbits before it left its
+    range: further folds may bring stable cycles at lower speeds (Table 4-3's (2.85e6, 1.84e6) vehicle cell folds
+    at 49.37, 50.22 and 47.40 m/s within 4.3 mm, the thesis method hunts down to 46.6); the ramp runs too, and
+    the lower speed is the answer."""
+    v_cont = branch.nonlinear_critical_speed_mps
     if branch.hopf == "supercritical" or branch.folds_mps:
-        return branch.nonlinear_critical_speed_mps, "continuation", branch.status
+        if branch.left_range or not branch.points or branch.points[-1].stable:
+            return v_cont, "continuation", branch.status
     from .nonlinear import ramp_method
 
     r = ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2)
+    if v_cont is not None and (r.critical_speed_mps is None or v_cont <= r.critical_speed_mps):
+        return v_cont, "continuation", f"{branch.status}; the ramp method: {r.status}"
     return r.critical_speed_mps, "ramp", r.status
 

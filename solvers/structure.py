@@ -68,6 +68,21 @@ class TrackInput:
 
 
 @dataclass(frozen=True)
+class Element:
+    """A spec's suspension element (``modelgen/elements.py``): ``kind`` ("spring_damper", "bump_stop",
+    "yaw_spring_damper", "centre_plate") between ``bodies`` (body names), attached at ``points_m`` (m, each in its
+    body's frame), along ``axis``; ``parameters`` maps each of its parameters (k_e, c_e, ...) to its name in the
+    model (k_e@<name>)."""
+
+    name: str
+    kind: str
+    bodies: tuple[str, str]
+    points_m: tuple[tuple[float, ...], tuple[float, ...]]
+    axis: str
+    parameters: dict[str, str]
+
+
+@dataclass(frozen=True)
 class Structure:
     bodies: tuple[Body, ...]
     wheelsets: tuple[Wheelset, ...]
@@ -75,6 +90,7 @@ class Structure:
     initial_disturbance: str
     run_length_s: float
     track: tuple[TrackInput, ...] = ()
+    elements: tuple[Element, ...] = ()
 
     @classmethod
     def from_manifest(cls, manifest: dict) -> Structure:
@@ -86,8 +102,10 @@ class Structure:
         wheelsets = tuple(Wheelset(**w) for w in s["wheelsets"])
         car = [b for b in bodies if b.kind == "carbody"]
         track = tuple(TrackInput(t["input"], t["quantity"], t["body"], dict(t["x"])) for t in s.get("track", []))
+        elements = tuple(Element(e["name"], e["kind"], tuple(e["bodies"]), tuple(tuple(p) for p in e["points_m"]),
+                                 e["axis"], dict(e["parameters"])) for e in s.get("elements", []))
         return cls(bodies, wheelsets, car[0] if car else None, s["initial_disturbance"], float(s["run_length_s"]),
-                   track)
+                   track, elements)
 
     def bodies_of(self, kind: str) -> list[Body]:
         return [b for b in self.bodies if b.kind == kind]

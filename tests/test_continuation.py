@@ -104,18 +104,27 @@ def test_new_wheel_branch_folds_where_the_ramp_says_and_continues_through_two_po
 
 
 def test_secondary_bifurcations_from_the_multipliers():
-    from railhunt.solvers.continuation import secondary_bifurcations
+    from railhunt.solvers.continuation import MULTIPLIER_TOL, OrbitPoint, secondary_bifurcations
+
+    def orbit(mult, source="sensitivities"):
+        return OrbitPoint(1.0, 1.0, 1e-3, False, np.array(mult), np.zeros(1), MULTIPLIER_TOL[source])
 
     trivial = [1.0]
-    inside = np.array(trivial + [0.5, -0.9, 0.3 + 0.4j, 0.3 - 0.4j])
-    doubled = np.array(trivial + [0.5, -1.1, 0.3 + 0.4j, 0.3 - 0.4j])      # a real multiplier through -1
-    torus = np.array(trivial + [0.5, -0.9, 0.8 + 0.7j, 0.8 - 0.7j])        # a complex pair through |mu| = 1
-    fold = np.array(trivial + [1.2, -0.9, 0.3 + 0.4j, 0.3 - 0.4j])         # through +1: a fold, neither
+    inside = orbit(trivial + [0.5, -0.9, 0.3 + 0.4j, 0.3 - 0.4j])
+    doubled = orbit(trivial + [0.5, -1.1, 0.3 + 0.4j, 0.3 - 0.4j])      # a real multiplier through -1
+    torus = orbit(trivial + [0.5, -0.9, 0.8 + 0.7j, 0.8 - 0.7j])        # a complex pair through |mu| = 1
+    fold = orbit(trivial + [1.2, -0.9, 0.3 + 0.4j, 0.3 - 0.4j])         # through +1: a fold, neither
     assert secondary_bifurcations(inside, doubled) == ["period_doubling"]
     assert secondary_bifurcations(inside, torus) == ["torus"]
     assert secondary_bifurcations(torus, inside) == ["torus"]
     assert secondary_bifurcations(inside, fold) == []
     assert secondary_bifurcations(inside, inside) == []
+    # a pair 1e-3 either side of the circle: a crossing for sensitivities, noise for differences of the flow
+    r = 0.001
+    near_in = [1.0, 0.5, (1 - r) * np.exp(0.7j), (1 - r) * np.exp(-0.7j)]
+    near_out = [1.0, 0.5, (1 + r) * np.exp(0.7j), (1 + r) * np.exp(-0.7j)]
+    assert secondary_bifurcations(orbit(near_in), orbit(near_out)) == ["torus"]
+    assert secondary_bifurcations(orbit(near_in, "differences"), orbit(near_out, "differences")) == []
 
 
 def test_conical_wheelset_folds_where_the_ramp_says_beyond_its_subcritical_hopf():

@@ -286,6 +286,24 @@ def test_new_vehicle_invariants(name):
     assert r.critical_speed_mps is not None and 5 < r.critical_speed_mps < 150
 
 
+def test_the_manifest_lists_a_specs_elements_with_their_parameters():
+    """vehicle_yaw_dampers' four dampers, as its spec file gives them, from the model's structure alone."""
+    import tomllib
+
+    raw = tomllib.loads((SPEC_DIR / "vehicle_yaw_dampers.toml").read_text())["elements"]
+    m = load_model("vehicle_yaw_dampers")
+    els = {e.name: e for e in m.structure.elements}
+    assert sorted(els) == sorted(e["name"] for e in raw)
+    for e in raw:
+        got = els[e["name"]]
+        assert (got.kind, got.axis, got.bodies) == (e["kind"], e["axis"], tuple(e["between"]))
+        np.testing.assert_allclose(np.array(got.points_m), np.array(e["at"]))
+        assert got.parameters["c_e"] == f"c_e@{e['name']}"
+        info = m.params[got.parameters["c_e"]]
+        assert m.p_default[info.index] == e["c"] and f"element {e['name']}" in info.meaning
+    assert load_model("vehicle").structure.elements == ()
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["vehicle_3axle", "wagon_2axle", "bogie_bumpstops", "vehicle_mixed"])
 def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):

@@ -337,7 +337,8 @@ def cmd_bifurcation(args) -> int:
     print(f"{m.name}: following the limit cycles from the Hopf point ...", file=sys.stderr)
     try:
         b = continue_orbits(m, p, u, amplitude0=args.amplitude0, ds=args.ds, n_points=args.points, progress=progress,
-                            parametrisation=args.parametrisation, da_max=args.da_max, monodromy=args.monodromy)
+                            parametrisation=args.parametrisation, da_max=args.da_max, monodromy=args.monodromy,
+                            da_min=args.da_min)
     finally:
         print(file=sys.stderr)
     if plot and b.points:
@@ -524,10 +525,13 @@ def build_parser() -> argparse.ArgumentParser:
                          "conical tread, and through the flange; cannot pass a fold in amplitude)")
     bf.add_argument("--da-max", type=number("m", 0.0, 0.005, lo_open=True), default=1e-3,
                     help="largest amplitude step, m, (0, 0.005] (default 1e-3)")
+    bf.add_argument("--da-min", type=number("m", 0.0, 1e-4, lo_open=True), default=1e-7,
+                    help="amplitude steps that fail below this hand over to pseudo-arclength, m, (0, 1e-4] "
+                         "(default 1e-7; 1e-6 lets a vehicle branch pass where its wheelset's amplitude turns back)")
     bf.add_argument("--monodromy", choices=["auto", "saltation", "differences"], default="auto",
-                    help="Jacobian of an orbit that switches contact regimes: CVODES sensitivities with saltation "
-                         "matrices at the switches, central differences of the flow, or auto (differences above "
-                         "20 states; default)")
+                    help="orbit Jacobians: CVODES sensitivities (with saltation matrices at contact switches), "
+                         "central differences of the flow for every orbit, or auto (above 20 states: differences "
+                         "for switching orbits and for tread orbits after the first 4; default)")
     bf.add_argument("--json", action="store_true", help="print one JSON object")
     bf.add_argument("--plot", metavar="FILE", help="write the bifurcation diagram (PNG, PDF, SVG)")
     bf.set_defaults(func=cmd_bifurcation)

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 717320ef18fac72840ce45018115725c0979514184c6114408c1fd7e2d927835 */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: f0bbdb4a88e9207a7d94f04c42eb4a13942871527d5a4f48f521caca5a3c759a */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

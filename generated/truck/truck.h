@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 1732022413c707f08e712f1bdb395ed1c5f6de6b54360c231cdbf7507f493983 */
+/* railhunt generated model "truck" -- source sha256: d768188fa75475eeb71f85735d4636999f92a2973352ede7538b0e0eced36377 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 1732022413c707f08e712f1bdb395ed1c5f6de6b54360c231cdbf7507f493983 */
+/* Named indices of railhunt model "truck" -- source sha256: d768188fa75475eeb71f85735d4636999f92a2973352ede7538b0e0eced36377 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: 8003aaa690f80072e7da0d8be06b993e00fc517be241a968836621d572021618 */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: d6bf69d6d4c640c7d1a24d8c7299164bb13fad6004ecff6695508cb70561ccac */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

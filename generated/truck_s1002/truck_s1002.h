@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: efa6daa3ddd7ca9f524d0240f760fbbfb28f02e0ca2331f0517184c3f1a78723 */
+/* railhunt generated model "truck_s1002" -- source sha256: 8c83dd21ac9580703f50fdc018ddf888c1082afbd9ba90eff798914e961b74f6 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: cbf8d0130387b65abc8b38836311aa35aa726aad9559753a5047a6f83d3ffaa4 */
+/* Named indices of railhunt model "vehicle" -- source sha256: b00f26726fa8f4496053d1df906878e16f0253b8826ca145550ac94c8a4e51fd */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

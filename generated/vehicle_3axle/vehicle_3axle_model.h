@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 549960af812bb7683b53ff6357a40c3f657b43a0255e8b827a5319708233518b */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 843020c5ad4c8024617dd3f1161449bfc6196fb7611727a6ac7db4eaf4bde5b9 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

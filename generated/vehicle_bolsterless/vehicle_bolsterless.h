@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: 97b065b1b0dfea93b1ff9b041999bd745da3882bdf1993c3be070201063836de */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 045c10b80d0d6715b186583e853c03bbd14aa2c9a119c3ea52f8de1e5debda01 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

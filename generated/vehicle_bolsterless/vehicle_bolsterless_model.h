@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 97b065b1b0dfea93b1ff9b041999bd745da3882bdf1993c3be070201063836de */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 045c10b80d0d6715b186583e853c03bbd14aa2c9a119c3ea52f8de1e5debda01 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

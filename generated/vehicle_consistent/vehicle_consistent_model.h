@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 30c1d673e0943372de77ac9af2af5440ead188549095ea87d088fd5e0bab979e */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: f9193f37d04ccb41be96095a4cf35a5377140c95713bd7c3efb4c7df9dd1d599 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 7543541736db5bbe9014e47bcffb42d9910a0e7129a1ce91a1f6cca9d1b7e015 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 8aeeb8e3f1d97478acb04cf8aee97ea617765804cd578e86a80ba7071f317b5a */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: e35582a72b5b92d38a4ca35f49425e72d8bcf0fe2d595afe9ea6de1b35a168ae */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 78507c1a98bf2a1ed4b443a42020b2e5e9cb998c0f3fe401e50a2cee62b27614 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

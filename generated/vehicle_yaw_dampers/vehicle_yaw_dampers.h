@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 3bb1d1b2376813bf06e34383247ea9e96d1e12188421ca3cdad8132e72be3940 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 40d6e5d6810283c43f38a97dfd06cf1ef757085bf333ea878076a4719743d854 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 3bb1d1b2376813bf06e34383247ea9e96d1e12188421ca3cdad8132e72be3940 */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 40d6e5d6810283c43f38a97dfd06cf1ef757085bf333ea878076a4719743d854 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42
@@ -135,14 +135,14 @@
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_SZ 41  /* secondary vertical damping (per side) [N s/m], default 25000.0 */
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_P_T_0 42  /* centre-plate breakaway torque [N m], default 10168.0 */
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_0 43  /* centre-plate viscous yaw damping of the Coulomb band [N m s/rad], default 35000000.0 */
-#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_K_E_YD1L 44  /* stiffness of a spec suspension element (spring-damper, bump stop), body yd1l [N/m], default 0.0 */
-#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_K_E_YD1R 45  /* stiffness of a spec suspension element (spring-damper, bump stop), body yd1r [N/m], default 0.0 */
-#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_K_E_YD2L 46  /* stiffness of a spec suspension element (spring-damper, bump stop), body yd2l [N/m], default 0.0 */
-#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_K_E_YD2R 47  /* stiffness of a spec suspension element (spring-damper, bump stop), body yd2r [N/m], default 0.0 */
-#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_E_YD1L 48  /* damping of a spec suspension element (spring-damper), body yd1l [N s/m], default 500000.0 */
-#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_E_YD1R 49  /* damping of a spec suspension element (spring-damper), body yd1r [N s/m], default 500000.0 */
-#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_E_YD2L 50  /* damping of a spec suspension element (spring-damper), body yd2l [N s/m], default 500000.0 */
-#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_E_YD2R 51  /* damping of a spec suspension element (spring-damper), body yd2r [N s/m], default 500000.0 */
+#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_K_E_YD1L 44  /* stiffness of a spec suspension element (spring-damper, bump stop), element yd1l [N/m], default 0.0 */
+#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_K_E_YD1R 45  /* stiffness of a spec suspension element (spring-damper, bump stop), element yd1r [N/m], default 0.0 */
+#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_K_E_YD2L 46  /* stiffness of a spec suspension element (spring-damper, bump stop), element yd2l [N/m], default 0.0 */
+#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_K_E_YD2R 47  /* stiffness of a spec suspension element (spring-damper, bump stop), element yd2r [N/m], default 0.0 */
+#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_E_YD1L 48  /* damping of a spec suspension element (spring-damper), element yd1l [N s/m], default 500000.0 */
+#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_E_YD1R 49  /* damping of a spec suspension element (spring-damper), element yd1r [N s/m], default 500000.0 */
+#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_E_YD2L 50  /* damping of a spec suspension element (spring-damper), element yd2l [N s/m], default 500000.0 */
+#define RAILHUNT_VEHICLE_YAW_DAMPERS_P_C_E_YD2R 51  /* damping of a spec suspension element (spring-damper), element yd2r [N s/m], default 500000.0 */
 /* outputs */
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */

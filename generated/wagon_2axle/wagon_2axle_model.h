@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 9f27a0bbb01e22705cb5c89f618e9cb0222abc2dfef3d5cdb4d42f670bb36a62 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 4a69d6a4818fb48d849c88e73598df2bc8b4314f77e9bb2ce26b2a910a0074e4 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

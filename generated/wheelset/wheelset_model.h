@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: a297c418c7bd0c33f591a9f0daa427f37e1fc750b808134795f3d2ae9c651419 */
+/* Named indices of railhunt model "wheelset" -- source sha256: bde07bd92e07b71e867620f2c59dccc7772ad7be7318fabb6e7f157505bd6526 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: fa4c618e8029a7ff23977c5ed1f6c714031b5fee05065a4e85426f9995924a05 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 9d88caa85d562d68bbac3dc489a18997dcaffb0f40b9474cc6e69ed842114c50 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: acba090c017e844a85648a0808438e2d93513674f57ae59ecc5e2e27f0c1347a */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 200bc5d72320f066d01cc3f6638ae818dd987a89d12d7d78e17ee1432bbb7554 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

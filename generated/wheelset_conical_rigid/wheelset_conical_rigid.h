@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: e213047c216eeeedd03c252e0a931fa8ff6c23b7ba7a8f41fd66fcacec4d79c4 */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 44eb1ea90ea104031c58c42393f0ccb5db8774be994e8ade17e8d45540c51441 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

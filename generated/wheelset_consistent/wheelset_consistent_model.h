@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: f00a5bcbeed68262c617ba406132833874671fced39b2ee3100284c191eafa99 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 3a7585ee211e12c1af56616e9edac2582f0f5d18a3220c881613a056156cca38 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

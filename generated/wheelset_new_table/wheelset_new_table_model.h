@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 7d715bc06837be3e857d05fb6910ecf9f844953e586009576ca62e1ae9339732 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 84d729ae11678b1418c0ab00ebdb17cf6e8e3280156fccc010079a19bf778c2f */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: dfc01d1b75842c4f5f37d753fac86436c6a76526a43f21416631fa21f6327ba8 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 93d878bb58647a679a2cc9acb4a48fab0b21824f6de45bc7514899a134aa5646 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
