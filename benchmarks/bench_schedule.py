@@ -7,6 +7,7 @@ the passive yardstick with the same share of stiffness.  Baseline in the same pr
 transcription on the exact model for a few IPOPT iterations (wall time per iteration).
 
 Usage: python benchmarks/bench_schedule.py [--speeds 25 30 40 ...] [--shooting-iter N] [--disturbance F]
+       [--chain]  (each speed from the previous speed's answer)
 """
 
 from __future__ import annotations
@@ -30,6 +31,8 @@ def main() -> None:
     ap.add_argument("--speeds", type=float, nargs="+", default=[30.0], help="speeds in m/s")
     ap.add_argument("--shooting-iter", type=int, default=5, help="IPOPT iterations of the shooting baseline")
     ap.add_argument("--max-cpu", type=float, default=180.0, help="IPOPT CPU-time limit per speed in s")
+    ap.add_argument("--chain", action="store_true",
+                    help="start each speed from the previous speed's schedule (speeds in the order given)")
     ap.add_argument("--disturbance", type=float, default=1.0,
                     help="scale of the thesis initial disturbance (1: 6.35 mm on the leading wheelsets)")
     a = ap.parse_args()
@@ -48,10 +51,13 @@ def main() -> None:
         base = None
     print("V m/s | status | iterations | solve s | s/iteration (ratio to shooting) | use s | re-sim decayed | "
           "end mm | passive same share: share, decayed, linear onset m/s")
+    prev = None
     for V in a.speeds:
         p = m.parameters({"V": V})
         t0 = time.perf_counter()
-        s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, max_cpu_s=a.max_cpu)
+        s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, max_cpu_s=a.max_cpu,
+                                  start_schedule=prev if a.chain else None)
+        prev = s
         rows = compare_on_case(m, p, u0, x0, 2.0, K_LO, K_HI, s, [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)])
         opt, passive = rows[0], rows[1]
         share = (opt["stiffness_use_s"] / (2.0 * len(m.input_indices("k_px"))))

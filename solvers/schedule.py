@@ -127,7 +127,7 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
                           threads: int = 2, method: str = "collocation",
                           collocation_dt_s: float = 0.02, degree: int = 3,
                           plate_band_factor: float = 1.0, switch_weight: float = 0.0,
-                          start: str = "stiff") -> TimeSchedule:
+                          start: str = "stiff", start_schedule: TimeSchedule | None = None) -> TimeSchedule:
     """Solve the time-schedule NLP (module docstring) from ``x0`` at the speed in ``p``; stiffness in N/m.
 
     ``method``: "collocation" (default) transcribes the model's smooth right-hand side (``Model.smooth_rhs``:
@@ -139,6 +139,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     ``k_hi`` (``start="stiff"``, default) or halfway (``"half"``).  The stiff run is a feasible point that stays
     on the tread, so the start does not depend on how an integrator resolves flange contact: from the half-stiff
     run, which reaches the flange, IPOPT's answer changed with integration details (benchmarks/RESULTS.md).
+    ``start_schedule`` (a TimeSchedule on the same control grid, say the answer at a neighbouring speed) starts
+    IPOPT from that stiffness pattern and the exact model's run under it instead.
     ``plate_band_factor`` widens the regularised centre plate's viscous band (C_0 divided by it in the smooth
     rhs; collocation only); ``switch_weight`` adds ``switch_weight`` dt sum (w_k+1 - w_k)^2 to the objective
     (w the stiffness share, 0..1).  Both default to off: neither helped convergence (benchmarks/RESULTS.md)."""
@@ -235,7 +237,15 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
 
     from .simulate import simulate
 
-    if warm_law is not None:
+    if start_schedule is not None:
+        if start_schedule.k_px.shape != (nc, m):
+            raise ValueError(f"start_schedule has {start_schedule.k_px.shape} controls, this problem {(nc, m)} "
+                             f"(intervals x wheelsets); give one on the same {control_dt_s:g} s grid")
+        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=schedule_inputs(model, u_lo, start_schedule,
+                                                                                  horizon_s),
+                         dt_out=min(control_dt_s, 0.005), stop_on_derailment=False)
+        w0 = np.clip((start_schedule.k_px.T - k_lo) / scale, 0, 1)
+    elif warm_law is not None:
         from .control import controller
 
         ctrl = controller(model, warm_law, u_lo)

@@ -117,3 +117,14 @@ def test_vehicle_time_schedule_converges_and_its_re_simulation_on_the_exact_mode
     y_sim = np.interp(sched.predicted["t"], res.t, res.x[:, lead])
     y0 = abs(x0[lead] - equilibrium(m, p, u0)[lead])
     assert np.max(np.abs(y_sim - sched.predicted["lead_lateral_m"])) < 0.1 * y0
+
+
+def test_a_start_schedule_on_another_control_grid_is_refused_before_solving():
+    from railhunt.solvers.schedule import TimeSchedule
+
+    m = load_model("vehicle")
+    u0 = uniform_inputs(m, K_LO, 5.84e5)
+    p = m.parameters({"V": 30.0})
+    other = TimeSchedule("Solve_Succeeded", True, 30.0, 0.2 * np.arange(10), np.full((10, 4), K_HI), 8.0, 8.0, 1.0)
+    with pytest.raises(ValueError, match="start_schedule"):
+        optimal_time_schedule(m, p, u0, m.initial_state(), K_LO, K_HI, control_dt_s=0.1, start_schedule=other)
