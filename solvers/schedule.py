@@ -92,12 +92,14 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
     every wheelset's lateral displacement and yaw within ``decay_fraction`` of the initial ones at the nodes of
     the last 0.3 s (about half a hunting period, so that a bound at one node cannot be met by passing through
     zero).  ``Xn`` are the node states, ``Zn`` the scaled ones, ``t_nodes`` their times (s); the decay is checked
-    at those of ``decay_nodes`` that lie in the last 0.3 s."""
+    at those of ``decay_nodes`` that lie in the last 0.3 s.  Returns (g, lbg, ubg) of the tread constraints and
+    (g, lbg, ubg) of the decay ones."""
     yfc = model.flange_clearance(p)
     lead = model.structure.wheelsets[0]
     late = [k for k in decay_nodes if t_nodes[k] > horizon_s - 0.3 + 1e-9]
     rest = list(range(1, len(t_nodes)))
     g, lbg, ubg = [], [], []
+    gd, lbd, ubd = [], [], []
     st = model.structure
 
     def rail(axle, side, state):
@@ -114,10 +116,10 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
         ubg += [np.ones(len(rest))] * 2
         ay = max(abs(dx0[iy]), abs(dx0[lead.lateral])) / d[iy]
         apsi = max(abs(dx0[ipsi]), abs(dx0[lead.yaw])) / d[ipsi]
-        g += [ca.vec(Zn[iy, late]), ca.vec(Zn[ipsi, late])]
-        lbg += [-decay_fraction * ay * np.ones(len(late)), -decay_fraction * apsi * np.ones(len(late))]
-        ubg += [decay_fraction * ay * np.ones(len(late)), decay_fraction * apsi * np.ones(len(late))]
-    return g, lbg, ubg
+        gd += [ca.vec(Zn[iy, late]), ca.vec(Zn[ipsi, late])]
+        lbd += [-decay_fraction * ay * np.ones(len(late)), -decay_fraction * apsi * np.ones(len(late))]
+        ubd += [decay_fraction * ay * np.ones(len(late)), decay_fraction * apsi * np.ones(len(late))]
+    return (g, lbg, ubg), (gd, lbd, ubd)
 
 
 def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, k_lo: float = 2.85e5,
@@ -127,7 +129,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
                           threads: int = 2, method: str = "collocation",
                           collocation_dt_s: float = 0.02, degree: int = 3,
                           plate_band_factor: float = 1.0, switch_weight: float = 0.0,
-                          start: str = "stiff", start_schedule: TimeSchedule | None = None) -> TimeSchedule:
+                          start: str = "stiff", start_schedule: TimeSchedule | None = None,
+                          decay_penalty: float = 0.0) -> TimeSchedule:
     """Solve the time-schedule NLP (module docstring) from ``x0`` at the speed in ``p``; stiffness in N/m.
 
     ``method``: "collocation" (default) transcribes the model's smooth right-hand side (``Model.smooth_rhs``:
@@ -139,6 +142,9 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     ``k_hi`` (``start="stiff"``, default) or halfway (``"half"``).  The stiff run is a feasible point that stays
     on the tread, so the start does not depend on how an integrator resolves flange contact: from the half-stiff
     run, which reaches the flange, IPOPT's answer changed with integration details (benchmarks/RESULTS.md).
+    ``decay_penalty`` > 0 makes the decay bounds elastic (slacks at that cost per unit of scaled state in the
+    objective): an exact penalty once it exceeds the bounds' multipliers, which otherwise grow without limit
+    where several bounds are active with dependent gradients.
     ``start_schedule`` (a TimeSchedule on the same control grid, say the answer at a neighbouring speed) starts
     IPOPT from that stiffness pattern and the exact model's run under it instead.
     ``plate_band_factor`` widens the regularised centre plate's viscous band (C_0 divided by it in the smooth
@@ -226,14 +232,26 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         # collocation: the decay at one point per interval, the first Radau point; checked at the interval ends
         # or at every point instead, IPOPT stalled on the vehicle at 30 m/s (500 iterations, measured)
         decay_nodes = range(1, n_nodes, degree) if method == "collocation" else range(1, n_nodes)
-        gn, lbn, ubn = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction,
-                                         decay_nodes)
+        (gn, lbn, ubn), (gd, lbd, ubd) = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s,
+                                                           decay_fraction, decay_nodes)
         obj = control_dt_s * ca.sum1(ca.sum2(W)) + ride_weight * ride
         if nc > 1 and switch_weight > 0:
             obj += switch_weight * control_dt_s * ca.sumsqr(W[:, 1:] - W[:, :-1])
-        nlp = {"x": ca.vertcat(ca.vec(Z), ca.vec(W)), "f": obj, "g": ca.vertcat(*(g + gn))}
+        gd_all, lbd_all, ubd_all = ca.vertcat(*gd), np.concatenate(lbd), np.concatenate(ubd)
+        S = ca.MX.sym("S", gd_all.numel() if decay_penalty > 0 else 0)
+        if decay_penalty > 0:
+            # elastic decay bounds: lb - s <= g <= ub + s, s >= 0, at decay_penalty per unit of s (scaled state);
+            # the bounds' multipliers are then at most decay_penalty, where several active bounds with dependent
+            # gradients otherwise drive them (and IPOPT's regularisation) without limit
+            gn = gn + [gd_all - S, gd_all + S]
+            lbn = lbn + [np.full(S.numel(), -np.inf), lbd_all]
+            ubn = ubn + [ubd_all, np.full(S.numel(), np.inf)]
+            obj += decay_penalty * ca.sum1(S)
+        else:
+            gn, lbn, ubn = gn + gd, lbn + lbd, ubn + ubd
+        nlp = {"x": ca.vertcat(ca.vec(Z), ca.vec(W), S), "f": obj, "g": ca.vertcat(*(g + gn))}
         opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
-        return ca.nlpsol("time_schedule", "ipopt", nlp, opts), lbg + lbn, ubg + ubn
+        return ca.nlpsol("time_schedule", "ipopt", nlp, opts), lbg + lbn, ubg + ubn, S.numel()
 
     from .simulate import simulate
 
@@ -266,26 +284,31 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     lbx[:n] = ubx[:n] = dx0 / d
     z_start = np.concatenate([z0.ravel(order="F"), w0.ravel(order="F")])
     for tight in (False, True) if method == "shooting" else (False,):
-        solver, lbg, ubg = build(tight)
+        solver, lbg, ubg, n_s = build(tight)
+        zs = np.concatenate([z_start[: n * n_nodes + m * nc], np.zeros(n_s)])
+        lbs, ubs = np.concatenate([lbx, np.zeros(n_s)]), np.concatenate([ubx, np.full(n_s, np.inf)])
         try:
-            sol = solver(x0=z_start, lbx=lbx, ubx=ubx, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+            sol = solver(x0=zs, lbx=lbs, ubx=ubs, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
             st = solver.stats()
             if interrupt_requested():  # IPOPT may turn Ctrl-C into a "user requested stop" status
                 raise KeyboardInterrupt
         except RuntimeError as e:   # an evaluation error IPOPT could not recover from (also after the retry)
             reraise_interrupt(e)
-            sol, st = {"x": z_start, "f": np.nan}, {"return_status": f"Evaluation_Error: {str(e)[-200:]}"}
+            sol, st = {"x": zs, "f": np.nan}, {"return_status": f"Evaluation_Error: {str(e)[-200:]}"}
         if st.get("success") or not st.get("return_status", "").startswith(("Invalid_Number", "Evaluation_Error")):
             break
         z_start = np.array(sol["x"]).ravel()   # the iterate where the integration failed
     xs = np.array(sol["x"]).ravel()
     Zv = xs[: n * n_nodes].reshape((n, n_nodes), order="F")
-    Wv = xs[n * n_nodes:].reshape((m, nc), order="F")
+    Wv = xs[n * n_nodes: n * n_nodes + m * nc].reshape((m, nc), order="F")
+    slack = float(xs[n * n_nodes + m * nc:].max()) if n_s else 0.0
     k = (k_lo + scale * Wv).T
     t_ctrl = control_dt_s * np.arange(nc)
     il = structure.wheelsets[0].lateral
     pred = {"t": t_nodes, "lead_lateral_m": Zv[il] * d[il] + xe[il]}
     status = st.get("return_status", "unknown") + (" (after a retry with 100x tighter integration)" if tight else "")
+    if slack > 1e-6:   # the elastic decay bounds were not met: say by how much (scaled state, 1 = 1 mm or 1 mrad)
+        status += f" (decay bounds exceeded by up to {slack:.2g} mm or mrad)"
     return TimeSchedule(status, bool(st.get("success", False)),
                         float(p[model.params["V"].index]), t_ctrl, k, float(control_dt_s * Wv.sum()),
                         float(sol["f"]), time.perf_counter() - t0, pred, method, int(st.get("iter_count", 0)))

@@ -563,6 +563,11 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("--start", choices=["stiff", "half"], default="stiff",
                     help="time problem, collocation: IPOPT's initial guess, the passive run with every k_px at "
                          "--k-hi (default) or halfway between --k-lo and --k-hi")
+    sc.add_argument("--decay-penalty", type=number("s/mm", 0.0, 1e6), default=0.0,
+                    help="time problem: 0 (default) keeps the decay bounds hard; > 0 makes them elastic at this cost "
+                         "in the objective (s of stiffness use) per mm (lateral) or mrad (yaw) of violation, "
+                         "[0, 1e6]; the status says any violation left (measured: it removes IPOPT's stall on "
+                         "dependent active bounds but converges no faster, benchmarks/RESULTS.md)")
     sc.add_argument("--speeds", type=speed, nargs="+", default=[20.0, 30.0, 40.0, 50.0],
                     help="speed problem: operating speeds in m/s")
     sc.add_argument("--margin", type=number("", 1.0, 5.0), default=1.2,
