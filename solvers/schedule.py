@@ -92,14 +92,14 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
     every wheelset's lateral displacement and yaw within ``decay_fraction`` of the initial ones at the nodes of
     the last 0.3 s (about half a hunting period, so that a bound at one node cannot be met by passing through
     zero).  ``Xn`` are the node states, ``Zn`` the scaled ones, ``t_nodes`` their times (s); the decay is checked
-    at those of ``decay_nodes`` that lie in the last 0.3 s.  Returns (g, lbg, ubg) of the tread constraints and
-    (g, lbg, ubg) of the decay ones."""
+    at those of ``decay_nodes`` that lie in the last 0.3 s.  Returns [(is_decay, g, lbg, ubg)] in the order the
+    NLP takes them (per wheelset its two excursions, then its two decays): IPOPT's path on the vehicle depends on
+    the row order (a reordering turned Solve_Succeeded at 30 m/s into Error_In_Step_Computation, measured)."""
     yfc = model.flange_clearance(p)
     lead = model.structure.wheelsets[0]
     late = [k for k in decay_nodes if t_nodes[k] > horizon_s - 0.3 + 1e-9]
     rest = list(range(1, len(t_nodes)))
-    g, lbg, ubg = [], [], []
-    gd, lbd, ubd = [], [], []
+    rows = []
     st = model.structure
 
     def rail(axle, side, state):
@@ -110,16 +110,17 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
 
     for axle in st.wheelsets:
         iy, ipsi = axle.lateral, axle.yaw
-        g += [ca.vec(Xn[iy, rest] - rail(axle, "rail_left", axle.rail_left)) / yfc,
-              ca.vec(rail(axle, "rail_right", axle.rail_right) - Xn[iy, rest]) / yfc]
-        lbg += [-np.inf * np.ones(len(rest))] * 2
-        ubg += [np.ones(len(rest))] * 2
+        rows += [(False, ca.vec(Xn[iy, rest] - rail(axle, "rail_left", axle.rail_left)) / yfc,
+                  -np.inf * np.ones(len(rest)), np.ones(len(rest))),
+                 (False, ca.vec(rail(axle, "rail_right", axle.rail_right) - Xn[iy, rest]) / yfc,
+                  -np.inf * np.ones(len(rest)), np.ones(len(rest)))]
         ay = max(abs(dx0[iy]), abs(dx0[lead.lateral])) / d[iy]
         apsi = max(abs(dx0[ipsi]), abs(dx0[lead.yaw])) / d[ipsi]
-        gd += [ca.vec(Zn[iy, late]), ca.vec(Zn[ipsi, late])]
-        lbd += [-decay_fraction * ay * np.ones(len(late)), -decay_fraction * apsi * np.ones(len(late))]
-        ubd += [decay_fraction * ay * np.ones(len(late)), decay_fraction * apsi * np.ones(len(late))]
-    return (g, lbg, ubg), (gd, lbd, ubd)
+        rows += [(True, ca.vec(Zn[iy, late]), -decay_fraction * ay * np.ones(len(late)),
+                  decay_fraction * ay * np.ones(len(late))),
+                 (True, ca.vec(Zn[ipsi, late]), -decay_fraction * apsi * np.ones(len(late)),
+                  decay_fraction * apsi * np.ones(len(late)))]
+    return rows
 
 
 def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, k_lo: float = 2.85e5,
@@ -232,14 +233,18 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         # collocation: the decay at one point per interval, the first Radau point; checked at the interval ends
         # or at every point instead, IPOPT stalled on the vehicle at 30 m/s (500 iterations, measured)
         decay_nodes = range(1, n_nodes, degree) if method == "collocation" else range(1, n_nodes)
-        (gn, lbn, ubn), (gd, lbd, ubd) = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s,
-                                                           decay_fraction, decay_nodes)
+        rows = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction, decay_nodes)
+        elastic = decay_penalty > 0
+        gn = [r[1] for r in rows if not (elastic and r[0])]
+        lbn = [r[2] for r in rows if not (elastic and r[0])]
+        ubn = [r[3] for r in rows if not (elastic and r[0])]
+        gd, lbd, ubd = ([r[k] for r in rows if r[0]] for k in (1, 2, 3))
         obj = control_dt_s * ca.sum1(ca.sum2(W)) + ride_weight * ride
         if nc > 1 and switch_weight > 0:
             obj += switch_weight * control_dt_s * ca.sumsqr(W[:, 1:] - W[:, :-1])
         gd_all, lbd_all, ubd_all = ca.vertcat(*gd), np.concatenate(lbd), np.concatenate(ubd)
-        S = ca.MX.sym("S", gd_all.numel() if decay_penalty > 0 else 0)
-        if decay_penalty > 0:
+        S = ca.MX.sym("S", gd_all.numel() if elastic else 0)
+        if elastic:
             # elastic decay bounds: lb - s <= g <= ub + s, s >= 0, at decay_penalty per unit of s (scaled state);
             # the bounds' multipliers are then at most decay_penalty, where several active bounds with dependent
             # gradients otherwise drive them (and IPOPT's regularisation) without limit
@@ -247,8 +252,6 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
             lbn = lbn + [np.full(S.numel(), -np.inf), lbd_all]
             ubn = ubn + [ubd_all, np.full(S.numel(), np.inf)]
             obj += decay_penalty * ca.sum1(S)
-        else:
-            gn, lbn, ubn = gn + gd, lbn + lbd, ubn + ubd
         nlp = {"x": ca.vertcat(ca.vec(Z), ca.vec(W), S), "f": obj, "g": ca.vertcat(*(g + gn))}
         opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
         return ca.nlpsol("time_schedule", "ipopt", nlp, opts), lbg + lbn, ubg + ubn, S.numel()
