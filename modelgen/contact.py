@@ -32,6 +32,9 @@ from .options import Options
 REGIMES = ("tread", "left_two_point", "left_flange", "right_two_point", "right_flange")
 #: Patch slots reported in the outputs.
 SLOTS = ("LT", "LF", "RT", "RF")
+#: The wheelset roll angle (rad) and rate (rad/s) as symbols, in which the patch balances are written before the
+#: profile's roll is substituted (``_PatchTerms``; a tabulated wheel's terms keep them, ``modelgen/wheel_terms.py``).
+ROLL_SYMBOLS = (sp.Symbol("phi_w"), sp.Symbol("phid_w"))
 
 
 @dataclass
@@ -139,7 +142,7 @@ class _PatchTerms:
 
     def __init__(self, patches: list, st: WheelsetState, p, opts: Options):
         self.patches, self.st, self.p, self.opts = patches, st, p, opts
-        phi, phid = self.phi, self.phid = sp.Symbol("phi_w"), sp.Symbol("phid_w")
+        phi, phid = self.phi, self.phid = ROLL_SYMBOLS
         n_p = len(patches)
         Rs = sp.symbols(f"R_0:{n_p}")
         Ds = sp.symbols(f"de_0:{n_p}")
@@ -375,9 +378,10 @@ def tabulated_wheel_terms(side: str, branches: list[int], st: WheelsetState, p, 
     comp = {}
     for k in range(len(patches)):
         comp.update(T.creep(k, limits, None, True)[0])
+    balance = {"vert": T.vert, "roll": T.roll, "yaw": T.yaw, "lat": sum(T.lat)}
     out = []
-    for e in (T.vert, T.roll, T.yaw, sum(T.lat)):
-        full = sp.sympify(e).xreplace(sub).xreplace(comp).xreplace(T.geo)
+    for name in WHEEL_TERMS:
+        full = sp.sympify(balance[name]).xreplace(sub).xreplace(comp).xreplace(T.geo)
         out += [sp.diff(full, fn_w), full.xreplace({fn_w: 0})]
     return out
 
@@ -386,8 +390,7 @@ def tabulated_combination(st: WheelsetState, p, opts: Options) -> tuple:
     """What ``combine_wheel_terms`` needs besides the wheels' terms: the wheelset's vertical load (N) and its
     gyroscopic roll and yaw moments (N m, ``bodies.wheelset_gyroscopic``) in the roll symbols ``phi_w``,
     ``phid_w``."""
-    phi, phid = sp.Symbol("phi_w"), sp.Symbol("phid_w")
-    gyro_roll, gyro_yaw = wheelset_gyroscopic(st, phi, phid, p, opts)
+    gyro_roll, gyro_yaw = wheelset_gyroscopic(st, *ROLL_SYMBOLS, p, opts)
     load = p["N_axle"] + p["m_w"] * p["g"]
     return load, gyro_roll, gyro_yaw
 

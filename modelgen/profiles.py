@@ -134,24 +134,30 @@ class Tabulated:
             out.append(Patch(b["kind"], p["r0"] + b["radius"](u), b["angle"](u), share, b["lateral"](u), creep))
         return out
 
-    def branch_cases(self, side: str) -> list[tuple[float, float, tuple]]:
-        """[(u_lo, u_hi, branch indices)] (m): where along its excursion each of the ``side`` wheel's branches
-        carries anything (``tabulated.branch_cases``, on the splines themselves, 4 points per table step)."""
-        from .tabulated import INTERPOLANTS, branch_cases
+    def spline_values(self, side: str, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+        """The ``side`` wheel's branch splines on ``grid`` (m): shares (n_branch x n_u) and Kalker creep
+        coefficients (n_branch x 4 x n_u, thesis naming f11, f12, f22, f33; None without tabulated ones)."""
+        from .tabulated import INTERPOLANTS
 
-        t = self.tables[side]
         fns = self._fns[side]
         key = fns["branches"][0]["share"].__name__.rpartition("__")[0]
-        grid = np.linspace(t.u[0], t.u[-1], 4 * (len(t.u) - 1) + 1)
-        vals = np.array(INTERPOLANTS[key][0].map(len(grid))(grid.reshape(1, -1))).reshape(-1, len(grid))
+        vals = np.array(INTERPOLANTS[key][0].map(len(grid))(np.reshape(grid, (1, -1)))).reshape(-1, len(grid))
 
         def col(fn):
             return vals[int(fn.__name__.rpartition("__")[2])]
 
         share = np.array([col(b["share"]) for b in fns["branches"]])
         has_creep = all(b["creep"] is not None for b in fns["branches"])
-        creep = np.array([[col(c) for c in b["creep"]] for b in fns["branches"]]) if has_creep else None
-        cases = branch_cases(grid, share, creep)
+        return share, (np.array([[col(c) for c in b["creep"]] for b in fns["branches"]]) if has_creep else None)
+
+    def branch_cases(self, side: str) -> list[tuple[float, float, tuple]]:
+        """[(u_lo, u_hi, branch indices)] (m): where along its excursion each of the ``side`` wheel's branches
+        carries anything (``tabulated.branch_cases``, on the splines themselves, 4 points per table step)."""
+        from .tabulated import branch_cases
+
+        t = self.tables[side]
+        grid = np.linspace(t.u[0], t.u[-1], 4 * (len(t.u) - 1) + 1)
+        cases = branch_cases(grid, *self.spline_values(side, grid))
         if any(not active for _, _, active in cases):
             raise ValueError(f"the {side} wheel's table has excursions where no branch carries load")
         return cases

@@ -136,10 +136,11 @@ def branch_cases(u: np.ndarray, share, creep, cut: float = BRANCH_CUT) -> list[t
         spans.append((k, lo, hi))
     edges = sorted({e for _, lo, hi in spans for e in (lo, hi) if math.isfinite(e)})
     bounds = [-math.inf, *edges, math.inf]
+    # a point inside each interval (1 m beyond the outermost edges, 0 when there are none)
+    inside = [(lo + hi) / 2 for lo, hi in zip(edges[:-1], edges[1:], strict=True)]
+    inside = [edges[0] - 1.0, *inside, edges[-1] + 1.0] if edges else [0.0]
     cases: list[tuple[float, float, tuple]] = []
-    for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
-        mid = (lo + hi) / 2 if math.isfinite(lo) and math.isfinite(hi) else (hi - 1.0 if math.isfinite(hi) else
-                                                                             lo + 1.0 if math.isfinite(lo) else 0.0)
+    for lo, hi, mid in zip(bounds[:-1], bounds[1:], inside, strict=True):
         active = tuple(k for k, a, b in spans if a <= mid <= b)
         if cases and cases[-1][2] == active:
             cases[-1] = (cases[-1][0], hi, active)

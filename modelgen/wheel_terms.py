@@ -13,12 +13,9 @@ the chain rule through the roll angle, the wheels' terms and the solve.
 from __future__ import annotations
 
 import casadi as ca
-import sympy as sp
 
-from .contact import WHEEL_TERMS, combine_wheel_terms
+from .contact import ROLL_SYMBOLS, WHEEL_TERMS, combine_wheel_terms
 
-#: the roll symbols the wheels' terms are written in (``contact._PatchTerms``)
-ROLL_SYMBOLS = (sp.Symbol("phi_w"), sp.Symbol("phid_w"))
 CSE = {"cse": True}
 
 

@@ -235,9 +235,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         decay_nodes = range(1, n_nodes, degree) if method == "collocation" else range(1, n_nodes)
         rows = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction, decay_nodes)
         elastic = decay_penalty > 0
-        gn = [r[1] for r in rows if not (elastic and r[0])]
-        lbn = [r[2] for r in rows if not (elastic and r[0])]
-        ubn = [r[3] for r in rows if not (elastic and r[0])]
+        hard = [r for r in rows if not (elastic and r[0])]   # in their order (see _node_constraints)
+        gn, lbn, ubn = ([r[k] for r in hard] for k in (1, 2, 3))
         gd, lbd, ubd = ([r[k] for r in rows if r[0]] for k in (1, 2, 3))
         obj = control_dt_s * ca.sum1(ca.sum2(W)) + ride_weight * ride
         if nc > 1 and switch_weight > 0:

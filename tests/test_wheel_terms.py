@@ -14,7 +14,7 @@ from railhunt.modelgen import registry
 from railhunt.modelgen.assembly import CONTACT_OUTPUTS, _shared_contact
 from railhunt.modelgen.emit import options_of, profiles_of, sx_from_sympy
 from railhunt.modelgen.spec import SPEC_DIR, load_spec
-from railhunt.modelgen.tabulated import BRANCH_CUT, INTERPOLANTS
+from railhunt.modelgen.tabulated import BRANCH_CUT
 from railhunt.modelgen.topology import parameter_symbols
 from railhunt.modelgen.wheel_terms import jacobians, split_contact_functions
 
@@ -92,17 +92,13 @@ def test_no_loaded_branch_is_left_out():
     _, _, _, profile, _ = _functions()
     for side in ("left", "right"):
         t = profile.tables[side]
-        fns = profile._fns[side]
-        key = fns["branches"][0]["share"].__name__.rpartition("__")[0]
-        spline = INTERPOLANTS[key][0]
-        grid = np.linspace(t.u[0], t.u[-1], 7919)
-        vals = np.array(spline.map(len(grid))(grid.reshape(1, -1))).reshape(-1, len(grid))
+        grid = np.linspace(t.u[0], t.u[-1], 7919)   # not the 4-per-step grid the intervals were found on
+        share, creep = profile.spline_values(side, grid)
         cases = profile.branch_cases(side)
         assert max(len(a) for _, _, a in cases) <= 3
-        for k, b in enumerate(fns["branches"]):
-            cols = [b["share"]] + list(b["creep"])
-            for j, c in enumerate(cols):
-                v = np.abs(vals[int(c.__name__.rpartition("__")[2])])
+        for k in range(share.shape[0]):
+            for j, v in enumerate([share[k], *creep[k]]):
+                v = np.abs(v)
                 level = BRANCH_CUT if j == 0 else BRANCH_CUT * v.max()
                 for u in grid[v > level]:
                     active = next(a for lo, hi, a in cases if lo <= u <= hi)

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: f0bbdb4a88e9207a7d94f04c42eb4a13942871527d5a4f48f521caca5a3c759a */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 044e3a0155c74eaf4f89e40c8488816d3fd5708638b67b0020f4739f10df2421 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: d768188fa75475eeb71f85735d4636999f92a2973352ede7538b0e0eced36377 */
+/* railhunt generated model "truck" -- source sha256: 1a1a71267a819fd2fc3c80c6500c2e3cc76f19afeac48abe81cf1b46b58e0f28 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

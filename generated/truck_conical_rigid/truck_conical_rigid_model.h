@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: d6bf69d6d4c640c7d1a24d8c7299164bb13fad6004ecff6695508cb70561ccac */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 7df5e83369e306e52cdb2cc1778dbf4a053cc8758d72b28108b8d48993b4e8e5 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: 8c83dd21ac9580703f50fdc018ddf888c1082afbd9ba90eff798914e961b74f6 */
+/* railhunt generated model "truck_s1002" -- source sha256: 18709303769b4e14e0bf9926ba8f228470dabd019f48fbd338ae00c4f07a8445 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: b00f26726fa8f4496053d1df906878e16f0253b8826ca145550ac94c8a4e51fd */
+/* Named indices of railhunt model "vehicle" -- source sha256: 64d5ed598a4a0224b48c30a743aa7237581094aa4c10ab01b23989e471b99e24 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 843020c5ad4c8024617dd3f1161449bfc6196fb7611727a6ac7db4eaf4bde5b9 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 69fbbcca18c3d54b27a89e03e662ff3ab966df5b596321163594c76a2f6e24fe */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: 045c10b80d0d6715b186583e853c03bbd14aa2c9a119c3ea52f8de1e5debda01 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: c7f7d9085bd5d6b9727e65672cfa8bb3ab6f6cd117b16ce7bf544bac1d38f16f */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

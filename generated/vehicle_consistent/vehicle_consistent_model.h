@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: f9193f37d04ccb41be96095a4cf35a5377140c95713bd7c3efb4c7df9dd1d599 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 3f0b431951f4f8648de811e235ddab841a3cdd199efc5b069f139fabf8dc5220 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

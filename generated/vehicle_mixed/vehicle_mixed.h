@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 8aeeb8e3f1d97478acb04cf8aee97ea617765804cd578e86a80ba7071f317b5a */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 730eac650181b96a7bbfa3420fb7f21de0018240fda1dc7b5613f434945c10d8 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 78507c1a98bf2a1ed4b443a42020b2e5e9cb998c0f3fe401e50a2cee62b27614 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 319919d69d22e6a46c8e25fd3aa1a497c4d6b27cbe76eb8252e6e93bff093886 */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 40d6e5d6810283c43f38a97dfd06cf1ef757085bf333ea878076a4719743d854 */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: f7fe55f327b80c5a3a91406e9922be11b4927e988078551c14a453ffbe6d8e1a */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42

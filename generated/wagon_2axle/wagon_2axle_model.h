@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 4a69d6a4818fb48d849c88e73598df2bc8b4314f77e9bb2ce26b2a910a0074e4 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: ed836cc36e4851e438aa08c6481be0aca4e908e77782db10d34f6f1aa85a6511 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

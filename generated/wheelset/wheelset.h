@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: bde07bd92e07b71e867620f2c59dccc7772ad7be7318fabb6e7f157505bd6526 */
+/* railhunt generated model "wheelset" -- source sha256: 15eebd21aca0dd3d108dc9e00fe85a284a0fedd5612d0319434c9bdb4ad227c2 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 9d88caa85d562d68bbac3dc489a18997dcaffb0f40b9474cc6e69ed842114c50 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 0537455cd79f7ad4979b1b981a613d1fe1c32324d306e496cb7273083bdeb5be */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

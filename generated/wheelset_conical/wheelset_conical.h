@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 200bc5d72320f066d01cc3f6638ae818dd987a89d12d7d78e17ee1432bbb7554 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 6c46bd26fa035a83141fd3afd46aaea5d6b78632bd5f6ec08e3c6fbc380bd688 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 44eb1ea90ea104031c58c42393f0ccb5db8774be994e8ade17e8d45540c51441
+ * source sha256: 5f705e6838e83661d945e68e1e2db081d4ad7f2822eec4702cddf68ae2f82710
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4035,7 +4035,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_all_work_bytes(casadi_in
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "44eb1ea90ea104031c58c42393f0ccb5db8774be994e8ade17e8d45540c51441"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "5f705e6838e83661d945e68e1e2db081d4ad7f2822eec4702cddf68ae2f82710"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 44eb1ea90ea104031c58c42393f0ccb5db8774be994e8ade17e8d45540c51441 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 5f705e6838e83661d945e68e1e2db081d4ad7f2822eec4702cddf68ae2f82710 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

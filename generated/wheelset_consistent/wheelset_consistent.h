@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 3a7585ee211e12c1af56616e9edac2582f0f5d18a3220c881613a056156cca38 */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 6086bbd15aef4c6ce1370cceaed9612b97060375766647c8ce1858d8403a67b7 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

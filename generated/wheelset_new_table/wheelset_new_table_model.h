@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 84d729ae11678b1418c0ab00ebdb17cf6e8e3280156fccc010079a19bf778c2f */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 186f4013a3bfed1c3c29fbaab505ccd82b2ae43c5bc85d53d7ca7c3a72dc6aa0 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

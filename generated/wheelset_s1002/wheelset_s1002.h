@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 93d878bb58647a679a2cc9acb4a48fab0b21824f6de45bc7514899a134aa5646 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: c86e44667c4f6743a99d9f7a0b77069e4c3b9770ec3620f6409c3048cb63ce3e */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
