@@ -35,12 +35,13 @@ from .contact import (
 from .elements import BodyMotion, generalised_forces
 from .options import Options
 from .profiles import profile_object
+from .spline_jets import SplineCalls
 from .structure import AxleLayout
 from .suspension import PlanarBody, primary_suspension
 from .topology import Signal, _select, parameter_symbols
 from .track import BodyTrack, body_track, manifest_block, unbalanced_force
 from .track import signals as track_signals
-from .wheel_terms import jacobians, split_contact_functions
+from .wheel_terms import split_contact_functions
 
 #: Contact outputs of one wheelset used by the body balances.
 CONTACT_OUTPUTS = ("Fy", "Mz", "F_rail_L", "F_rail_R", "phi")
@@ -575,13 +576,14 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
     )
 
 
-def build_functions(spec: AssemblySpec, sx_from_sympy, split_wheels: bool = True
+def build_functions(spec: AssemblySpec, sx_from_sympy, split_wheels: bool = True, splines: str = "casadi"
                     ) -> tuple[dict[str, ca.Function], list[str], list[Signal]]:
     """CasADi Functions of an assembly: nested contact Function per axle, chain-rule Jacobians.
 
     ``sx_from_sympy(exprs, inputs) -> list[SX]`` is the emitter's printer (sympy -> SX).  ``split_wheels``: a
     tabulated contact is evaluated wheel by wheel with its loaded branches only (``modelgen/wheel_terms.py``);
-    False evaluates every branch (the reference the split is tested against).
+    False evaluates every branch (the reference the split is tested against).  ``splines``: how the tabulated
+    splines are evaluated (``spline_jets.jet``): "casadi" for the serialized functions, "c" for the generated C.
     """
     name = spec.name
     pnames = spec.used_parameters()
@@ -601,10 +603,11 @@ def build_functions(spec: AssemblySpec, sx_from_sympy, split_wheels: bool = True
 
         branches = {kind: [] for kind in ("w", "jq", "jp")}
         for r in ([] if split else order):
-            held: list = []
-            vals = sx_from_sympy([g.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc,
-                                 spline_arguments=held)
-            w_r, (jq, jp) = jacobians(ca.vertcat(*vals), held, [q, pc])
+            calls = SplineCalls()
+            vals = ca.vertcat(*sx_from_sympy([g.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms},
+                                             q, pc, splines=calls))
+            w_r, _ = calls.resolve(vals, [], splines)
+            _, (jq, jp) = calls.resolve(vals, [q, pc], splines)
             branches["w"].append(ca.Function(f"{cname}_{r}", [q, pc], [w_r]))
             branches["jq"].append(ca.Function(f"{cname}_{r}_jq", [q, pc], [ca.densify(jq)]))
             branches["jp"].append(ca.Function(f"{cname}_{r}_jp", [q, pc], [ca.densify(jp)]))
@@ -652,7 +655,7 @@ def build_functions(spec: AssemblySpec, sx_from_sympy, split_wheels: bool = True
         r_exprs = [_select(g.contact_conditions, g.contact, k) for k in AXLE_REPORT]
         Wr = ca.Function(f"{cname}_report", [q, pc], [ca.vertcat(*with_rates(r_exprs))], ["q", "p"], ["y"])
         if split:
-            return (*split_contact_functions(g.wheel_cases, cname, qsyms, psyms, sx_from_sympy), Wr)
+            return (*split_contact_functions(g.wheel_cases, cname, qsyms, psyms, sx_from_sympy, splines), Wr)
 
         def W(qi, pi):
             return switch["w"](regime_fn(qi, pi), qi, pi)

@@ -29,6 +29,7 @@ from .assembly import Topology, assemble, assemble_wagon, build_functions
 from .elements import PARAMETERS as ELEMENT_PARAMETERS
 from .options import Options, option_set
 from .spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
+from .spline_jets import SplineCalls
 from .structure import structure_block
 from .tabulated import INTERPOLANTS
 from .topology import ModelSpec, wheelset_model
@@ -155,6 +156,12 @@ def smooth_rhs(vspec: VehicleSpec, opts: Options, funcs: dict[str, ca.Function])
             regularised["two_point_entry"] = "excursion (eq 2.44 as printed, without the sliding rule)"
     ins = [ca.MX.sym(n, rhs.sparsity_in(i)) for i, n in enumerate(("x", "u", "p"))]
     return ca.Function(f"{vspec.name}_rhs_smooth", ins, [rhs(*ins)], ["x", "u", "p"], ["xdot"]), regularised
+
+
+def uses_splines(spec) -> bool:
+    """Whether an assembly's contact calls tabulated splines (whose C jets then need a build of their own)."""
+    return any(str(f.func).startswith("tab_") for g in [spec, *spec.extra_groups] for r in g.contact.values()
+               for e in r.values() for f in sp.sympify(e).atoms(sp.Function))
 
 
 def derivative_function(model: str, funcs: dict[str, ca.Function]) -> ca.Function:
@@ -308,30 +315,20 @@ def casadi_source(exprs: list, inputs: dict[str, list[sp.Symbol]], func_name: st
     return "\n".join(lines) + "\n"
 
 
-def sx_from_sympy(exprs: list, inputs: dict[str, list[sp.Symbol]], *vectors, spline_arguments: list | None = None
+def sx_from_sympy(exprs: list, inputs: dict[str, list[sp.Symbol]], *vectors, splines: SplineCalls | None = None
                   ) -> list:
     """SX expressions of ``exprs`` with the symbol groups of ``inputs`` bound to the SX ``vectors``.
 
-    With ``spline_arguments`` (a list, filled here) every tabulated-contact spline is called on a fresh scalar
-    symbol instead of its argument, and the list receives the (symbol, argument) pairs, one per distinct
-    argument: a caller can then differentiate through each spline once (as ``assembly.build_functions`` does)."""
+    With ``splines`` every tabulated-contact spline's values and slopes are placeholders recorded there, for the
+    caller to differentiate with them held and put in the splines' jets (``SplineCalls.resolve``, as
+    ``assembly.build_functions`` does); without, the splines are CasADi's B-spline interpolants, called."""
     src = casadi_source(list(exprs), inputs)
-
-    def on_symbol(fn):
-        if spline_arguments is None:
-            return fn
-
-        def call(arg):
-            key = str(arg)
-            hit = next((s for s, a in spline_arguments if str(a) == key), None)
-            if hit is None:
-                hit = ca.SX.sym(f"spline_arg{len(spline_arguments)}")
-                spline_arguments.append((hit, arg))
-            return fn(hit)
-        return call
-
-    ns: dict = {"tab": {k: on_symbol(f) for k, (f, _) in INTERPOLANTS.items()},
-                "tabd": {k: on_symbol(d) for k, (_, d) in INTERPOLANTS.items()}}
+    if splines is None:
+        ns: dict = {"tab": {k: f for k, (f, _) in INTERPOLANTS.items()},
+                    "tabd": {k: d for k, (_, d) in INTERPOLANTS.items()}}
+    else:
+        ns = {"tab": {k: functools.partial(splines.value, k) for k in INTERPOLANTS},
+              "tabd": {k: functools.partial(splines.slope, k) for k in INTERPOLANTS}}
     exec(compile(src, "<casadi-build>", "exec"), ns)  # noqa: S102 - our own generated source
     return ns["build"](ca, *vectors)
 
@@ -413,9 +410,13 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
         f"w{i + 1} {vspec.profile_of_wheelset(i)[0]}" for i in range(vspec.n_wheelsets))
     if vspec.layout != "single_wheelset":
         funcs, pnames, out_signals = build_functions(spec, sx_from_sympy)
+        # the tabulated splines' C jets for the generated code (the serialized functions keep CasADi's B-splines,
+        # which the virtual machine runs and the optimisers differentiate)
+        cfuncs = build_functions(spec, sx_from_sympy, splines="c")[0] if uses_splines(spec) else funcs
     else:
         x, u, p, xdot, outs, pnames = build_sx(spec)
         funcs = make_functions(model, x, u, p, xdot, outs)
+        cfuncs = funcs
         out_signals = [s for s, _ in spec.outputs]
     smooth, regularised = smooth_rhs(vspec, opts, funcs)
     timing["casadi_s"] = time.perf_counter() - t0
@@ -434,8 +435,8 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
     with tempfile.TemporaryDirectory() as td:
         cg = ca.CodeGenerator(f"{model}_casadi.c", {"with_header": False})
         for name in FUNCTIONS:
-            cg.add(funcs[name])
-        cg.add(derivative_function(model, funcs))
+            cg.add(cfuncs[name])
+        cg.add(derivative_function(model, cfuncs))
         cg.generate(td + os.sep)
         c_body = Path(td, f"{model}_casadi.c").read_text()
     env = _env()

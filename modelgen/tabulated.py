@@ -36,6 +36,8 @@ import sympy as sp
 
 #: Registered interpolants: sympy function name -> (CasADi Function, its derivative Function).
 INTERPOLANTS: dict[str, tuple[ca.Function, ca.Function]] = {}
+#: Their data: name -> (u (m), values (n_u x m)), for ``spline_jets``.
+SPLINE_DATA: dict[str, tuple[np.ndarray, np.ndarray]] = {}
 
 KEYS = {"wheel": str, "rail": str, "wheel_left": str, "wheel_right": str, "rail_left": str, "rail_right": str,
         "wheel_unit": str, "rail_unit": str, "inclination": (str, float, int), "gauge": (float, int),
@@ -81,6 +83,7 @@ def interpolant(tag: str, u: np.ndarray, values: np.ndarray) -> list:
         x = ca.SX.sym("u")
         df = ca.Function(f"{name}_d", [x], [ca.jacobian(f(x), x)])
         INTERPOLANTS[name] = (f, df)
+        SPLINE_DATA[name] = (np.array(u, dtype=float), values.copy())
     return [sp.Function(f"{name}__{j}") for j in range(values.shape[1])]
 
 

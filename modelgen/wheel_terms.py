@@ -15,22 +15,9 @@ from __future__ import annotations
 import casadi as ca
 
 from .contact import ROLL_SYMBOLS, WHEEL_TERMS, combine_wheel_terms
+from .spline_jets import SplineCalls
 
 CSE = {"cse": True}
-
-
-def jacobians(w: ca.SX, held: list, wrt: list) -> tuple:
-    """(w, [dw/dx for x in wrt]) of an expression whose tabulated splines were called on placeholders ``held``
-    ([(symbol, argument)], ``emit.sx_from_sympy``): differentiated through each spline's argument (chain rule),
-    so that each spline's derivative is evaluated once, not once per direction of x."""
-    if not held:
-        return w, [ca.jacobian(w, x) for x in wrt]
-    a = ca.vertcat(*[s for s, _ in held])
-    args = ca.vertcat(*[e for _, e in held])
-    dw_da = ca.jacobian(w, a)
-    js = [ca.jacobian(w, x) + ca.mtimes(dw_da, ca.jacobian(args, x)) for x in wrt]
-    out = ca.substitute([w, *js], [a], [args])
-    return out[0], out[1:]
 
 
 def _case_index(u: ca.SX, cases: list) -> ca.SX:
@@ -41,24 +28,26 @@ def _case_index(u: ca.SX, cases: list) -> ca.SX:
     return k
 
 
-def split_contact_functions(wheel_cases: dict, cname: str, qsyms: list, psyms: list, sx_from_sympy) -> tuple:
+def split_contact_functions(wheel_cases: dict, cname: str, qsyms: list, psyms: list, sx_from_sympy,
+                            splines: str = "casadi") -> tuple:
     """(W, (W, dW/dq), dW/dp) of a tabulated wheelset contact, as callables on (q, p) MX like ``assembly``'s
     regime switch: W = (Fy, Mz, F_rail_L, F_rail_R, phi) (N, N m, N, N, rad), q = (y, psi, yd, psid, y_rail_L,
     y_rail_R, rest_L, rest_R); the q-Jacobian's call gives the values too, so that a Jacobian evaluates no
     contact twice.  The functions are generated with CasADi's common-subexpression elimination (``CSE``): the
-    sweeps of a Jacobian share most of their work (measured 1.8x faster per wheel here).
+    sweeps of a Jacobian share most of their work (measured 1.8x faster per wheel here).  ``splines``: the
+    backend of the splines' jets (``spline_jets.BACKENDS``).
     ``wheel_cases``: "roll" the (phi, phid) expressions, "loads" the vertical load and
     gyroscopic moments (``contact.tabulated_combination``), "left"/"right" [(u_lo, u_hi, terms)] per interval."""
     q, pc, h = ca.SX.sym("q", 8), ca.SX.sym("p", len(psyms)), ca.SX.sym("h", 2)
     ins = {"q": qsyms, "p": psyms, "h": list(ROLL_SYMBOLS)}
 
-    held: list = []
-    hv = ca.vertcat(*sx_from_sympy(list(wheel_cases["roll"]), {"q": qsyms, "p": psyms}, q, pc,
-                                   spline_arguments=held))
-    hv, (hq, hp) = jacobians(hv, held, [q, pc])
+    calls = SplineCalls()
+    hv = ca.vertcat(*sx_from_sympy(list(wheel_cases["roll"]), {"q": qsyms, "p": psyms}, q, pc, splines=calls))
+    hw, _ = calls.resolve(hv, [], splines)
+    hv, (hq, hp) = calls.resolve(hv, [q, pc], splines)
     # the Jacobians with respect to q and to p as separate functions: a call computes every output of its
     # function, and jac_x needs no p-derivatives
-    roll = {"w": ca.Function(f"{cname}_roll", [q, pc], [hv], CSE),
+    roll = {"w": ca.Function(f"{cname}_roll", [q, pc], [hw], CSE),
             "q": ca.Function(f"{cname}_roll_jq", [q, pc], [hv, ca.densify(hq)], CSE),
             "p": ca.Function(f"{cname}_roll_jp", [q, pc], [hv, ca.densify(hp)], CSE)}
 
@@ -69,10 +58,11 @@ def split_contact_functions(wheel_cases: dict, cname: str, qsyms: list, psyms: l
         cases = wheel_cases[side]
         fs: dict[str, list] = {"w": [], "q": [], "p": []}
         for i, (_, _, terms) in enumerate(cases):
-            held = []
-            tv = ca.vertcat(*sx_from_sympy(terms, ins, q, pc, h, spline_arguments=held))
-            tv, (tq, th, tp) = jacobians(tv, held, [q, h, pc])
-            fs["w"].append(ca.Function(f"{cname}_{side}{i}", [q, pc, h], [tv], CSE))
+            calls = SplineCalls()
+            tv = ca.vertcat(*sx_from_sympy(terms, ins, q, pc, h, splines=calls))
+            tw, _ = calls.resolve(tv, [], splines)
+            tv, (tq, th, tp) = calls.resolve(tv, [q, h, pc], splines)
+            fs["w"].append(ca.Function(f"{cname}_{side}{i}", [q, pc, h], [tw], CSE))
             fs["q"].append(ca.Function(f"{cname}_{side}{i}_jq", [q, pc, h], [tv, ca.densify(tq), ca.densify(th)], CSE))
             fs["p"].append(ca.Function(f"{cname}_{side}{i}_jp", [q, pc, h], [tv, ca.densify(th), ca.densify(tp)], CSE))
         index[side] = ca.Function(f"{cname}_{side}_case", [q], [_case_index(excursion[side], cases)])

@@ -16,7 +16,7 @@ from railhunt.modelgen.emit import options_of, profiles_of, sx_from_sympy
 from railhunt.modelgen.spec import SPEC_DIR, load_spec
 from railhunt.modelgen.tabulated import BRANCH_CUT
 from railhunt.modelgen.topology import parameter_symbols
-from railhunt.modelgen.wheel_terms import jacobians, split_contact_functions
+from railhunt.modelgen.wheel_terms import split_contact_functions
 
 
 @functools.lru_cache(maxsize=1)
@@ -37,11 +37,9 @@ def _functions():
     qm, pm = ca.MX.sym("q", 8), ca.MX.sym("p", len(psyms))
     split = ca.Function("split", [qm, pm], [W(qm, pm), Wq(qm, pm)[1]])
     q, pc = ca.SX.sym("q", 8), ca.SX.sym("p", len(psyms))
-    held: list = []
-    vals = sx_from_sympy([contact["tread"][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc,
-                         spline_arguments=held)
-    w, (jq,) = jacobians(ca.vertcat(*vals), held, [q])
-    full = ca.Function("full", [q, pc], [w, jq])
+    # the reference: every branch, its splines CasADi's B-splines differentiated by CasADi (no jets)
+    w = ca.vertcat(*sx_from_sympy([contact["tread"][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms}, q, pc))
+    full = ca.Function("full", [q, pc], [w, ca.jacobian(w, q)])
     pv = np.array([registry.default(n, dict(vs.values)) for n in names], dtype=float)
     return split, full, pv, profile, rule["wheel_cases"]
 

@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 044e3a0155c74eaf4f89e40c8488816d3fd5708638b67b0020f4739f10df2421 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: e71d412cbcbcaf40791838c3489fb3ee9f20838c7dde535ec25dd55e72ff682f */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 1a1a71267a819fd2fc3c80c6500c2e3cc76f19afeac48abe81cf1b46b58e0f28 */
+/* railhunt generated model "truck" -- source sha256: 8a4a41c653db2ab0e1312938b88c35c7487ccbdfb455965366642c5422203953 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: 7df5e83369e306e52cdb2cc1778dbf4a053cc8758d72b28108b8d48993b4e8e5 */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 22e941df76464fa1f84dcca68a4accd0cb911353c06900322ada698b5f04828b */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

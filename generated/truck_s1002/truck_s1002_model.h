@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 18709303769b4e14e0bf9926ba8f228470dabd019f48fbd338ae00c4f07a8445 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 0a126872b18e74f2af1a41052a502be7c61d96db18895aadc8fd790335dc3f15 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 64d5ed598a4a0224b48c30a743aa7237581094aa4c10ab01b23989e471b99e24 */
+/* Named indices of railhunt model "vehicle" -- source sha256: 6eb5bfecc398104a040fd494bed19b4c394fc10fc7a4ed59f7859d1fdc3205b0 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

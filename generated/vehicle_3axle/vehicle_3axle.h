@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 69fbbcca18c3d54b27a89e03e662ff3ab966df5b596321163594c76a2f6e24fe */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 74041263b47e3186872598247f154cb660154aadb14384b993eb940aac20d25c */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 69fbbcca18c3d54b27a89e03e662ff3ab966df5b596321163594c76a2f6e24fe */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 74041263b47e3186872598247f154cb660154aadb14384b993eb940aac20d25c */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

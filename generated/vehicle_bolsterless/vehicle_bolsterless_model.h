@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: c7f7d9085bd5d6b9727e65672cfa8bb3ab6f6cd117b16ce7bf544bac1d38f16f */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 84e3df3d6d48aa188b6cc05eff8395dcad9838db47a5b412623b20ca33fd7a6d */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

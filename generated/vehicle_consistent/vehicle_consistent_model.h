@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 3f0b431951f4f8648de811e235ddab841a3cdd199efc5b069f139fabf8dc5220 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 5ff6bbef55152dffb01ce53afedea8057960f7dd66d0e9cbe3f3f96d91061a76 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

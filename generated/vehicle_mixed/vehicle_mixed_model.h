@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 730eac650181b96a7bbfa3420fb7f21de0018240fda1dc7b5613f434945c10d8 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 12cf415158dc4f536a80ed83900c7273633adb2960f5879c985585825a77ed9d */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

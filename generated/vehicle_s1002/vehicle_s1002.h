@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 319919d69d22e6a46c8e25fd3aa1a497c4d6b27cbe76eb8252e6e93bff093886 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 46bae341972dd2672c04ae068ec575096409cb58883f94a5aeacea847d164540 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 319919d69d22e6a46c8e25fd3aa1a497c4d6b27cbe76eb8252e6e93bff093886 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 46bae341972dd2672c04ae068ec575096409cb58883f94a5aeacea847d164540 */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: f7fe55f327b80c5a3a91406e9922be11b4927e988078551c14a453ffbe6d8e1a */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: a24992af6480f0c10dacec165281ab9dc0c838b2e0983c2ee8cacd3687ca47ed */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

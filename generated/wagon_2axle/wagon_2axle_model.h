@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: ed836cc36e4851e438aa08c6481be0aca4e908e77782db10d34f6f1aa85a6511 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 995b3c21d84dfcfb6c04c8f69e2787bfcedc63bc12ecaad5d6b7a9f3b06f4691 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 15eebd21aca0dd3d108dc9e00fe85a284a0fedd5612d0319434c9bdb4ad227c2 */
+/* railhunt generated model "wheelset" -- source sha256: 2c67b198a36477f83948f05789915d806cf7755e9d18ef117732212e999c4f79 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 0537455cd79f7ad4979b1b981a613d1fe1c32324d306e496cb7273083bdeb5be */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 702261e9c1aa26299675fc93a8d2bfe8cf389512b13eb21890b66feee366d336 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 6c46bd26fa035a83141fd3afd46aaea5d6b78632bd5f6ec08e3c6fbc380bd688 */
+/* railhunt generated model "wheelset_conical" -- source sha256: f3b7a301369f660b180311184f110d55dffa27242a0b353cac033b0193727c97 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

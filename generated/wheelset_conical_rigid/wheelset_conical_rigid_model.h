@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 5f705e6838e83661d945e68e1e2db081d4ad7f2822eec4702cddf68ae2f82710 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 9caa8a317df2712ecfda6f609881468232028aefca321e3988ff5a5008e8571d */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

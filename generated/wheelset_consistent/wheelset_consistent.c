@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: 6086bbd15aef4c6ce1370cceaed9612b97060375766647c8ce1858d8403a67b7
+ * source sha256: a48c145e5289b794e17a516c0879c02b329266439cfb2b162d7d7e73206f16fc
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -36279,7 +36279,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "6086bbd15aef4c6ce1370cceaed9612b97060375766647c8ce1858d8403a67b7"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "a48c145e5289b794e17a516c0879c02b329266439cfb2b162d7d7e73206f16fc"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

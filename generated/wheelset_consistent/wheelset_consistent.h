@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 6086bbd15aef4c6ce1370cceaed9612b97060375766647c8ce1858d8403a67b7 */
+/* railhunt generated model "wheelset_consistent" -- source sha256: a48c145e5289b794e17a516c0879c02b329266439cfb2b162d7d7e73206f16fc */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

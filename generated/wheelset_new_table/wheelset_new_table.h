@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 186f4013a3bfed1c3c29fbaab505ccd82b2ae43c5bc85d53d7ca7c3a72dc6aa0 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: d8afc5ad1fbf1e9d7c19abf9cac69bffd445d8dc0c315c9e62cf5388468e0172 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

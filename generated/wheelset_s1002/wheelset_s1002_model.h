@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: c86e44667c4f6743a99d9f7a0b77069e4c3b9770ec3620f6409c3048cb63ce3e */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 3410de39284e44e82beebe13cc3ef9ad0552126ddb1dde4b4c470a4ec7aae544 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
