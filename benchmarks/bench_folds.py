@@ -8,7 +8,7 @@ one is a fold of computed periodic orbits, the other the lowest speed at which a
 hunting.  Reports each cell's relative difference and the wall time of both (the ramp is the baseline, in the
 same process).
 
-Usage: python benchmarks/bench_folds.py [--table 2-4] [--cells 0 1 ...] [--no-conical] [--points 30]
+Usage: python benchmarks/bench_folds.py [--table 2-4] [--cells 0 1 ...] [--no-conical] [--points 30] [--da-min 1e-6]
 """
 
 from __future__ import annotations
@@ -24,9 +24,9 @@ from railhunt.solvers.nonlinear import ramp_method
 from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
 
 
-def cell(m, p, u, label: str, points: int) -> None:
+def cell(m, p, u, label: str, points: int, da_min: float = 1e-7) -> None:
     t0 = time.perf_counter()
-    b = continue_orbits(m, p, u, n_points=points, parametrisation="amplitude", da_max=1e-3)
+    b = continue_orbits(m, p, u, n_points=points, parametrisation="amplitude", da_max=1e-3, da_min=da_min)
     t_cont = time.perf_counter() - t0
     fold = b.folds_mps[0] if b.folds_mps else None
     a_max = max((q.amplitude_m for q in b.points), default=float("nan"))
@@ -52,6 +52,8 @@ def main() -> None:
     ap.add_argument("--cells", type=int, nargs="*", help="cell numbers in row-major order (default all)")
     ap.add_argument("--no-conical", action="store_true", help="skip the constant-conicity wheelset")
     ap.add_argument("--points", type=int, default=30, help="continuation steps per branch")
+    ap.add_argument("--da-min", type=float, default=1e-7, help="amplitude step (m) below which pseudo-arclength "
+                    "takes over (continue_orbits' da_min)")
     a = ap.parse_args()
     tab = THESIS_TABLES[a.table]
     m = load_model(tab["model"])
@@ -62,7 +64,7 @@ def main() -> None:
     cells = list(itertools.product(tab["k_px"], tab["k_py"]))
     for i, (kx, ky) in enumerate(cells):
         if a.cells is None or i in a.cells:
-            cell(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.points)
+            cell(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.points, a.da_min)
     if not a.no_conical:
         mc = load_model("wheelset_conical")
         cell(mc, mc.p_default, mc.u_default, "wheelset_conical (defaults)", a.points)

@@ -41,6 +41,11 @@ from .stability import equilibrium, modes, reference_wheelset
 #: vertical in speed (condition ~2e5) that noise keeps Newton's steps at ~1e-8 in the state and ~3e-6 m/s in V
 #: forever (measured on the thesis wheelset's Table 2-4 cells), above the step tolerance
 RESIDUAL_FLOOR = 1e-8
+#: an extremum of V along a branch is a fold only where V turns back from it by more than this (m/s) on both
+#: sides (``folds_of``): on a branch that stands vertical in speed, V changes between orbits by 1e-5 m/s and less,
+#: the shooting's noise in V (about 3e-6 m/s, above) flips its sign, and three such orbits made "folds" at equal
+#: speeds (Table 4-3's soft cells on the vehicle, benchmarks/RESULTS.md); a turn that shallow is no critical speed
+FOLD_DV_MPS = 1e-3
 
 
 @dataclass
@@ -366,7 +371,6 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     tan = np.linalg.svd(DR[:-1])[2][-1]
     if tan[iy] < 0:
         tan = -tan
-    dir_v_prev = np.sign(tan[n + 1])
     for step in range(step0, n_points):
         zp = z + ds * tan
 
@@ -392,11 +396,9 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         branch.points.append(pt)
         if progress:
             progress(pt, step + 1, n_points)
-        if np.sign(tan[n + 1]) != dir_v_prev and dir_v_prev != 0:
-            branch.folds_mps.append(pt.speed_mps)
+        branch.folds_mps = folds_of(branch.points)
         for kind in secondary_bifurcations(branch.points[-2], pt):
             branch.secondary.append((pt.speed_mps, kind))
-        dir_v_prev = np.sign(tan[n + 1])
         if pt.amplitude_m > max_amplitude or not (v_range[0] < pt.speed_mps < v_range[1]):
             branch.status = f"{len(branch.points)} orbits; stopped: left the range (amplitude or speed)"
             branch.left_range = True
@@ -447,10 +449,7 @@ def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_range, n_points
         if progress:
             progress(pt, step, n_points)
         pts = branch.points
-        if len(pts) >= 3:
-            v0, v1, v2 = (q.speed_mps for q in pts[-3:])
-            if (v1 - v0) * (v2 - v1) < 0:   # V(a) has an extremum at the middle orbit: a fold in speed
-                branch.folds_mps.append(_vertex([q.amplitude_m for q in pts[-3:]], [v0, v1, v2]))
+        branch.folds_mps = folds_of(pts)
         for kind in secondary_bifurcations(pts[-2], pt):
             branch.secondary.append((pt.speed_mps, kind))
         if a >= a_max or not (v_range[0] < pt.speed_mps < v_range[1]):
@@ -461,6 +460,28 @@ def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_range, n_points
             cap = da_max / 20
     branch.status = f"{len(branch.points)} orbits in {n_points} amplitude steps"
     return z, n_points, False
+
+
+def folds_of(points: list[OrbitPoint], dv: float = FOLD_DV_MPS) -> list[float]:
+    """The folds (m/s) of a branch, in order along it: the extrema of V from which V turns back by more than
+    ``dv`` (m/s) on either side (a zigzag filter over the orbits' speeds, ``FOLD_DV_MPS``), each at the vertex of
+    the parabola V(a) through the extreme orbit and its neighbours where their amplitudes are monotone (amplitude
+    steps), else at the extreme orbit's speed."""
+    v = [q.speed_mps for q in points]
+    folds: list[float] = []
+    d, k = 0, 0
+    for i in range(1, len(v)):
+        if d == 0:
+            if abs(v[i] - v[0]) > dv:
+                d, k = (1 if v[i] > v[0] else -1), i
+        elif d * (v[i] - v[k]) > 0:
+            k = i
+        elif d * (v[k] - v[i]) > dv:
+            a = [q.amplitude_m for q in points[k - 1:k + 2]]
+            monotone = len(a) == 3 and (a[0] - a[1]) * (a[1] - a[2]) > 0
+            folds.append(_vertex(a, v[k - 1:k + 2]) if monotone else v[k])
+            d, k = -d, i
+    return folds
 
 
 def _vertex(a: list[float], v: list[float]) -> float:

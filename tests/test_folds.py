@@ -1,0 +1,48 @@
+"""Folds of a branch from its orbits' speeds (``continuation.folds_of``): real turns of V(a) are folds at the
+vertex of V(a), the shooting's noise on a branch vertical in speed is not."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from railhunt.solvers.continuation import FOLD_DV_MPS, OrbitPoint, folds_of
+
+
+def _branch(a, v):
+    return [OrbitPoint(float(vi), 1.0, float(ai), False, np.ones(1), np.zeros(1)) for ai, vi in zip(a, v, strict=True)]
+
+
+def test_a_parabolic_fold_is_found_at_its_vertex():
+    a = np.linspace(0.2e-3, 6e-3, 25)
+    v = 45.10 + 2e3 * (a - 3.3e-3) ** 2           # minimum 45.10 m/s at 3.3 mm, between two orbits
+    folds = folds_of(_branch(a, v))
+    assert len(folds) == 1
+    assert folds[0] == pytest.approx(45.10, abs=1e-9)
+
+
+def test_noise_on_a_vertical_branch_makes_no_fold():
+    rng = np.random.default_rng(0)
+    a = np.linspace(0.2e-3, 3e-3, 30)
+    v = 30.0 + rng.normal(0, 3e-6, a.size) + 1e-5 * np.sin(a * 2e3)   # V constant to 1e-5 m/s, as measured
+    assert folds_of(_branch(a, v)) == []
+    # the same speeds, without the filter, turn back and forth many times
+    assert np.sum(np.diff(np.sign(np.diff(v))) != 0) > 5
+
+
+def test_two_folds_and_a_shallow_wiggle_between_them():
+    # down from the Hopf point to a fold, up to a second fold, down again; a 0.3 mm/s wiggle on the way up
+    a = np.linspace(0.2e-3, 8e-3, 79)
+    v = 49.7 - 0.4 * np.sin(np.pi * (a - 0.2e-3) / 4e-3) + 3e-4 * np.sin(a * 4e4)
+    folds = folds_of(_branch(a, v))
+    assert len(folds) == 2
+    assert folds[0] == pytest.approx(49.3, abs=2e-3)
+    assert folds[1] == pytest.approx(50.1, abs=2e-3)
+    assert 3e-4 < FOLD_DV_MPS
+
+
+def test_an_arclength_turn_in_amplitude_takes_the_extreme_orbit():
+    # amplitude turning back at the extreme orbit (pseudo-arclength past an amplitude fold): no parabola in a
+    a = [1e-3, 2e-3, 3e-3, 2.5e-3, 2e-3]
+    v = [47.5, 47.45, 47.40, 47.42, 47.5]
+    assert folds_of(_branch(a, v)) == [47.40]
