@@ -7,7 +7,7 @@ the passive yardstick with the same share of stiffness.  Baseline in the same pr
 transcription on the exact model for a few IPOPT iterations (wall time per iteration).
 
 Usage: python benchmarks/bench_schedule.py [--speeds 25 30 40 ...] [--shooting-iter N] [--disturbance F]
-       [--chain]  (each speed from the previous speed's answer)
+       [--chain]  (each speed from the previous speed's answer) [--decay-norm peak]
 """
 
 from __future__ import annotations
@@ -35,6 +35,8 @@ def main() -> None:
                     help="start each speed from the previous speed's schedule (speeds in the order given)")
     ap.add_argument("--disturbance", type=float, default=1.0,
                     help="scale of the thesis initial disturbance (1: 6.35 mm on the leading wheelsets)")
+    ap.add_argument("--decay-norm", default="rms", choices=["peak", "rms"],
+                    help="the decay condition: each late node bounded, or their root mean square")
     a = ap.parse_args()
     m = load_model("vehicle")
     u0 = uniform_inputs(m, K_LO, 5.84e5)
@@ -56,7 +58,7 @@ def main() -> None:
         p = m.parameters({"V": V})
         t0 = time.perf_counter()
         s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, max_cpu_s=a.max_cpu,
-                                  start_schedule=prev if a.chain else None)
+                                  start_schedule=prev if a.chain else None, decay_norm=a.decay_norm)
         prev = s
         rows = compare_on_case(m, p, u0, x0, 2.0, K_LO, K_HI, s, [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)])
         opt, passive = rows[0], rows[1]

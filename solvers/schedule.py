@@ -87,14 +87,18 @@ def _state_scale(model: Model) -> np.ndarray:
 
 
 def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_nodes: np.ndarray, dx0: np.ndarray,
-                      d: np.ndarray, horizon_s: float, decay_fraction: float, decay_nodes: range):
+                      d: np.ndarray, horizon_s: float, decay_fraction: float, decay_nodes: range,
+                      decay_norm: str = "peak"):
     """Tread regime at every node (each wheel's excursion towards its flange below y_FC, eq 2.44) and decay:
     every wheelset's lateral displacement and yaw within ``decay_fraction`` of the initial ones at the nodes of
     the last 0.3 s (about half a hunting period, so that a bound at one node cannot be met by passing through
     zero).  ``Xn`` are the node states, ``Zn`` the scaled ones, ``t_nodes`` their times (s); the decay is checked
     at those of ``decay_nodes`` that lie in the last 0.3 s.  Returns [(is_decay, g, lbg, ubg)] in the order the
     NLP takes them (per wheelset its two excursions, then its two decays): IPOPT's path on the vehicle depends on
-    the row order (a reordering turned Solve_Succeeded at 30 m/s into Error_In_Step_Computation, measured)."""
+    the row order (a reordering turned Solve_Succeeded at 30 m/s into Error_In_Step_Computation, measured).
+    ``decay_norm``: "peak" bounds each late node; "rms" bounds the root mean square over the late nodes by
+    ``decay_fraction`` / sqrt(2) of the initial amplitude (what a sinusoid with that peak has), one row per
+    wheelset and coordinate instead of one per node."""
     yfc = model.flange_clearance(p)
     lead = model.structure.wheelsets[0]
     late = [k for k in decay_nodes if t_nodes[k] > horizon_s - 0.3 + 1e-9]
@@ -116,10 +120,13 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
                   -np.inf * np.ones(len(rest)), np.ones(len(rest)))]
         ay = max(abs(dx0[iy]), abs(dx0[lead.lateral])) / d[iy]
         apsi = max(abs(dx0[ipsi]), abs(dx0[lead.yaw])) / d[ipsi]
-        rows += [(True, ca.vec(Zn[iy, late]), -decay_fraction * ay * np.ones(len(late)),
-                  decay_fraction * ay * np.ones(len(late))),
-                 (True, ca.vec(Zn[ipsi, late]), -decay_fraction * apsi * np.ones(len(late)),
-                  decay_fraction * apsi * np.ones(len(late)))]
+        for k, a in ((iy, ay), (ipsi, apsi)):
+            if decay_norm == "rms":
+                ms = ca.sumsqr(Zn[k, late]) / len(late) / (decay_fraction * a) ** 2
+                rows.append((True, ms, np.array([-np.inf]), np.array([0.5])))
+            else:
+                rows.append((True, ca.vec(Zn[k, late]), -decay_fraction * a * np.ones(len(late)),
+                             decay_fraction * a * np.ones(len(late))))
     return rows
 
 
@@ -131,7 +138,7 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
                           collocation_dt_s: float = 0.02, degree: int = 3,
                           plate_band_factor: float = 1.0, switch_weight: float = 0.0,
                           start: str = "stiff", start_schedule: TimeSchedule | None = None,
-                          decay_penalty: float = 0.0) -> TimeSchedule:
+                          decay_penalty: float = 0.0, decay_norm: str = "rms") -> TimeSchedule:
     """Solve the time-schedule NLP (module docstring) from ``x0`` at the speed in ``p``; stiffness in N/m.
 
     ``method``: "collocation" (default) transcribes the model's smooth right-hand side (``Model.smooth_rhs``:
@@ -146,6 +153,9 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     ``decay_penalty`` > 0 makes the decay bounds elastic (slacks at that cost per unit of scaled state in the
     objective): an exact penalty once it exceeds the bounds' multipliers, which otherwise grow without limit
     where several bounds are active with dependent gradients.
+    ``decay_norm`` (``_node_constraints``): "rms" (default) bounds the late nodes' root mean square, one row per
+    wheelset and coordinate; "peak" bounds every late node, on which IPOPT stalls above 30 m/s on the vehicle at
+    feasible points where several node bounds are active with dependent gradients (benchmarks/RESULTS.md).
     ``start_schedule`` (a TimeSchedule on the same control grid, say the answer at a neighbouring speed) starts
     IPOPT from that stiffness pattern and the exact model's run under it instead.
     ``plate_band_factor`` widens the regularised centre plate's viscous band (C_0 divided by it in the smooth
@@ -155,6 +165,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
 
     if method not in ("collocation", "shooting"):
         raise ValueError(f"method must be 'collocation' or 'shooting', not {method!r}")
+    if decay_norm not in ("peak", "rms"):
+        raise ValueError(f"decay_norm must be 'peak' or 'rms', not {decay_norm!r}")
     if start not in ("stiff", "half"):
         raise ValueError(f"start must be 'stiff' or 'half', not {start!r}")
     t0 = time.perf_counter()
@@ -207,8 +219,11 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
             ride = (collocation_dt_s * ca.sum2(ca.repmat(ca.DM(rad.b).T, 1, n_int) * F[iac, :] ** 2)
                     if iac is not None else ca.MX(0))
             # exact Hessian (the smooth rhs is twice differentiable); the adaptive barrier update and AMD
-            # ordering cut IPOPT's iterations and MUMPS's factorisation time on this banded KKT system (measured)
-            opts.update({"ipopt.mu_strategy": "adaptive", "ipopt.mumps_pivot_order": 0})
+            # ordering cut IPOPT's iterations and MUMPS's factorisation time on this banded KKT system, and a
+            # pivot tolerance of 1e-4 (MUMPS's default 1e-6) keeps its factorisation accurate enough for IPOPT's
+            # steps: with 1e-6 the vehicle at 25 m/s ended in Error_In_Step_Computation and at 30 m/s at the CPU
+            # limit, with 1e-4 both converge (measured, benchmarks/RESULTS.md)
+            opts.update({"ipopt.mu_strategy": "adaptive", "ipopt.mumps_pivot_order": 0, "ipopt.mumps_pivtol": 1e-4})
         else:
             f = model._vm_functions()["rhs"]  # twice differentiable: CVODES forward sensitivities need d(jac)/dx
             x = ca.MX.sym("x", n)
@@ -233,7 +248,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         # collocation: the decay at one point per interval, the first Radau point; checked at the interval ends
         # or at every point instead, IPOPT stalled on the vehicle at 30 m/s (500 iterations, measured)
         decay_nodes = range(1, n_nodes, degree) if method == "collocation" else range(1, n_nodes)
-        rows = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction, decay_nodes)
+        rows = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction, decay_nodes,
+                                 decay_norm)
         elastic = decay_penalty > 0
         hard = [r for r in rows if not (elastic and r[0])]   # in their order (see _node_constraints)
         gn, lbn, ubn = ([r[k] for r in hard] for k in (1, 2, 3))

@@ -128,3 +128,36 @@ def test_a_start_schedule_on_another_control_grid_is_refused_before_solving():
     other = TimeSchedule("Solve_Succeeded", True, 30.0, 0.2 * np.arange(10), np.full((10, 4), K_HI), 8.0, 8.0, 1.0)
     with pytest.raises(ValueError, match="start_schedule"):
         optimal_time_schedule(m, p, u0, m.initial_state(), K_LO, K_HI, control_dt_s=0.1, start_schedule=other)
+
+
+def test_rms_decay_row_puts_a_sinusoid_on_the_same_edge_as_the_peak_rows():
+    """A late-horizon sinusoid whose peak is the decay fraction of the initial amplitude meets the peak rows
+    with equality, and the rms row (mean square / (fraction a)^2 <= 1/2) too; 10 % larger fails both."""
+    from railhunt.solvers.schedule import _node_constraints, _state_scale
+
+    m = load_model("truck")
+    p, u = m.p_default, m.u_default
+    d = _state_scale(m)
+    t = np.linspace(0.0, 2.0, 401)
+    dx0 = np.zeros(m.nx)
+    lead = m.structure.wheelsets[0]
+    dx0[lead.lateral], dx0[lead.yaw] = 6e-3, 2e-3
+    frac = 0.1
+
+    def rows(scale, norm):
+        Z = np.zeros((m.nx, t.size))
+        for w in m.structure.wheelsets:   # 0.6 s period: the last 0.3 s hold half of one
+            Z[w.lateral] = scale * frac * 6.0 * np.sin(2 * np.pi * t / 0.6)
+            Z[w.yaw] = scale * frac * 2.0 * np.cos(2 * np.pi * t / 0.6)
+        X = equilibrium(m, p, u)[:, None] + d[:, None] * Z
+        out = _node_constraints(m, p, u, ca.DM(X), ca.DM(Z), t, dx0, d, 2.0, frac, range(1, t.size), norm)
+        return [(np.array(ca.evalf(g)).ravel(), lb, ub) for dec, g, lb, ub in out if dec]
+
+    for scale, ok in ((1.0, True), (1.1, False)):
+        peak = rows(scale, "peak")
+        assert all(np.all(g <= ub * (1 + 1e-9)) and np.all(g >= lb * (1 + 1e-9)) for g, lb, ub in peak) == ok
+        rms = rows(scale, "rms")
+        assert len(rms) == 2 * len(m.structure.wheelsets)
+        for g, _, _ub in rms:
+            assert g[0] == pytest.approx(0.5 * scale**2, rel=0.02)
+        assert all(g[0] <= ub[0] * 1.02 for g, _, ub in rms) == ok

@@ -568,6 +568,12 @@ def build_parser() -> argparse.ArgumentParser:
                          "in the objective (s of stiffness use) per mm (lateral) or mrad (yaw) of violation, "
                          "[0, 1e6]; the status says any violation left (measured: it removes IPOPT's stall on "
                          "dependent active bounds but converges no faster, benchmarks/RESULTS.md)")
+    sc.add_argument("--decay-norm", choices=["peak", "rms"], default="rms",
+                    help="time problem: the decay condition over the horizon's last 0.3 s, on every wheelset's "
+                         "lateral displacement (m) and yaw (rad): its root mean square within the decay fraction "
+                         "/ sqrt(2) of the initial amplitude (default; one row each), or every collocation node "
+                         "within the decay fraction (one row per node: IPOPT stalls on their dependent active "
+                         "bounds above 30 m/s on the vehicle, benchmarks/RESULTS.md)")
     sc.add_argument("--speeds", type=speed, nargs="+", default=[20.0, 30.0, 40.0, 50.0],
                     help="speed problem: operating speeds in m/s")
     sc.add_argument("--margin", type=number("", 1.0, 5.0), default=1.2,

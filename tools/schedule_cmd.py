@@ -88,7 +88,7 @@ def cmd_schedule(args) -> int:
     sched = optimal_time_schedule(m, q, u, x0, k_lo=args.k_lo, k_hi=args.k_hi, horizon_s=args.horizon,
                                   control_dt_s=args.control_dt, max_iter=args.max_iter, max_cpu_s=args.max_cpu,
                                   method=args.method, collocation_dt_s=args.collocation_dt, start=args.start,
-                                  decay_penalty=args.decay_penalty,
+                                  decay_penalty=args.decay_penalty, decay_norm=args.decay_norm,
                                   # collocation starts from a passive run: from a law's run IPOPT stalled on the
                                   # vehicle (500 iterations at 30 m/s, measured)
                                   warm_law=SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=5e-4)
