@@ -91,15 +91,18 @@ def test_smooth_rhs_of_a_model_without_friction_elements_is_its_rhs():
 
 @pytest.mark.slow
 def test_vehicle_time_schedule_converges_and_its_re_simulation_on_the_exact_model_decays():
-    """Issue 14's case: the thesis vehicle at 30 m/s, 2 s horizon, from the thesis disturbance, started from the
+    """Issue 14's case at 25 m/s: the thesis vehicle, 2 s horizon, from the thesis disturbance, started from the
     always-stiff run (feasible, on the tread), on the same 0.02 s collocation grid but with 0.2 s control
-    intervals (10 x 4 controls: 20 s here; the issue's 20 x 4, 82 s, is benchmarks/bench_schedule.py's case).
+    intervals (10 x 4 controls: 14 iterations, 10-13 s with one or two BLAS threads; before the decay was taken in
+    the mean square and MUMPS's pivot tolerance raised, this speed ended in Error_In_Step_Computation).  The
+    issue's 30 m/s with 20 x 4 controls is benchmarks/bench_schedule.py's case (180 iterations, 147 s); this
+    10 x 4 case takes 120-155 s at 30 and 35 m/s with two threads, and 38 s at 35 m/s with one.
     The answer is a local optimum: a better one is known (benchmarks/RESULTS.md), so the test asks for
     convergence, a saving over its own start and an exact re-simulation that decays, not for a particular
     stiffness use."""
     m = load_model("vehicle")
     u0 = uniform_inputs(m, K_LO, 5.84e5)
-    p = m.parameters({"V": 30.0})
+    p = m.parameters({"V": 25.0})
     x0 = m.initial_state()
     sched = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, control_dt_s=0.2, max_cpu_s=300.0)
     assert sched.status in ("Solve_Succeeded", "Solved_To_Acceptable_Level"), sched.status
