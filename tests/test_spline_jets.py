@@ -88,7 +88,8 @@ def test_placeholder_chain_rule_equals_differentiating_through_the_spline():
             np.testing.assert_allclose(np.array(a), np.array(b), rtol=1e-10, atol=1e-12)
 
 
-@pytest.mark.parametrize("name", ["truck_s1002", pytest.param("vehicle_s1002", marks=pytest.mark.slow)])
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["truck_s1002", "vehicle_s1002"])
 def test_compiled_tabulated_model_equals_its_serialized_functions(name):
     """The generated C (the splines' C jets) against the serialized functions (CasADi's B-splines) with every
     wheelset somewhere across its excursion range, flange contact included, and one wheel beyond its table."""
