@@ -26,7 +26,13 @@ from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
 
 def cell(m, p, u, label: str, points: int, da_min: float = 1e-7) -> None:
     t0 = time.perf_counter()
-    b = continue_orbits(m, p, u, n_points=points, parametrisation="amplitude", da_max=1e-3, da_min=da_min)
+    def progress(pt, step, n):
+        # each orbit as it is found (a vehicle branch runs for many minutes)
+        print(f"#   orbit {step}/{n}: {1e3 * pt.amplitude_m:.3f} mm, {pt.speed_mps:.3f} m/s, "
+              f"{'stable' if pt.stable else 'unstable'}, {time.perf_counter() - t0:.0f} s", flush=True)
+
+    b = continue_orbits(m, p, u, n_points=points, parametrisation="amplitude", da_max=1e-3, da_min=da_min,
+                        progress=progress)
     t_cont = time.perf_counter() - t0
     fold = b.folds_mps[0] if b.folds_mps else None
     a_max = max((q.amplitude_m for q in b.points), default=float("nan"))

@@ -466,7 +466,11 @@ def folds_of(points: list[OrbitPoint], dv: float = FOLD_DV_MPS) -> list[float]:
     """The folds (m/s) of a branch, in order along it: the extrema of V from which V turns back by more than
     ``dv`` (m/s) on either side (a zigzag filter over the orbits' speeds, ``FOLD_DV_MPS``), each at the vertex of
     the parabola V(a) through the extreme orbit and its neighbours where their amplitudes are monotone (amplitude
-    steps), else at the extreme orbit's speed."""
+    steps), else at the extreme orbit's speed.  The vertex is taken only where it moves the fold by at most half
+    the larger of the two speed steps beside it (on a parabola through evenly spaced orbits it moves it by at
+    most a quarter): where V(a) kinks, as where a branch turns on reaching the flange, the parabola through the
+    kink extrapolates far past the orbits (30.50 m/s from orbits at 30.764, 30.764 and 30.995 m/s, the vehicle
+    of Table 4-3's (9.12e5, 5.84e5) cell), and the extreme orbit is the fold."""
     v = [q.speed_mps for q in points]
     folds: list[float] = []
     d, k = 0, 0
@@ -479,7 +483,10 @@ def folds_of(points: list[OrbitPoint], dv: float = FOLD_DV_MPS) -> list[float]:
         elif d * (v[k] - v[i]) > dv:
             a = [q.amplitude_m for q in points[k - 1:k + 2]]
             monotone = len(a) == 3 and (a[0] - a[1]) * (a[1] - a[2]) > 0
-            folds.append(_vertex(a, v[k - 1:k + 2]) if monotone else v[k])
+            vt = _vertex(a, v[k - 1:k + 2]) if monotone else v[k]
+            if abs(vt - v[k]) > 0.5 * max(abs(v[k - 1] - v[k]), abs(v[k + 1] - v[k])):
+                vt = v[k]
+            folds.append(vt)
             d, k = -d, i
     return folds
 

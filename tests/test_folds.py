@@ -46,3 +46,10 @@ def test_an_arclength_turn_in_amplitude_takes_the_extreme_orbit():
     a = [1e-3, 2e-3, 3e-3, 2.5e-3, 2e-3]
     v = [47.5, 47.45, 47.40, 47.42, 47.5]
     assert folds_of(_branch(a, v)) == [47.40]
+
+
+def test_a_kink_at_the_flange_is_a_fold_at_the_extreme_orbit():
+    # the vehicle's (9.12e5, 5.84e5) branch: flat on the tread, then steeply up in flange contact
+    a = [5.825e-3, 6.825e-3, 7.825e-3, 8.010e-3, 8.060e-3]
+    v = [30.7683, 30.7645, 30.7644, 30.9949, 31.0615]
+    assert folds_of(_branch(a, v)) == [30.7644]
