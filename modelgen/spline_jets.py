@@ -11,9 +11,10 @@ function, ``jet(name, order, backend)``:
 
 * ``"casadi"``: CasADi's B-spline interpolant (``tabulated.INTERPOLANTS``) and its derivatives, differentiable
   by CasADi and serializable: the functions the virtual machine runs and the optimisers differentiate;
-* ``"c"``: a CasADi JIT function whose C body evaluates the knot form above, for the generated C code only (it
-  needs a C compiler to be evaluated in Python, and it has no CasADi derivatives: its callers' chain rule, in
-  ``SplineCalls.resolve``, uses its outputs).
+* ``"c"``: a CasADi JIT function whose C body evaluates the knot form above, for the generated C code only: it
+  is created with CasADi's just-in-time compilation off, so that generation compiles nothing (nor leaves
+  CasADi's compiler files in the working folder); it cannot be evaluated in Python, and it has no CasADi
+  derivatives: its callers' chain rule, in ``SplineCalls.resolve``, uses its outputs.
 
 Both are the not-a-knot interpolating cubic spline through the table (CasADi's interpolant and scipy's
 ``make_interp_spline`` agree to 2e-14 of the largest value), zero outside the table's range as CasADi's B-spline
@@ -110,7 +111,7 @@ def jet(name: str, order: int, backend: str = "casadi") -> ca.Function:
         if backend == "c":
             _JETS[key] = ca.Function.jit(f"{name}_jet{order}_c", c_body(u, values, order), ["s"], names,
                                          [ca.Sparsity.dense(1)], [ca.Sparsity.dense(m)] * (order + 1),
-                                         {"never_inline": True, "buffered": False})
+                                         {"never_inline": True, "buffered": False, "jit": False})
         else:
             f, df = INTERPOLANTS[name]
             s = ca.SX.sym("s")

@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: e71d412cbcbcaf40791838c3489fb3ee9f20838c7dde535ec25dd55e72ff682f
+ * source sha256: 04eaffd901fb37ef7faa8ebd7823a62c0b1f9bc65900a425ff048771689c5bf2
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -13557,7 +13557,7 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "e71d412cbcbcaf40791838c3489fb3ee9f20838c7dde535ec25dd55e72ff682f"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "04eaffd901fb37ef7faa8ebd7823a62c0b1f9bc65900a425ff048771689c5bf2"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

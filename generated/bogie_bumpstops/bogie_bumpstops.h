@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: e71d412cbcbcaf40791838c3489fb3ee9f20838c7dde535ec25dd55e72ff682f */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 04eaffd901fb37ef7faa8ebd7823a62c0b1f9bc65900a425ff048771689c5bf2 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck" -- do not edit; rebuild with `railhunt regenerate-model truck`.
- * source sha256: 8a4a41c653db2ab0e1312938b88c35c7487ccbdfb455965366642c5422203953
+ * source sha256: 5e2e1a07670ec924c62a76cf3c2be791de492db0a04bd6012f306d1b1b7c3622
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_rhs, truck_jac_x, truck_jac_u, truck_jac_p, truck_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -26604,7 +26604,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_rhs_all_work_bytes(casadi_int *sz_arg, casadi
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_source_hash(void) { return "8a4a41c653db2ab0e1312938b88c35c7487ccbdfb455965366642c5422203953"; }
+const char* railhunt_truck_source_hash(void) { return "5e2e1a07670ec924c62a76cf3c2be791de492db0a04bd6012f306d1b1b7c3622"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 8a4a41c653db2ab0e1312938b88c35c7487ccbdfb455965366642c5422203953 */
+/* Named indices of railhunt model "truck" -- source sha256: 5e2e1a07670ec924c62a76cf3c2be791de492db0a04bd6012f306d1b1b7c3622 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

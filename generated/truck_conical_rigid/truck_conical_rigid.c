@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model truck_conical_rigid`.
- * source sha256: 22e941df76464fa1f84dcca68a4accd0cb911353c06900322ada698b5f04828b
+ * source sha256: e4f7b5b2f5bc327dc1198c4364238a1d1280871f4b9e2177266ea2e3dfa8a56f
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_conical_rigid_rhs, truck_conical_rigid_jac_x, truck_conical_rigid_jac_u, truck_conical_rigid_jac_p, truck_conical_rigid_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -6344,7 +6344,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_conical_rigid_source_hash(void) { return "22e941df76464fa1f84dcca68a4accd0cb911353c06900322ada698b5f04828b"; }
+const char* railhunt_truck_conical_rigid_source_hash(void) { return "e4f7b5b2f5bc327dc1198c4364238a1d1280871f4b9e2177266ea2e3dfa8a56f"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

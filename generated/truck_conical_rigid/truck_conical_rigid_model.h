@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 22e941df76464fa1f84dcca68a4accd0cb911353c06900322ada698b5f04828b */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: e4f7b5b2f5bc327dc1198c4364238a1d1280871f4b9e2177266ea2e3dfa8a56f */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

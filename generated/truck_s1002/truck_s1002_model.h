@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 0a126872b18e74f2af1a41052a502be7c61d96db18895aadc8fd790335dc3f15 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: e40d93ce0ef23565bfcfd5a8412535723c3b0b94a475204b0319a5368290f8f2 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

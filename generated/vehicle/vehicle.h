@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 6eb5bfecc398104a040fd494bed19b4c394fc10fc7a4ed59f7859d1fdc3205b0 */
+/* railhunt generated model "vehicle" -- source sha256: 34e903a54e2e526888d0fb0b847e5b0ed625facb6f35d9faf39cae0657749fc5 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 74041263b47e3186872598247f154cb660154aadb14384b993eb940aac20d25c */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 1a0e596c0c5fcadfc436026c4c84390bd9a274a01a9070d2e97425b7a637b08e */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 84e3df3d6d48aa188b6cc05eff8395dcad9838db47a5b412623b20ca33fd7a6d */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: ec86e57c4a6df244c6437b4b8ca2e0f6cbdfdfcb19b4828613701b10401427f3 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

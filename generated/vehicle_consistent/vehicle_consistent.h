@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 5ff6bbef55152dffb01ce53afedea8057960f7dd66d0e9cbe3f3f96d91061a76 */
+/* railhunt generated model "vehicle_consistent" -- source sha256: 0cdde77ece2f614511796bb929d16002f6b25e554bd9e94fc7bf5663f1bc87fc */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

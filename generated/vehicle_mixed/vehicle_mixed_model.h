@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 12cf415158dc4f536a80ed83900c7273633adb2960f5879c985585825a77ed9d */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: fdea20ada5dfc2036c545bcf763870c0b461fe128191ffc973dc5b34513f16d3 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 46bae341972dd2672c04ae068ec575096409cb58883f94a5aeacea847d164540 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: b933f06a209c8e5efa1915046cc6e42a346e6e0f66829bdd48ec4008523e184a */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

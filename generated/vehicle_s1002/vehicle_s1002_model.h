@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 46bae341972dd2672c04ae068ec575096409cb58883f94a5aeacea847d164540 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: b933f06a209c8e5efa1915046cc6e42a346e6e0f66829bdd48ec4008523e184a */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: a24992af6480f0c10dacec165281ab9dc0c838b2e0983c2ee8cacd3687ca47ed */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 21616e07e4d428653c4276acd1f07c952fff4b64f8db395671692b0249f44b4e */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 995b3c21d84dfcfb6c04c8f69e2787bfcedc63bc12ecaad5d6b7a9f3b06f4691 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: b2abdaee29edb0f7f8048c09ce2c70f5ba9df24d27a68ee3243a359bc20f1ea6 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: 2c67b198a36477f83948f05789915d806cf7755e9d18ef117732212e999c4f79
+ * source sha256: 2d5f20c32a195502f658f3e7bfa95d0870801e76a1c62bae4dded10c18dcd062
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -27679,7 +27679,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_all_work_bytes(casadi_int *sz_arg, cas
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "2c67b198a36477f83948f05789915d806cf7755e9d18ef117732212e999c4f79"; }
+const char* railhunt_wheelset_source_hash(void) { return "2d5f20c32a195502f658f3e7bfa95d0870801e76a1c62bae4dded10c18dcd062"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

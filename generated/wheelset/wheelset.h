@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 2c67b198a36477f83948f05789915d806cf7755e9d18ef117732212e999c4f79 */
+/* railhunt generated model "wheelset" -- source sha256: 2d5f20c32a195502f658f3e7bfa95d0870801e76a1c62bae4dded10c18dcd062 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

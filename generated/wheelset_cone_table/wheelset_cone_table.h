@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: 702261e9c1aa26299675fc93a8d2bfe8cf389512b13eb21890b66feee366d336 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 642ecf704925053f9ce24c74be159ab1625c0bfd4089de07faa36e937cb95ae0 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: f3b7a301369f660b180311184f110d55dffa27242a0b353cac033b0193727c97
+ * source sha256: bf08f0deb1fe136194760010c45a537d36ede17ae036bc275cb9a2862c27707d
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4841,7 +4841,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_work_bytes(casadi_int *sz_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "f3b7a301369f660b180311184f110d55dffa27242a0b353cac033b0193727c97"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "bf08f0deb1fe136194760010c45a537d36ede17ae036bc275cb9a2862c27707d"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: f3b7a301369f660b180311184f110d55dffa27242a0b353cac033b0193727c97 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: bf08f0deb1fe136194760010c45a537d36ede17ae036bc275cb9a2862c27707d */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 9caa8a317df2712ecfda6f609881468232028aefca321e3988ff5a5008e8571d
+ * source sha256: ec4458de98d8246b36852711a17a13d46f51788600a3cd22239a4b1fb481e697
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4035,7 +4035,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_all_work_bytes(casadi_in
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "9caa8a317df2712ecfda6f609881468232028aefca321e3988ff5a5008e8571d"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "ec4458de98d8246b36852711a17a13d46f51788600a3cd22239a4b1fb481e697"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

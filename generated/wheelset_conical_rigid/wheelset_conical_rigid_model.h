@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 9caa8a317df2712ecfda6f609881468232028aefca321e3988ff5a5008e8571d */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: ec4458de98d8246b36852711a17a13d46f51788600a3cd22239a4b1fb481e697 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

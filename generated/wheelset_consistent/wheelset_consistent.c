@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: a48c145e5289b794e17a516c0879c02b329266439cfb2b162d7d7e73206f16fc
+ * source sha256: 4864659293bc3cc18bbbb4182c5dd1f6915d05a6b962a864a0c3432c98fe45fb
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -36279,7 +36279,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "a48c145e5289b794e17a516c0879c02b329266439cfb2b162d7d7e73206f16fc"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "4864659293bc3cc18bbbb4182c5dd1f6915d05a6b962a864a0c3432c98fe45fb"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

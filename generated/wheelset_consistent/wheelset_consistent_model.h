@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: a48c145e5289b794e17a516c0879c02b329266439cfb2b162d7d7e73206f16fc */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 4864659293bc3cc18bbbb4182c5dd1f6915d05a6b962a864a0c3432c98fe45fb */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

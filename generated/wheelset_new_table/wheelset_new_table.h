@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: d8afc5ad1fbf1e9d7c19abf9cac69bffd445d8dc0c315c9e62cf5388468e0172 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: d80a97bd1b2ea0ac29c5dfafe07ae5cb37106fcd9068459813b727070a2a5ab1 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

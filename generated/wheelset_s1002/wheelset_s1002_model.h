@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 3410de39284e44e82beebe13cc3ef9ad0552126ddb1dde4b4c470a4ec7aae544 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: fcb3c17764c68af6991c10b7194f99d91643bfe4054a271e68c797a29d377591 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
