@@ -127,15 +127,21 @@ def test_secondary_bifurcations_from_the_multipliers():
     assert secondary_bifurcations(orbit(near_in, "differences"), orbit(near_out, "differences")) == []
 
 
-def test_conical_wheelset_folds_where_the_ramp_says_beyond_its_subcritical_hopf():
+@pytest.fixture(scope="module")
+def conical():
+    from railhunt.solvers import load_model
+
+    m = load_model("wheelset_conical")
+    return m, continue_orbits(m, m.p_default, m.u_default, n_points=16, parametrisation="amplitude", da_max=1e-3)
+
+
+def test_conical_wheelset_folds_where_the_ramp_says_beyond_its_subcritical_hopf(conical):
     """The constant-conicity wheelset has no flange: its subcritical branch bends back in speed on the cone
     until creep saturation turns it; the fold by amplitude continuation and the ramp method's
     speed (bisected to 1 %) are independent answers to the same question and must agree within 2 %."""
-    from railhunt.solvers import load_model
     from railhunt.solvers.nonlinear import ramp_method
 
-    m = load_model("wheelset_conical")
-    b = continue_orbits(m, m.p_default, m.u_default, n_points=16, parametrisation="amplitude", da_max=1e-3)
+    m, b = conical
     assert b.hopf == "subcritical" and b.folds_mps, b.status
     assert b.folds_mps[0] < b.hopf_speed_mps
     ramp = ramp_method(m, m.p_default, m.u_default, v_start=1.3 * b.hopf_speed_mps, rate_mps2=0.05)
@@ -143,3 +149,35 @@ def test_conical_wheelset_folds_where_the_ramp_says_beyond_its_subcritical_hopf(
     # beyond the fold the cycles are stable, before it unstable
     i = int(np.argmin([q.speed_mps for q in b.points]))
     assert not b.points[max(i - 1, 0)].stable and all(q.stable for q in b.points[i + 1:])
+
+
+def test_an_unstable_orbit_is_a_saddle_that_a_simulation_follows_and_leaves_at_its_multiplier(conical):
+    """An unstable cycle of the conical wheelset's subcritical branch (before the fold): a simulation started on
+    it stays on it (amplitude and period within 1 % for 50 periods), while starts 2 % larger and 2 % smaller leave
+    it, one growing and one decaying, their amplitude deviation multiplied by about mu**N after N periods, mu the
+    orbit's largest Floquet multiplier (the others are the trivial 1 and contracting ones: a saddle)."""
+    m, b = conical
+    unstable = [q for q in b.points if not q.stable]
+    q = max(unstable, key=lambda q: np.abs(q.multipliers).max())
+    mu = np.sort(np.abs(q.multipliers))[::-1]
+    assert mu[0] > 1.002 and abs(mu[1] - 1) < 1e-4 and mu[2] < 1     # one unstable direction, the trivial one
+    p = m.p_default.copy()
+    p[m.params["V"].index] = q.speed_mps
+    lead = m.structure.wheelsets[0]
+
+    def envelope(scale, periods):
+        r = simulate(m, p, x0=q.x0 * scale, t_end=periods * q.period_s, dt_out=q.period_s / 200, inputs=m.u_default)
+        y = r.x[:, lead.lateral]
+        k = np.minimum((r.t / q.period_s).astype(int), periods - 1)
+        return r.t, y, np.array([np.abs(y[k == i]).max() for i in range(periods)])
+
+    t, y, env = envelope(1.0, 50)
+    assert np.abs(env / q.amplitude_m - 1).max() < 0.01
+    ups = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
+    assert np.diff(t[ups]).mean() == pytest.approx(q.period_s, rel=0.01)
+    n = 400
+    growth = mu[0] ** n
+    for eps in (0.02, -0.02):
+        dev = envelope(1 + eps, n)[2][-1] / q.amplitude_m - 1
+        assert np.sign(dev) == np.sign(eps)                            # leaves on its own side
+        assert 0.6 * growth < dev / eps < 1.5 * growth, (dev / eps, growth)
