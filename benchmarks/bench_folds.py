@@ -24,15 +24,16 @@ from railhunt.solvers.nonlinear import ramp_method
 from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
 
 
-def cell(m, p, u, label: str, points: int, da_min: float = 1e-7) -> None:
+def cell(m, p, u, label: str, points: int, da_min: float | None = None) -> None:
     t0 = time.perf_counter()
     def progress(pt, step, n):
         # each orbit as it is found (a vehicle branch runs for many minutes)
         print(f"#   orbit {step}/{n}: {1e3 * pt.amplitude_m:.3f} mm, {pt.speed_mps:.3f} m/s, "
               f"{'stable' if pt.stable else 'unstable'}, {time.perf_counter() - t0:.0f} s", flush=True)
 
-    b = continue_orbits(m, p, u, n_points=points, parametrisation="amplitude", da_max=1e-3, da_min=da_min,
-                        progress=progress)
+    extra = {} if da_min is None else {"da_min": da_min}   # else continue_orbits' own default
+    b = continue_orbits(m, p, u, n_points=points, parametrisation="amplitude", da_max=1e-3, progress=progress,
+                        **extra)
     t_cont = time.perf_counter() - t0
     fold = b.folds_mps[0] if b.folds_mps else None
     a_max = max((q.amplitude_m for q in b.points), default=float("nan"))
@@ -58,8 +59,8 @@ def main() -> None:
     ap.add_argument("--cells", type=int, nargs="*", help="cell numbers in row-major order (default all)")
     ap.add_argument("--no-conical", action="store_true", help="skip the constant-conicity wheelset")
     ap.add_argument("--points", type=int, default=30, help="continuation steps per branch")
-    ap.add_argument("--da-min", type=float, default=1e-7, help="amplitude step (m) below which pseudo-arclength "
-                    "takes over (continue_orbits' da_min)")
+    ap.add_argument("--da-min", type=float, default=None, help="amplitude step (m) below which pseudo-arclength "
+                    "takes over (default: continue_orbits' da_min)")
     a = ap.parse_args()
     tab = THESIS_TABLES[a.table]
     m = load_model(tab["model"])
