@@ -7,7 +7,8 @@ the passive yardstick with the same share of stiffness.  Baseline in the same pr
 transcription on the exact model for a few IPOPT iterations (wall time per iteration).
 
 Usage: python benchmarks/bench_schedule.py [--speeds 25 30 40 ...] [--shooting-iter N] [--disturbance F]
-       [--chain]  (each speed from the previous speed's answer) [--decay-norm peak]
+       [--chain]  (each speed from the previous speed's answer) [--decay-norm peak] [--horizon 2]
+       [--decay-fraction 0.1]
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import time
 from railhunt.solvers import load_model
 from railhunt.solvers.control import SwitchingLaw
 from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule
+from railhunt.solvers.schedule import compare_on_case, decay_ratio, optimal_time_schedule
 from railhunt.solvers.stability import equilibrium
 from railhunt.solvers.tables import uniform_inputs
 
@@ -37,6 +38,9 @@ def main() -> None:
                     help="scale of the thesis initial disturbance (1: 6.35 mm on the leading wheelsets)")
     ap.add_argument("--decay-norm", default="rms", choices=["peak", "rms"],
                     help="the decay condition: each late node bounded, or their root mean square")
+    ap.add_argument("--horizon", type=float, default=2.0, help="horizon in s")
+    ap.add_argument("--decay-fraction", type=float, default=0.1,
+                    help="share of the initial amplitude to decay to by the end of the horizon")
     a = ap.parse_args()
     m = load_model("vehicle")
     u0 = uniform_inputs(m, K_LO, 5.84e5)
@@ -57,12 +61,17 @@ def main() -> None:
     for V in a.speeds:
         p = m.parameters({"V": V})
         t0 = time.perf_counter()
-        s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, max_cpu_s=a.max_cpu,
-                                  start_schedule=prev if a.chain else None, decay_norm=a.decay_norm)
+        s = optimal_time_schedule(m, p, u0, x0, K_LO, K_HI, max_cpu_s=a.max_cpu, horizon_s=a.horizon,
+                                  start_schedule=prev if a.chain else None, decay_norm=a.decay_norm,
+                                  decay_fraction=a.decay_fraction)
         prev = s
-        rows = compare_on_case(m, p, u0, x0, 2.0, K_LO, K_HI, s, [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)])
+        rows = compare_on_case(m, p, u0, x0, a.horizon, K_LO, K_HI, s,
+                               [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)])
         opt, passive = rows[0], rows[1]
-        share = (opt["stiffness_use_s"] / (2.0 * len(m.input_indices("k_px"))))
+        xe = equilibrium(m, p, u0)
+        meets = [decay_ratio(m, r["_result"].t, r["_result"].x, xe, x0 - xe, a.horizon, a.decay_fraction,
+                             a.decay_norm) for r in (opt, passive)]
+        share = (opt["stiffness_use_s"] / (a.horizon * len(m.input_indices("k_px"))))
         u = u0.copy()
         u[m.input_indices("k_px")] = K_LO + share * (K_HI - K_LO)
         onset = critical_speeds(m, p, u, v_max=150.0).critical_speed_mps
@@ -70,7 +79,9 @@ def main() -> None:
         ratio = f" ({base / per:.0f}x faster)" if base else ""
         print(f"{V:g} | {s.status} | {s.iterations} | {s.wall_time_s:.1f} | {per:.2f}{ratio} | "
               f"{opt['stiffness_use_s']:.3f} | {opt['decayed']} | {1e3 * opt['end_amplitude_m']:.3f} | "
-              f"{share:.2f}, {passive['decayed']}, {onset} ({time.perf_counter() - t0:.0f} s in all)", flush=True)
+              f"{share:.2f}, {passive['decayed']}, {onset} | decay ratio (<= 1 meets it): stiff "
+              f"{s.stiff_decay_ratio:.2f}, schedule {meets[0]:.2f}, passive {meets[1]:.2f} "
+              f"({time.perf_counter() - t0:.0f} s in all)", flush=True)
 
 
 if __name__ == "__main__":

@@ -72,6 +72,9 @@ class TimeSchedule:
     predicted: dict = field(default_factory=dict)   # node trajectory (t s, leading wheelset lateral m)
     method: str = "collocation"       # "collocation" (smooth rhs) or "shooting" (exact rhs)
     iterations: int = 0
+    # the always-stiff run's decay measure over its bound (``stiff_decay_ratio``): above 1 even k_hi on every
+    # wheelset misses the decay condition, and the problem is likely infeasible
+    stiff_decay_ratio: float = float("nan")
 
 
 def _state_scale(model: Model) -> np.ndarray:
@@ -84,6 +87,55 @@ def _state_scale(model: Model) -> np.ndarray:
             for k in b.coordinates.values():
                 d[k] = 1e-5
     return d
+
+
+def _decay_amplitudes(model: Model, dx0: np.ndarray) -> dict[int, float]:
+    """The initial amplitude (m or rad) each wheelset's lateral displacement and yaw must decay from: its own
+    initial deviation or the leading wheelset's, whichever is larger (a trailing wheelset may start centred)."""
+    lead = model.structure.wheelsets[0]
+    out = {}
+    for w in model.structure.wheelsets:
+        out[w.lateral] = max(abs(dx0[w.lateral]), abs(dx0[lead.lateral]))
+        out[w.yaw] = max(abs(dx0[w.yaw]), abs(dx0[lead.yaw]))
+    return out
+
+
+def decay_ratio(model: Model, t: np.ndarray, x: np.ndarray, xe: np.ndarray, dx0: np.ndarray, horizon_s: float,
+                decay_fraction: float = 0.1, decay_norm: str = "rms") -> float:
+    """The time problem's decay condition (``_node_constraints``) on a run sampled at times ``t`` (s, states
+    ``x``, one row per sample) about the equilibrium ``xe``: the largest, over every wheelset's lateral
+    displacement and yaw, of the measure over the last 0.3 s of ``horizon_s`` divided by its bound.  At most 1
+    meets the condition; "rms": root mean square against ``decay_fraction`` / sqrt(2) of the initial amplitude,
+    "peak": largest deviation against ``decay_fraction`` of it."""
+    late = (t > horizon_s - 0.3 + 1e-9) & (t <= horizon_s + 1e-9)
+    worst = 0.0
+    for k, a in _decay_amplitudes(model, dx0).items():
+        dev = x[late, k] - xe[k]
+        meas = np.sqrt(np.mean(dev ** 2)) * np.sqrt(2) if decay_norm == "rms" else np.abs(dev).max()
+        worst = max(worst, float(meas / (decay_fraction * a)) if a > 0 else 0.0)
+    return worst
+
+
+def stiff_decay_ratio(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, k_lo: float, k_hi: float,
+                      horizon_s: float = 2.0, decay_fraction: float = 0.1, decay_norm: str = "rms",
+                      run=None) -> float:
+    """``decay_ratio`` of the exact model's run from ``x0`` with k_px at ``k_hi`` (N/m) on every wheelset over
+    ``horizon_s`` (s), about the equilibrium at ``k_lo`` (the time problem's): above 1 the stiffest passive
+    vehicle misses the decay condition (the vehicle at 60 m/s over 2 s: 1.7, measured), so the time problem is
+    likely infeasible (longer horizon or a larger decay fraction).  ``run``: that run, if already simulated."""
+    from .simulate import simulate
+
+    idx = model.input_indices("k_px")
+    u_lo = np.asarray(u0, dtype=float).copy()
+    u_lo[idx] = k_lo
+    xe = equilibrium(model, p, u_lo)
+    if run is None:
+        u_hi = u_lo.copy()
+        u_hi[idx] = k_hi
+        run = simulate(model, p, x0=x0, t_end=horizon_s, inputs=u_hi, dt_out=min(0.005, horizon_s / 100),
+                       stop_on_derailment=False)
+    return decay_ratio(model, run.t, run.x, xe, np.asarray(x0, dtype=float) - xe, horizon_s, decay_fraction,
+                       decay_norm)
 
 
 def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_nodes: np.ndarray, dx0: np.ndarray,
@@ -100,7 +152,6 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
     ``decay_fraction`` / sqrt(2) of the initial amplitude (what a sinusoid with that peak has), one row per
     wheelset and coordinate instead of one per node."""
     yfc = model.flange_clearance(p)
-    lead = model.structure.wheelsets[0]
     late = [k for k in decay_nodes if t_nodes[k] > horizon_s - 0.3 + 1e-9]
     rest = list(range(1, len(t_nodes)))
     rows = []
@@ -118,9 +169,8 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
                   -np.inf * np.ones(len(rest)), np.ones(len(rest))),
                  (False, ca.vec(rail(axle, "rail_right", axle.rail_right) - Xn[iy, rest]) / yfc,
                   -np.inf * np.ones(len(rest)), np.ones(len(rest)))]
-        ay = max(abs(dx0[iy]), abs(dx0[lead.lateral])) / d[iy]
-        apsi = max(abs(dx0[ipsi]), abs(dx0[lead.yaw])) / d[ipsi]
-        for k, a in ((iy, ay), (ipsi, apsi)):
+        for k in (iy, ipsi):
+            a = _decay_amplitudes(model, dx0)[k] / d[k]
             if decay_norm == "rms":
                 ms = ca.sumsqr(Zn[k, late]) / len(late) / (decay_fraction * a) ** 2
                 rows.append((True, ms, np.array([-np.inf]), np.array([0.5])))
@@ -295,6 +345,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=const, dt_out=min(control_dt_s, 0.005),
                          stop_on_derailment=False)
         w0 = share * np.ones((m, nc))
+    ratio = stiff_decay_ratio(model, p, u0, x0, k_lo, k_hi, horizon_s, decay_fraction, decay_norm,
+                              run=guess if start_schedule is None and warm_law is None and start == "stiff" else None)
     xg = np.array([np.interp(t_nodes, guess.t, guess.x[:, k]) for k in range(n)])
     z0 = (xg - xe[:, None]) / d[:, None]
     lbx = np.concatenate([np.full(n * n_nodes, -np.inf), np.zeros(m * nc)])
@@ -325,11 +377,15 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     il = structure.wheelsets[0].lateral
     pred = {"t": t_nodes, "lead_lateral_m": Zv[il] * d[il] + xe[il]}
     status = st.get("return_status", "unknown") + (" (after a retry with 100x tighter integration)" if tight else "")
+    if ratio > 1 and not st.get("success"):
+        status += (f" (k_hi on every wheelset misses the decay condition by {ratio:.2g}x: likely infeasible; "
+                   f"lengthen the horizon or raise the decay fraction)")
     if slack > 1e-6:   # the elastic decay bounds were not met: say by how much (scaled state, 1 = 1 mm or 1 mrad)
         status += f" (decay bounds exceeded by up to {slack:.2g} mm or mrad)"
     return TimeSchedule(status, bool(st.get("success", False)),
                         float(p[model.params["V"].index]), t_ctrl, k, float(control_dt_s * Wv.sum()),
-                        float(sol["f"]), time.perf_counter() - t0, pred, method, int(st.get("iter_count", 0)))
+                        float(sol["f"]), time.perf_counter() - t0, pred, method, int(st.get("iter_count", 0)),
+                        ratio)
 
 
 def schedule_inputs(model: Model, u0: np.ndarray, sched: TimeSchedule, t_end: float):

@@ -86,6 +86,7 @@ CASES = [
     ("schedule-method", ["schedule-stiffness", "time", "--method", "euler"], {}, "euler"),
     ("schedule-problem", ["schedule-stiffness", "sometime"], {}, "sometime"),
     ("schedule-max-iter", ["schedule-stiffness", "time", "--max-iter", "-3"], {}, "--max-iter"),
+    ("schedule-decay-fraction", ["schedule-stiffness", "time", "--decay-fraction", "0"], {}, "--decay-fraction"),
     ("table-unknown", ["table", "9-9"], {}, "9-9"),
     ("table-v-max", ["table", "2-4", "--v-max", "1000"], {}, "--v-max"),
     ("regenerate-unknown", ["regenerate-model", "tram"], {}, "tram"),

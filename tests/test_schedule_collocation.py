@@ -136,7 +136,7 @@ def test_a_start_schedule_on_another_control_grid_is_refused_before_solving():
 def test_rms_decay_row_puts_a_sinusoid_on_the_same_edge_as_the_peak_rows():
     """A late-horizon sinusoid whose peak is the decay fraction of the initial amplitude meets the peak rows
     with equality, and the rms row (mean square / (fraction a)^2 <= 1/2) too; 10 % larger fails both."""
-    from railhunt.solvers.schedule import _node_constraints, _state_scale
+    from railhunt.solvers.schedule import _node_constraints, _state_scale, decay_ratio
 
     m = load_model("truck")
     p, u = m.p_default, m.u_default
@@ -147,20 +147,48 @@ def test_rms_decay_row_puts_a_sinusoid_on_the_same_edge_as_the_peak_rows():
     dx0[lead.lateral], dx0[lead.yaw] = 6e-3, 2e-3
     frac = 0.1
 
-    def rows(scale, norm):
+    def rows_z(scale):
         Z = np.zeros((m.nx, t.size))
         for w in m.structure.wheelsets:   # 0.6 s period: the last 0.3 s hold half of one
             Z[w.lateral] = scale * frac * 6.0 * np.sin(2 * np.pi * t / 0.6)
             Z[w.yaw] = scale * frac * 2.0 * np.cos(2 * np.pi * t / 0.6)
+        return Z
+
+    def rows(scale, norm):
+        Z = rows_z(scale)
         X = equilibrium(m, p, u)[:, None] + d[:, None] * Z
         out = _node_constraints(m, p, u, ca.DM(X), ca.DM(Z), t, dx0, d, 2.0, frac, range(1, t.size), norm)
         return [(np.array(ca.evalf(g)).ravel(), lb, ub) for dec, g, lb, ub in out if dec]
 
     for scale, ok in ((1.0, True), (1.1, False)):
         peak = rows(scale, "peak")
+        assert peak
         assert all(np.all(g <= ub * (1 + 1e-9)) and np.all(g >= lb * (1 + 1e-9)) for g, lb, ub in peak) == ok
         rms = rows(scale, "rms")
         assert len(rms) == 2 * len(m.structure.wheelsets)
         for g, _, _ub in rms:
             assert g[0] == pytest.approx(0.5 * scale**2, rel=0.02)
         assert all(g[0] <= ub[0] * 1.02 for g, _, ub in rms) == ok
+        # the same condition on a sampled run (what the problem's start is checked with) is 1 on the edge
+        x = (equilibrium(m, p, u)[:, None] + d[:, None] * rows_z(scale)).T
+        for norm in ("peak", "rms"):
+            r = decay_ratio(m, t, x, equilibrium(m, p, u), dx0, 2.0, frac, norm)
+            assert r == pytest.approx(scale, rel=0.02 if norm == "rms" else 1e-9)
+
+
+def test_the_stiffest_passive_vehicle_tells_when_the_time_problem_is_infeasible():
+    """The decay condition (10 % within the horizon) is out of reach of k_hi on every wheelset at 60 m/s over
+    2 s (the trailing wheelsets' yaw: the stiff vehicle's onset is near 67 m/s), within reach over 3 s and at
+    30 m/s: the time problem says so before IPOPT spends minutes to report it infeasible."""
+    from railhunt.solvers.schedule import stiff_decay_ratio
+
+    m = load_model("vehicle")
+    u0 = uniform_inputs(m, K_LO, 5.84e5)
+    x0 = m.initial_state()
+
+    def ratio(V, horizon):
+        return stiff_decay_ratio(m, m.parameters({"V": V}), u0, x0, K_LO, K_HI, horizon)
+
+    assert ratio(60.0, 2.0) > 1.2
+    assert ratio(60.0, 3.0) < 0.8
+    assert ratio(30.0, 2.0) < 0.8

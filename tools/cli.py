@@ -568,6 +568,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "in the objective (s of stiffness use) per mm (lateral) or mrad (yaw) of violation, "
                          "[0, 1e6]; the status says any violation left (measured: it removes IPOPT's stall on "
                          "dependent active bounds but converges no faster, benchmarks/RESULTS.md)")
+    sc.add_argument("--decay-fraction", type=number("", 0.0, 1.0, lo_open=True), default=0.1,
+                    help="time problem: the share of the initial amplitude (of each wheelset's lateral "
+                         "displacement in m and yaw in rad) the motion must decay to by the end of the horizon, "
+                         "(0, 1] (default 0.1)")
     sc.add_argument("--decay-norm", choices=["peak", "rms"], default="rms",
                     help="time problem: the decay condition over the horizon's last 0.3 s, on every wheelset's "
                          "lateral displacement (m) and yaw (rad): its root mean square within the decay fraction "

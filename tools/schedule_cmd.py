@@ -75,7 +75,7 @@ def cmd_schedule(args) -> int:
             fig.savefig(args.plot, dpi=110)
         return 0 if all(q.k_px is not None for q in pts) else 1
     from railhunt.solvers.control import SwitchingLaw
-    from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule
+    from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule, stiff_decay_ratio
 
     q = p.copy()
     q[m.params["V"].index] = args.speed
@@ -85,10 +85,17 @@ def cmd_schedule(args) -> int:
            else "multiple shooting on the exact model")
     print(f"time schedule of {m.name} at {args.speed:g} m/s over {args.horizon:g} s (IPOPT, {how}) ...",
           file=sys.stderr)
+    ratio = stiff_decay_ratio(m, q, u, x0, args.k_lo, args.k_hi, args.horizon, args.decay_fraction,
+                              args.decay_norm)
+    if ratio > 1:   # IPOPT takes minutes to say "infeasible"; say why first
+        print(f"note: with --k-hi on every wheelset the motion misses the decay condition by {ratio:.2g}x "
+              f"(--decay-fraction {args.decay_fraction:g} within --horizon {args.horizon:g} s): the problem is "
+              f"likely infeasible; lengthen --horizon or raise --decay-fraction", file=sys.stderr)
     sched = optimal_time_schedule(m, q, u, x0, k_lo=args.k_lo, k_hi=args.k_hi, horizon_s=args.horizon,
                                   control_dt_s=args.control_dt, max_iter=args.max_iter, max_cpu_s=args.max_cpu,
                                   method=args.method, collocation_dt_s=args.collocation_dt, start=args.start,
                                   decay_penalty=args.decay_penalty, decay_norm=args.decay_norm,
+                                  decay_fraction=args.decay_fraction,
                                   # collocation starts from a passive run: from a law's run IPOPT stalled on the
                                   # vehicle (500 iterations at 30 m/s, measured)
                                   warm_law=SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=5e-4)
@@ -100,7 +107,7 @@ def cmd_schedule(args) -> int:
     clean = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
     data = {"problem": "time", "model": m.name, "speed_mps": args.speed, "method": sched.method,
             "ipopt_status": sched.status, "success": sched.success, "ipopt_iterations": sched.iterations,
-            "solve_time_s": sched.wall_time_s, "wall_time_s": wall,
+            "solve_time_s": sched.wall_time_s, "wall_time_s": wall, "stiff_decay_ratio": sched.stiff_decay_ratio,
             "t_control_s": sched.t_control_s.tolist(), "k_px": sched.k_px.tolist(), "comparison": clean}
     if args.json:
         print(json.dumps(data, indent=1))
