@@ -9,6 +9,7 @@ hunting.  Reports each cell's relative difference and the wall time of both (the
 same process).
 
 Usage: python benchmarks/bench_folds.py [--table 2-4] [--cells 0 1 ...] [--no-conical] [--points 30] [--da-min 1e-6]
+       [--decide V ...]  (120 s runs at those speeds instead, where fold and ramp disagree)
 """
 
 from __future__ import annotations
@@ -18,9 +19,13 @@ import itertools
 import platform
 import time
 
+import numpy as np
+
 from railhunt.solvers import load_model
 from railhunt.solvers.continuation import continue_orbits
 from railhunt.solvers.nonlinear import ramp_method
+from railhunt.solvers.simulate import simulate
+from railhunt.solvers.stability import equilibrium
 from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
 
 
@@ -53,6 +58,26 @@ def cell(m, p, u, label: str, points: int, da_min: float | None = None) -> None:
           flush=True)
 
 
+def decide(m, p, u, speeds: list[float], t_end: float = 120.0, start_mm: float = 8.05) -> None:
+    """Where fold and ramp disagree: long runs from the model's initial disturbance scaled so that the leading
+    wheelset starts ``start_mm`` off centre (just below the flange), the envelope of its lateral displacement
+    (mm) at 5, 30, 60, 90 and 115 s: growing or steady is flange hunting, shrinking is decay."""
+    lead = m.structure.wheelsets[0].lateral
+    for V in speeds:
+        q = p.copy()
+        q[m.params["V"].index] = V
+        xe = equilibrium(m, q, u)
+        dx = m.initial_state() - xe
+        x0 = xe + dx * (start_mm * 1e-3 / abs(dx[lead]))
+        t0 = time.perf_counter()
+        r = simulate(m, q, x0=x0, t_end=t_end, inputs=u, dt_out=2e-3)
+        y = np.abs(r.x[:, lead] - xe[lead])
+        env = [1e3 * y[(r.t >= s - 1) & (r.t <= s + 1)].max() if r.t[-1] >= s else np.nan
+               for s in (5, 30, 60, 90, 115)]
+        print(f"# V {V:g} m/s: envelope mm " + ", ".join(f"{e:.2f}" for e in env)
+              + f" ({r.status}, {time.perf_counter() - t0:.0f} s)", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--table", default="2-4", choices=sorted(THESIS_TABLES), help="thesis table")
@@ -61,18 +86,24 @@ def main() -> None:
     ap.add_argument("--points", type=int, default=30, help="continuation steps per branch")
     ap.add_argument("--da-min", type=float, default=None, help="amplitude step (m) below which pseudo-arclength "
                     "takes over (default: continue_orbits' da_min)")
+    ap.add_argument("--decide", type=float, nargs="+", metavar="V",
+                    help="instead of the continuation: 120 s runs at these speeds (m/s) from 8.05 mm, each cell")
     a = ap.parse_args()
     tab = THESIS_TABLES[a.table]
     m = load_model(tab["model"])
     p = m.parameters(tab["set"])
     print(f"machine: {platform.machine()} python {platform.python_version()}")
-    print("cell (k_px, k_py N/m) | Hopf m/s | Hopf type | fold m/s | largest amplitude mm | orbits | "
-          "continuation s | ramp m/s | fold vs ramp | ramp s | status")
+    if not a.decide:
+        print("cell (k_px, k_py N/m) | Hopf m/s | Hopf type | fold m/s | largest amplitude mm | orbits | "
+              "continuation s | ramp m/s | fold vs ramp | ramp s | status")
     cells = list(itertools.product(tab["k_px"], tab["k_py"]))
     for i, (kx, ky) in enumerate(cells):
-        if a.cells is None or i in a.cells:
+        if (a.cells is None or i in a.cells) and a.decide:
+            print(f"{a.table} ({kx:.3g}, {ky:.3g})")
+            decide(m, p, uniform_inputs(m, kx, ky), a.decide)
+        elif a.cells is None or i in a.cells:
             cell(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.points, a.da_min)
-    if not a.no_conical:
+    if not a.no_conical and not a.decide:
         mc = load_model("wheelset_conical")
         cell(mc, mc.p_default, mc.u_default, "wheelset_conical (defaults)", a.points)
 
