@@ -138,7 +138,17 @@ def cmd_schedule(args) -> int:
             a.grid(True)
         fig.tight_layout()
         fig.savefig(args.plot, dpi=110)
-    return 0 if sched.success or rows[0]["decayed"] else 1
+    # the answer counts only once the exact model confirms it: an open-loop schedule above the soft vehicle's onset
+    # amplifies the optimiser's model error (smooth centre plate, collocation), at 60 m/s into flange hunting
+    verified = rows[0]["decayed"]
+    if not verified:
+        print(f"not verified: the schedule does not decay on the exact model (end amplitude "
+              f"{1e3 * rows[0]['end_amplitude_m']:.3g} mm of {m.structure.wheelsets[0].label}'s lateral "
+              f"displacement); do not use it", file=sys.stderr)
+    elif not sched.success:
+        print("IPOPT did not converge; its last iterate decays on the exact model: feasible, not optimal",
+              file=sys.stderr)
+    return 0 if verified else 1
 
 
 def _curving(args, m, p, u, plt) -> int:
