@@ -66,7 +66,7 @@ def main() -> None:
                                   decay_fraction=a.decay_fraction)
         prev = s
         rows = compare_on_case(m, p, u0, x0, a.horizon, K_LO, K_HI, s,
-                               [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)])
+                               [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)], a.decay_fraction)
         opt, passive = rows[0], rows[1]
         xe = equilibrium(m, p, u0)
         meets = [decay_ratio(m, r["_result"].t, r["_result"].x, xe, x0 - xe, a.horizon, a.decay_fraction,

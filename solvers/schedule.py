@@ -528,9 +528,11 @@ def away_share(model: Model, result, k_lo: float) -> float:
 
 
 def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, t_end: float, k_lo: float,
-                    k_hi: float, schedule: TimeSchedule | None = None, laws=()) -> list[dict]:
+                    k_hi: float, schedule: TimeSchedule | None = None, laws=(), decay_fraction: float = 0.1
+                    ) -> list[dict]:
     """Full-model runs of the schedule and of each law from ``x0`` over ``t_end`` s: stiffness use (s), peak
-    carbody lateral acceleration (m/s^2), decay time (s), end amplitude of y_w1 (m), share stiff on the way out.
+    carbody lateral acceleration (m/s^2), decay time (s), end amplitude of y_w1 (m), share stiff on the way out;
+    "decayed": the end amplitude within ``decay_fraction`` of the initial one (5 % leeway).
 
     With a schedule, the passive yardstick runs too: a constant k_px = k_lo + s (k_hi - k_lo) on every wheelset
     with the schedule's share s = use / (t_end n_wheelsets), the same stiffness use spent without switching."""
@@ -563,7 +565,7 @@ def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray,
         end = float(y[-int(0.1 * len(y)) - 1:].max())
         out.append({"name": name, "stiffness_use_s": stiffness_use_s(model, r, k_lo, k_hi),
                     "peak_carbody_accel_mps2": mt.peak_carbody_accel_mps2, "decay_time_s": mt.decay_time_s,
-                    "end_amplitude_m": end, "decayed": bool(end <= 0.1 * y0 * 1.05), "status": r.status,
+                    "end_amplitude_m": end, "decayed": bool(end <= decay_fraction * y0 * 1.05), "status": r.status,
                     "away_share": away_share(model, r, k_lo), "max_excursion_m": mt.max_excursion_m,
                     "_result": r})
     return out

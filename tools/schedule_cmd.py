@@ -102,7 +102,7 @@ def cmd_schedule(args) -> int:
                                   if args.method == "shooting" else None)
     laws = [SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=t) for t in (0.0, 0.001, 0.003)] + [
         SwitchingLaw("yaw_work", args.k_lo, args.k_hi)]
-    rows = compare_on_case(m, q, u, x0, args.horizon, args.k_lo, args.k_hi, sched, laws)
+    rows = compare_on_case(m, q, u, x0, args.horizon, args.k_lo, args.k_hi, sched, laws, args.decay_fraction)
     wall = time.perf_counter() - t0
     clean = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
     data = {"problem": "time", "model": m.name, "speed_mps": args.speed, "method": sched.method,
