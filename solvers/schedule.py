@@ -89,6 +89,12 @@ def _state_scale(model: Model) -> np.ndarray:
     return d
 
 
+#: the exact model's re-simulation verifies a schedule when it meets the optimiser's decay condition within this
+#: factor (``decay_ratio``): the optimiser's smooth centre plate differs from the exact one (at 25 m/s the exact
+#: run meets it to 1.2 %, at 55 m/s it misses by 1.8x: the soft phases amplify the difference, measured)
+VERIFY_RATIO = 1.1
+
+
 def _decay_amplitudes(model: Model, dx0: np.ndarray) -> dict[int, float]:
     """The initial amplitude (m or rad) each wheelset's lateral displacement and yaw must decay from: its own
     initial deviation or the leading wheelset's, whichever is larger (a trailing wheelset may start centred)."""
@@ -377,9 +383,6 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     il = structure.wheelsets[0].lateral
     pred = {"t": t_nodes, "lead_lateral_m": Zv[il] * d[il] + xe[il]}
     status = st.get("return_status", "unknown") + (" (after a retry with 100x tighter integration)" if tight else "")
-    if ratio > 1 and not st.get("success"):
-        status += (f" (k_hi on every wheelset misses the decay condition by {ratio:.2g}x: likely infeasible; "
-                   f"lengthen the horizon or raise the decay fraction)")
     if slack > 1e-6:   # the elastic decay bounds were not met: say by how much (scaled state, 1 = 1 mm or 1 mrad)
         status += f" (decay bounds exceeded by up to {slack:.2g} mm or mrad)"
     return TimeSchedule(status, bool(st.get("success", False)),
@@ -528,11 +531,12 @@ def away_share(model: Model, result, k_lo: float) -> float:
 
 
 def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, t_end: float, k_lo: float,
-                    k_hi: float, schedule: TimeSchedule | None = None, laws=(), decay_fraction: float = 0.1
-                    ) -> list[dict]:
+                    k_hi: float, schedule: TimeSchedule | None = None, laws=(), decay_fraction: float = 0.1,
+                    decay_norm: str = "rms") -> list[dict]:
     """Full-model runs of the schedule and of each law from ``x0`` over ``t_end`` s: stiffness use (s), peak
     carbody lateral acceleration (m/s^2), decay time (s), end amplitude of y_w1 (m), share stiff on the way out;
-    "decayed": the end amplitude within ``decay_fraction`` of the initial one (5 % leeway).
+    "decayed": the end amplitude within ``decay_fraction`` of the initial one (5 % leeway); "decay_ratio": the
+    time problem's own decay condition on every wheelset (``decay_ratio``, ``t_end`` the horizon; <= 1 meets it).
 
     With a schedule, the passive yardstick runs too: a constant k_px = k_lo + s (k_hi - k_lo) on every wheelset
     with the schedule's share s = use / (t_end n_wheelsets), the same stiffness use spent without switching."""
@@ -567,5 +571,7 @@ def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray,
                     "peak_carbody_accel_mps2": mt.peak_carbody_accel_mps2, "decay_time_s": mt.decay_time_s,
                     "end_amplitude_m": end, "decayed": bool(end <= decay_fraction * y0 * 1.05), "status": r.status,
                     "away_share": away_share(model, r, k_lo), "max_excursion_m": mt.max_excursion_m,
+                    "decay_ratio": decay_ratio(model, r.t, r.x, xe, np.asarray(x0, dtype=float) - xe, t_end,
+                                               decay_fraction, decay_norm),
                     "_result": r})
     return out

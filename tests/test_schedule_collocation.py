@@ -8,7 +8,7 @@ import pytest
 from railhunt.solvers import load_model
 from railhunt.solvers.collocation import defects, point_times, radau
 from railhunt.solvers.control import SwitchingLaw
-from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule
+from railhunt.solvers.schedule import VERIFY_RATIO, compare_on_case, optimal_time_schedule
 from railhunt.solvers.stability import equilibrium
 from railhunt.solvers.tables import uniform_inputs
 
@@ -110,6 +110,8 @@ def test_vehicle_time_schedule_converges_and_its_re_simulation_on_the_exact_mode
                            [SwitchingLaw("relative_yaw", K_LO, K_HI, threshold=0.0)])
     opt, _passive, stiff = rows
     assert opt["status"] == "completed" and opt["decayed"]
+    # the optimiser's own decay condition (every wheelset, smooth centre plate) holds on the exact model too
+    assert opt["decay_ratio"] <= VERIFY_RATIO
     assert opt["max_excursion_m"] < m.flange_clearance(p)
     # a saving over its start, always stiff (feasible), beyond IPOPT's tolerance
     assert opt["stiffness_use_s"] < 0.95 * stiff["stiffness_use_s"]

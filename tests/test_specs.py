@@ -348,10 +348,13 @@ def test_time_schedules_on_new_vehicles(capsys):
     d = json.loads(capsys.readouterr().out)
     assert d["success"] and d["ipopt_status"] == "Solve_Succeeded", d["ipopt_status"]
     assert d["comparison"][0]["name"] == "optimal schedule" and d["comparison"][0]["decayed"]
-    assert main(["schedule-stiffness", "time", "--model", "bogie_bumpstops", "--control-dt", "0.2", "--max-iter", "5",
-                 "--json"]) == 0
+    assert d["verified"] and d["comparison"][0]["decay_ratio"] <= 1.1
+    rc = main(["schedule-stiffness", "time", "--model", "bogie_bumpstops", "--control-dt", "0.2", "--max-iter", "5",
+               "--json"])
     d = json.loads(capsys.readouterr().out)
     assert d["ipopt_iterations"] <= 5 and d["comparison"][0]["name"] == "optimal schedule"
+    # the exit status says whether the exact model confirmed the (here unfinished) answer
+    assert rc == (0 if d["verified"] else 1)
 
 
 @pytest.mark.slow

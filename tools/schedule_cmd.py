@@ -75,7 +75,7 @@ def cmd_schedule(args) -> int:
             fig.savefig(args.plot, dpi=110)
         return 0 if all(q.k_px is not None for q in pts) else 1
     from railhunt.solvers.control import SwitchingLaw
-    from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule, stiff_decay_ratio
+    from railhunt.solvers.schedule import VERIFY_RATIO, compare_on_case, optimal_time_schedule, stiff_decay_ratio
 
     q = p.copy()
     q[m.params["V"].index] = args.speed
@@ -102,12 +102,14 @@ def cmd_schedule(args) -> int:
                                   if args.method == "shooting" else None)
     laws = [SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=t) for t in (0.0, 0.001, 0.003)] + [
         SwitchingLaw("yaw_work", args.k_lo, args.k_hi)]
-    rows = compare_on_case(m, q, u, x0, args.horizon, args.k_lo, args.k_hi, sched, laws, args.decay_fraction)
+    rows = compare_on_case(m, q, u, x0, args.horizon, args.k_lo, args.k_hi, sched, laws, args.decay_fraction,
+                           args.decay_norm)
     wall = time.perf_counter() - t0
     clean = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
     data = {"problem": "time", "model": m.name, "speed_mps": args.speed, "method": sched.method,
             "ipopt_status": sched.status, "success": sched.success, "ipopt_iterations": sched.iterations,
             "solve_time_s": sched.wall_time_s, "wall_time_s": wall, "stiff_decay_ratio": sched.stiff_decay_ratio,
+            "verified": bool(rows[0]["decay_ratio"] <= VERIFY_RATIO),
             "t_control_s": sched.t_control_s.tolist(), "k_px": sched.k_px.tolist(), "comparison": clean}
     if args.json:
         print(json.dumps(data, indent=1))
@@ -116,12 +118,14 @@ def cmd_schedule(args) -> int:
               f"{sched.wall_time_s:.1f} s; stiffness use {sched.stiffness_use_s:.3f} s "
               f"(sum over wheelsets of the time at k_hi-equivalent)")
         print(f"  {'run (full model)':28s} {'use s':>7s} {'peak a_c':>9s} {'decay s':>8s} {'end mm':>7s} "
-              f"{'away':>5s}")
+              f"{'away':>5s} {'decay cond.':>11s}")
         for r in clean:
             dec = "-" if r["decay_time_s"] is None else f"{r['decay_time_s']:.2f}"
             acc = r["peak_carbody_accel_mps2"]
             print(f"  {r['name']:28s} {r['stiffness_use_s']:7.3f} {'-' if acc is None else f'{acc:.3f}':>9s} "
-                  f"{dec:>8s} {1e3 * r['end_amplitude_m']:7.3f} {r['away_share']:5.2f}")
+                  f"{dec:>8s} {1e3 * r['end_amplitude_m']:7.3f} {r['away_share']:5.2f} {r['decay_ratio']:11.2f}")
+        print("  (decay cond.: each wheelset's lateral displacement and yaw over the horizon's last 0.3 s against "
+              "the decay bound, <= 1 meets it)")
     if args.plot:
         fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
         for j in range(sched.k_px.shape[1]):
@@ -140,9 +144,10 @@ def cmd_schedule(args) -> int:
         fig.savefig(args.plot, dpi=110)
     # the answer counts only once the exact model confirms it: an open-loop schedule above the soft vehicle's onset
     # amplifies the optimiser's model error (smooth centre plate, collocation), at 60 m/s into flange hunting
-    verified = rows[0]["decayed"]
+    verified = rows[0]["decay_ratio"] <= VERIFY_RATIO
     if not verified:
-        print(f"not verified: the schedule does not decay on the exact model (end amplitude "
+        print(f"not verified: on the exact model the schedule misses the decay condition by "
+              f"{rows[0]['decay_ratio']:.3g}x (the optimiser's smooth model met it; end amplitude "
               f"{1e3 * rows[0]['end_amplitude_m']:.3g} mm of {m.structure.wheelsets[0].label}'s lateral "
               f"displacement); do not use it", file=sys.stderr)
     elif not sched.success:
