@@ -58,17 +58,27 @@ def cell(m, p, u, label: str, points: int, da_min: float | None = None) -> None:
           flush=True)
 
 
-def decide(m, p, u, speeds: list[float], t_end: float = 120.0, start_mm: float = 8.05) -> None:
+def decide(m, p, u, speeds: list[float], t_end: float = 120.0, start_mm: float = 8.05,
+           from_speed: float | None = None) -> None:
     """Where fold and ramp disagree: long runs from the model's initial disturbance scaled so that the leading
     wheelset starts ``start_mm`` off centre (just below the flange), the envelope of its lateral displacement
-    (mm) at 5, 30, 60, 90 and 115 s: growing or steady is flange hunting, shrinking is decay."""
+    (mm) at 5, 30, 60, 90 and 115 s: growing or steady is flange hunting, shrinking is decay.  With
+    ``from_speed`` (m/s) each run starts instead from the end of a 20 s run at that speed (the ramp's start:
+    the flange-hunting motion, which a branch of its own may carry below the continuation's fold)."""
     lead = m.structure.wheelsets[0].lateral
+    x_hunt = None
+    if from_speed is not None:
+        q = p.copy()
+        q[m.params["V"].index] = from_speed
+        xe = equilibrium(m, q, u)
+        dx = m.initial_state() - xe
+        x_hunt = simulate(m, q, x0=xe + dx * (start_mm * 1e-3 / abs(dx[lead])), t_end=20.0, inputs=u).x[-1]
     for V in speeds:
         q = p.copy()
         q[m.params["V"].index] = V
         xe = equilibrium(m, q, u)
         dx = m.initial_state() - xe
-        x0 = xe + dx * (start_mm * 1e-3 / abs(dx[lead]))
+        x0 = xe + dx * (start_mm * 1e-3 / abs(dx[lead])) if x_hunt is None else x_hunt
         t0 = time.perf_counter()
         r = simulate(m, q, x0=x0, t_end=t_end, inputs=u, dt_out=2e-3)
         y = np.abs(r.x[:, lead] - xe[lead])
@@ -88,6 +98,8 @@ def main() -> None:
                     "takes over (default: continue_orbits' da_min)")
     ap.add_argument("--decide", type=float, nargs="+", metavar="V",
                     help="instead of the continuation: 120 s runs at these speeds (m/s) from 8.05 mm, each cell")
+    ap.add_argument("--from-speed", type=float, metavar="V",
+                    help="with --decide: start each run from the end of a 20 s run at this speed (m/s)")
     a = ap.parse_args()
     tab = THESIS_TABLES[a.table]
     m = load_model(tab["model"])
@@ -100,7 +112,7 @@ def main() -> None:
     for i, (kx, ky) in enumerate(cells):
         if (a.cells is None or i in a.cells) and a.decide:
             print(f"{a.table} ({kx:.3g}, {ky:.3g})")
-            decide(m, p, uniform_inputs(m, kx, ky), a.decide)
+            decide(m, p, uniform_inputs(m, kx, ky), a.decide, from_speed=a.from_speed)
         elif a.cells is None or i in a.cells:
             cell(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.points, a.da_min)
     if not a.no_conical and not a.decide:

@@ -184,6 +184,11 @@ def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None 
                           rate_mps2)
 
 
+#: consecutive "settling" dwells before the ramp's death after which its status warns of a slow decay: settling
+#: onto a smaller cycle takes a dwell or two, a decay goes on
+SLOW_DECAY_DWELLS = 4
+
+
 class _Derailed(Exception):
     pass
 
@@ -194,10 +199,15 @@ def _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps
         return RampResult(model.name, None, f"no hunting at {v_start:g} m/s", np.array([v_start]),
                           np.array([c.final_amplitude_m]), rate_mps2)
     V = v_start
+    settling_from, n_settling = None, 0    # the run of dwells, each shrinking, since the last sustained one
     while V - dv >= v_stop:
         c_new, x_new = dwell_at(V - dv, x)
         speeds.append(V - dv)
         amps.append(c_new.final_amplitude_m)
+        if c_new.verdict == "settling":
+            settling_from, n_settling = settling_from or V - dv, n_settling + 1
+        elif c_new.verdict != "decaying":
+            settling_from, n_settling = None, 0
         if c_new.verdict == "decaying":
             lo, hi, x_hi = V - dv, V, x
             while hi - lo > tol_rel * hi:
@@ -209,8 +219,15 @@ def _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps
                     lo = mid
                 else:
                     hi, x_hi = mid, xm
-            return RampResult(model.name, 0.5 * (lo + hi), "oscillation died", np.array(speeds), np.array(amps),
-                              rate_mps2)
+            status = "oscillation died"
+            if n_settling >= SLOW_DECAY_DWELLS:
+                # each dwell kept more than half of its amplitude, so the dwell rule called it settling onto a
+                # smaller cycle; shrinking dwell after dwell down to here, it was a slow decay, and the hunting
+                # may have ended near where it began (Table 4-3's (2.85e5, 5.84e4) cell on the vehicle: 8.06 mm
+                # at 19.43 m/s, 0.002 mm by 12.4 m/s; 120 s runs decay at every speed up to 19.1, measured)
+                status += (f" (after shrinking in each of {n_settling} dwells since {settling_from:g} m/s: a slow "
+                           f"decay, the hunting may have ended near {settling_from:g} m/s)")
+            return RampResult(model.name, 0.5 * (lo + hi), status, np.array(speeds), np.array(amps), rate_mps2)
         V, x = V - dv, x_new
     return RampResult(model.name, None, f"still oscillating at {V:g} m/s", np.array(speeds), np.array(amps),
                       rate_mps2)

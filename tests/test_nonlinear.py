@@ -47,3 +47,25 @@ def test_thesis_method_and_ramp_agree_with_the_linear_onset_in_the_supercritical
 def test_ramp_reports_no_hunting_when_started_below_the_onset(ws):
     r = ramp_method(ws, u=uniform_inputs(ws, *SUPERCRITICAL), v_start=50.0)
     assert r.critical_speed_mps is None and r.status.startswith("no hunting")
+
+
+def test_ramp_says_when_its_oscillation_died_by_a_slow_decay_over_many_dwells():
+    """The dwell rule calls a dwell that keeps more than half of its amplitude "settling" (onto a smaller cycle);
+    a motion that shrinks like that dwell after dwell is a slow decay, and the ramp's speed then says so and names
+    the speed where it began (the case of Table 4-3's (2.85e5, 5.84e4) cell on the vehicle)."""
+    from types import SimpleNamespace
+
+    from railhunt.solvers.nonlinear import SLOW_DECAY_DWELLS, _ramp
+
+    def run(verdicts):
+        def dwell_at(V, x):
+            k = int(round((20.0 - V) / 0.5))
+            v = verdicts[k] if k < len(verdicts) else "decaying"
+            return SimpleNamespace(verdict=v, final_amplitude_m=1e-3), x
+        return _ramp(SimpleNamespace(name="fake"), dwell_at, 20.0, 5.0, 0.5, 0.01, 0.05, [], [])
+
+    slow = run(["sustained"] * 3 + ["settling"] * SLOW_DECAY_DWELLS + ["decaying"])
+    assert slow.status.startswith("oscillation died (after shrinking in each of") and "18.5 m/s" in slow.status
+    settled = run(["sustained"] * 3 + ["settling"] * 2 + ["sustained"] * 3 + ["decaying"])
+    assert settled.status == "oscillation died"
+    assert slow.critical_speed_mps is not None and settled.critical_speed_mps is not None
