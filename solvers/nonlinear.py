@@ -229,5 +229,8 @@ def _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps
                            f"decay, the hunting may have ended near {settling_from:g} m/s)")
             return RampResult(model.name, 0.5 * (lo + hi), status, np.array(speeds), np.array(amps), rate_mps2)
         V, x = V - dv, x_new
-    return RampResult(model.name, None, f"still oscillating at {V:g} m/s", np.array(speeds), np.array(amps),
-                      rate_mps2)
+    status = f"still oscillating at {V:g} m/s"
+    if n_settling >= SLOW_DECAY_DWELLS:   # as on a death after a slow decay (above)
+        status += (f" (but shrinking in each of the last {n_settling} dwells since {settling_from:g} m/s: a slow "
+                   f"decay, the hunting may have ended near {settling_from:g} m/s)")
+    return RampResult(model.name, None, status, np.array(speeds), np.array(amps), rate_mps2)

@@ -66,6 +66,9 @@ def test_ramp_says_when_its_oscillation_died_by_a_slow_decay_over_many_dwells():
 
     slow = run(["sustained"] * 3 + ["settling"] * SLOW_DECAY_DWELLS + ["decaying"])
     assert slow.status.startswith("oscillation died (after shrinking in each of") and "18.5 m/s" in slow.status
+    endless = run(["sustained"] * 3 + ["settling"] * 40)
+    assert endless.critical_speed_mps is None and "still oscillating" in endless.status
+    assert "since 18.5 m/s" in endless.status
     settled = run(["sustained"] * 3 + ["settling"] * 2 + ["sustained"] * 3 + ["decaying"])
     assert settled.status == "oscillation died"
     assert slow.critical_speed_mps is not None and settled.critical_speed_mps is not None
