@@ -391,6 +391,39 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
                         ratio)
 
 
+def verified_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, k_lo: float = 2.85e5,
+                           k_hi: float = 2.85e6, passes: int = 3, progress=None, **kw
+                           ) -> tuple[TimeSchedule, list[dict]]:
+    """``optimal_time_schedule`` (keywords ``kw``), then verified on the exact model: while its re-simulation
+    misses the decay condition by more than VERIFY_RATIO (``decay_ratio``, against the fraction asked for), solve
+    again from that answer with the optimiser's decay fraction divided by the miss, up to ``passes`` times.  The
+    optimiser's smooth centre plate lets its motion decay where the exact one does not, above all late in the
+    horizon where the amplitudes are small (the vehicle at 55 m/s: the smooth model's re-run meets the
+    prediction, the exact model misses by 1.74x; three tighter passes, fractions 0.057, 0.033, 0.021, meet it
+    with 4.78 instead of 4.11 wheelset-s, measured).  Returns the last schedule and one record per solve
+    (decay fraction given to the optimiser, exact ratio, IPOPT status, iterations, wall time s).
+    ``progress(record)`` after each solve."""
+    fraction = kw.pop("decay_fraction", 0.1)
+    norm = kw.get("decay_norm", "rms")
+    horizon = kw.get("horizon_s", 2.0)
+    asked, history, sched = fraction, [], None
+    for k in range(passes + 1):
+        sched = optimal_time_schedule(model, p, u0, x0, k_lo, k_hi, decay_fraction=fraction, **kw)
+        run = compare_on_case(model, p, u0, x0, horizon, k_lo, k_hi, sched, decay_fraction=asked,
+                              decay_norm=norm)[0]
+        rec = {"decay_fraction": fraction, "exact_decay_ratio": run["decay_ratio"], "ipopt_status": sched.status,
+               "iterations": sched.iterations, "wall_time_s": sched.wall_time_s}
+        history.append(rec)
+        if progress:
+            progress(rec)
+        if run["decay_ratio"] <= VERIFY_RATIO or k == passes or not sched.success:
+            break
+        fraction /= run["decay_ratio"]
+        kw["start_schedule"] = sched
+        kw.pop("warm_law", None)
+    return sched, history
+
+
 def schedule_inputs(model: Model, u0: np.ndarray, sched: TimeSchedule, t_end: float):
     """The schedule as a (t, U) time series for ``simulate`` (k_lo after the horizon)."""
     idx = model.input_indices("k_px")

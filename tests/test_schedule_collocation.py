@@ -194,3 +194,34 @@ def test_the_stiffest_passive_vehicle_tells_when_the_time_problem_is_infeasible(
     assert ratio(60.0, 2.0) > 1.2
     assert ratio(60.0, 3.0) < 0.8
     assert ratio(30.0, 2.0) < 0.8
+
+
+def test_verification_passes_tighten_the_optimisers_decay_until_the_exact_model_meets_it(monkeypatch):
+    """The loop of ``verified_time_schedule`` with a stand-in optimiser whose answers the exact model misses by
+    1.74 sqrt(fraction / 0.1): each pass divides the optimiser's fraction by the miss and starts from the last
+    answer, it stops once the exact model meets the condition asked for (within VERIFY_RATIO) and after at most
+    ``passes`` re-solves."""
+    from railhunt.solvers import schedule as sc
+
+    calls = []
+
+    def fake_solve(model, p, u0, x0, k_lo, k_hi, decay_fraction=0.1, start_schedule=None, **kw):
+        calls.append((decay_fraction, start_schedule))
+        return sc.TimeSchedule("Solve_Succeeded", True, 55.0, np.zeros(1), np.zeros((1, 1)), 1.0, 1.0, 1.0,
+                               predicted={"fraction": decay_fraction})
+
+    def fake_compare(model, p, u0, x0, t_end, k_lo, k_hi, schedule, decay_fraction=0.1, decay_norm="rms"):
+        assert decay_fraction == 0.1          # always judged against what was asked
+        return [{"decay_ratio": 1.74 * np.sqrt(schedule.predicted["fraction"] / 0.1)}]
+
+    monkeypatch.setattr(sc, "optimal_time_schedule", fake_solve)
+    monkeypatch.setattr(sc, "compare_on_case", fake_compare)
+    sched, hist = sc.verified_time_schedule(None, None, None, None, passes=5, decay_fraction=0.1)
+    ratios = [h["exact_decay_ratio"] for h in hist]
+    assert ratios[-1] <= sc.VERIFY_RATIO and all(r > sc.VERIFY_RATIO for r in ratios[:-1])
+    assert [h["decay_fraction"] for h in hist[1:]] == pytest.approx(
+        [h["decay_fraction"] / h["exact_decay_ratio"] for h in hist[:-1]])
+    assert calls[0][1] is None and all(c[1] is not None for c in calls[1:])
+    calls.clear()
+    _, hist = sc.verified_time_schedule(None, None, None, None, passes=1, decay_fraction=0.1)
+    assert len(hist) == 2 and hist[-1]["exact_decay_ratio"] > sc.VERIFY_RATIO

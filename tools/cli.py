@@ -572,6 +572,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="time problem: the share of the initial amplitude (of each wheelset's lateral "
                          "displacement in m and yaw in rad) the motion must decay to by the end of the horizon, "
                          "(0, 1] (default 0.1)")
+    sc.add_argument("--verify-passes", type=number("", 0, 10, integer=True), default=3,
+                    help="time problem: while the exact model's re-simulation misses the decay condition by more "
+                         "than 10 %%, solve again from the answer with the optimiser's decay fraction divided by "
+                         "the miss, at most this many times, 0-10 (default 3)")
     sc.add_argument("--decay-norm", choices=["peak", "rms"], default="rms",
                     help="time problem: the decay condition over the horizon's last 0.3 s, on every wheelset's "
                          "lateral displacement (m) and yaw (rad): its root mean square within the decay fraction "

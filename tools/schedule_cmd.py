@@ -75,7 +75,7 @@ def cmd_schedule(args) -> int:
             fig.savefig(args.plot, dpi=110)
         return 0 if all(q.k_px is not None for q in pts) else 1
     from railhunt.solvers.control import SwitchingLaw
-    from railhunt.solvers.schedule import VERIFY_RATIO, compare_on_case, optimal_time_schedule, stiff_decay_ratio
+    from railhunt.solvers.schedule import VERIFY_RATIO, compare_on_case, stiff_decay_ratio, verified_time_schedule
 
     q = p.copy()
     q[m.params["V"].index] = args.speed
@@ -91,15 +91,20 @@ def cmd_schedule(args) -> int:
         print(f"note: with --k-hi on every wheelset the motion misses the decay condition by {ratio:.2g}x "
               f"(--decay-fraction {args.decay_fraction:g} within --horizon {args.horizon:g} s): the problem is "
               f"likely infeasible; lengthen --horizon or raise --decay-fraction", file=sys.stderr)
-    sched = optimal_time_schedule(m, q, u, x0, k_lo=args.k_lo, k_hi=args.k_hi, horizon_s=args.horizon,
-                                  control_dt_s=args.control_dt, max_iter=args.max_iter, max_cpu_s=args.max_cpu,
-                                  method=args.method, collocation_dt_s=args.collocation_dt, start=args.start,
-                                  decay_penalty=args.decay_penalty, decay_norm=args.decay_norm,
-                                  decay_fraction=args.decay_fraction,
-                                  # collocation starts from a passive run: from a law's run IPOPT stalled on the
-                                  # vehicle (500 iterations at 30 m/s, measured)
-                                  warm_law=SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=5e-4)
-                                  if args.method == "shooting" else None)
+    def said(rec):
+        print(f"  IPOPT with decay fraction {rec['decay_fraction']:.3g}: {rec['ipopt_status']}, "
+              f"{rec['iterations']} iterations, {rec['wall_time_s']:.0f} s; on the exact model the decay "
+              f"condition at {rec['exact_decay_ratio']:.2f} of its bound", file=sys.stderr)
+
+    sched, passes = verified_time_schedule(
+        m, q, u, x0, k_lo=args.k_lo, k_hi=args.k_hi, passes=args.verify_passes, progress=said,
+        horizon_s=args.horizon, control_dt_s=args.control_dt, max_iter=args.max_iter, max_cpu_s=args.max_cpu,
+        method=args.method, collocation_dt_s=args.collocation_dt, start=args.start,
+        decay_penalty=args.decay_penalty, decay_norm=args.decay_norm, decay_fraction=args.decay_fraction,
+        # collocation starts from a passive run: from a law's run IPOPT stalled on the vehicle (500 iterations at
+        # 30 m/s, measured)
+        warm_law=SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=5e-4)
+        if args.method == "shooting" else None)
     laws = [SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=t) for t in (0.0, 0.001, 0.003)] + [
         SwitchingLaw("yaw_work", args.k_lo, args.k_hi)]
     rows = compare_on_case(m, q, u, x0, args.horizon, args.k_lo, args.k_hi, sched, laws, args.decay_fraction,
@@ -109,7 +114,7 @@ def cmd_schedule(args) -> int:
     data = {"problem": "time", "model": m.name, "speed_mps": args.speed, "method": sched.method,
             "ipopt_status": sched.status, "success": sched.success, "ipopt_iterations": sched.iterations,
             "solve_time_s": sched.wall_time_s, "wall_time_s": wall, "stiff_decay_ratio": sched.stiff_decay_ratio,
-            "verified": bool(rows[0]["decay_ratio"] <= VERIFY_RATIO),
+            "verified": bool(rows[0]["decay_ratio"] <= VERIFY_RATIO), "passes": passes,
             "t_control_s": sched.t_control_s.tolist(), "k_px": sched.k_px.tolist(), "comparison": clean}
     if args.json:
         print(json.dumps(data, indent=1))
