@@ -208,6 +208,8 @@ def _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps
             settling_from, n_settling = settling_from or V - dv, n_settling + 1
         elif c_new.verdict != "decaying":
             settling_from, n_settling = None, 0
+        if c_new.verdict == "decaying" and n_settling >= SLOW_DECAY_DWELLS:
+            return _slow_decay(model, settling_from, n_settling, dv, speeds, amps, rate_mps2, "died")
         if c_new.verdict == "decaying":
             lo, hi, x_hi = V - dv, V, x
             while hi - lo > tol_rel * hi:
@@ -219,18 +221,25 @@ def _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps
                     lo = mid
                 else:
                     hi, x_hi = mid, xm
-            status = "oscillation died"
-            if n_settling >= SLOW_DECAY_DWELLS:
-                # each dwell kept more than half of its amplitude, so the dwell rule called it settling onto a
-                # smaller cycle; shrinking dwell after dwell down to here, it was a slow decay, and the hunting
-                # may have ended near where it began (Table 4-3's (2.85e5, 5.84e4) cell on the vehicle: 8.06 mm
-                # at 19.43 m/s, 0.002 mm by 12.4 m/s; 120 s runs decay at every speed up to 19.1, measured)
-                status += (f" (after shrinking in each of {n_settling} dwells since {settling_from:g} m/s: a slow "
-                           f"decay, the hunting may have ended near {settling_from:g} m/s)")
-            return RampResult(model.name, 0.5 * (lo + hi), status, np.array(speeds), np.array(amps), rate_mps2)
+            return RampResult(model.name, 0.5 * (lo + hi), "oscillation died", np.array(speeds), np.array(amps),
+                              rate_mps2)
         V, x = V - dv, x_new
-    status = f"still oscillating at {V:g} m/s"
-    if n_settling >= SLOW_DECAY_DWELLS:   # as on a death after a slow decay (above)
-        status += (f" (but shrinking in each of the last {n_settling} dwells since {settling_from:g} m/s: a slow "
-                   f"decay, the hunting may have ended near {settling_from:g} m/s)")
-    return RampResult(model.name, None, status, np.array(speeds), np.array(amps), rate_mps2)
+    if n_settling >= SLOW_DECAY_DWELLS:
+        return _slow_decay(model, settling_from, n_settling, dv, speeds, amps, rate_mps2, "still shrinking")
+    return RampResult(model.name, None, f"still oscillating at {V:g} m/s", np.array(speeds), np.array(amps),
+                      rate_mps2)
+
+
+def _slow_decay(model, v_first, n, dv, speeds, amps, rate_mps2, end: str) -> RampResult:
+    """The ramp's answer where its motion shrank in each of ``n`` dwells from ``v_first`` (m/s) on: each kept more
+    than half of its amplitude, so the dwell rule called it settling onto a smaller cycle, but one dwell after
+    another it was a slow decay, and the hunting ended between the last sustained dwell (``v_first`` + ``dv``)
+    and the first shrinking one; the answer is their midpoint, to +-dv/2.  Bisecting further would need the
+    dwell rule to tell a slow decay from a settle, which it cannot within one dwell.  Measured on Table 4-3's
+    (2.85e5, 5.84e4) cell on the vehicle: 8.06 mm at 19.43 m/s, then shrinking in each of 13 dwells to 0.002 mm
+    at 12.4 m/s, where the rule first saw a decay; 120 s runs decay at every speed up to 19.1 m/s and the
+    continuation's fold is 19.14 m/s."""
+    v = v_first + 0.5 * dv
+    return RampResult(model.name, v, f"oscillation died slowly (shrinking in each of {n} dwells from {v_first:g} "
+                      f"m/s, {end} at {speeds[-1]:g} m/s): between {v_first:g} and {v_first + dv:g} m/s",
+                      np.array(speeds), np.array(amps), rate_mps2)

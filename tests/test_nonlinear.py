@@ -49,10 +49,10 @@ def test_ramp_reports_no_hunting_when_started_below_the_onset(ws):
     assert r.critical_speed_mps is None and r.status.startswith("no hunting")
 
 
-def test_ramp_says_when_its_oscillation_died_by_a_slow_decay_over_many_dwells():
+def test_ramp_takes_a_slow_decay_over_many_dwells_for_the_end_of_the_hunting_where_it_began():
     """The dwell rule calls a dwell that keeps more than half of its amplitude "settling" (onto a smaller cycle);
-    a motion that shrinks like that dwell after dwell is a slow decay, and the ramp's speed then says so and names
-    the speed where it began (the case of Table 4-3's (2.85e5, 5.84e4) cell on the vehicle)."""
+    a motion that shrinks like that dwell after dwell is a slow decay, and the hunting ended where it began, not
+    where the rule first sees a decay (the case of Table 4-3's (2.85e5, 5.84e4) cell on the vehicle)."""
     from types import SimpleNamespace
 
     from railhunt.solvers.nonlinear import SLOW_DECAY_DWELLS, _ramp
@@ -65,10 +65,12 @@ def test_ramp_says_when_its_oscillation_died_by_a_slow_decay_over_many_dwells():
         return _ramp(SimpleNamespace(name="fake"), dwell_at, 20.0, 5.0, 0.5, 0.01, 0.05, [], [])
 
     slow = run(["sustained"] * 3 + ["settling"] * SLOW_DECAY_DWELLS + ["decaying"])
-    assert slow.status.startswith("oscillation died (after shrinking in each of") and "18.5 m/s" in slow.status
+    # sustained at 19.0 m/s, shrinking from 18.5 on: the hunting ended between them
+    assert slow.status.startswith("oscillation died slowly") and "between 18.5 and 19 m/s" in slow.status
+    assert slow.critical_speed_mps == pytest.approx(18.75)
     endless = run(["sustained"] * 3 + ["settling"] * 40)
-    assert endless.critical_speed_mps is None and "still oscillating" in endless.status
-    assert "since 18.5 m/s" in endless.status
+    assert endless.critical_speed_mps == pytest.approx(18.75) and "still shrinking at 5 m/s" in endless.status
     settled = run(["sustained"] * 3 + ["settling"] * 2 + ["sustained"] * 3 + ["decaying"])
     assert settled.status == "oscillation died"
-    assert slow.critical_speed_mps is not None and settled.critical_speed_mps is not None
+    # sustained at 16.5, decaying at 16.0: bisected between them
+    assert 16.0 <= settled.critical_speed_mps <= 16.5

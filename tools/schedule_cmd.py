@@ -133,13 +133,20 @@ def cmd_schedule(args) -> int:
               "the decay bound, <= 1 meets it)")
     if args.plot:
         fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        t_steps = np.append(sched.t_control_s, args.horizon)    # the last interval drawn to the horizon
         for j in range(sched.k_px.shape[1]):
-            axs[0].step(sched.t_control_s, sched.k_px[:, j], where="post", label=f"wheelset {j + 1}")
+            axs[0].step(t_steps, np.append(sched.k_px[:, j], sched.k_px[-1, j]), where="post",
+                        label=f"wheelset {j + 1}")
+        ratio_opt = rows[0]["decay_ratio"]
+        axs[0].set_title(f"{m.name} at {args.speed:g} m/s: schedule uses {rows[0]['stiffness_use_s']:.2f} wheelset-s "
+                         f"of {args.horizon * sched.k_px.shape[1]:g}; decay condition at {ratio_opt:.2f} of its bound "
+                         f"({'verified' if ratio_opt <= VERIFY_RATIO else 'NOT verified'})", fontsize=9)
         axs[0].set_ylabel("k_px (N/m)")
         axs[0].legend(fontsize=7)
         for r in rows:
             res = r["_result"]
             axs[1].plot(res.t, 1e3 * res.x[:, m.structure.wheelsets[0].lateral], lw=0.8, label=r["name"])
+        axs[1].axvspan(args.horizon - 0.3, args.horizon, color="0.9", zorder=0, label="decay window (last 0.3 s)")
         axs[1].set_xlabel("time (s)")
         axs[1].set_ylabel(f"{m.structure.wheelsets[0].label} lateral displacement (mm)")
         axs[1].legend(fontsize=7)
