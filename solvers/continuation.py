@@ -545,10 +545,16 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
     ``rate_mps2`` (m/s^2) instead.  Nor does a branch whose steps ran out on unstable orbits before it left its
     range: further folds may bring stable cycles at lower speeds (Table 4-3's (2.85e6, 1.84e6) vehicle cell folds
     at 49.37, 50.22 and 47.40 m/s within 4.3 mm, the thesis method hunts down to 46.6); the ramp runs too, and
-    the lower speed is the answer."""
+    the lower speed is the answer.  Nor, on a profile with a flange, does a subcritical branch whose steps ran out
+    on stable tread cycles, short of the flange: the flange-hunting cycle may be a branch of its own reaching far
+    lower (Table 4-3's (2.85e6, 5.84e5) vehicle cell folds on the tread at 68.23 m/s within 1 mm, while runs from
+    the hunting motion at 88.9 m/s keep hunting in flange contact at 50 m/s; the ramp says 40.25, measured)."""
     v_cont = branch.nonlinear_critical_speed_mps
+    y_fc = model.flange_clearance(p)
+    short_of_flange = (branch.hopf == "subcritical" and np.isfinite(y_fc) and bool(branch.points)
+                       and max(q.amplitude_m for q in branch.points) < y_fc)
     if branch.hopf == "supercritical" or branch.folds_mps:
-        if branch.left_range or not branch.points or branch.points[-1].stable:
+        if branch.left_range or not branch.points or (branch.points[-1].stable and not short_of_flange):
             return v_cont, "continuation", branch.status
     from .nonlinear import ramp_method
 

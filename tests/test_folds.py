@@ -53,3 +53,40 @@ def test_a_kink_at_the_flange_is_a_fold_at_the_extreme_orbit():
     a = [5.825e-3, 6.825e-3, 7.825e-3, 8.010e-3, 8.060e-3]
     v = [30.7683, 30.7645, 30.7644, 30.9949, 31.0615]
     assert folds_of(_branch(a, v)) == [30.7644]
+
+
+def test_a_subcritical_branch_that_stops_on_stable_tread_cycles_short_of_the_flange_asks_the_ramp(monkeypatch):
+    """A subcritical branch that folds and ends, its steps run out, on stable cycles below the flange clearance
+    does not give the nonlinear critical speed by itself: a flange-hunting cycle may reach far lower (Table 4-3's
+    (2.85e6, 5.84e5) vehicle cell), so the ramp runs and the lower speed is the answer; once the branch has
+    reached the flange, its lowest stable cycle is the answer and no ramp runs."""
+    from types import SimpleNamespace
+
+    from railhunt.solvers import load_model
+    from railhunt.solvers import nonlinear as nl
+    from railhunt.solvers.continuation import Branch, nonlinear_speed
+
+    m = load_model("wheelset")
+    p = m.p_default
+    yfc = m.flange_clearance(p)
+    ramps = []
+
+    def fake_ramp(model, p, u, v_start, rate_mps2):
+        ramps.append(v_start)
+        return SimpleNamespace(critical_speed_mps=40.0, status="oscillation died")
+
+    monkeypatch.setattr(nl, "ramp_method", fake_ramp)
+
+    def branch(amplitudes, speeds, stable):
+        b = Branch(m.name, 45.0, "subcritical", folds_mps=[min(speeds)], left_range=False)
+        b.points = [OrbitPoint(v, 0.5, a, s, np.ones(2), np.zeros(m.nx))
+                    for a, v, s in zip(amplitudes, speeds, stable, strict=True)]
+        b.nonlinear_critical_speed_mps = min(v for v, s in zip(speeds, stable, strict=True) if s)
+        return b
+
+    tread = branch([1e-3, 2e-3, 3e-3], [44.9, 44.8, 44.85], [False, True, True])
+    assert nonlinear_speed(m, p, m.u_default, tread, 45.0) == (40.0, "ramp", "oscillation died")
+    assert ramps == [pytest.approx(1.3 * 45.0)]
+    flange = branch([4e-3, yfc + 5e-5, yfc + 1e-4], [44.9, 44.7, 45.5], [False, True, True])
+    v, how, _ = nonlinear_speed(m, p, m.u_default, flange, 45.0)
+    assert (v, how) == (44.7, "continuation") and len(ramps) == 1
