@@ -170,7 +170,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                     max_amplitude: float | None = None, newton_tol: float = 1e-9, ds_max: float = 1.0,
                     progress: Callable[[OrbitPoint, int, int], None] | None = None,
                     parametrisation: str = "arclength", da_max: float = 1e-3, monodromy: str = "auto",
-                    da_min: float = 1e-7) -> Branch:
+                    da_min: float = 1e-7, start: tuple[np.ndarray, float] | None = None) -> Branch:
     """Follow the branch of limit cycles born at the (hunting) Hopf point; amplitudes in m, speeds in m/s.
 
     ``progress(point, step, n_points)`` is called after every orbit found.  ``parametrisation``: "arclength"
@@ -185,7 +185,13 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     flow, ``_Shooting.jac_differences``, for every orbit), or "auto": differences above FD_ABOVE_STATES states, for
     switching orbits and for tread orbits after the first CLASSIFY_ORBITS.  With differences, a tread orbit whose
     CVODES sensitivities fail gets its Jacobian by differences too.  ``da_min`` (m): amplitude steps that fail
-    below it hand over to pseudo-arclength (where the measured wheelset's amplitude turns back)."""
+    below it hand over to pseudo-arclength (where the measured wheelset's amplitude turns back).
+
+    ``start`` = (x, V): begin instead on the cycle that a run from state x at speed V (m/s) settles on
+    (``_cycle_from_run``), and follow it by pseudo-arclength (with the flange's saltation sensitivities) towards
+    lower speeds, through its fold: the flange-hunting branch, which on stiff cells is not reached from the Hopf
+    point (Table 4-3's (2.85e6, 5.84e5) vehicle cell: its Hopf branch folds on the tread at 68.2 m/s, while the
+    flange-hunting motion lasts down to 40-50 m/s).  The branch's ``hopf`` is then "from a simulated cycle"."""
     if parametrisation not in ("arclength", "amplitude"):
         raise ValueError(f"parametrisation must be 'arclength' or 'amplitude', not {parametrisation!r}")
     if monodromy not in ("auto", "saltation", "differences"):
@@ -198,7 +204,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     Vh = lin.critical_speed_mps
     n = model.nx
     iv = model.params["V"].index
-    through = parametrisation == "amplitude"
+    through = parametrisation == "amplitude" or start is not None
     if max_amplitude is None:  # through two-point contact: the band is 1 mm of rail deflection (146 kN) here
         y_fc = model.flange_clearance(p)
         max_amplitude = (y_fc + (model.two_point_band(p) if through else 0.0)) if np.isfinite(y_fc) else 0.02
@@ -330,6 +336,15 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         dg[iy] = 1.0
         return z[iy] - xe_v[iy] - amplitude0, dg
 
+    if start is not None:
+        z = _cycle_from_run(model, p, u, start[0], float(start[1]), iyd)
+        v_s = z[n + 1]
+
+        def amp_cond(zz, v_s=v_s):   # the first orbit at the run's speed; pseudo-arclength from there
+            dg = np.zeros(n + 2)
+            dg[n + 1] = 1.0
+            return zz[n + 1] - v_s, dg
+
     z, J, ok = newton(z, amp_cond)
     branch = Branch(model.name, Vh, "unknown", amplitude_wheelset=ref.body)
     if not ok:
@@ -352,7 +367,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     if progress:
         progress(branch.points[-1], 0, n_points)
     step0 = 0
-    if parametrisation == "amplitude":
+    if parametrisation == "amplitude" and start is None:
         # amplitude steps up the (near-vertical) tread part of the branch and on, in shorter steps, through the
         # flange, where the branch bends in speed and may fold; pseudo-arclength from where they fail
         def touches(zz):
@@ -369,7 +384,10 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     # tangent: null vector of the (n+1) x (n+2) Jacobian, oriented towards growing amplitude
     R, DR, J = residual(z, amp_cond)
     tan = np.linalg.svd(DR[:-1])[2][-1]
-    if tan[iy] < 0:
+    if start is not None:   # from a simulated cycle: towards lower speeds, where its fold lies
+        if tan[n + 1] > 0:
+            tan = -tan
+    elif tan[iy] < 0:
         tan = -tan
     for step in range(step0, n_points):
         zp = z + ds * tan
@@ -378,6 +396,10 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             return float(np.dot(tan, zz - zp)), tan
 
         zn, J, ok = newton(zp, arc, it=15)
+        if ok and _amplitude(model, p, u, zn, iy, eq_at(zn[n + 1])) < 0.5 * branch.points[-1].amplitude_m:
+            # a long step past a fold can land Newton on the equilibrium, a "cycle" of any period (measured from a
+            # simulated flange cycle of the thesis wheelset: 8.1 mm at 45.5 m/s, then 0 mm): not this branch
+            ok = False
         if not ok:
             ds *= 0.5
             if ds < 1e-6:
@@ -405,10 +427,32 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             break
     else:
         branch.status = f"{len(branch.points)} orbits in {n_points} continuation steps"
-    branch.hopf = hopf_kind(branch.points, Vh)
+    branch.hopf = hopf_kind(branch.points, Vh) if start is None else "from a simulated cycle"
     stable = [q.speed_mps for q in branch.points if q.stable]
     branch.nonlinear_critical_speed_mps = min(stable) if stable else None
     return branch
+
+
+def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V: float, iyd: int,
+                    t_run: float = 20.0) -> np.ndarray:
+    """z = (x0, T, V) of the cycle a run from state ``x`` at ``V`` (m/s) settles on within ``t_run`` s: x0 where
+    the lateral rate ``iyd`` last falls through zero (a turning point, the continuation's phase condition), T the
+    mean of its last four periods (s).  A starting guess for Newton, not an orbit."""
+    from .simulate import simulate
+
+    q = np.asarray(p, dtype=float).copy()
+    q[model.params["V"].index] = V
+    r = simulate(model, q, x0=np.asarray(x, dtype=float), t_end=t_run, inputs=u, dt_out=1e-3,
+                 stop_on_derailment=False)
+    yd = r.x[:, iyd]
+    k = np.flatnonzero((yd[:-1] > 0) & (yd[1:] <= 0))
+    if len(k) < 5:
+        raise ValueError(f"the run at {V:g} m/s settles on no oscillation (fewer than 5 turning points in "
+                         f"{t_run:g} s); start from a state on a hunting cycle")
+    w = yd[k] / (yd[k] - yd[k + 1])          # linear interpolation to the zero of the rate
+    t0 = r.t[k] + w * (r.t[k + 1] - r.t[k])
+    x0 = r.x[k[-1]] + w[-1] * (r.x[k[-1] + 1] - r.x[k[-1]])
+    return np.concatenate([x0, [float(np.diff(t0[-5:]).mean()), V]])
 
 
 def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_range, n_points, v_range, eq_at, newton, point,

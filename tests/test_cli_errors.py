@@ -77,6 +77,7 @@ CASES = [
     ("bifurcation-amplitude", ["bifurcation", "--amplitude0", "1"], {}, "--amplitude0"),
     ("bifurcation-speed", ["bifurcation", "--set", "V=3"], {}, "--set V"),
     ("bifurcation-plot", ["bifurcation", "--plot", "b.doc"], {}, "--plot"),
+    ("bifurcation-from-hunting", ["bifurcation", "--from-hunting", "500"], {}, "--from-hunting"),
     ("schedule-speeds", ["schedule-stiffness", "speed", "--speeds", "10", "500"], {}, "--speeds"),
     ("schedule-margin", ["schedule-stiffness", "speed", "--margin", "0.5"], {}, "--margin"),
     ("schedule-k-order", ["schedule-stiffness", "time", "--k-lo", "3e6", "--k-hi", "1e6"], {}, "--k-lo"),

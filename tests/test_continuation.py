@@ -101,6 +101,12 @@ def test_new_wheel_branch_folds_where_the_ramp_says_and_continues_through_two_po
     ups = np.flatnonzero((y[:-1] < np.median(y)) & (y[1:] >= np.median(y)))
     period = np.diff(r.t[ups][-6:]).mean()
     assert period == pytest.approx(q.period_s, rel=0.01)
+    # the same branch started from the other end: the flange-hunting cycle a run at 48 m/s settles on, followed
+    # down in speed, reaches the Hopf branch's lowest stable cycles (two descriptions, one answer)
+    s = continue_orbits(m, p, u, n_points=20, ds=0.05, start=(m.initial_state(), 48.0), monodromy="differences")
+    assert s.points[0].amplitude_m > yfc and all(q.stable for q in s.points[:8])
+    assert s.nonlinear_critical_speed_mps == pytest.approx(b.folds_mps[0], rel=0.005)
+    assert all(q.amplitude_m > 0.5 * yfc for q in s.points)      # never on the equilibrium
 
 
 def test_secondary_bifurcations_from_the_multipliers():

@@ -324,6 +324,23 @@ def cmd_study(args) -> int:
     return 1 if failed else 0
 
 
+def _hunting_state(m, p, u):
+    """The end of a 20 s run at 1.3 x the linear critical speed from the thesis disturbance (the ramp method's
+    start): a state on the hunting cycle there."""
+    import numpy as np
+
+    from railhunt.solvers.critical import critical_speeds
+    from railhunt.solvers.simulate import simulate
+
+    vc = critical_speeds(m, p, u).critical_speed_mps
+    if vc is None:
+        raise InputError(f"--from-hunting: {m.name} has no linear critical speed below the speed range, so no "
+                         f"hunting motion to start from")
+    q = np.asarray(p, dtype=float).copy()
+    q[m.params["V"].index] = min(1.3 * vc, m.params["V"].upper)
+    return simulate(m, q, x0=m.initial_state(), t_end=20.0, inputs=u, stop_on_derailment=False).x[-1]
+
+
 def cmd_bifurcation(args) -> int:
     from railhunt.solvers.continuation import continue_orbits, nonlinear_speed
 
@@ -334,11 +351,17 @@ def cmd_bifurcation(args) -> int:
         print(f"\r  step {step}/{n}: V = {pt.speed_mps:.3f} m/s, amplitude {1e3 * pt.amplitude_m:.3f} mm, "
               f"{'stable' if pt.stable else 'unstable'}   ", end="", file=sys.stderr, flush=True)
 
-    print(f"{m.name}: following the limit cycles from the Hopf point ...", file=sys.stderr)
+    start = None
+    if args.from_hunting is not None:
+        val.speed(m, args.from_hunting, "--from-hunting")
+        start = (_hunting_state(m, p, u), args.from_hunting)
+        print(f"{m.name}: following the hunting cycle at {args.from_hunting:g} m/s down in speed ...", file=sys.stderr)
+    else:
+        print(f"{m.name}: following the limit cycles from the Hopf point ...", file=sys.stderr)
     try:
         b = continue_orbits(m, p, u, amplitude0=args.amplitude0, ds=args.ds, n_points=args.points, progress=progress,
                             parametrisation=args.parametrisation, da_max=args.da_max, monodromy=args.monodromy,
-                            da_min=args.da_min)
+                            da_min=args.da_min, start=start)
     finally:
         print(file=sys.stderr)
     if plot and b.points:
@@ -528,6 +551,11 @@ def build_parser() -> argparse.ArgumentParser:
     bf.add_argument("--da-min", type=number("m", 0.0, 1e-4, lo_open=True), default=1e-7,
                     help="amplitude steps that fail below this hand over to pseudo-arclength, m, (0, 1e-4] "
                          "(default 1e-7; 1e-6 lets a vehicle branch pass where its wheelset's amplitude turns back)")
+    bf.add_argument("--from-hunting", type=speed, metavar="V",
+                    help="instead of the Hopf point, start on the hunting cycle at V m/s (20 s from the thesis "
+                         "disturbance at 1.3 x the linear critical speed, then 20 s at V) and follow it down in "
+                         "speed through its fold: the flange-hunting branch, where the Hopf branch does not reach it "
+                         "(pseudo-arclength from --ds; 0.05 suits a flange branch)")
     bf.add_argument("--monodromy", choices=["auto", "saltation", "differences"], default="auto",
                     help="orbit Jacobians: CVODES sensitivities (with saltation matrices at contact switches), "
                          "central differences of the flow for every orbit, or auto (above 20 states: differences "
