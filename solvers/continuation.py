@@ -349,7 +349,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     branch = Branch(model.name, Vh, "unknown", amplitude_wheelset=ref.body)
     if not ok:
         why = stats.get("integration_error")
-        branch.status = ("Newton failed on the first orbit near the Hopf point"
+        branch.status = ("Newton failed on the first orbit " + ("near the Hopf point" if start is None else
+                                                                 f"from the run at {start[1]:g} m/s")
                          + (f" (the shooting integration failed: CVODES {why})" if why else ""))
         return branch
 
