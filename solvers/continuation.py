@@ -188,7 +188,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     below it hand over to pseudo-arclength (where the measured wheelset's amplitude turns back).
 
     ``start`` = (x, V): begin instead on the cycle that a run from state x at speed V (m/s) settles on
-    (``_cycle_from_run``), and follow it by pseudo-arclength (with the flange's saltation sensitivities) towards
+    (``_cycle_from_run``, 60 s: on the vehicle 20 s from the hunting motion at 88.9 m/s left Newton no orbit at
+    60 m/s), and follow it by pseudo-arclength (with the flange's saltation sensitivities) towards
     lower speeds, through its fold: the flange-hunting branch, which on stiff cells is not reached from the Hopf
     point (Table 4-3's (2.85e6, 5.84e5) vehicle cell: its Hopf branch folds on the tread at 68.2 m/s, while the
     flange-hunting motion lasts down to 40-50 m/s).  The branch's ``hopf`` is then "from a simulated cycle"."""
@@ -435,7 +436,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
 
 def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V: float, iyd: int,
-                    t_run: float = 20.0) -> np.ndarray:
+                    t_run: float = 60.0) -> np.ndarray:
     """z = (x0, T, V) of the cycle a run from state ``x`` at ``V`` (m/s) settles on within ``t_run`` s: x0 where
     the lateral rate ``iyd`` last falls through zero (a turning point, the continuation's phase condition), T the
     mean of its last four periods (s).  A starting guess for Newton, not an orbit."""

@@ -553,7 +553,7 @@ def build_parser() -> argparse.ArgumentParser:
                          "(default 1e-7; 1e-6 lets a vehicle branch pass where its wheelset's amplitude turns back)")
     bf.add_argument("--from-hunting", type=speed, metavar="V",
                     help="instead of the Hopf point, start on the hunting cycle at V m/s (20 s from the thesis "
-                         "disturbance at 1.3 x the linear critical speed, then 20 s at V) and follow it down in "
+                         "disturbance at 1.3 x the linear critical speed, then 60 s at V) and follow it down in "
                          "speed through its fold: the flange-hunting branch, where the Hopf branch does not reach it "
                          "(pseudo-arclength from --ds; 0.05 suits a flange branch)")
     bf.add_argument("--monodromy", choices=["auto", "saltation", "differences"], default="auto",
