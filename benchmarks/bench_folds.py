@@ -66,19 +66,22 @@ def decide(m, p, u, speeds: list[float], t_end: float = 120.0, start_mm: float =
     ``from_speed`` (m/s) each run starts instead from the end of a 20 s run at that speed (the ramp's start:
     the flange-hunting motion, which a branch of its own may carry below the continuation's fold)."""
     lead = m.structure.wheelsets[0].lateral
-    x_hunt = None
-    if from_speed is not None:
-        q = p.copy()
-        q[m.params["V"].index] = from_speed
-        xe = equilibrium(m, q, u)
-        dx = m.initial_state() - xe
-        x_hunt = simulate(m, q, x0=xe + dx * (start_mm * 1e-3 / abs(dx[lead])), t_end=20.0, inputs=u).x[-1]
-    for V in speeds:
+
+    def at(V):
+        """Parameters at V, the equilibrium there and the scaled disturbance."""
         q = p.copy()
         q[m.params["V"].index] = V
         xe = equilibrium(m, q, u)
         dx = m.initial_state() - xe
-        x0 = xe + dx * (start_mm * 1e-3 / abs(dx[lead])) if x_hunt is None else x_hunt
+        return q, xe, xe + dx * (start_mm * 1e-3 / abs(dx[lead]))
+
+    x_hunt = None
+    if from_speed is not None:
+        q, _, x0 = at(from_speed)
+        x_hunt = simulate(m, q, x0=x0, t_end=20.0, inputs=u).x[-1]
+    for V in speeds:
+        q, xe, x0 = at(V)
+        x0 = x0 if x_hunt is None else x_hunt
         t0 = time.perf_counter()
         r = simulate(m, q, x0=x0, t_end=t_end, inputs=u, dt_out=2e-3)
         y = np.abs(r.x[:, lead] - xe[lead])

@@ -20,7 +20,7 @@ import time
 from railhunt.solvers import load_model
 from railhunt.solvers.control import SwitchingLaw
 from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.schedule import compare_on_case, decay_ratio, optimal_time_schedule
+from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule
 from railhunt.solvers.stability import equilibrium
 from railhunt.solvers.tables import uniform_inputs
 
@@ -66,11 +66,8 @@ def main() -> None:
                                   decay_fraction=a.decay_fraction)
         prev = s
         rows = compare_on_case(m, p, u0, x0, a.horizon, K_LO, K_HI, s,
-                               [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)], a.decay_fraction)
+                               [SwitchingLaw("relative_yaw", K_LO, K_HI, 0.0)], a.decay_fraction, a.decay_norm)
         opt, passive = rows[0], rows[1]
-        xe = equilibrium(m, p, u0)
-        meets = [decay_ratio(m, r["_result"].t, r["_result"].x, xe, x0 - xe, a.horizon, a.decay_fraction,
-                             a.decay_norm) for r in (opt, passive)]
         share = (opt["stiffness_use_s"] / (a.horizon * len(m.input_indices("k_px"))))
         u = u0.copy()
         u[m.input_indices("k_px")] = K_LO + share * (K_HI - K_LO)
@@ -80,7 +77,7 @@ def main() -> None:
         print(f"{V:g} | {s.status} | {s.iterations} | {s.wall_time_s:.1f} | {per:.2f}{ratio} | "
               f"{opt['stiffness_use_s']:.3f} | {opt['decayed']} | {1e3 * opt['end_amplitude_m']:.3f} | "
               f"{share:.2f}, {passive['decayed']}, {onset} | decay ratio (<= 1 meets it): stiff "
-              f"{s.stiff_decay_ratio:.2f}, schedule {meets[0]:.2f}, passive {meets[1]:.2f} "
+              f"{s.stiff_decay_ratio:.2f}, schedule {opt['decay_ratio']:.2f}, passive {passive['decay_ratio']:.2f} "
               f"({time.perf_counter() - t0:.0f} s in all)", flush=True)
 
 

@@ -184,8 +184,8 @@ def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None 
                           rate_mps2)
 
 
-#: consecutive "settling" dwells before the ramp's death after which its status warns of a slow decay: settling
-#: onto a smaller cycle takes a dwell or two, a decay goes on
+#: consecutive "settling" dwells after which the ramp takes the motion for a slow decay (``_slow_decay``):
+#: settling onto a smaller cycle takes a dwell or two, a decay goes on
 SLOW_DECAY_DWELLS = 4
 
 

@@ -162,6 +162,7 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
     rest = list(range(1, len(t_nodes)))
     rows = []
     st = model.structure
+    amplitude = _decay_amplitudes(model, dx0)
 
     def rail(axle, side, state):
         if state is not None:
@@ -176,7 +177,7 @@ def _node_constraints(model: Model, p: np.ndarray, u: np.ndarray, Xn, Zn, t_node
                  (False, ca.vec(rail(axle, "rail_right", axle.rail_right) - Xn[iy, rest]) / yfc,
                   -np.inf * np.ones(len(rest)), np.ones(len(rest)))]
         for k in (iy, ipsi):
-            a = _decay_amplitudes(model, dx0)[k] / d[k]
+            a = amplitude[k] / d[k]
             if decay_norm == "rms":
                 ms = ca.sumsqr(Zn[k, late]) / len(late) / (decay_fraction * a) ** 2
                 rows.append((True, ms, np.array([-np.inf]), np.array([0.5])))
