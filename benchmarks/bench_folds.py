@@ -10,6 +10,7 @@ same process).
 
 Usage: python benchmarks/bench_folds.py [--table 2-4] [--cells 0 1 ...] [--no-conical] [--points 30] [--da-min 1e-6]
        [--decide V ...]  (120 s runs at those speeds instead, where fold and ramp disagree)
+       [--from-hunting V]  (the branch from the cycle a run settles on at V m/s instead of from the Hopf point)
 """
 
 from __future__ import annotations
@@ -23,13 +24,13 @@ import numpy as np
 
 from railhunt.solvers import load_model
 from railhunt.solvers.continuation import continue_orbits
-from railhunt.solvers.nonlinear import ramp_method
+from railhunt.solvers.nonlinear import hunting_state, ramp_method
 from railhunt.solvers.simulate import simulate
 from railhunt.solvers.stability import equilibrium
 from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
 
 
-def cell(m, p, u, label: str, points: int, da_min: float | None = None) -> None:
+def cell(m, p, u, label: str, points: int, da_min: float | None = None, from_hunting: float | None = None) -> None:
     t0 = time.perf_counter()
     def progress(pt, step, n):
         # each orbit as it is found (a vehicle branch runs for many minutes)
@@ -37,13 +38,17 @@ def cell(m, p, u, label: str, points: int, da_min: float | None = None) -> None:
               f"{'stable' if pt.stable else 'unstable'}, {time.perf_counter() - t0:.0f} s", flush=True)
 
     extra = {} if da_min is None else {"da_min": da_min}   # else continue_orbits' own default
+    if from_hunting is not None:   # the flange-hunting branch, from the cycle a run settles on (as the CLI does)
+        extra = {"start": (hunting_state(m, p, u), from_hunting), "ds": 0.05}
     b = continue_orbits(m, p, u, n_points=points, parametrisation="amplitude", da_max=1e-3, progress=progress,
                         **extra)
     t_cont = time.perf_counter() - t0
-    fold = b.folds_mps[0] if b.folds_mps else None
+    # a branch from a run may end without a fold where its flange contact vanishes (grazing-sliding)
+    fold = b.folds_mps[0] if b.folds_mps else b.grazing_mps
     a_max = max((q.amplitude_m for q in b.points), default=float("nan"))
     row = f"{label} | {b.hopf_speed_mps:.2f} | {b.hopf} | "
-    row += (f"{fold:.2f}" if fold else "none") + f" | {1e3 * a_max:.2f} | {len(b.points)} | {t_cont:.0f} | "
+    row += ((f"{fold:.2f}" + ("" if b.folds_mps else " (grazing)")) if fold else "none")
+    row += f" | {1e3 * a_max:.2f} | {len(b.points)} | {t_cont:.0f} | "
     if b.hopf != "subcritical" and not fold:
         print(row + "- | - | - |", b.status, flush=True)
         return
@@ -103,6 +108,9 @@ def main() -> None:
                     help="instead of the continuation: 120 s runs at these speeds (m/s) from 8.05 mm, each cell")
     ap.add_argument("--from-speed", type=float, metavar="V",
                     help="with --decide: start each run from the end of a 20 s run at this speed (m/s)")
+    ap.add_argument("--from-hunting", type=float, metavar="V",
+                    help="continue instead from the cycle the hunting motion settles on at this speed (m/s), down "
+                         "in speed by pseudo-arclength (the flange-hunting branch of the stiff cells)")
     a = ap.parse_args()
     tab = THESIS_TABLES[a.table]
     m = load_model(tab["model"])
@@ -117,7 +125,8 @@ def main() -> None:
             print(f"{a.table} ({kx:.3g}, {ky:.3g})")
             decide(m, p, uniform_inputs(m, kx, ky), a.decide, from_speed=a.from_speed)
         elif a.cells is None or i in a.cells:
-            cell(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.points, a.da_min)
+            cell(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.points, a.da_min,
+                 a.from_hunting)
     if not a.no_conical and not a.decide:
         mc = load_model("wheelset_conical")
         cell(mc, mc.p_default, mc.u_default, "wheelset_conical (defaults)", a.points)

@@ -59,6 +59,9 @@ class OrbitPoint:
     #: how far from the unit circle a multiplier must be to count as inside or outside it: the resolution of the
     #: Jacobian the multipliers came from (``MULTIPLIER_TOL``)
     multiplier_tol: float = 1e-6
+    #: time per period (s) each wheelset spends off the tread (two-point contact, on its boundary, or flange), in
+    #: the manifest's wheelset order; None on a model without contact regimes
+    contact_s: np.ndarray | None = None
 
 
 @dataclass
@@ -77,6 +80,9 @@ class Branch:
     amplitude_wheelset: str = ""
     #: the branch stopped because it left its amplitude or speed range (not because its steps ran out or failed)
     left_range: bool = False
+    #: where a branch followed from a run ends in a grazing-sliding bifurcation (m/s): the speed at which the
+    #: contact time of the wheelset whose contact is vanishing reaches zero (``grazing_speed``)
+    grazing_mps: float | None = None
 
 
 #: CVODES step cap of one shooting integration: a hunting period takes 1-3 thousand steps at rtol 1e-9; an
@@ -85,10 +91,16 @@ class Branch:
 SHOOTING_MAX_STEPS = 10000
 #: central-difference steps of the flow Jacobian by differences (``_Shooting.jac_differences``): 1e-6 in each
 #: state (m, rad, m/s, rad/s) and in the period (s), 1e-4 m/s in the speed, so that the flow's integration error
-#: (rtol 1e-9, about 1e-9 of the state) over the step stays near 1e-3 of each column (with 1e-6 m/s the speed
-#: column was 1.5 % off)
+#: (FD_RTOL, below) over the step stays well below 1e-3 of each column (with 1e-6 m/s the speed column was 1.5 %
+#: off at rtol 1e-9)
 FD_STEP = 1e-6
 FD_STEP_V = 1e-4
+#: CVODES tolerances of the flows that the differences (and the Newton residuals beside them) are taken from.
+#: At the sensitivities' rtol 1e-9 the vehicle's flange orbit (Table 4-3's (2.85e6, 5.84e5) cell, 55 m/s) came
+#: out 8e-9 off the rtol 1e-12 flow, 1e-2 of the 1e-6 differences: its multipliers near 1 wandered by 0.05 from one
+#: Newton iterate to the next and Newton stalled at residuals of 1e-7 (10 Jacobians an orbit).  At 1e-11 the flow
+#: is within 6e-11, a flow costs 1.25x, and Newton converges quadratically to 1e-10 in 4 iterations
+FD_RTOL, FD_ATOL = 1e-11, 1e-14
 #: above this many states a switching orbit's Jacobian comes from differences of the flow rather than from
 #: segment sensitivities and saltation matrices (``monodromy="auto"``): the vehicle's (42 states, about 16
 #: switches per period) took minutes per Jacobian, its differences 3-6 s
@@ -117,7 +129,8 @@ def _orbit_integrator(name: str, model: Model, rhs: ca.Function, u: np.ndarray, 
 
 
 class _Shooting:
-    def __init__(self, model: Model, u: np.ndarray, p: np.ndarray, rtol: float = 1e-9, atol: float = 1e-12):
+    def __init__(self, model: Model, u: np.ndarray, p: np.ndarray, rtol: float = 1e-9, atol: float = 1e-12,
+                 fd_tol: tuple[float, float] = (FD_RTOL, FD_ATOL)):
         n = model.nx
         # the serialized functions: CVODES forward sensitivities need second derivatives of the rhs
         integ = _orbit_integrator("orbit", model, model._vm_functions()["rhs"], u, p, rtol, atol)
@@ -129,19 +142,27 @@ class _Shooting:
         self.phi = ca.Function("phi", [z], [xf])
         self.jac = ca.Function("phi_jac", [z], [xf, ca.jacobian(xf, z)])
         self.n = n
-        self._model, self._u, self._p, self._tol = model, u, p, (rtol, atol)
-        self._fd = None
+        self._model, self._u, self._p, self._fd_tol = model, u, p, fd_tol
+        self._fd = self._fd1 = None
+
+    def phi_fine(self, z: np.ndarray) -> np.ndarray:
+        """phi(z) at the tolerances of the differences (``FD_RTOL``): the residual that goes with their
+        Jacobian."""
+        if self._fd1 is None:
+            m = self._model
+            self._fd1 = _orbit_integrator("orbit_fine", m, m.functions["rhs"], self._u, self._p, *self._fd_tol)
+        return np.array(self._fd1(x0=z[:self.n], p=z[self.n:])["xf"]).ravel()
 
     def jac_differences(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """phi(z) and its Jacobian by central differences of the plain flow (steps FD_STEP in x0 and T,
         FD_STEP_V in V of z = (x0, T, V)), the 2 (n + 2) flows mapped on two threads through the compiled rhs.
         The flow is continuous across contact switches, so the differences see the saltation without locating
         any switch; their error is about rtol / h (within 5e-3 of the largest entry of the saltation
-        sensitivities on the wheelset's flange orbit, ``tests/test_saltation.py``)."""
+        sensitivities on the wheelset's flange orbit, ``tests/test_saltation.py``; the flows at ``FD_RTOL``)."""
         n = self.n
         if self._fd is None:
             m = self._model
-            integ = _orbit_integrator("orbit_fd", m, m.functions["rhs"], self._u, self._p, *self._tol)
+            integ = _orbit_integrator("orbit_fd", m, m.functions["rhs"], self._u, self._p, *self._fd_tol)
             self._fd = integ.map(2 * (n + 2) + 1, "thread", 2)
         h = np.full(n + 2, FD_STEP)
         h[n + 1] = FD_STEP_V
@@ -153,16 +174,60 @@ class _Shooting:
         return X[:, 0], (X[:, 1:n + 3] - X[:, n + 3:]) / (2 * h)
 
 
-def _amplitude(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int, xe: np.ndarray) -> float:
-    """max |x_k - x*_k| over the orbit z = (x0, T, V), from a dense re-integration with parameters p."""
+#: output points per period of the re-integration that measures an orbit (``_orbit_measures``): the contact
+#: times of a grazing orbit are 1-3 ms of a 0.25 s period (the vehicle), which 200 points missed by 30 %
+MEASURE_POINTS = 4000
+
+
+def _orbit_measures(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int,
+                    xe: np.ndarray) -> tuple[float, np.ndarray | None]:
+    """max |x_k - x*_k| over the orbit z = (x0, T, V), and the time (s) each wheelset spends off the tread on it
+    (None without contact regimes), from a dense re-integration with parameters p."""
     from .simulate import simulate
 
     n = model.nx
     T, V = z[n], z[n + 1]
     q = p.copy()
     q[model.params["V"].index] = V
-    r = simulate(model, q, x0=z[:n], t_end=T, inputs=u, dt_out=T / 200, stop_on_derailment=False)
-    return float(np.abs(r.x[:, k] - xe[k]).max())
+    r = simulate(model, q, x0=z[:n], t_end=T, inputs=u, dt_out=T / MEASURE_POINTS, stop_on_derailment=False)
+    rows = [w.regime_output for w in model.structure.wheelsets]
+    contact = None
+    if rows and all(row is not None for row in rows):
+        contact = (T / MEASURE_POINTS) * np.sum(np.rint(r.y[1:, rows]) != 0, axis=0).astype(float)
+    return float(np.abs(r.x[:, k] - xe[k]).max()), contact
+
+
+def _amplitude(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int, xe: np.ndarray) -> float:
+    """max |x_k - x*_k| over the orbit z = (x0, T, V) (``_orbit_measures``)."""
+    return _orbit_measures(model, p, u, z, k, xe)[0]
+
+
+#: a branch followed from a run stops this close (relative, of the speed) above its extrapolated grazing speed
+#: (``grazing_speed``): the steps there crawl (on the vehicle's flange branch, Table 4-3's (2.85e6, 5.84e5) cell,
+#: 0.25 m/s at 45 m/s, 0.01-0.05 m/s and 1-2 minutes each below 43.3 m/s, with the estimate settled at
+#: 42.52-42.55 m/s and 120 s runs hunting at 43.0, decaying at 42.5)
+GRAZING_STOP_REL = 0.015
+
+
+def grazing_speed(before: OrbitPoint, after: OrbitPoint) -> float | None:
+    """Where the branch through the orbits ``before`` and ``after`` loses a wheelset's off-tread contact (m/s): a
+    grazing-sliding bifurcation, in which the sliding segment on the two-point boundary shrinks to nothing as the
+    orbit's turning point comes off the boundary.  Near it the segment's duration t goes as the square root of the
+    distance to the bifurcation (the flow near the boundary's fold is parabolic: di Bernardo, Budd, Champneys &
+    Kowalczyk, *Piecewise-smooth Dynamical Systems*, Springer 2008, ch. 8), so t^2 is linear in V and is
+    extrapolated to zero.  Of the wheelsets whose contact time falls from ``before`` to ``after``, the speed met
+    first beyond ``after``; None when none falls."""
+    if before.contact_s is None or after.contact_s is None:
+        return None
+    v1, v2 = before.speed_mps, after.speed_mps
+    best = None
+    for t1, t2 in zip(before.contact_s, after.contact_s, strict=True):
+        if t2 <= 0 or t2 >= t1 or v1 == v2:
+            continue
+        vg = v2 - t2 ** 2 * (v2 - v1) / (t2 ** 2 - t1 ** 2)
+        if best is None or abs(vg - v2) < abs(best - v2):
+            best = vg
+    return None if best is None else float(best)
 
 
 def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None,
@@ -192,7 +257,10 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     60 m/s), and follow it by pseudo-arclength (with the flange's saltation sensitivities) towards
     lower speeds, through its fold: the flange-hunting branch, which on stiff cells is not reached from the Hopf
     point (Table 4-3's (2.85e6, 5.84e5) vehicle cell: its Hopf branch folds on the tread at 68.2 m/s, while the
-    flange-hunting motion lasts down to 40-50 m/s).  The branch's ``hopf`` is then "from a simulated cycle"."""
+    flange-hunting motion lasts down to 42.5-43 m/s).  The phase condition is then a section in tread contact
+    (``_cycle_from_run``), the steps' guesses parabolic (``_predictor``), and a branch that stays stable down to
+    where a wheelset's flange contact vanishes stops there with ``grazing_mps`` (``grazing_speed``,
+    ``GRAZING_STOP_REL``).  The branch's ``hopf`` is then "from a simulated cycle"."""
     if parametrisation not in ("arclength", "amplitude"):
         raise ValueError(f"parametrisation must be 'arclength' or 'amplitude', not {parametrisation!r}")
     if monodromy not in ("auto", "saltation", "differences"):
@@ -267,40 +335,54 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     w = w / w[iy]
     z = np.concatenate([xe + amplitude0 * w, [2 * np.pi / abs(hop.eigenvalue.imag), Vh]])
 
+    # the phase condition x0[k] = c: (k, c).  From the Hopf point the lateral rate of the branch's wheelset, c = 0
+    # (a turning point); from a run a section in tread contact (``_cycle_from_run``)
+    phase = [iyd, 0.0]
+
     def defect(xf, z, g) -> np.ndarray:
         """R = (periodicity defect, phase condition, extra condition ``g``)."""
-        return np.concatenate([xf - z[:n], [z[iyd], g]])
+        return np.concatenate([xf - z[:n], [z[phase[0]] - phase[1], g]])
+
+    def periodic_jacobian(J):
+        """d (periodicity defect, phase condition) / d (x0, T, V) from the flow's Jacobian J."""
+        return np.vstack([J - np.hstack([np.eye(n), np.zeros((n, 2))]), np.eye(n + 2)[phase[0]][None]])
 
     def residual(z, extra):
         xf, J = flow_jacobian(z)
-        DF = np.vstack([J - np.hstack([np.eye(n), np.zeros((n, 2))]), np.eye(n + 2)[iyd][None]])
         g, dg = extra(z)
-        return defect(xf, z, g), np.vstack([DF, dg[None]]), J
+        return defect(xf, z, g), np.vstack([periodic_jacobian(J), dg[None]]), J
 
     def residual_only(z, extra) -> np.ndarray:
-        """R from the plain flow (no sensitivities): for the line search and the chord steps."""
+        """R from the plain flow (no sensitivities): for the line search and the chord steps, at the tolerance of
+        the Jacobian in use."""
         with failure_dumps_silenced():
-            xf = np.array(sh.phi(z)).ravel()
+            xf = sh.phi_fine(z) if stats["jacobian"] == "differences" else np.array(sh.phi(z)).ravel()
         return defect(xf, z, extra(z)[0])
 
     stats = {"iterations": 0, "switching": False, "orbits": 0, "jacobian": "sensitivities"}
 
-    def newton(z, extra, it=25, guard=False):
+    def newton(z, extra, it=25, guard=False, J0=None):
         try:
-            return _newton(z, extra, it, guard)
+            return _newton(z, extra, it, guard, J0)
         except RuntimeError as e:  # CVODES failing on an iterate's orbit (stiff stick-slip, flange): no orbit
             reraise_interrupt(e)
             stats["integration_error"] = str(e).split("CVode returned")[-1].strip()[:80]
             return z, None, False
 
-    def _newton(z, extra, it, guard):
+    def _newton(z, extra, it, guard, J0):
         r_prev = np.inf
         DR = J = None
         fresh = refresh = True
+        if J0 is not None and stats["switching"]:
+            # chord steps from the last orbit's Jacobian: a step along a switching branch moves its Jacobian little,
+            # and one by differences costs 45 flows on each of two threads (9 s on the vehicle, its plain flow 0.2 s)
+            DR, J, refresh = np.vstack([periodic_jacobian(J0), extra(z)[1][None]]), J0, False
+        stats["jacobians"] = 0
         for k in range(it):
             if DR is None or refresh or not stats["switching"]:
                 R, DR, J = residual(z, extra)
                 fresh = True
+                stats["jacobians"] += 1
             else:
                 # chord step on an orbit that switches: the last Jacobian with the plain flow's residual (a
                 # switching orbit's Jacobian is segment sensitivities and saltation matrices: about a minute on
@@ -338,7 +420,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         return z[iy] - xe_v[iy] - amplitude0, dg
 
     if start is not None:
-        z = _cycle_from_run(model, p, u, start[0], float(start[1]), iyd)
+        z, phase[:] = _cycle_from_run(model, p, u, start[0], float(start[1]), iyd)
         v_s = z[n + 1]
 
         def amp_cond(zz, v_s=v_s):   # the first orbit at the run's speed; pseudo-arclength from there
@@ -362,8 +444,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         tol = MULTIPLIER_TOL[stats["jacobian"]]
         stable = bool(np.all(np.abs(nontriv) < 1 - tol))
         V = z[n + 1]
-        a = _amplitude(model, p, u, z, iy, eq_at(V))
-        return OrbitPoint(float(V), float(z[n]), a, stable, mult, z[:n].copy(), tol)
+        a, contact = _orbit_measures(model, p, u, z, iy, eq_at(V))
+        return OrbitPoint(float(V), float(z[n]), a, stable, mult, z[:n].copy(), tol, contact)
 
     branch.points.append(point(z, J))
     if progress:
@@ -383,21 +465,24 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             stable = [q.speed_mps for q in branch.points if q.stable]
             branch.nonlinear_critical_speed_mps = min(stable) if stable else None
             return branch
-    # tangent: null vector of the (n+1) x (n+2) Jacobian, oriented towards growing amplitude
-    R, DR, J = residual(z, amp_cond)
-    tan = np.linalg.svd(DR[:-1])[2][-1]
+        J = residual(z, amp_cond)[2]   # at the amplitude steps' last orbit
+    # tangent: null vector of the (n+1) x (n+2) Jacobian at the orbit (Newton's last), oriented towards growing
+    # amplitude
+    tan = np.linalg.svd(periodic_jacobian(J))[2][-1]
+    J_orbit = J
     if start is not None:   # from a simulated cycle: towards lower speeds, where its fold lies
         if tan[n + 1] > 0:
             tan = -tan
     elif tan[iy] < 0:
         tan = -tan
+    zs = [z]   # this stretch's orbits, for the predictor
     for step in range(step0, n_points):
-        zp = z + ds * tan
+        zp = _predictor(zs, ds, tan)
 
         def arc(zz, zp=zp, tan=tan):
             return float(np.dot(tan, zz - zp)), tan
 
-        zn, J, ok = newton(zp, arc, it=15)
+        zn, J, ok = newton(zp, arc, it=15, J0=J_orbit)
         if ok and _amplitude(model, p, u, zn, iy, eq_at(zn[n + 1])) < 0.5 * branch.points[-1].amplitude_m:
             # a long step past a fold can land Newton on the equilibrium, a "cycle" of any period (measured from a
             # simulated flange cycle of the thesis wheelset: 8.1 mm at 45.5 m/s, then 0 mm): not this branch
@@ -408,11 +493,14 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                 branch.status = f"{len(branch.points)} orbits; stopped: step size underflow"
                 break
             continue
-        z = zn
-        if stats["iterations"] <= 3:
-            ds = min(ds_max, 1.5 * ds)  # easy step: lengthen the next one
-        R, DR, J = residual(z, arc)
-        new_tan = np.linalg.svd(DR[:-1])[2][-1]
+        z, J_orbit = zn, J
+        zs.append(z)
+        if stats["iterations"] <= 3 or stats["jacobians"] <= 1:
+            # easy step: lengthen the next one.  On a switching orbit "easy" is chord steps with at most one new
+            # Jacobian: its cost, not the plain flows', sets the step's (on the vehicle's flange branch the steps
+            # stayed at 0.17 m/s, 25 s each, under the iteration count alone)
+            ds = min(ds_max, 1.5 * ds)
+        new_tan = np.linalg.svd(periodic_jacobian(J))[2][-1]
         if np.dot(new_tan, tan) < 0:
             new_tan = -new_tan
         tan = new_tan
@@ -427,6 +515,12 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             branch.status = f"{len(branch.points)} orbits; stopped: left the range (amplitude or speed)"
             branch.left_range = True
             break
+        vg = grazing_speed(branch.points[-2], pt) if start is not None else None
+        if vg is not None and pt.stable and 0 <= pt.speed_mps - vg < GRAZING_STOP_REL * pt.speed_mps:
+            branch.grazing_mps = vg
+            branch.status = (f"{len(branch.points)} orbits; stopped {pt.speed_mps - vg:.2f} m/s above where a "
+                             f"wheelset's flange contact vanishes (grazing-sliding, extrapolated: {vg:.2f} m/s)")
+            break
     else:
         branch.status = f"{len(branch.points)} orbits in {n_points} continuation steps"
     branch.hopf = hopf_kind(branch.points, Vh) if start is None else "from a simulated cycle"
@@ -435,11 +529,32 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     return branch
 
 
+def _predictor(zs: list[np.ndarray], ds: float, tan: np.ndarray) -> np.ndarray:
+    """The next orbit's guess ``ds`` beyond the last of ``zs`` along the branch: the tangent step from one orbit,
+    and from three or more the parabola through the last three in their chord length.  On the vehicle's flange
+    branch (Table 4-3's (2.85e6, 5.84e5) cell, 45-43.4 m/s), where Newton converges only from within about 1e-4 (a
+    rate's guess off by 1e-3 diverged even with the exact Jacobian), the parabola's guess was 4-9x closer than the
+    secant's at steps of 0.1-0.25 m/s."""
+    if len(zs) < 3:
+        return zs[-1] + ds * tan
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(zs[-3:], axis=0), axis=1))])
+    t = s[-1] + ds
+    w = [np.prod([(t - s[j]) / (s[i] - s[j]) for j in range(3) if j != i]) for i in range(3)]
+    return sum(wi * zi for wi, zi in zip(w, zs[-3:], strict=True))
+
+
 def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V: float, iyd: int,
-                    t_run: float = 60.0) -> np.ndarray:
-    """z = (x0, T, V) of the cycle a run from state ``x`` at ``V`` (m/s) settles on within ``t_run`` s: x0 where
-    the lateral rate ``iyd`` last falls through zero (a turning point, the continuation's phase condition), T the
-    mean of its last four periods (s).  A starting guess for Newton, not an orbit."""
+                    t_run: float = 60.0) -> tuple[np.ndarray, tuple[int, float]]:
+    """z = (x0, T, V) of the cycle a run from state ``x`` at ``V`` (m/s) settles on within ``t_run`` s, and the
+    phase condition (k, c), x0[k] = c, it is to be continued with.  T (s) is the mean of its last four periods,
+    between the falls through zero of the lateral rate ``iyd``.  A starting guess for Newton, not an orbit.
+
+    On a model with contact regimes x0 is the middle of the longest stretch of the last period on which every wheel
+    is in tread contact, and k the lateral displacement of the wheelset crossing it fastest (relative to its
+    amplitude): at a turning point the leading wheel slides on the two-point boundary, where the flow map is not
+    differentiable, and a shooting from there fails (Table 4-3's (2.85e6, 5.84e5) vehicle cell: Newton failed
+    below 44.0 m/s, once the rear bogie's wheelset was sliding at the start too).  Without regimes x0 is the last
+    turning point, k = ``iyd``, c = 0, as from the Hopf point."""
     from .simulate import simulate
 
     q = np.asarray(p, dtype=float).copy()
@@ -453,8 +568,30 @@ def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V
                          f"{t_run:g} s); start from a state on a hunting cycle")
     w = yd[k] / (yd[k] - yd[k + 1])          # linear interpolation to the zero of the rate
     t0 = r.t[k] + w * (r.t[k + 1] - r.t[k])
-    x0 = r.x[k[-1]] + w[-1] * (r.x[k[-1] + 1] - r.x[k[-1]])
-    return np.concatenate([x0, [float(np.diff(t0[-5:]).mean()), V]])
+    T = float(np.diff(t0[-5:]).mean())
+    wheelsets = model.structure.wheelsets
+    rows = [ws.regime_output for ws in wheelsets]
+    if any(row is None for row in rows):
+        x0 = r.x[k[-1]] + w[-1] * (r.x[k[-1] + 1] - r.x[k[-1]])
+        return np.concatenate([x0, [T, V]]), (iyd, 0.0)
+    last = np.flatnonzero(r.t >= r.t[-1] - T)          # the last period, on the output grid
+    X = r.x[last]
+    Y = np.array(model.functions["outputs"].map(len(last))(X.T, np.tile(u[:, None], len(last)),
+                                                           np.tile(q[:, None], len(last))))
+    tread = np.all(np.rint(Y[rows]) == 0, axis=0)
+    if not tread.any():
+        raise ValueError(f"the cycle at {V:g} m/s is never in tread contact on every wheel; no section to start on")
+    run = best = end = 0
+    for i, t in enumerate(np.concatenate([tread, tread])):   # twice round: a stretch across the period's ends
+        run = run + 1 if t else 0
+        if run > best:
+            best, end = run, i
+    i_mid = (end - min(best, len(last)) // 2) % len(last)
+    x0 = X[i_mid]
+    spread = np.ptp(X[:, [ws.lateral for ws in wheelsets]], axis=0)
+    speed = np.abs(x0[[ws.lateral_rate for ws in wheelsets]]) / np.maximum(spread, 1e-12)
+    ks = wheelsets[int(np.argmax(speed))].lateral
+    return np.concatenate([x0, [T, V]]), (ks, float(x0[ks]))
 
 
 def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_range, n_points, v_range, eq_at, newton, point,
@@ -596,6 +733,13 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
     lower (Table 4-3's (2.85e6, 5.84e5) vehicle cell folds on the tread at 68.23 m/s within 1 mm, while runs from
     the hunting motion at 88.9 m/s keep hunting in flange contact at 50 m/s; the ramp says 40.25, measured)."""
     v_cont = branch.nonlinear_critical_speed_mps
+    if branch.hopf == "from a simulated cycle" and branch.folds_mps:
+        # the run's branch turned back at its fold: its lowest stable cycle is the speed down to which that hunting
+        # lasts (whatever the Hopf branch does, which this branch was not followed from)
+        return v_cont, "continuation", branch.status
+    if branch.hopf == "from a simulated cycle" and branch.grazing_mps is not None:
+        # stable to its end, where the flange contact that carries the cycle vanishes: a non-smooth fold
+        return branch.grazing_mps, "continuation", branch.status
     y_fc = model.flange_clearance(p)
     short_of_flange = (branch.hopf == "subcritical" and np.isfinite(y_fc) and bool(branch.points)
                        and max(q.amplitude_m for q in branch.points) < y_fc)

@@ -243,3 +243,17 @@ def _slow_decay(model, v_first, n, dv, speeds, amps, rate_mps2, end: str) -> Ram
     return RampResult(model.name, v, f"oscillation died slowly (shrinking in each of {n} dwells from {v_first:g} "
                       f"m/s, {end} at {speeds[-1]:g} m/s): between {v_first:g} and {v_first + dv:g} m/s",
                       np.array(speeds), np.array(amps), rate_mps2)
+
+
+def hunting_state(model: Model, p: np.ndarray, u: np.ndarray, t_s: float = 20.0) -> np.ndarray:
+    """A state on the hunting motion: the end of a ``t_s`` s run at 1.3 x the linear critical speed (capped at the
+    speed's upper bound) from the thesis disturbance, where the ramp method starts.  ValueError when the model has
+    no linear critical speed in the speed range (no hunting to start from)."""
+    from .critical import critical_speeds
+
+    vc = critical_speeds(model, p, u).critical_speed_mps
+    if vc is None:
+        raise ValueError(f"{model.name} has no linear critical speed in the speed range, so no hunting motion")
+    q = np.asarray(p, dtype=float).copy()
+    q[model.params["V"].index] = min(1.3 * vc, model.params["V"].upper)
+    return simulate(model, q, x0=model.initial_state(), t_end=t_s, inputs=u, stop_on_derailment=False).x[-1]

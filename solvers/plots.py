@@ -131,7 +131,7 @@ def simulation_figures(res, outdir) -> list[str]:
 
 
 def bifurcation_diagram(branch, path: str) -> None:
-    """Limit-cycle amplitude versus speed: stable solid, unstable dashed; Hopf and folds marked."""
+    """Limit-cycle amplitude versus speed: stable solid, unstable dashed; Hopf, folds and a grazing end marked."""
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
     V = np.array([q.speed_mps for q in branch.points])
     A = np.array([1e3 * q.amplitude_m for q in branch.points])
@@ -143,6 +143,9 @@ def bifurcation_diagram(branch, path: str) -> None:
     ax.plot(branch.hopf_speed_mps, 0, "ko", label=f"Hopf ({branch.hopf}) {branch.hopf_speed_mps:.2f} m/s")
     for f in branch.folds_mps:
         ax.axvline(f, color="g", ls=":", label=f"fold {f:.2f} m/s")
+    if getattr(branch, "grazing_mps", None) is not None:
+        ax.axvline(branch.grazing_mps, color="darkorange", ls="-.",
+                   label=f"flange contact ends (grazing, extrapolated) {branch.grazing_mps:.2f} m/s")
     marks = {"period_doubling": ("s", "period doubling"), "torus": ("D", "torus (Neimark-Sacker)")}
     for v, kind in getattr(branch, "secondary", []):
         k = int(np.argmin(np.abs(V - v)))

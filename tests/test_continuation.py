@@ -187,3 +187,21 @@ def test_an_unstable_orbit_is_a_saddle_that_a_simulation_follows_and_leaves_at_i
         dev = envelope(1 + eps, n)[2][-1] / q.amplitude_m - 1
         assert np.sign(dev) == np.sign(eps)                            # leaves on its own side
         assert 0.6 * growth < dev / eps < 1.5 * growth, (dev / eps, growth)
+
+
+def test_a_run_is_continued_from_a_section_in_tread_contact():
+    """``_cycle_from_run`` on the thesis wheelset's flange-hunting cycle at 48 m/s: the start is a state where every
+    wheel is in tread contact (at the turning point the wheel slides on the two-point boundary, where the flow map
+    is not differentiable), the phase condition holds there and its state crosses the section, not turns on it."""
+    from railhunt.solvers import load_model
+    from railhunt.solvers.continuation import _cycle_from_run
+
+    m = load_model("wheelset")
+    p, u = m.parameters(V=48.0), m.u_default
+    w = m.structure.wheelsets[0]
+    z, (k, c) = _cycle_from_run(m, p, u, m.initial_state(), 48.0, w.lateral_rate)
+    x0, T = z[:m.nx], z[m.nx]
+    assert z[m.nx + 1] == 48.0 and 0.1 < T < 1.0
+    assert round(m.outputs(x0, u, p)[m.output_names[w.regime_output]]) == 0
+    assert k == w.lateral and x0[k] == c
+    assert abs(x0[w.lateral_rate]) > 0.3 * 2 * np.pi / T * m.flange_clearance(p)   # crossing at speed

@@ -90,3 +90,80 @@ def test_a_subcritical_branch_that_stops_on_stable_tread_cycles_short_of_the_fla
     flange = branch([4e-3, yfc + 5e-5, yfc + 1e-4], [44.9, 44.7, 45.5], [False, True, True])
     v, how, _ = nonlinear_speed(m, p, m.u_default, flange, 45.0)
     assert (v, how) == (44.7, "continuation") and len(ramps) == 1
+
+
+def test_a_branch_from_a_simulated_cycle_that_folds_gives_its_fold_without_the_ramp(monkeypatch):
+    """A branch followed down from a simulated flange cycle (``start=``) that turns back at a fold and goes on,
+    unstable, gives the speed down to which that hunting lasts by itself, its lowest stable cycle; the ramp does
+    not run (on the vehicle it would take minutes and answer for a different motion)."""
+    from railhunt.solvers import load_model
+    from railhunt.solvers import nonlinear as nl
+    from railhunt.solvers.continuation import Branch, nonlinear_speed
+
+    def no_ramp(*args, **kwargs):
+        raise AssertionError("the ramp ran")
+
+    monkeypatch.setattr(nl, "ramp_method", no_ramp)
+    m = load_model("wheelset")
+    yfc = m.flange_clearance(m.p_default)
+    b = Branch(m.name, 45.0, "from a simulated cycle", folds_mps=[41.2], left_range=False)
+    b.points = [OrbitPoint(v, 0.5, yfc + da, s, np.ones(2), np.zeros(m.nx))
+                for v, da, s in [(48.0, 2e-4, True), (44.0, 1e-4, True), (41.3, 0.0, True), (42.0, -5e-4, False)]]
+    b.nonlinear_critical_speed_mps = 41.3
+    assert nonlinear_speed(m, m.p_default, m.u_default, b, 45.0) == (41.3, "continuation", b.status)
+
+
+def test_a_grazing_end_is_where_the_squared_contact_time_extrapolates_to_zero():
+    """Near a grazing-sliding bifurcation a wheel's time on the two-point boundary goes as the square root of the
+    distance in speed (``grazing_speed``): from two orbits of t = sqrt(c (V - V_g)) the extrapolation gives V_g;
+    the wheelset whose contact falls decides, and without falling contact there is no estimate."""
+    from railhunt.solvers.continuation import grazing_speed
+
+    def orbit(v, contact):
+        return OrbitPoint(v, 0.25, 8.1e-3, True, np.ones(2), np.zeros(1), contact_s=np.array(contact))
+
+    def t(v, vg, c=4e-6):
+        return np.sqrt(c * (v - vg))
+
+    before = orbit(44.0, [t(44.0, 42.5), 0.010, 0.0])
+    after = orbit(43.5, [t(43.5, 42.5), 0.011, 0.0])   # the second wheelset's contact grows: not ending
+    assert grazing_speed(before, after) == pytest.approx(42.5, abs=1e-9)
+    # two wheelsets' contacts falling: the one that vanishes first on the way down
+    two = grazing_speed(orbit(44.0, [t(44.0, 42.5), t(44.0, 41.0)]), orbit(43.5, [t(43.5, 42.5), t(43.5, 41.0)]))
+    assert two == pytest.approx(42.5, abs=1e-9)
+    assert grazing_speed(orbit(44.0, [0.01, 0.0]), orbit(43.5, [0.011, 0.0])) is None
+    assert grazing_speed(OrbitPoint(44.0, 0.25, 8e-3, True, np.ones(2), np.zeros(1)), after) is None
+
+
+def test_a_branch_from_a_run_that_ends_at_a_grazing_gives_the_grazing_speed(monkeypatch):
+    """A branch from a simulated cycle, stable down to where its flange contact vanishes, gives that grazing speed
+    as the speed down to which the hunting lasts; the ramp does not run."""
+    from railhunt.solvers import load_model
+    from railhunt.solvers import nonlinear as nl
+    from railhunt.solvers.continuation import Branch, nonlinear_speed
+
+    monkeypatch.setattr(nl, "ramp_method", lambda *a, **k: (_ for _ in ()).throw(AssertionError("the ramp ran")))
+    m = load_model("wheelset")
+    b = Branch(m.name, 45.0, "from a simulated cycle", left_range=False, grazing_mps=42.5)
+    b.points = [OrbitPoint(v, 0.25, 8.1e-3, True, np.ones(2), np.zeros(m.nx)) for v in (45.0, 44.0, 43.1)]
+    b.nonlinear_critical_speed_mps = 43.1
+    assert nonlinear_speed(m, m.p_default, m.u_default, b, 45.0) == (42.5, "continuation", b.status)
+
+
+def test_the_parabolic_predictor_beats_the_tangent_on_a_curved_branch():
+    """``_predictor``: on a branch that curves (a circle of radius 1 in two unknowns), the parabola through the
+    last three orbits in chord length guesses the next with the extrapolation error of a parabola,
+    |z'''| ds (2 ds) (3 ds) / 6 = ds^3, where the tangent step's is ds^2/2."""
+    from railhunt.solvers.continuation import _predictor
+
+    def on_circle(s):
+        return np.array([np.cos(s), np.sin(s)])
+
+    ds = 0.1
+    zs = [on_circle(s) for s in (0.0, ds, 2 * ds)]
+    tangent = np.array([-np.sin(2 * ds), np.cos(2 * ds)])
+    truth = on_circle(3 * ds)
+    e_tan = np.linalg.norm(_predictor(zs[-1:], ds, tangent) - truth)
+    e_par = np.linalg.norm(_predictor(zs, ds, tangent) - truth)
+    assert e_tan == pytest.approx(ds ** 2 / 2, rel=0.01)
+    assert e_par == pytest.approx(ds ** 3, rel=0.1)

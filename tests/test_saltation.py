@@ -77,7 +77,7 @@ def test_jacobian_by_differences_of_the_flow_matches_the_saltation_sensitivities
     m, pf, x0, s = flange_orbit
     sh = _Shooting(m, m.u_default, m.parameters(V=V))
     xf, J = sh.jac_differences(np.concatenate([x0, [T, V]]))
-    assert np.abs(xf - s.x_end).max() < 1e-7 * np.abs(s.x_end).max()   # rtol 1e-9 against 1e-10
+    assert np.abs(xf - s.x_end).max() < 1e-7 * np.abs(s.x_end).max()   # FD_RTOL 1e-11 against 1e-10
     scale = np.abs(s.monodromy).max()
     assert np.abs(J[:, :m.nx] - s.monodromy).max() < 5e-3 * scale
     f_end = m.rhs(s.x_end, m.u_default, m.parameters(V=V))

@@ -324,25 +324,9 @@ def cmd_study(args) -> int:
     return 1 if failed else 0
 
 
-def _hunting_state(m, p, u):
-    """The end of a 20 s run at 1.3 x the linear critical speed from the thesis disturbance (the ramp method's
-    start): a state on the hunting cycle there."""
-    import numpy as np
-
-    from railhunt.solvers.critical import critical_speeds
-    from railhunt.solvers.simulate import simulate
-
-    vc = critical_speeds(m, p, u).critical_speed_mps
-    if vc is None:
-        raise InputError(f"--from-hunting: {m.name} has no linear critical speed below the speed range, so no "
-                         f"hunting motion to start from")
-    q = np.asarray(p, dtype=float).copy()
-    q[m.params["V"].index] = min(1.3 * vc, m.params["V"].upper)
-    return simulate(m, q, x0=m.initial_state(), t_end=20.0, inputs=u, stop_on_derailment=False).x[-1]
-
-
 def cmd_bifurcation(args) -> int:
     from railhunt.solvers.continuation import continue_orbits, nonlinear_speed
+    from railhunt.solvers.nonlinear import hunting_state
 
     plot = val.figure_file(args.plot)
     m = _load(args.model)
@@ -354,7 +338,10 @@ def cmd_bifurcation(args) -> int:
     start = None
     if args.from_hunting is not None:
         val.speed(m, args.from_hunting, "--from-hunting")
-        start = (_hunting_state(m, p, u), args.from_hunting)
+        try:
+            start = (hunting_state(m, p, u), args.from_hunting)
+        except ValueError as e:
+            raise InputError(f"--from-hunting: {e}") from None
         print(f"{m.name}: following the hunting cycle at {args.from_hunting:g} m/s down in speed ...", file=sys.stderr)
     else:
         print(f"{m.name}: following the limit cycles from the Hopf point ...", file=sys.stderr)
@@ -370,11 +357,13 @@ def cmd_bifurcation(args) -> int:
         bifurcation_diagram(b, str(plot))
     nl, how = b.nonlinear_critical_speed_mps, "continuation (lowest stable limit cycle on the branch)"
     if b.hopf_speed_mps == b.hopf_speed_mps and b.points:
-        if b.hopf != "supercritical" and not b.folds_mps:
+        if b.hopf != "supercritical" and not b.folds_mps and b.grazing_mps is None:
             print(f"{b.hopf} branch without a fold: ramp method for the nonlinear speed ...", file=sys.stderr)
         nl, method, status = nonlinear_speed(m, p, u, b, b.hopf_speed_mps)
         if method == "ramp":
             how = f"ramp method ({status})"
+        elif b.grazing_mps is not None and nl == b.grazing_mps:
+            how = "continuation (where the branch's flange contact vanishes: grazing-sliding, extrapolated)"
     hopf_v = b.hopf_speed_mps if b.hopf_speed_mps == b.hopf_speed_mps else None
     out = {
         "model": m.name,
@@ -383,6 +372,7 @@ def cmd_bifurcation(args) -> int:
         "nonlinear_method": how,
         "hopf": b.hopf,
         "folds_mps": b.folds_mps,
+        "grazing_mps": b.grazing_mps,
         "secondary_bifurcations": [{"speed_mps": v, "kind": k} for v, k in b.secondary],
         "parametrisation": args.parametrisation,
         "status": b.status,
@@ -390,7 +380,8 @@ def cmd_bifurcation(args) -> int:
         "stable_orbits": sum(q.stable for q in b.points),
         "amplitude_wheelset": b.amplitude_wheelset,
         "branch": [{"speed_mps": q.speed_mps, "amplitude_m": q.amplitude_m, "period_s": q.period_s,
-                    "stable": q.stable, "max_nontrivial_multiplier": float(sorted(abs(q.multipliers))[-2])}
+                    "stable": q.stable, "max_nontrivial_multiplier": float(sorted(abs(q.multipliers))[-2]),
+                    "contact_time_s": None if q.contact_s is None else q.contact_s.tolist()}
                    for q in b.points],
         "parameters": m.parameter_dict(p),
     }
