@@ -44,7 +44,7 @@ def cell(m, p, u, label: str, points: int, da_min: float | None = None, from_hun
                         **extra)
     t_cont = time.perf_counter() - t0
     # a branch from a run may end without a fold where its flange contact vanishes (grazing-sliding)
-    fold = b.folds_mps[0] if b.folds_mps else b.grazing_mps
+    fold = b.folds_mps[0] if b.folds_mps else (b.grazing_mps if b.ends_at_grazing else None)
     a_max = max((q.amplitude_m for q in b.points), default=float("nan"))
     row = f"{label} | {b.hopf_speed_mps:.2f} | {b.hopf} | "
     row += ((f"{fold:.2f}" + ("" if b.folds_mps else " (grazing)")) if fold else "none")

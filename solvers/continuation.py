@@ -83,6 +83,9 @@ class Branch:
     #: where a branch followed from a run ends in a grazing-sliding bifurcation (m/s): the speed at which the
     #: contact time of the wheelset whose contact is vanishing reaches zero (``grazing_speed``)
     grazing_mps: float | None = None
+    #: the branch ends there (a run just below the grazing left the cycle: a non-smooth fold); else the cycle
+    #: persisted on the tread and the branch goes on past it
+    ends_at_grazing: bool = False
 
 
 #: CVODES step cap of one shooting integration: a hunting period takes 1-3 thousand steps at rtol 1e-9; an
@@ -175,12 +178,14 @@ class _Shooting:
 
 
 #: output points per period of the re-integration that measures an orbit (``_orbit_measures``): the contact
-#: times of a grazing orbit are 1-3 ms of a 0.25 s period (the vehicle), which 200 points missed by 30 %
-MEASURE_POINTS = 4000
+#: times of a grazing orbit are 1-3 ms of a 0.25 s period (the vehicle), which 200 points missed by 30 %; with
+#: 4000 (0.06 ms) the grazing speed extrapolated from orbits at 43.46 and 43.27 m/s came out 42.72 m/s, 0.12 m/s
+#: above the 42.60 from contact times resolved to 0.013 ms (the difference of their squares is what counts)
+MEASURE_POINTS = 10000
 
 
 def _orbit_measures(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int,
-                    xe: np.ndarray) -> tuple[float, np.ndarray | None]:
+                    xe: np.ndarray, points: int = MEASURE_POINTS) -> tuple[float, np.ndarray | None]:
     """max |x_k - x*_k| over the orbit z = (x0, T, V), and the time (s) each wheelset spends off the tread on it
     (None without contact regimes), from a dense re-integration with parameters p."""
     from .simulate import simulate
@@ -189,23 +194,24 @@ def _orbit_measures(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k
     T, V = z[n], z[n + 1]
     q = p.copy()
     q[model.params["V"].index] = V
-    r = simulate(model, q, x0=z[:n], t_end=T, inputs=u, dt_out=T / MEASURE_POINTS, stop_on_derailment=False)
+    r = simulate(model, q, x0=z[:n], t_end=T, inputs=u, dt_out=T / points, stop_on_derailment=False)
     rows = [w.regime_output for w in model.structure.wheelsets]
     contact = None
     if rows and all(row is not None for row in rows):
-        contact = (T / MEASURE_POINTS) * np.sum(np.rint(r.y[1:, rows]) != 0, axis=0).astype(float)
+        contact = (T / points) * np.sum(np.rint(r.y[1:, rows]) != 0, axis=0).astype(float)
     return float(np.abs(r.x[:, k] - xe[k]).max()), contact
 
 
 def _amplitude(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int, xe: np.ndarray) -> float:
-    """max |x_k - x*_k| over the orbit z = (x0, T, V) (``_orbit_measures``)."""
-    return _orbit_measures(model, p, u, z, k, xe)[0]
+    """max |x_k - x*_k| over the orbit z = (x0, T, V) (``_orbit_measures``, on 200 points)."""
+    return _orbit_measures(model, p, u, z, k, xe, points=200)[0]
 
 
-#: a branch followed from a run stops this close (relative, of the speed) above its extrapolated grazing speed
-#: (``grazing_speed``): the steps there crawl (on the vehicle's flange branch, Table 4-3's (2.85e6, 5.84e5) cell,
-#: 0.25 m/s at 45 m/s, 0.01-0.05 m/s and 1-2 minutes each below 43.3 m/s, with the estimate settled at
-#: 42.52-42.55 m/s and 120 s runs hunting at 43.0, decaying at 42.5)
+#: this close (relative, of the speed) above its extrapolated grazing speed (``grazing_speed``) a branch followed
+#: from a run hops across the grazing by a run just below it (``continue_orbits``): the steps there crawl (on the
+#: vehicle's flange branch, Table 4-3's (2.85e6, 5.84e5) cell, 0.25 m/s at 45 m/s, 0.01-0.05 m/s and 1-2 minutes
+#: each below 43.3 m/s, with the estimate settled at 42.52-42.55 m/s).  There the cycle persists on the tread: runs
+#: on from the last orbit, 60 s at each speed, keep a 7.8-8.1 mm cycle down to 40.5 m/s and decay at 40.0
 GRAZING_STOP_REL = 0.015
 
 
@@ -257,10 +263,12 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     60 m/s), and follow it by pseudo-arclength (with the flange's saltation sensitivities) towards
     lower speeds, through its fold: the flange-hunting branch, which on stiff cells is not reached from the Hopf
     point (Table 4-3's (2.85e6, 5.84e5) vehicle cell: its Hopf branch folds on the tread at 68.2 m/s, while the
-    flange-hunting motion lasts down to 42.5-43 m/s).  The phase condition is then a section in tread contact
-    (``_cycle_from_run``), the steps' guesses parabolic (``_predictor``), and a branch that stays stable down to
-    where a wheelset's flange contact vanishes stops there with ``grazing_mps`` (``grazing_speed``,
-    ``GRAZING_STOP_REL``).  The branch's ``hopf`` is then "from a simulated cycle"."""
+    flange-hunting motion lasts down to about 40 m/s).  The phase condition is then a section in tread contact
+    (``_cycle_from_run``) and the steps' guesses parabolic (``_predictor``).  Where a stable branch's flange
+    contact vanishes (a grazing-sliding bifurcation, ``grazing_speed``: ``grazing_mps``) the steps crawl; within
+    ``GRAZING_STOP_REL`` of it a run from the last orbit just below it decides: if it keeps the cycle, the branch
+    goes on from that run's cycle on the tread; if not, it ends there (``ends_at_grazing``, a non-smooth fold).
+    The branch's ``hopf`` is then "from a simulated cycle"."""
     if parametrisation not in ("arclength", "amplitude"):
         raise ValueError(f"parametrisation must be 'arclength' or 'amplitude', not {parametrisation!r}")
     if monodromy not in ("auto", "saltation", "differences"):
@@ -516,10 +524,39 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             branch.left_range = True
             break
         vg = grazing_speed(branch.points[-2], pt) if start is not None else None
-        if vg is not None and pt.stable and 0 <= pt.speed_mps - vg < GRAZING_STOP_REL * pt.speed_mps:
+        if (vg is not None and branch.grazing_mps is None and pt.stable
+                and 0 <= pt.speed_mps - vg < GRAZING_STOP_REL * pt.speed_mps):
+            # the steps crawl as the sliding segment vanishes; whether the cycle persists past the grazing (on the
+            # tread) or ends there (a non-smooth fold) is decided by a run just below it from this orbit
             branch.grazing_mps = vg
-            branch.status = (f"{len(branch.points)} orbits; stopped {pt.speed_mps - vg:.2f} m/s above where a "
-                             f"wheelset's flange contact vanishes (grazing-sliding, extrapolated: {vg:.2f} m/s)")
+            v_hop = vg - max(pt.speed_mps - vg, 0.005 * vg)
+            try:
+                z_hop, phase_hop = _cycle_from_run(model, p, u, z[:n], v_hop, iyd)
+            except ValueError:
+                z_hop = None
+            if z_hop is not None:
+                def at_hop(zz, v_hop=v_hop):
+                    dg = np.zeros(n + 2)
+                    dg[n + 1] = 1.0
+                    return zz[n + 1] - v_hop, dg
+
+                phase_prev = list(phase)
+                phase[:] = phase_hop
+                z_new, J_new, ok = newton(z_hop, at_hop)
+                if ok and _amplitude(model, p, u, z_new, iy, eq_at(v_hop)) > 0.5 * pt.amplitude_m:
+                    z, J_orbit, zs = z_new, J_new, [z_new]
+                    tan = np.linalg.svd(periodic_jacobian(J_new))[2][-1]
+                    tan = -tan if tan[n + 1] > 0 else tan
+                    pt = point(z, J_new)
+                    branch.points.append(pt)
+                    if progress:
+                        progress(pt, step + 1, n_points)
+                    continue
+                phase[:] = phase_prev
+            branch.ends_at_grazing = True
+            branch.status = (f"{len(branch.points)} orbits; ends where a wheelset's flange contact vanishes "
+                             f"(grazing-sliding, extrapolated: {vg:.2f} m/s; a run at {v_hop:.2f} m/s from the last "
+                             f"orbit leaves the cycle)")
             break
     else:
         branch.status = f"{len(branch.points)} orbits in {n_points} continuation steps"
@@ -737,7 +774,7 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
         # the run's branch turned back at its fold: its lowest stable cycle is the speed down to which that hunting
         # lasts (whatever the Hopf branch does, which this branch was not followed from)
         return v_cont, "continuation", branch.status
-    if branch.hopf == "from a simulated cycle" and branch.grazing_mps is not None:
+    if branch.hopf == "from a simulated cycle" and branch.ends_at_grazing:
         # stable to its end, where the flange contact that carries the cycle vanishes: a non-smooth fold
         return branch.grazing_mps, "continuation", branch.status
     y_fc = model.flange_clearance(p)

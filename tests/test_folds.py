@@ -144,7 +144,7 @@ def test_a_branch_from_a_run_that_ends_at_a_grazing_gives_the_grazing_speed(monk
 
     monkeypatch.setattr(nl, "ramp_method", lambda *a, **k: (_ for _ in ()).throw(AssertionError("the ramp ran")))
     m = load_model("wheelset")
-    b = Branch(m.name, 45.0, "from a simulated cycle", left_range=False, grazing_mps=42.5)
+    b = Branch(m.name, 45.0, "from a simulated cycle", left_range=False, grazing_mps=42.5, ends_at_grazing=True)
     b.points = [OrbitPoint(v, 0.25, 8.1e-3, True, np.ones(2), np.zeros(m.nx)) for v in (45.0, 44.0, 43.1)]
     b.nonlinear_critical_speed_mps = 43.1
     assert nonlinear_speed(m, m.p_default, m.u_default, b, 45.0) == (42.5, "continuation", b.status)

@@ -357,12 +357,12 @@ def cmd_bifurcation(args) -> int:
         bifurcation_diagram(b, str(plot))
     nl, how = b.nonlinear_critical_speed_mps, "continuation (lowest stable limit cycle on the branch)"
     if b.hopf_speed_mps == b.hopf_speed_mps and b.points:
-        if b.hopf != "supercritical" and not b.folds_mps and b.grazing_mps is None:
+        if b.hopf != "supercritical" and not b.folds_mps and not b.ends_at_grazing:
             print(f"{b.hopf} branch without a fold: ramp method for the nonlinear speed ...", file=sys.stderr)
         nl, method, status = nonlinear_speed(m, p, u, b, b.hopf_speed_mps)
         if method == "ramp":
             how = f"ramp method ({status})"
-        elif b.grazing_mps is not None and nl == b.grazing_mps:
+        elif b.ends_at_grazing and nl == b.grazing_mps:
             how = "continuation (where the branch's flange contact vanishes: grazing-sliding, extrapolated)"
     hopf_v = b.hopf_speed_mps if b.hopf_speed_mps == b.hopf_speed_mps else None
     out = {
@@ -373,6 +373,7 @@ def cmd_bifurcation(args) -> int:
         "hopf": b.hopf,
         "folds_mps": b.folds_mps,
         "grazing_mps": b.grazing_mps,
+        "ends_at_grazing": b.ends_at_grazing,
         "secondary_bifurcations": [{"speed_mps": v, "kind": k} for v, k in b.secondary],
         "parametrisation": args.parametrisation,
         "status": b.status,
