@@ -80,8 +80,8 @@ class Branch:
     amplitude_wheelset: str = ""
     #: the branch stopped because it left its amplitude or speed range (not because its steps ran out or failed)
     left_range: bool = False
-    #: where a branch followed from a run ends in a grazing-sliding bifurcation (m/s): the speed at which the
-    #: contact time of the wheelset whose contact is vanishing reaches zero (``grazing_speed``)
+    #: the last grazing-sliding bifurcation (m/s) a branch followed from a run met: the speed at which the contact
+    #: time of the wheelset whose contact is vanishing reaches zero (``grazing_speed``)
     grazing_mps: float | None = None
     #: the branch ends there (a run just below the grazing left the cycle: a non-smooth fold); else the cycle
     #: persisted on the tread and the branch goes on past it
@@ -524,8 +524,9 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             branch.left_range = True
             break
         vg = grazing_speed(branch.points[-2], pt) if start is not None else None
-        if (vg is not None and branch.grazing_mps is None and pt.stable
-                and 0 <= pt.speed_mps - vg < GRAZING_STOP_REL * pt.speed_mps):
+        if (vg is not None and pt.stable and 0 <= pt.speed_mps - vg < GRAZING_STOP_REL * pt.speed_mps
+                and (branch.grazing_mps is None or vg < branch.grazing_mps - GRAZING_STOP_REL * pt.speed_mps)):
+            # (each grazing once: on the vehicle the leading wheelset's at 42.5 m/s, the second's at 40.2-40.8)
             # the steps crawl as the sliding segment vanishes; whether the cycle persists past the grazing (on the
             # tread) or ends there (a non-smooth fold) is decided by a run just below it from this orbit
             branch.grazing_mps = vg
