@@ -421,6 +421,20 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                 return z, J, True
         return z, J, False
 
+    def at_speed(v):
+        """The extra condition V = v (m/s): a first orbit at a run's speed."""
+        def cond(zz):
+            dg = np.zeros(n + 2)
+            dg[n + 1] = 1.0
+            return zz[n + 1] - v, dg
+        return cond
+
+    def on_branch(zz, a_prev):
+        """Newton's orbit keeps at least half the amplitude (m) of the last: a long step past a fold, or a hop,
+        can land on the equilibrium, a "cycle" of any period (measured from a simulated flange cycle of the thesis
+        wheelset: 8.1 mm at 45.5 m/s, then 0 mm): not this branch."""
+        return _amplitude(model, p, u, zz, iy, eq_at(zz[n + 1])) >= 0.5 * a_prev
+
     def amp_cond(z):
         xe_v = eq_at(z[n + 1])
         dg = np.zeros(n + 2)
@@ -429,12 +443,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
 
     if start is not None:
         z, phase[:] = _cycle_from_run(model, p, u, start[0], float(start[1]), iyd)
-        v_s = z[n + 1]
-
-        def amp_cond(zz, v_s=v_s):   # the first orbit at the run's speed; pseudo-arclength from there
-            dg = np.zeros(n + 2)
-            dg[n + 1] = 1.0
-            return zz[n + 1] - v_s, dg
+        amp_cond = at_speed(z[n + 1])   # the first orbit at the run's speed; pseudo-arclength from there
 
     z, J, ok = newton(z, amp_cond)
     branch = Branch(model.name, Vh, "unknown", amplitude_wheelset=ref.body)
@@ -491,10 +500,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             return float(np.dot(tan, zz - zp)), tan
 
         zn, J, ok = newton(zp, arc, it=15, J0=J_orbit)
-        if ok and _amplitude(model, p, u, zn, iy, eq_at(zn[n + 1])) < 0.5 * branch.points[-1].amplitude_m:
-            # a long step past a fold can land Newton on the equilibrium, a "cycle" of any period (measured from a
-            # simulated flange cycle of the thesis wheelset: 8.1 mm at 45.5 m/s, then 0 mm): not this branch
-            ok = False
+        ok = ok and on_branch(zn, branch.points[-1].amplitude_m)
         if not ok:
             ds *= 0.5
             if ds < 1e-6:
@@ -536,15 +542,10 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             except ValueError:
                 z_hop = None
             if z_hop is not None:
-                def at_hop(zz, v_hop=v_hop):
-                    dg = np.zeros(n + 2)
-                    dg[n + 1] = 1.0
-                    return zz[n + 1] - v_hop, dg
-
                 phase_prev = list(phase)
                 phase[:] = phase_hop
-                z_new, J_new, ok = newton(z_hop, at_hop)
-                if ok and _amplitude(model, p, u, z_new, iy, eq_at(v_hop)) > 0.5 * pt.amplitude_m:
+                z_new, J_new, ok = newton(z_hop, at_speed(v_hop))
+                if ok and on_branch(z_new, pt.amplitude_m):
                     z, J_orbit, zs = z_new, J_new, [z_new]
                     tan = np.linalg.svd(periodic_jacobian(J_new))[2][-1]
                     tan = -tan if tan[n + 1] > 0 else tan
@@ -614,9 +615,7 @@ def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V
         return np.concatenate([x0, [T, V]]), (iyd, 0.0)
     last = np.flatnonzero(r.t >= r.t[-1] - T)          # the last period, on the output grid
     X = r.x[last]
-    Y = np.array(model.functions["outputs"].map(len(last))(X.T, np.tile(u[:, None], len(last)),
-                                                           np.tile(q[:, None], len(last))))
-    tread = np.all(np.rint(Y[rows]) == 0, axis=0)
+    tread = np.all(np.rint(r.y[np.ix_(last, rows)]) == 0, axis=1)
     if not tread.any():
         raise ValueError(f"the cycle at {V:g} m/s is never in tread contact on every wheel; no section to start on")
     run = best = end = 0
