@@ -104,6 +104,10 @@ FD_STEP_V = 1e-4
 #: Newton iterate to the next and Newton stalled at residuals of 1e-7 (10 Jacobians an orbit).  At 1e-11 the flow
 #: is within 6e-11, a flow costs 1.25x, and Newton converges quadratically to 1e-10 in 4 iterations
 FD_RTOL, FD_ATOL = 1e-11, 1e-14
+#: the step cap of those flows: at FD_RTOL a period takes about twice the steps it takes at rtol 1e-9 (Table 4-3's
+#: (2.85e6, 1.84e6) vehicle cell at 52 m/s, 32 contact switches a period: 9694 steps against 5114, so the
+#: SHOOTING_MAX_STEPS cap failed Newton's first iterate)
+FD_MAX_STEPS = 3 * SHOOTING_MAX_STEPS
 #: above this many states a switching orbit's Jacobian comes from differences of the flow rather than from
 #: segment sensitivities and saltation matrices (``monodromy="auto"``): the vehicle's (42 states, about 16
 #: switches per period) took minutes per Jacobian, its differences 3-6 s
@@ -120,7 +124,7 @@ MULTIPLIER_TOL = {"sensitivities": 1e-6, "differences": 2e-3}
 
 
 def _orbit_integrator(name: str, model: Model, rhs: ca.Function, u: np.ndarray, p: np.ndarray, rtol: float,
-                      atol: float) -> ca.Function:
+                      atol: float, max_steps: int = SHOOTING_MAX_STEPS) -> ca.Function:
     """CVODES over the unit time interval of x' = T f(x, u, p(V)), with parameters (T, V) (s, m/s)."""
     x = ca.MX.sym("x", model.nx)
     par = ca.MX.sym("par", 2)  # T, V
@@ -128,7 +132,7 @@ def _orbit_integrator(name: str, model: Model, rhs: ca.Function, u: np.ndarray, 
     pm = ca.vertcat(*[par[1] if i == iv else p[i] for i in range(model.np)])
     ode = par[0] * rhs(x, ca.DM(u), pm)
     return ca.integrator(name, "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
-                         {"abstol": atol, "reltol": rtol, "max_num_steps": SHOOTING_MAX_STEPS})
+                         {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps})
 
 
 class _Shooting:
@@ -153,7 +157,8 @@ class _Shooting:
         Jacobian."""
         if self._fd1 is None:
             m = self._model
-            self._fd1 = _orbit_integrator("orbit_fine", m, m.functions["rhs"], self._u, self._p, *self._fd_tol)
+            self._fd1 = _orbit_integrator("orbit_fine", m, m.functions["rhs"], self._u, self._p, *self._fd_tol,
+                                          FD_MAX_STEPS)
         return np.array(self._fd1(x0=z[:self.n], p=z[self.n:])["xf"]).ravel()
 
     def jac_differences(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -165,7 +170,8 @@ class _Shooting:
         n = self.n
         if self._fd is None:
             m = self._model
-            integ = _orbit_integrator("orbit_fd", m, m.functions["rhs"], self._u, self._p, *self._fd_tol)
+            integ = _orbit_integrator("orbit_fd", m, m.functions["rhs"], self._u, self._p, *self._fd_tol,
+                                      FD_MAX_STEPS)
             self._fd = integ.map(2 * (n + 2) + 1, "thread", 2)
         h = np.full(n + 2, FD_STEP)
         h[n + 1] = FD_STEP_V
@@ -582,11 +588,70 @@ def _predictor(zs: list[np.ndarray], ds: float, tan: np.ndarray) -> np.ndarray:
     return sum(wi * zi for wi, zi in zip(w, zs[-3:], strict=True))
 
 
+def _mean_period(t: np.ndarray, y: np.ndarray, n: int = 4) -> float | None:
+    """Mean of the last ``n`` periods (s) of the oscillation y(t) in the run's second half: the spacing of its
+    rising crossings through its mean, each counted only after y has been below the mean by a quarter of the
+    half range.  None with fewer than n + 1 such crossings.  Not the lateral rate's zeros: in flange contact
+    the wheel bounces off the flange, and the rate changes sign several times in one period (Table 4-3's
+    (2.85e6, 1.84e6) vehicle cell at 52 m/s: three falls through zero per period)."""
+    h = t >= 0.5 * (t[0] + t[-1])
+    t, y = t[h], y[h] - y[h].mean()
+    band = 0.25 * 0.5 * np.ptp(y)
+    if not band > 0:
+        return None
+    crossings, armed = [], False
+    for i in range(1, len(y)):
+        armed = armed or y[i - 1] < -band
+        if armed and y[i - 1] < 0 <= y[i]:
+            crossings.append(t[i - 1] + (t[i] - t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1]))
+            armed = False
+    return float(np.diff(crossings[-n - 1:]).mean()) if len(crossings) > n else None
+
+
+#: a run that a first orbit is taken from goes on, ``t_run`` s at a time up to CYCLE_RUN_MAX_S, until its state at
+#: the section comes back within CYCLE_SETTLED (max norm, SI units) from one period to the next.  On Table 4-3's
+#: (2.85e6, 1.84e6) vehicle cell at 52 m/s a multiplier of about 0.983 drifts the rear wheelsets' offsets for
+#: minutes: after 60 s the section state still moved 1.8e-4 a period and Newton diverged from it; after 120 s, 5e-6
+CYCLE_SETTLED = 1e-5
+CYCLE_RUN_MAX_S = 240.0
+
+
+def _section_drift(t: np.ndarray, X: np.ndarray, k: int, c: float, rising: bool) -> float:
+    """max |x_j+1 - x_j| between the run's last two crossings of the section x[k] = c in one direction (the
+    states linearly interpolated to each crossing); inf with fewer than two."""
+    y = X[:, k] - c if rising else c - X[:, k]
+    i = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
+    if len(i) < 2:
+        return np.inf
+    w = (y[i] / (y[i] - y[i + 1]))[-2:, None]
+    Xc = X[i[-2:]] + w * (X[i[-2:] + 1] - X[i[-2:]])
+    return float(np.abs(Xc[1] - Xc[0]).max())
+
+
 def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V: float, iyd: int,
                     t_run: float = 60.0) -> tuple[np.ndarray, tuple[int, float]]:
-    """z = (x0, T, V) of the cycle a run from state ``x`` at ``V`` (m/s) settles on within ``t_run`` s, and the
-    phase condition (k, c), x0[k] = c, it is to be continued with.  T (s) is the mean of its last four periods,
-    between the falls through zero of the lateral rate ``iyd``.  A starting guess for Newton, not an orbit.
+    """z = (x0, T, V) of the cycle a run from state ``x`` at ``V`` (m/s) settles on, and the phase condition
+    (k, c), x0[k] = c, it is to be continued with.  The run goes on ``t_run`` s at a time until it has settled
+    (``CYCLE_SETTLED``) or for CYCLE_RUN_MAX_S.  T (s) is the mean of its last four periods (``_mean_period``).
+    A starting guess for Newton, not an orbit."""
+    from .simulate import simulate
+
+    q = np.asarray(p, dtype=float).copy()
+    q[model.params["V"].index] = V
+    xs, t_done = np.asarray(x, dtype=float), 0.0
+    while True:
+        r = simulate(model, q, x0=xs, t_end=t_run, inputs=u, dt_out=1e-3, stop_on_derailment=False)
+        t_done += t_run
+        z, (k, c), i0 = _cycle_in_run(model, r, V, iyd, t_done)
+        drift = _section_drift(r.t, r.x, k, c, rising=bool(r.x[min(i0 + 1, len(r.t) - 1), k] >= r.x[i0, k]))
+        if drift < CYCLE_SETTLED or t_done >= CYCLE_RUN_MAX_S:
+            return z, (k, c)
+        xs = r.x[-1]
+        interrupt_check()
+
+
+def _cycle_in_run(model: Model, r, V: float, iyd: int, t_done: float) -> tuple[np.ndarray, tuple[int, float], int]:
+    """(z, (k, c), index of x0 in the run) of ``_cycle_from_run`` from one stretch of the run, ``r``.
 
     On a model with contact regimes x0 is the middle of the longest stretch of the last period on which every wheel
     is in tread contact, and k the lateral displacement of the wheelset crossing it fastest (relative to its
@@ -594,25 +659,19 @@ def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V
     differentiable, and a shooting from there fails (Table 4-3's (2.85e6, 5.84e5) vehicle cell: Newton failed
     below 44.0 m/s, once the rear bogie's wheelset was sliding at the start too).  Without regimes x0 is the last
     turning point, k = ``iyd``, c = 0, as from the Hopf point."""
-    from .simulate import simulate
-
-    q = np.asarray(p, dtype=float).copy()
-    q[model.params["V"].index] = V
-    r = simulate(model, q, x0=np.asarray(x, dtype=float), t_end=t_run, inputs=u, dt_out=1e-3,
-                 stop_on_derailment=False)
+    wheelsets = model.structure.wheelsets
+    iy = next((ws.lateral for ws in wheelsets if ws.lateral_rate == iyd), None)
+    T = _mean_period(r.t, r.x[:, iyd if iy is None else iy])
+    if T is None:
+        raise ValueError(f"the run at {V:g} m/s settles on no oscillation (fewer than 5 periods in the last "
+                         f"half of {t_done:g} s); start from a state on a hunting cycle")
     yd = r.x[:, iyd]
     k = np.flatnonzero((yd[:-1] > 0) & (yd[1:] <= 0))
-    if len(k) < 5:
-        raise ValueError(f"the run at {V:g} m/s settles on no oscillation (fewer than 5 turning points in "
-                         f"{t_run:g} s); start from a state on a hunting cycle")
     w = yd[k] / (yd[k] - yd[k + 1])          # linear interpolation to the zero of the rate
-    t0 = r.t[k] + w * (r.t[k + 1] - r.t[k])
-    T = float(np.diff(t0[-5:]).mean())
-    wheelsets = model.structure.wheelsets
     rows = [ws.regime_output for ws in wheelsets]
     if any(row is None for row in rows):
         x0 = r.x[k[-1]] + w[-1] * (r.x[k[-1] + 1] - r.x[k[-1]])
-        return np.concatenate([x0, [T, V]]), (iyd, 0.0)
+        return np.concatenate([x0, [T, V]]), (iyd, 0.0), int(k[-1])
     last = np.flatnonzero(r.t >= r.t[-1] - T)          # the last period, on the output grid
     X = r.x[last]
     tread = np.all(np.rint(r.y[np.ix_(last, rows)]) == 0, axis=1)
@@ -628,7 +687,7 @@ def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V
     spread = np.ptp(X[:, [ws.lateral for ws in wheelsets]], axis=0)
     speed = np.abs(x0[[ws.lateral_rate for ws in wheelsets]]) / np.maximum(spread, 1e-12)
     ks = wheelsets[int(np.argmax(speed))].lateral
-    return np.concatenate([x0, [T, V]]), (ks, float(x0[ks]))
+    return np.concatenate([x0, [T, V]]), (ks, float(x0[ks])), int(last[i_mid])
 
 
 def _amplitude_steps(branch: Branch, z, n, iy, iv, a0, a_max, da_range, n_points, v_range, eq_at, newton, point,
@@ -755,20 +814,21 @@ def hopf_kind(points: list[OrbitPoint], v_hopf: float) -> str:
 
 
 def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, v_linear: float,
-                    rate_mps2: float = 0.05) -> tuple[float | None, str, str]:
+                    rate_mps2: float = 0.05, dwell_s: float | None = None) -> tuple[float | None, str, str]:
     """The nonlinear critical speed (m/s) from a branch, the method that gave it ("continuation" or "ramp")
     and that method's status.
 
-    A supercritical branch, or one that folds, gives it directly (lowest stable cycle).  A subcritical branch
-    that ends without a fold (the continuation stopped, or left its amplitude range before turning) does not:
-    the stable large-amplitude cycle is then found by the ramp method from 1.3 x ``v_linear`` (m/s) at
-    ``rate_mps2`` (m/s^2) instead.  Nor does a branch whose steps ran out on unstable orbits before it left its
-    range: further folds may bring stable cycles at lower speeds (Table 4-3's (2.85e6, 1.84e6) vehicle cell folds
-    at 49.37, 50.22 and 47.40 m/s within 4.3 mm, the thesis method hunts down to 46.6); the ramp runs too, and
-    the lower speed is the answer.  Nor, on a profile with a flange, does a subcritical branch whose steps ran out
-    on stable tread cycles, short of the flange: the flange-hunting cycle may be a branch of its own reaching far
-    lower (Table 4-3's (2.85e6, 5.84e5) vehicle cell folds on the tread at 68.23 m/s within 1 mm, while runs from
-    the hunting motion at 88.9 m/s keep hunting in flange contact at 50 m/s; the ramp says 40.25, measured)."""
+    A supercritical branch, or one that folds, gives it directly (lowest stable cycle). A subcritical branch that
+    ends without a fold (the continuation stopped, or left its amplitude range before turning) does not: the stable
+    large-amplitude cycle is then found by the ramp method from 1.3 x ``v_linear`` (m/s) at ``rate_mps2`` (m/s^2),
+    dwelling ``dwell_s`` s at each speed (``ramp_method``), instead. Nor does a branch whose steps ran out on
+    unstable orbits before it left its range: further folds may bring stable cycles at lower speeds (Table 4-3's
+    (2.85e6, 1.84e6) vehicle cell folds at 49.37, 50.22 and 47.40 m/s within 4.3 mm, the thesis method hunts down to
+    46.6); the ramp runs too, and the lower speed is the answer. Nor, on a profile with a flange, does a subcritical
+    branch whose steps ran out on stable tread cycles, short of the flange: the flange-hunting cycle may be a branch
+    of its own reaching far lower (Table 4-3's (2.85e6, 5.84e5) vehicle cell folds on the tread at 68.23 m/s within
+    1 mm, while runs from the hunting motion at 88.9 m/s keep hunting in flange contact at 50 m/s; the ramp says
+    40.25, measured)."""
     v_cont = branch.nonlinear_critical_speed_mps
     if branch.hopf == "from a simulated cycle" and branch.folds_mps:
         # the run's branch turned back at its fold: its lowest stable cycle is the speed down to which that hunting
@@ -785,7 +845,7 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
             return v_cont, "continuation", branch.status
     from .nonlinear import ramp_method
 
-    r = ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2)
+    r = ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2, dwell_s=dwell_s)
     if v_cont is not None and (r.critical_speed_mps is None or v_cont <= r.critical_speed_mps):
         return v_cont, "continuation", f"{branch.status}; the ramp method: {r.status}"
     return r.critical_speed_mps, "ramp", r.status

@@ -144,8 +144,11 @@ def bifurcation_diagram(branch, path: str) -> None:
     for f in branch.folds_mps:
         ax.axvline(f, color="g", ls=":", label=f"fold {f:.2f} m/s")
     if getattr(branch, "grazing_mps", None) is not None:
+        # a grazing the cycle survived (it goes on in tread contact) is not where the branch ends
+        what = ("branch ends: flange contact lost" if getattr(branch, "ends_at_grazing", False)
+                else "a wheel's flange contact ends, cycle persists")
         ax.axvline(branch.grazing_mps, color="darkorange", ls="-.",
-                   label=f"flange contact ends (grazing, extrapolated) {branch.grazing_mps:.2f} m/s")
+                   label=f"{what} (grazing, extrapolated) {branch.grazing_mps:.2f} m/s")
     marks = {"period_doubling": ("s", "period doubling"), "torus": ("D", "torus (Neimark-Sacker)")}
     for v, kind in getattr(branch, "secondary", []):
         k = int(np.argmin(np.abs(V - v)))

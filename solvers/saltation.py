@@ -110,7 +110,10 @@ class PiecewiseFlow:
             self._grids[n] = ca.integrator("dense", "cvodes", self._dae, 0.0, np.arange(1, n + 1) / n,
                                            {"abstol": 1e-13, "reltol": 1e-10, "max_num_steps": 500000,
                                             "disable_internal_warnings": True})
-        X = np.array(self._grids[n](x0=x0, p=[T, V])["xf"]).T
+        # on a diverging Newton iterate the dense pass fails with CasADi's "NaN detected" dumps; the caller
+        # turns that failure into a failed orbit, so the dumps would only reach the user as noise
+        with failure_dumps_silenced():
+            X = np.array(self._grids[n](x0=x0, p=[T, V])["xf"]).T
         return np.vstack([np.asarray(x0, float)[None], X])
 
     # -- switches --------------------------------------------------------------------------------------------

@@ -118,6 +118,8 @@ STUDY_KEYS = {"name": "study name", "title": "title", "model": "model name", "me
 OPTION_RANGES = {
     "v_max": ("m/s", 1.0, 300.0), "n_grid": ("speeds", 10, 100000), "tol_rel": ("-", 1e-4, 0.2),
     "ramp_start_factor": ("-", 1.0, 3.0), "rate_mps2": ("m/s^2", 1e-3, 5.0), "n_points": ("steps", 1, 1000),
+    # the ramp's dwell at each speed (default the thesis run length, ``nonlinear.run_length_s``)
+    "dwell_s": ("s", 1.0, 600.0),
     "ds": ("-", 1e-6, 1.0), "amplitude0": ("m", 1e-7, 0.01), "amplitude_speed_mps": ("m/s", 1.0, 300.0),
     # track-test: the speeds tried, from v_start in steps of v_step up to v_max (m/s)
     "v_start": ("m/s", 1.0, 300.0), "v_step": ("m/s", 0.1, 50.0), "rtol": ("-", 1e-9, 1e-3),
@@ -328,7 +330,8 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
         out["nonlinear_status"] = r.status
     elif method == "ramp":
         r = ramp_method(m, p, u, v_start=options.get("ramp_start_factor", 1.3) * vc,
-                        rate_mps2=options.get("rate_mps2", 0.05), tol_rel=options.get("tol_rel", 0.01))
+                        rate_mps2=options.get("rate_mps2", 0.05), tol_rel=options.get("tol_rel", 0.01),
+                        dwell_s=options.get("dwell_s"))
         out["critical_speed_mps"] = r.critical_speed_mps
         out["nonlinear_status"] = r.status
     else:
@@ -336,7 +339,8 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
                             amplitude0=options.get("amplitude0", 3e-4))
         out["hopf"] = b.hopf
         out["folds_mps"] = b.folds_mps
-        v_nl, how, status = nonlinear_speed(m, p, u, b, vc, rate_mps2=options.get("rate_mps2", 0.05))
+        v_nl, how, status = nonlinear_speed(m, p, u, b, vc, rate_mps2=options.get("rate_mps2", 0.05),
+                                            dwell_s=options.get("dwell_s"))
         out["critical_speed_mps"] = v_nl
         out["nonlinear_status"] = (f"continuation: {status}" if how == "continuation"
                                    else f"continuation: subcritical up to the flange; ramp: {status}")

@@ -69,10 +69,11 @@ def test_a_subcritical_branch_that_stops_on_stable_tread_cycles_short_of_the_fla
     m = load_model("wheelset")
     p = m.p_default
     yfc = m.flange_clearance(p)
-    ramps = []
+    ramps, dwells = [], [None, 60.0]
 
-    def fake_ramp(model, p, u, v_start, rate_mps2):
+    def fake_ramp(model, p, u, v_start, rate_mps2, dwell_s=None):
         ramps.append(v_start)
+        assert dwell_s == dwells[len(ramps) - 1]
         return SimpleNamespace(critical_speed_mps=40.0, status="oscillation died")
 
     monkeypatch.setattr(nl, "ramp_method", fake_ramp)
@@ -87,6 +88,9 @@ def test_a_subcritical_branch_that_stops_on_stable_tread_cycles_short_of_the_fla
     tread = branch([1e-3, 2e-3, 3e-3], [44.9, 44.8, 44.85], [False, True, True])
     assert nonlinear_speed(m, p, m.u_default, tread, 45.0) == (40.0, "ramp", "oscillation died")
     assert ramps == [pytest.approx(1.3 * 45.0)]
+    # the dwell is the caller's (``--ramp-dwell``, the study option ``dwell_s``), passed through to the ramp
+    assert nonlinear_speed(m, p, m.u_default, tread, 45.0, dwell_s=60.0)[:2] == (40.0, "ramp")
+    ramps.pop()
     flange = branch([4e-3, yfc + 5e-5, yfc + 1e-4], [44.9, 44.7, 45.5], [False, True, True])
     v, how, _ = nonlinear_speed(m, p, m.u_default, flange, 45.0)
     assert (v, how) == (44.7, "continuation") and len(ramps) == 1
@@ -167,3 +171,39 @@ def test_the_parabolic_predictor_beats_the_tangent_on_a_curved_branch():
     e_par = np.linalg.norm(_predictor(zs, ds, tangent) - truth)
     assert e_tan == pytest.approx(ds ** 2 / 2, rel=0.01)
     assert e_par == pytest.approx(ds ** 3, rel=0.1)
+
+
+def test_the_period_of_a_run_is_not_fooled_by_flange_bounces():
+    """In flange contact the wheel bounces off the flange and its lateral rate changes sign several times a
+    period; the period (s) comes from the displacement's rising crossings through its mean, with hysteresis, so a
+    bounce near each turning point (three falls of the rate through zero a period, as measured on Table 4-3's
+    (2.85e6, 1.84e6) vehicle cell at 52 m/s) leaves it exact."""
+    from railhunt.solvers.continuation import _mean_period
+
+    T = 0.23
+    t = np.arange(0.0, 10.0, 1e-4)
+    y = 8e-3 * np.sin(2 * np.pi * t / T) + 4e-4 * np.sin(2 * np.pi * 11 * t / T)
+    yd = np.gradient(y, t)
+    falls = np.flatnonzero((yd[:-1] > 0) & (yd[1:] <= 0))
+    assert np.mean(np.diff(t[falls])) < 0.5 * T          # the rate's zeros would give a third of the period or so
+    assert _mean_period(t, y) == pytest.approx(T, rel=1e-5)
+    assert _mean_period(t, np.zeros_like(t)) is None     # no oscillation
+    assert _mean_period(t[:4000], y[:4000]) is None       # fewer than five periods in the second half
+
+
+def test_the_section_drift_of_a_run_is_its_state_change_from_one_period_to_the_next():
+    """A spiral x = (e^-at sin wt, e^-at cos wt) crosses the section x0 = 0 upwards once a period; between the
+    last two crossings its state (0, e^-at) has changed by e^-at (1 - e^-aT) at the earlier one, and a circle's
+    not at all."""
+    from railhunt.solvers.continuation import _section_drift
+
+    a, w = 0.2, 2 * np.pi / 0.25
+    t = np.arange(0.0, 3.0, 1e-5)
+    X = np.exp(-a * t)[:, None] * np.column_stack([np.sin(w * t), np.cos(w * t)])
+    up = np.flatnonzero((X[:-1, 0] < 0) & (X[1:, 0] >= 0))
+    t1 = t[up[-2]]
+    assert _section_drift(t, X, 0, 0.0, rising=True) == pytest.approx(np.exp(-a * t1) * (1 - np.exp(-a * 0.25)),
+                                                                      rel=1e-3)
+    periodic = np.column_stack([np.sin(w * t), np.cos(w * t)])
+    assert _section_drift(t, periodic, 0, 0.0, rising=True) < 1e-8     # a settled cycle comes back to itself
+    assert _section_drift(t[:100], X[:100], 0, 0.0, rising=True) == np.inf

@@ -359,7 +359,7 @@ def cmd_bifurcation(args) -> int:
     if b.hopf_speed_mps == b.hopf_speed_mps and b.points:
         if b.hopf != "supercritical" and not b.folds_mps and not b.ends_at_grazing:
             print(f"{b.hopf} branch without a fold: ramp method for the nonlinear speed ...", file=sys.stderr)
-        nl, method, status = nonlinear_speed(m, p, u, b, b.hopf_speed_mps)
+        nl, method, status = nonlinear_speed(m, p, u, b, b.hopf_speed_mps, dwell_s=args.ramp_dwell)
         if method == "ramp":
             how = f"ramp method ({status})"
         elif b.ends_at_grazing and nl == b.grazing_mps:
@@ -546,8 +546,13 @@ def build_parser() -> argparse.ArgumentParser:
     bf.add_argument("--from-hunting", type=speed, metavar="V",
                     help="instead of the Hopf point, start on the hunting cycle at V m/s (20 s from the thesis "
                          "disturbance at 1.3 x the linear critical speed, then 60 s at V) and follow it down in "
-                         "speed through its fold: the flange-hunting branch, where the Hopf branch does not reach it "
+                         "speed to its fold, or to the grazing where its flange contact is lost and a run leaves the "
+                         "cycle: the flange-hunting branch, where the Hopf branch does not reach it "
                          "(pseudo-arclength from --ds; 0.05 suits a flange branch)")
+    bf.add_argument("--ramp-dwell", type=number("s", 1.0, 600.0), default=None, metavar="S",
+                    help="where the ramp method gives the nonlinear speed: its dwell at each speed in s, [1, 600] "
+                         "(default the thesis run length, 10 s for the truck and the vehicle; 60 s brings the "
+                         "vehicle's ramp within about 1 %% of the fold, benchmarks/RESULTS.md)")
     bf.add_argument("--monodromy", choices=["auto", "saltation", "differences"], default="auto",
                     help="orbit Jacobians: CVODES sensitivities (with saltation matrices at contact switches), "
                          "central differences of the flow for every orbit, or auto (above 20 states: differences "
