@@ -11,6 +11,7 @@ same process).
 Usage: python benchmarks/bench_folds.py [--table 2-4] [--cells 0 1 ...] [--no-conical] [--points 30] [--da-min 1e-6]
        [--decide V ...]  (120 s runs at those speeds instead, where fold and ramp disagree)
        [--from-hunting V]  (the branch from the cycle a run settles on at V m/s instead of from the Hopf point)
+       [--ramp-dwell S ...]  (only the ramp, with each of these dwells in s, to compare with a fold found before)
 """
 
 from __future__ import annotations
@@ -63,6 +64,20 @@ def cell(m, p, u, label: str, points: int, da_min: float | None = None, from_hun
           flush=True)
 
 
+def ramps(m, p, u, label: str, dwells: list[float]) -> None:
+    """The ramp method alone from 1.3 x the Hopf speed at 0.05 m/s^2, once with each dwell (s): its bias below a
+    fold, where the motion decays slowly, shrinks as the dwell grows (``ramp_method``)."""
+    from railhunt.solvers.critical import critical_speeds
+
+    vc = critical_speeds(m, p, u).critical_speed_mps
+    for dw in dwells:
+        t0 = time.perf_counter()
+        r = ramp_method(m, p, u, v_start=1.3 * vc, rate_mps2=0.05, dwell_s=dw)
+        vr = r.critical_speed_mps
+        print(f"{label} | Hopf {vc:.2f} m/s | dwell {dw:g} s | ramp " + (f"{vr:.2f}" if vr else "none")
+              + f" m/s | {time.perf_counter() - t0:.0f} s | {r.status}", flush=True)
+
+
 def decide(m, p, u, speeds: list[float], t_end: float = 120.0, start_mm: float = 8.05,
            from_speed: float | None = None) -> None:
     """Where fold and ramp disagree: long runs from the model's initial disturbance scaled so that the leading
@@ -111,23 +126,27 @@ def main() -> None:
     ap.add_argument("--from-hunting", type=float, metavar="V",
                     help="continue instead from the cycle the hunting motion settles on at this speed (m/s), down "
                          "in speed by pseudo-arclength (the flange-hunting branch of the stiff cells)")
+    ap.add_argument("--ramp-dwell", type=float, nargs="+", metavar="S",
+                    help="instead of the continuation: the ramp alone with each of these dwells (s), each cell")
     a = ap.parse_args()
     tab = THESIS_TABLES[a.table]
     m = load_model(tab["model"])
     p = m.parameters(tab["set"])
     print(f"machine: {platform.machine()} python {platform.python_version()}")
-    if not a.decide:
+    if not a.decide and not a.ramp_dwell:
         print("cell (k_px, k_py N/m) | Hopf m/s | Hopf type | fold m/s | largest amplitude mm | orbits | "
               "continuation s | ramp m/s | fold vs ramp | ramp s | status")
     cells = list(itertools.product(tab["k_px"], tab["k_py"]))
     for i, (kx, ky) in enumerate(cells):
-        if (a.cells is None or i in a.cells) and a.decide:
+        if (a.cells is None or i in a.cells) and a.ramp_dwell:
+            ramps(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.ramp_dwell)
+        elif (a.cells is None or i in a.cells) and a.decide:
             print(f"{a.table} ({kx:.3g}, {ky:.3g})")
             decide(m, p, uniform_inputs(m, kx, ky), a.decide, from_speed=a.from_speed)
         elif a.cells is None or i in a.cells:
             cell(m, p, uniform_inputs(m, kx, ky), f"{a.table} ({kx:.3g}, {ky:.3g})", a.points, a.da_min,
                  a.from_hunting)
-    if not a.no_conical and not a.decide:
+    if not a.no_conical and not a.decide and not a.ramp_dwell:
         mc = load_model("wheelset_conical")
         cell(mc, mc.p_default, mc.u_default, "wheelset_conical (defaults)", a.points)
 

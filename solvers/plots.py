@@ -139,8 +139,10 @@ def bifurcation_diagram(branch, path: str) -> None:
     for k in range(len(V) - 1):
         ax.plot(V[k:k + 2], A[k:k + 2], "b-" if st[k] and st[k + 1] else "r--", lw=1.6)
     ax.plot([min(V.min(), branch.hopf_speed_mps) * 0.95, branch.hopf_speed_mps], [0, 0], "b-", lw=1.6)
-    ax.plot([branch.hopf_speed_mps, V.max() * 1.02], [0, 0], "r--", lw=1.6)
-    ax.plot(branch.hopf_speed_mps, 0, "ko", label=f"Hopf ({branch.hopf}) {branch.hopf_speed_mps:.2f} m/s")
+    ax.plot([branch.hopf_speed_mps, max(V.max(), branch.hopf_speed_mps) * 1.02], [0, 0], "r--", lw=1.6)
+    # a branch followed from a run does not start at the Hopf point, whose type it then does not know
+    kind = "linear critical speed" if branch.hopf == "from a simulated cycle" else branch.hopf
+    ax.plot(branch.hopf_speed_mps, 0, "ko", label=f"Hopf ({kind}) {branch.hopf_speed_mps:.2f} m/s")
     for f in branch.folds_mps:
         ax.axvline(f, color="g", ls=":", label=f"fold {f:.2f} m/s")
     if getattr(branch, "grazing_mps", None) is not None:
