@@ -104,10 +104,10 @@ FD_STEP_V = 1e-4
 #: Newton iterate to the next and Newton stalled at residuals of 1e-7 (10 Jacobians an orbit).  At 1e-11 the flow
 #: is within 6e-11, a flow costs 1.25x, and Newton converges quadratically to 1e-10 in 4 iterations
 FD_RTOL, FD_ATOL = 1e-11, 1e-14
-#: the step cap of those flows: at FD_RTOL a period takes about twice the steps it takes at rtol 1e-9 (Table 4-3's
-#: (2.85e6, 1.84e6) vehicle cell at 52 m/s, 32 contact switches a period: 9694 steps against 5114, so the
-#: SHOOTING_MAX_STEPS cap failed Newton's first iterate)
-FD_MAX_STEPS = 3 * SHOOTING_MAX_STEPS
+#: the step cap of those flows, in SHOOTING_MAX_STEPS: at FD_RTOL a period takes about twice the steps it takes at
+#: rtol 1e-9 (Table 4-3's (2.85e6, 1.84e6) vehicle cell at 52 m/s, 32 contact switches a period: 9694 steps
+#: against 5114, so the SHOOTING_MAX_STEPS cap failed Newton's first iterate)
+FD_MAX_STEPS_FACTOR = 3
 #: above this many states a switching orbit's Jacobian comes from differences of the flow rather than from
 #: segment sensitivities and saltation matrices (``monodromy="auto"``): the vehicle's (42 states, about 16
 #: switches per period) took minutes per Jacobian, its differences 3-6 s
@@ -124,15 +124,16 @@ MULTIPLIER_TOL = {"sensitivities": 1e-6, "differences": 2e-3}
 
 
 def _orbit_integrator(name: str, model: Model, rhs: ca.Function, u: np.ndarray, p: np.ndarray, rtol: float,
-                      atol: float, max_steps: int = SHOOTING_MAX_STEPS) -> ca.Function:
-    """CVODES over the unit time interval of x' = T f(x, u, p(V)), with parameters (T, V) (s, m/s)."""
+                      atol: float, steps_factor: int = 1) -> ca.Function:
+    """CVODES over the unit time interval of x' = T f(x, u, p(V)), with parameters (T, V) (s, m/s), capped at
+    ``steps_factor`` x SHOOTING_MAX_STEPS steps (read when called)."""
     x = ca.MX.sym("x", model.nx)
     par = ca.MX.sym("par", 2)  # T, V
     iv = model.params["V"].index
     pm = ca.vertcat(*[par[1] if i == iv else p[i] for i in range(model.np)])
     ode = par[0] * rhs(x, ca.DM(u), pm)
     return ca.integrator(name, "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
-                         {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps})
+                         {"abstol": atol, "reltol": rtol, "max_num_steps": steps_factor * SHOOTING_MAX_STEPS})
 
 
 class _Shooting:
@@ -158,7 +159,7 @@ class _Shooting:
         if self._fd1 is None:
             m = self._model
             self._fd1 = _orbit_integrator("orbit_fine", m, m.functions["rhs"], self._u, self._p, *self._fd_tol,
-                                          FD_MAX_STEPS)
+                                          FD_MAX_STEPS_FACTOR)
         return np.array(self._fd1(x0=z[:self.n], p=z[self.n:])["xf"]).ravel()
 
     def jac_differences(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -171,7 +172,7 @@ class _Shooting:
         if self._fd is None:
             m = self._model
             integ = _orbit_integrator("orbit_fd", m, m.functions["rhs"], self._u, self._p, *self._fd_tol,
-                                      FD_MAX_STEPS)
+                                      FD_MAX_STEPS_FACTOR)
             self._fd = integ.map(2 * (n + 2) + 1, "thread", 2)
         h = np.full(n + 2, FD_STEP)
         h[n + 1] = FD_STEP_V
@@ -221,22 +222,36 @@ def _amplitude(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int
 GRAZING_STOP_REL = 0.015
 
 
-def grazing_speed(before: OrbitPoint, after: OrbitPoint) -> float | None:
+def grazing_speed(before: OrbitPoint, after: OrbitPoint, earlier: OrbitPoint | None = None) -> float | None:
     """Where the branch through the orbits ``before`` and ``after`` loses a wheelset's off-tread contact (m/s): a
     grazing-sliding bifurcation, in which the sliding segment on the two-point boundary shrinks to nothing as the
     orbit's turning point comes off the boundary.  Near it the segment's duration t goes as the square root of the
     distance to the bifurcation (the flow near the boundary's fold is parabolic: di Bernardo, Budd, Champneys &
     Kowalczyk, *Piecewise-smooth Dynamical Systems*, Springer 2008, ch. 8), so t^2 is linear in V and is
-    extrapolated to zero.  Of the wheelsets whose contact time falls from ``before`` to ``after``, the speed met
-    first beyond ``after``; None when none falls."""
+    extrapolated to zero.  With an ``earlier`` orbit whose contact time is larger still, t^2 = a (V - V_g) +
+    b (V - V_g)^2, the law with its next term, goes through all three: the orbits the estimate comes from are
+    10-20 ms from the grazing, where the law alone is rough.  (On Table 4-3's vehicle cells the line through the
+    last two put the grazing at 40.24 m/s where the unstable orbit at 40.38 had already lost the contact and runs
+    keep the cycle at 40.5, and at 37.12 beside a ramp's 37.19-37.28; the parabola through three: 40.34 and
+    37.20.)  The parabola's root is taken only beyond ``after`` and no further than 4x the line's.  Of the
+    wheelsets whose contact time falls from ``before`` to ``after``, the speed met first beyond ``after``; None
+    when none falls."""
     if before.contact_s is None or after.contact_s is None:
         return None
     v1, v2 = before.speed_mps, after.speed_mps
+    three = earlier is not None and earlier.contact_s is not None and (earlier.speed_mps - v1) * (v1 - v2) > 0
     best = None
-    for t1, t2 in zip(before.contact_s, after.contact_s, strict=True):
+    for w, (t1, t2) in enumerate(zip(before.contact_s, after.contact_s, strict=True)):
         if t2 <= 0 or t2 >= t1 or v1 == v2:
             continue
         vg = v2 - t2 ** 2 * (v2 - v1) / (t2 ** 2 - t1 ** 2)
+        if three and earlier.contact_s[w] > t1:
+            V = np.array([earlier.speed_mps, v1, v2])
+            roots = np.roots(np.polyfit(V - v2, np.array([earlier.contact_s[w], t1, t2]) ** 2, 2))
+            d = vg - v2   # the direction of travel, and the line's distance
+            beyond = [r.real for r in roots if abs(r.imag) < 1e-12 and 0 < r.real / d <= 4]
+            if beyond:
+                vg = v2 + min(beyond, key=abs)
         if best is None or abs(vg - v2) < abs(best - v2):
             best = vg
     return None if best is None else float(best)
@@ -499,6 +514,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     elif tan[iy] < 0:
         tan = -tan
     zs = [z]   # this stretch's orbits, for the predictor
+    last_grazing = None   # the last grazing hopped or stopped at (m/s, through two orbits)
     for step in range(step0, n_points):
         zp = _predictor(zs, ds, tan)
 
@@ -537,11 +553,16 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             break
         vg = grazing_speed(branch.points[-2], pt) if start is not None else None
         if (vg is not None and pt.stable and 0 <= pt.speed_mps - vg < GRAZING_STOP_REL * pt.speed_mps
-                and (branch.grazing_mps is None or vg < branch.grazing_mps - GRAZING_STOP_REL * pt.speed_mps)):
+                and (last_grazing is None or vg < last_grazing - GRAZING_STOP_REL * pt.speed_mps)):
             # (each grazing once: on the vehicle the leading wheelset's at 42.5 m/s, the second's at 40.2-40.8)
             # the steps crawl as the sliding segment vanishes; whether the cycle persists past the grazing (on the
             # tread) or ends there (a non-smooth fold) is decided by a run just below it from this orbit
-            branch.grazing_mps = vg
+            last_grazing = vg
+            # the speed itself through the last three orbits; the decision and the run's speed stay with the line
+            # through two, steadier where the contact times change little (through three, the estimate jumped
+            # 42.97 -> 42.12 -> 42.70 m/s over consecutive orbits on Table 4-3's (2.85e6, 5.84e5) cell)
+            branch.grazing_mps = grazing_speed(branch.points[-2], pt,
+                                               branch.points[-3] if len(branch.points) > 2 else None)
             v_hop = vg - max(pt.speed_mps - vg, 0.005 * vg)
             try:
                 z_hop, phase_hop = _cycle_from_run(model, p, u, z[:n], v_hop, iyd)
@@ -563,8 +584,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                 phase[:] = phase_prev
             branch.ends_at_grazing = True
             branch.status = (f"{len(branch.points)} orbits; ends where a wheelset's flange contact vanishes "
-                             f"(grazing-sliding, extrapolated: {vg:.2f} m/s; a run at {v_hop:.2f} m/s from the last "
-                             f"orbit leaves the cycle)")
+                             f"(grazing-sliding, extrapolated: {branch.grazing_mps:.2f} m/s; a run at {v_hop:.2f} m/s "
+                             "from the last orbit leaves the cycle)")
             break
     else:
         branch.status = f"{len(branch.points)} orbits in {n_points} continuation steps"

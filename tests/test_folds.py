@@ -139,6 +139,31 @@ def test_a_grazing_end_is_where_the_squared_contact_time_extrapolates_to_zero():
     assert grazing_speed(OrbitPoint(44.0, 0.25, 8e-3, True, np.ones(2), np.zeros(1)), after) is None
 
 
+def test_a_grazing_is_located_by_the_square_root_law_with_its_next_term_through_three_orbits():
+    """Far from the grazing t^2 = a (V - V_g) + b (V - V_g)^2: through three orbits the parabola gives V_g exactly
+    where the line through the last two misses it (as on the vehicle, 10-20 ms from the grazing); an earlier
+    orbit whose contact is not larger, or a parabola without a root beyond the last orbit, leaves the line's
+    estimate."""
+    from railhunt.solvers.continuation import grazing_speed
+
+    def orbit(v, t):
+        return OrbitPoint(v, 0.25, 8.1e-3, True, np.ones(2), np.zeros(1), contact_s=np.array([t, 0.0]))
+
+    def t(v, vg=37.2, a=2e-4, b=3e-5):   # s, from t^2 in s^2
+        return np.sqrt(a * (v - vg) - b * (v - vg) ** 2)
+
+    pts = [orbit(v, t(v)) for v in (39.6, 38.6, 37.6)]
+    line = grazing_speed(pts[1], pts[2])
+    assert abs(line - 37.2) > 0.05                                   # the law alone is rough this far out
+    assert grazing_speed(pts[1], pts[2], pts[0]) == pytest.approx(37.2, abs=1e-9)
+    flat = orbit(39.6, t(38.6))                                      # earlier contact not larger: the line
+    assert grazing_speed(pts[1], pts[2], flat) == pytest.approx(line, abs=1e-12)
+    up = [orbit(v, np.sqrt(2e-4 * (v - 37.2) + 4e-4 * (v - 37.2) ** 2)) for v in (39.6, 38.6, 37.6)]
+    assert grazing_speed(up[1], up[2], up[0]) == pytest.approx(37.2, abs=1e-9)   # other curvature, same V_g
+    sqrt_law = [orbit(v, np.sqrt(4e-6 * (v - 42.5))) for v in (44.5, 44.0, 43.5)]
+    assert grazing_speed(sqrt_law[1], sqrt_law[2], sqrt_law[0]) == pytest.approx(42.5, abs=1e-9)
+
+
 def test_a_branch_from_a_run_that_ends_at_a_grazing_gives_the_grazing_speed(monkeypatch):
     """A branch from a simulated cycle, stable down to where its flange contact vanishes, gives that grazing speed
     as the speed down to which the hunting lasts; the ramp does not run."""
