@@ -504,15 +504,18 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             branch.nonlinear_critical_speed_mps = min(stable) if stable else None
             return branch
         J = residual(z, amp_cond)[2]   # at the amplitude steps' last orbit
-    # tangent: null vector of the (n+1) x (n+2) Jacobian at the orbit (Newton's last), oriented towards growing
-    # amplitude
-    tan = np.linalg.svd(periodic_jacobian(J))[2][-1]
+    def tangent(J, sign_of):
+        """The null vector of the (n+1) x (n+2) Jacobian at the orbit (Newton's last), oriented so that its
+        component ``sign_of`` is positive."""
+        t = np.linalg.svd(periodic_jacobian(J))[2][-1]
+        return -t if sign_of(t) < 0 else t
+
+    def downwards(t):
+        return -t[n + 1]   # from a simulated cycle: towards lower speeds, where its fold lies
+
+    # towards growing amplitude from the Hopf point
+    tan = tangent(J, downwards if start is not None else (lambda t: t[iy]))
     J_orbit = J
-    if start is not None:   # from a simulated cycle: towards lower speeds, where its fold lies
-        if tan[n + 1] > 0:
-            tan = -tan
-    elif tan[iy] < 0:
-        tan = -tan
     zs = [z]   # this stretch's orbits, for the predictor
     last_grazing = None   # the last grazing hopped or stopped at (m/s, through two orbits)
     for step in range(step0, n_points):
@@ -536,10 +539,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
             # Jacobian: its cost, not the plain flows', sets the step's (on the vehicle's flange branch the steps
             # stayed at 0.17 m/s, 25 s each, under the iteration count alone)
             ds = min(ds_max, 1.5 * ds)
-        new_tan = np.linalg.svd(periodic_jacobian(J))[2][-1]
-        if np.dot(new_tan, tan) < 0:
-            new_tan = -new_tan
-        tan = new_tan
+        tan = tangent(J, lambda t, prev=tan: np.dot(t, prev))
         pt = point(z, J)
         branch.points.append(pt)
         if progress:
@@ -574,8 +574,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                 z_new, J_new, ok = newton(z_hop, at_speed(v_hop))
                 if ok and on_branch(z_new, pt.amplitude_m):
                     z, J_orbit, zs = z_new, J_new, [z_new]
-                    tan = np.linalg.svd(periodic_jacobian(J_new))[2][-1]
-                    tan = -tan if tan[n + 1] > 0 else tan
+                    tan = tangent(J_new, downwards)
                     pt = point(z, J_new)
                     branch.points.append(pt)
                     if progress:
@@ -686,13 +685,12 @@ def _cycle_in_run(model: Model, r, V: float, iyd: int, t_done: float) -> tuple[n
     if T is None:
         raise ValueError(f"the run at {V:g} m/s settles on no oscillation (fewer than 5 periods in the last "
                          f"half of {t_done:g} s); start from a state on a hunting cycle")
-    yd = r.x[:, iyd]
-    k = np.flatnonzero((yd[:-1] > 0) & (yd[1:] <= 0))
-    w = yd[k] / (yd[k] - yd[k + 1])          # linear interpolation to the zero of the rate
     rows = [ws.regime_output for ws in wheelsets]
     if any(row is None for row in rows):
-        x0 = r.x[k[-1]] + w[-1] * (r.x[k[-1] + 1] - r.x[k[-1]])
-        return np.concatenate([x0, [T, V]]), (iyd, 0.0), int(k[-1])
+        yd = r.x[:, iyd]
+        k = np.flatnonzero((yd[:-1] > 0) & (yd[1:] <= 0))[-1]
+        w = yd[k] / (yd[k] - yd[k + 1])          # linear interpolation to the zero of the rate
+        return np.concatenate([r.x[k] + w * (r.x[k + 1] - r.x[k]), [T, V]]), (iyd, 0.0), int(k)
     last = np.flatnonzero(r.t >= r.t[-1] - T)          # the last period, on the output grid
     X = r.x[last]
     tread = np.all(np.rint(r.y[np.ix_(last, rows)]) == 0, axis=1)

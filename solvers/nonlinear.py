@@ -159,8 +159,9 @@ def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None 
 
     Just below a fold the motion decays slowly (it passes the fold's ghost), and a dwell too short to see it
     calls it sustained: the answer is then low by an amount that shrinks with a longer ``dwell_s``.  On Table
-    4-3's (9.12e5, *) vehicle cells (``benchmarks/RESULTS.md``) the thesis's 10 s dwell left the ramp 0.5-5.7 %
-    below the continuation's fold, a 60 s dwell (longer than the wheelset's 50 s) 0.6-1.1 %.
+    4-3's (9.12e5, *) vehicle cells (``benchmarks/RESULTS.md``) the thesis's 10 s dwell left the ramp 4.1-4.8 %
+    below the continuation's fold on three of the four (0.5 % above on the fourth), a 60 s dwell (longer than the
+    wheelset's 50 s) 0.6-1.1 % below on all four.
     """
     p = model.p_default if p is None else np.asarray(p, dtype=float)
     iv = model.params["V"].index

@@ -552,7 +552,8 @@ def build_parser() -> argparse.ArgumentParser:
     bf.add_argument("--ramp-dwell", type=number("s", 1.0, 600.0), default=None, metavar="S",
                     help="where the ramp method gives the nonlinear speed: its dwell at each speed in s, [1, 600] "
                          "(default the thesis run length, 10 s for the truck and the vehicle; 60 s brings the "
-                         "vehicle's ramp within about 1 %% of the fold, benchmarks/RESULTS.md)")
+                         "vehicle's ramp within about 1 %% of the fold on Table 4-3's k_px = 9.12e5 N/m cells, "
+                         "benchmarks/RESULTS.md)")
     bf.add_argument("--monodromy", choices=["auto", "saltation", "differences"], default="auto",
                     help="orbit Jacobians: CVODES sensitivities (with saltation matrices at contact switches), "
                          "central differences of the flow for every orbit, or auto (above 20 states: differences "
