@@ -125,10 +125,14 @@ def _read(path: Path, seen: tuple[Path, ...] = ()) -> tuple[dict, list[str]]:
     src = path.name
     if path in seen:
         raise _err(src, "extends", f"cycle through {', '.join(p.name for p in seen)}")
+    if path.is_dir():
+        raise SpecError(f"{path}: is a folder, not a spec file (TOML)")
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8-sig")  # a byte-order mark from a Windows editor is no error
     except OSError as e:
         raise SpecError(f"{path}: cannot be read ({e.strerror})") from None
+    except UnicodeDecodeError as e:
+        raise SpecError(f"{path}: not a text file (UTF-8 TOML expected; byte {e.start} cannot be decoded)") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
@@ -182,10 +186,15 @@ def load_spec(path: str | Path) -> VehicleSpec:
     path = Path(path)
     if not path.suffix and path.name in shipped_specs():
         path = shipped_specs()[path.name]
+    if path.is_dir():
+        raise SpecError(f"{path}: is a folder, not a spec file (TOML)")
     if not path.is_file():
         raise SpecError(f"{path}: no such spec file (shipped specs: {', '.join(shipped_specs())})")
     data, texts = _read(path)
     src = path.name
+    if "name" not in tomllib.loads(texts[-1]):  # inherited through `extends`, it would take over the parent's model
+        raise _err(src, "name", "missing: every spec names its own model (e.g. name = \"my_vehicle\"); an "
+                                "inherited name would replace the model it extends")
     for k, v in data.items():
         if k not in KEYS:
             import difflib

@@ -62,6 +62,8 @@ class OrbitPoint:
     #: time per period (s) each wheelset spends off the tread (two-point contact, on its boundary, or flange), in
     #: the manifest's wheelset order; None on a model without contact regimes
     contact_s: np.ndarray | None = None
+    #: every wheelset's largest |y_w - y_w*| over the orbit (m), in the manifest's wheelset order
+    wheelset_amplitudes_m: np.ndarray | None = None
 
 
 @dataclass
@@ -192,9 +194,10 @@ MEASURE_POINTS = 10000
 
 
 def _orbit_measures(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int,
-                    xe: np.ndarray, points: int = MEASURE_POINTS) -> tuple[float, np.ndarray | None]:
-    """max |x_k - x*_k| over the orbit z = (x0, T, V), and the time (s) each wheelset spends off the tread on it
-    (None without contact regimes), from a dense re-integration with parameters p."""
+                    xe: np.ndarray, points: int = MEASURE_POINTS) -> tuple[float, np.ndarray | None, np.ndarray]:
+    """max |x_k - x*_k| over the orbit z = (x0, T, V), the time (s) each wheelset spends off the tread on it
+    (None without contact regimes), and every wheelset's max |y_w - y_w*| (m, axle order), from a dense
+    re-integration with parameters p."""
     from .simulate import simulate
 
     n = model.nx
@@ -206,7 +209,8 @@ def _orbit_measures(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k
     contact = None
     if rows and all(row is not None for row in rows):
         contact = (T / points) * np.sum(np.rint(r.y[1:, rows]) != 0, axis=0).astype(float)
-    return float(np.abs(r.x[:, k] - xe[k]).max()), contact
+    lat = [w.lateral for w in model.structure.wheelsets]
+    return float(np.abs(r.x[:, k] - xe[k]).max()), contact, np.abs(r.x[:, lat] - xe[lat]).max(axis=0)
 
 
 def _amplitude(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k: int, xe: np.ndarray) -> float:
@@ -482,8 +486,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         tol = MULTIPLIER_TOL[stats["jacobian"]]
         stable = bool(np.all(np.abs(nontriv) < 1 - tol))
         V = z[n + 1]
-        a, contact = _orbit_measures(model, p, u, z, iy, eq_at(V))
-        return OrbitPoint(float(V), float(z[n]), a, stable, mult, z[:n].copy(), tol, contact)
+        a, contact, per = _orbit_measures(model, p, u, z, iy, eq_at(V))
+        return OrbitPoint(float(V), float(z[n]), a, stable, mult, z[:n].copy(), tol, contact, per)
 
     branch.points.append(point(z, J))
     if progress:
@@ -833,7 +837,8 @@ def hopf_kind(points: list[OrbitPoint], v_hopf: float) -> str:
 
 
 def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, v_linear: float,
-                    rate_mps2: float = 0.05, dwell_s: float | None = None) -> tuple[float | None, str, str]:
+                    rate_mps2: float = 0.05, dwell_s: float | None = None, skip_ramp: bool = False,
+                    progress: Callable[[str], None] | None = None) -> tuple[float | None, str, str]:
     """The nonlinear critical speed (m/s) from a branch, the method that gave it ("continuation" or "ramp")
     and that method's status.
 
@@ -861,11 +866,33 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
                        and max(q.amplitude_m for q in branch.points) < y_fc)
     if branch.hopf == "supercritical" or branch.folds_mps:
         if branch.left_range or not branch.points or (branch.points[-1].stable and not short_of_flange):
-            return v_cont, "continuation", branch.status
+            return _checked(branch, v_linear, v_cont, "continuation", branch.status)
     from .nonlinear import ramp_method
 
-    r = ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2, dwell_s=dwell_s)
+    if skip_ramp:
+        return None, "continuation", (f"{branch.status}; no nonlinear critical speed from the branch, and the ramp "
+                                      f"method was skipped")
+    if progress is not None:
+        progress(f"{branch.hopf} branch {'without a fold' if not branch.folds_mps else 'not settled'}: the ramp "
+                 f"method from {1.3 * v_linear:.2f} m/s for the nonlinear speed")
+    r = ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2, dwell_s=dwell_s, progress=progress)
     if v_cont is not None and (r.critical_speed_mps is None or v_cont <= r.critical_speed_mps):
-        return v_cont, "continuation", f"{branch.status}; the ramp method: {r.status}"
-    return r.critical_speed_mps, "ramp", r.status
+        return _checked(branch, v_linear, v_cont, "continuation", f"{branch.status}; the ramp method: {r.status}")
+    return _checked(branch, v_linear, r.critical_speed_mps, "ramp", f"{r.status}; decided by {r.wheelset}")
+
+
+#: a subcritical branch's nonlinear critical speed may lie at most this far (relative) above its Hopf point: the
+#: methods' own resolution (the ramp's and the thesis method's bisection to 1 %)
+SUBCRITICAL_EXCESS_REL = 0.01
+
+
+def _checked(branch: Branch, v_linear: float, v: float | None, how: str, status: str
+             ) -> tuple[float | None, str, str]:
+    """A subcritical branch has unstable cycles below its Hopf point, so its nonlinear critical speed cannot lie
+    above the linear one: such an answer is a contradiction between the methods (one of them watched the wrong
+    motion), reported as the status, never returned as the speed."""
+    if v is not None and branch.hopf == "subcritical" and v > v_linear * (1 + SUBCRITICAL_EXCESS_REL):
+        return None, how, (f"contradiction: the Hopf at {v_linear:.3f} m/s is subcritical, yet the {how} method "
+                           f"gives {v:.3f} m/s above it ({status}); no nonlinear critical speed is reported")
+    return v, how, status
 

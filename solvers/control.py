@@ -25,6 +25,7 @@ import numpy as np
 
 from . import batch
 from .model import Model
+from .simulate import _excursions
 
 KINDS = ("lateral", "relative_yaw", "yaw_work")
 
@@ -136,8 +137,8 @@ class LawMetrics:
     fraction_stiff: float            # time-average share of axles at k_hi (-)
     switches_per_s: float            # switches per axle per second (1/s)
     peak_carbody_accel_mps2: float | None   # largest carbody lateral acceleration (m/s^2), None without a carbody
-    decay_time_s: float | None       # last time the leading wheelset's |y - y*| exceeds 10 % of its peak (s)
-    final_amplitude_m: float         # largest leading-wheelset |y - y*| over the last quarter of the run (m)
+    decay_time_s: float | None       # last time any wheelset's |y - y*| exceeds 10 % of the largest peak (s)
+    final_amplitude_m: float         # largest |y - y*| of any wheelset over the last quarter of the run (m)
     max_excursion_m: float           # largest wheel excursion towards a flange (m)
 
 
@@ -157,13 +158,11 @@ def metrics(model: Model, result, ctrl: Controller | None, xe: np.ndarray) -> La
         k = car.rates["y"]
         p = np.array([result.parameters[n] for n in model.param_names])
         acc = float(np.abs(batch.rows(model.functions["rhs"], result.x, result.u, p)[:, k]).max())
-    iy = model.structure.wheelsets[0].lateral
-    y = np.abs(result.x[:, iy] - xe[iy])
+    idx = [w.lateral for w in model.structure.wheelsets]
+    y = np.abs(result.x[:, idx] - xe[idx]).max(axis=1)
     above = np.flatnonzero(y > 0.1 * y.max())
     q = len(y) // 4
     final = float(y[3 * q:].max())
     decay = None if above.size == 0 or above[-1] >= len(y) - q else float(t[above[-1]])
-    from .simulate import _excursions
-
     exc = _excursions(model, result.x)
     return LawMetrics(frac, sw, acc, decay, final, float(exc.max()) if exc.size else float("nan"))

@@ -8,7 +8,10 @@ failure.
 
 from __future__ import annotations
 
+import ctypes
+import os
 import signal
+import sys
 
 _requested = False
 
@@ -46,15 +49,40 @@ def install_handlers() -> None:
     signal.signal(signal.SIGTERM, _on_signal)
 
 
-def stop_pool(ex) -> None:
+def stop_pool(ex, grace_s: float = 1.0) -> None:
     """Cancel a ProcessPoolExecutor's queued work and end its workers now (a plain shutdown waits for every
-    running task)."""
-    ex.shutdown(wait=False, cancel_futures=True)
-    for proc in list((getattr(ex, "_processes", None) or {}).values()):
+    running task, and so does the interpreter's exit).  The workers are taken before ``shutdown``, which drops
+    the executor's list of them (so terminating after it reached none, and Ctrl-C on a pooled study waited for
+    its running cases: 3.6 s on the wheelset's, the length of a case on others); one that is still alive after
+    ``grace_s`` s is killed."""
+    procs = list((getattr(ex, "_processes", None) or {}).values())
+    for proc in procs:
         proc.terminate()
+    ex.shutdown(wait=False, cancel_futures=True)
+    for proc in procs:
+        proc.join(grace_s)
+        if proc.is_alive():
+            proc.kill()
+            proc.join(grace_s)
 
 
-def ignore_in_worker() -> None:
-    """Pool workers leave interrupts to the parent, which terminates them (no tracebacks from every worker)."""
+def _die_with_parent() -> None:
+    """Ask Linux to kill this process when its parent dies (prctl PR_SET_PDEATHSIG), so that pool workers do not
+    outlive a study killed with SIGKILL; elsewhere a no-op."""
+    if not sys.platform.startswith("linux"):
+        return
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        return
+
+
+def ignore_in_worker(parent_pid: int | None = None) -> None:
+    """Pool workers leave interrupts to the parent, which terminates them (no tracebacks from every worker), and
+    die with it.  ``parent_pid``: the parent's pid, to catch a parent that died before the worker started."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    _die_with_parent()
+    if parent_pid is not None and os.getppid() != parent_pid:
+        os._exit(1)

@@ -34,6 +34,12 @@ FUNCTIONS = ("rhs", "jac_x", "jac_u", "jac_p", "outputs")
 CFLAGS = ("-O1", "-fPIC", "-shared")
 
 
+def _broadcasts_first(settings: dict, is_broadcast) -> list[tuple[str, float]]:
+    """The settings with every model-wide name before every per-body one (stable otherwise), so that applying
+    them in turn lets a per-body value win over a broadcast one whichever was given first."""
+    return sorted(settings.items(), key=lambda kv: 0 if is_broadcast(kv[0]) else 1)
+
+
 class ModelError(RuntimeError):
     """A generated model cannot be used (missing, stale, corrupted or hash-mismatched)."""
 
@@ -251,6 +257,11 @@ class Model:
                  w) for w in self.structure.wheelsets]
         return sorted(rows, key=lambda r: r[0])
 
+    def flange_clearances(self, p: np.ndarray | None = None) -> np.ndarray:
+        """Flange clearance (m) of every wheelset, in axle order; inf for flangeless profiles."""
+        p = self.p_default if p is None else p
+        return np.array([self._flange_value(w.flange_clearance, p, float("inf")) for w in self.structure.wheelsets])
+
     def flange_clearance(self, p: np.ndarray | None = None) -> float:
         """Flange clearance (m): the smallest of the wheelsets' (they differ only when a spec gives wheelsets
         their own profiles); inf for flangeless profiles."""
@@ -303,9 +314,9 @@ class Model:
         """Parameter vector with named overrides (SI units); unknown names and bad values raise ValueError.
 
         A model-wide name (``m_f``) also sets every per-body value of it (``m_f@f1``, ``m_f@f2``); a per-body
-        name sets that body's only."""
+        name sets that body's only, and wins over the model-wide one whatever their order."""
         p = self.p_default.copy()
-        for name, value in {**(overrides or {}), **kw}.items():
+        for name, value in _broadcasts_first({**(overrides or {}), **kw}, lambda n: "@" not in n):
             if name in self.input_names or self.input_targets(name):
                 raise ValueError(f"{name} is an input of {self.name} (time-varying), not a parameter; pass it "
                                  f"as an input")
@@ -347,10 +358,11 @@ class Model:
 
     def split_settings(self, settings: dict) -> tuple[np.ndarray, np.ndarray]:
         """(u, p) from one dict that may name parameters and inputs (e.g. from ``--set``), SI units; see
-        ``input_targets`` for the input names (a role such as ``k_px`` sets every wheelset's)."""
+        ``input_targets`` for the input names (a role such as ``k_px`` sets every wheelset's; a wheelset's own,
+        ``k_px@w1`` or ``k_px1``, wins over it whatever their order)."""
         u = self.u_default.copy()
         rest = {}
-        for k, v in settings.items():
+        for k, v in _broadcasts_first(settings, lambda n: "@" not in n and n not in self.input_names):
             targets = self.input_targets(k)
             if targets is None:
                 rest[k] = v

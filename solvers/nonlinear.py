@@ -4,13 +4,19 @@ Classification rule (stated, and tested on clear cases).  After the thesis's ini
 2.3.2.1, 3.3.1, 4.3.1) the model runs for the thesis's run length (``THESIS_RUN_S``: 50 s for the wheelset as in
 its main file, 10 s for the vehicle as in its main file, 10 s for the truck, whose main file's 1.5 s is too short
 to judge a 1 Hz motion).  Let B1 and B2 be the largest |y_w1 - y_w1*| (y_w1* the centred equilibrium) in the
-third and the fourth quarter of the run.  The motion is
+third and the fourth quarter of the run, for *every* wheelset (the thesis watched the leading one; on its
+vehicles every wheelset moves at least 90 % as much, but on a vehicle whose rear bogie hunts the leading wheelset
+may decay slowly while the rear one is in flange contact).  The motion is
 
-* "decaying" when B2 < ``decay_ratio`` * B1 (still shrinking over the second half; 0.995 by default) or
-  B2 < ``floor_m`` (settled at the centre);
-* "sustained" otherwise: growing, settled on a limit cycle of any amplitude, or flange hunting (B2 >= y_FC:
-  the peaks of flange impacts are irregular, so reaching the flange in the last quarter is hunting outright);
+* "decaying" when every wheelset has B2 < ``decay_ratio`` * B1 (still shrinking over the second half; 0.995 by
+  default) or B2 < ``floor_m`` (settled at the centre), and no wheel is off its tread in the last quarter;
+* "sustained" otherwise: growing, settled on a limit cycle of any amplitude, or flange hunting (any wheel in
+  two-point or flange contact, by its contact regime, in the last quarter, including a wheel that slides along
+  the two-point boundary: the peaks of flange impacts are irregular, so reaching the flange is hunting outright);
 * "derailed" when a wheel climbs beyond the flange region (counts as not decaying).
+
+The classification names the wheelset that decides it (``Classification.wheelset``): the one in flange contact
+or not shrinking with the largest B2, else the one with the largest B2.
 
 Comparing quarter-run maxima rather than single peaks makes the rule insensitive to the irregular peaks of
 flange hunting, and comparing the end with the middle of the run (not with the disturbance) lets a stable
@@ -22,13 +28,14 @@ The critical speed is bisected between a decaying and a sustained speed to ``tol
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .model import Model
-from .simulate import simulate
-from .stability import equilibrium, hunting_wheelset
+from .simulate import _excursions, simulate
+from .stability import equilibrium
 
 
 def run_length_s(model: Model) -> float:
@@ -38,9 +45,55 @@ def run_length_s(model: Model) -> float:
 
 
 def quarter_peaks(y: np.ndarray) -> tuple[float, float]:
-    """B1, B2: the largest |y - y*| in the third and in the fourth quarter of a run (the module's rule)."""
+    """B1, B2: the largest |y - y*| in the third and in the fourth quarter of a run (the module's rule); for a
+    2-D ``y`` (samples x wheelsets), one pair of arrays, a value per column."""
     q = len(y) // 4
-    return float(y[2 * q:3 * q].max()), float(y[3 * q:].max())
+    return y[2 * q:3 * q].max(axis=0), y[3 * q:].max(axis=0)
+
+
+def lateral_motion(model: Model, x: np.ndarray, xe: np.ndarray) -> np.ndarray:
+    """|y_w - y_w*| (m) of every wheelset (columns, in axle order) over the samples of ``x``."""
+    idx = [w.lateral for w in model.structure.wheelsets]
+    return np.abs(x[:, idx] - xe[idx])
+
+
+def off_tread(model: Model, r, start: int = 0) -> np.ndarray:
+    """Per wheelset (axle order): was either wheel in two-point or flange contact from sample ``start`` of the
+    simulation ``r`` on?  Judged by the contact regime output (eq 2.44; with the sliding-mode rule a wheel that
+    slides along the two-point boundary is in the two-point regime, although its excursion hovers at y_FC);
+    models without regime outputs by the excursion reaching the wheelset's flange clearance."""
+    ws = model.structure.wheelsets
+    rows = [w.regime_output for w in ws]
+    if rows and all(k is not None for k in rows):
+        return np.any(np.rint(r.y[start:, rows]) != 0, axis=0)
+    p = np.array([r.parameters[n] for n in model.param_names])
+    exc = _excursions(model, r.x[start:], r.u[start:] if r.u.size else None)
+    if not exc.size:
+        return np.zeros(len(ws), bool)
+    return exc.max(axis=0).reshape(len(ws), 2).max(axis=1) >= model.flange_clearances(p)
+
+
+@dataclass(frozen=True)
+class Judgement:
+    """The module's rule applied to every wheelset of a run."""
+
+    decaying: bool
+    deciding: int                     # index (axle order) of the wheelset that decides the verdict
+    b1_m: np.ndarray                  # per wheelset, m
+    b2_m: np.ndarray
+    off_tread: np.ndarray             # per wheelset, bool: two-point or flange contact in the last quarter
+
+
+def judge(model: Model, r, xe: np.ndarray, floor_m: float, decay_ratio: float = 0.995) -> Judgement:
+    """The module's rule on every wheelset of the simulation ``r`` about the equilibrium ``xe``."""
+    y = lateral_motion(model, r.x, xe)
+    b1, b2 = quarter_peaks(y)
+    flange = off_tread(model, r, start=3 * (len(y) // 4))
+    keeps = flange | ~((b2 < decay_ratio * b1) | (b2 < floor_m))
+    pool = np.flatnonzero(flange) if flange.any() else (np.flatnonzero(keeps) if keeps.any() else
+                                                        np.arange(len(b2)))
+    deciding = int(pool[np.argmax(b2[pool])])
+    return Judgement(not keeps.any(), deciding, b1, b2, flange)
 
 
 def shrinking(b1: float, b2: float, floor_m: float, decay_ratio: float = 0.995) -> bool:
@@ -55,6 +108,9 @@ class Classification:
     amplitudes_m: list[float]   # largest |y - y*| per window (m)
     final_amplitude_m: float    # largest |y - y*| in the last quarter of the run (m)
     end_state: np.ndarray | None = None  # state at the end of the run (to continue from it)
+    wheelset: str = ""          # label of the wheelset that decides the verdict
+    wheelset_amplitudes_m: dict[str, float] = field(default_factory=dict)  # B2 of every wheelset (m)
+    flange_contact: bool = False  # a wheel in two-point or flange contact in the last quarter
 
 
 @dataclass
@@ -65,33 +121,42 @@ class NonlinearResult:
     status: str
     bracket_mps: tuple[float | None, float | None]
     runs: list[Classification] = field(default_factory=list)
+    #: label of the wheelset that decided the lowest sustained run (the one that hunts there)
+    wheelset: str = ""
 
 
 def classify(model: Model, p: np.ndarray, u: np.ndarray | None = None, t_end: float | None = None,
              window_s: float = 0.5, decay_ratio: float = 0.995, floor_m: float = 1e-5,
              state: int | None = None, x0=None) -> Classification:
-    """Simulate from the thesis's initial disturbance for ``t_end`` s (default ``run_length_s``) and classify
-    the motion of state index ``state`` (default the lateral displacement of the leading wheelset, m, or of the
-    wheelset that hunts if the least-damped mode leaves the leading one nearly still: ``hunting_wheelset``) by
-    the module's rule."""
+    """Simulate from the thesis's initial disturbance (or ``x0``) for ``t_end`` s (default ``run_length_s``) and
+    classify the motion of every wheelset by the module's rule (``judge``); with ``state`` (a state index) that
+    one state's |x - x*| alone, with the flange judged on every wheelset all the same."""
     t_end = run_length_s(model) if t_end is None else float(t_end)
     r = simulate(model, p, x0=x0, t_end=t_end, inputs=u)
     V = float(p[model.params["V"].index])
     if r.status == "derailed":
         return Classification(V, "derailed", [], float("nan"), None)
     xe = equilibrium(model, p, u)
-    k = hunting_wheelset(model, p, u, xe).lateral if state is None else int(state)
-    y = np.abs(r.x[:, k] - xe[k])
     n_w = max(1, int(round(window_s / (r.t[1] - r.t[0]))))
-    amps = [float(y[k:k + n_w].max()) for k in range(0, len(y) - n_w + 1, n_w)]
-    q = len(y) // 4
-    if q < 2 * n_w:
+    if len(r.t) // 4 < 2 * n_w:
         raise ValueError(f"t_end = {t_end} s is too short: a quarter of the run must hold two {window_s} s windows")
-    b1, b2 = quarter_peaks(y)
-    # at the flange the peaks are irregular (impacts), so reaching it in the last quarter is hunting outright
-    at_flange = b2 >= model.flange_clearance(p)
-    decaying = not at_flange and shrinking(b1, b2, floor_m, decay_ratio)
-    return Classification(V, "decaying" if decaying else "sustained", amps, b2, r.x[-1].copy())
+    ws = model.structure.wheelsets
+    if state is None:
+        j = judge(model, r, xe, floor_m, decay_ratio)
+        env = lateral_motion(model, r.x, xe).max(axis=1)
+        decaying, label = j.decaying, ws[j.deciding].label
+        final, per = float(j.b2_m.max()), {w.label: float(b) for w, b in zip(ws, j.b2_m, strict=True)}
+        flange = bool(j.off_tread.any())
+    else:
+        env = np.abs(r.x[:, int(state)] - xe[int(state)])
+        b1, b2 = quarter_peaks(env)
+        flange = bool(off_tread(model, r, start=3 * (len(env) // 4)).any())
+        decaying = not flange and shrinking(float(b1), float(b2), floor_m, decay_ratio)
+        body = model.structure.body_of_state(int(state))
+        label, final, per = (body.label if body else model.state_names[int(state)]), float(b2), {}
+    amps = [float(env[k:k + n_w].max()) for k in range(0, len(env) - n_w + 1, n_w)]
+    return Classification(V, "decaying" if decaying else "sustained", amps, final, r.x[-1].copy(), label, per,
+                          flange)
 
 
 def thesis_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None,
@@ -133,7 +198,9 @@ def thesis_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | Non
             hi = mid
         else:
             lo = mid
-    return NonlinearResult(model.name, "thesis", 0.5 * (lo + hi), "bracketed", (lo, hi), runs)
+    deciding = next((c.wheelset for c in reversed(runs) if c.speed_mps == hi), "")
+    return NonlinearResult(model.name, "thesis", 0.5 * (lo + hi), f"bracketed; decided by {deciding}", (lo, hi),
+                           runs, deciding)
 
 
 @dataclass
@@ -144,11 +211,14 @@ class RampResult:
     speeds_mps: np.ndarray      # speed of each dwell (m/s), in the order run
     amplitudes_m: np.ndarray    # largest |y - y*| in the last quarter of each dwell (m)
     rate_mps2: float
+    #: label of the wheelset that decided the lowest sustained dwell (the one that hunts there)
+    wheelset: str = ""
 
 
 def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None, v_start: float = 80.0,
                 v_stop: float = 5.0, rate_mps2: float = 0.25, dwell_s: float | None = None, tol_rel: float = 0.01,
-                state: str | None = None, **classify_kw) -> RampResult:
+                state: int | None = None, progress: Callable[[str], None] | None = None,
+                **classify_kw) -> RampResult:
     """Deceleration method: settle on the hunting motion at ``v_start`` (m/s), then lower the speed in steps
     of ``rate_mps2 * dwell_s`` (m/s), each held for ``dwell_s`` s (default the thesis run length) and started
     from the end state of the previous one, so the speed is a slowly decreasing staircase input with mean
@@ -170,21 +240,28 @@ def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None 
     if not dv > 0:
         raise ValueError(f"rate_mps2 and dwell_s must be positive (m/s^2, s), got {rate_mps2}, {dwell}")
     q = p.copy()
+    deciding: list[str] = []
 
     def dwell_at(V, x0):
         q[iv] = V
         c = classify(model, q, u, t_end=dwell, x0=x0, state=state, **classify_kw)
         if c.verdict == "derailed":
             raise _Derailed(V)
+        if c.verdict == "sustained":
+            deciding.append(c.wheelset)
         # died = still shrinking at the end and lost more than half of the amplitude it entered with; settling
         # from a larger onto a smaller stable cycle (slow near a supercritical Hopf) is not dying
         if c.verdict == "decaying" and x0 is not None and c.final_amplitude_m > 0.5 * c.amplitudes_m[0]:
             c.verdict = "settling"
+        if progress is not None:
+            progress(f"ramp: {V:.3f} m/s {c.verdict}, {1e3 * c.final_amplitude_m:.3f} mm on {c.wheelset}")
         return c, c.end_state
 
     speeds, amps = [], []
     try:
-        return _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps)
+        res = _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps)
+        res.wheelset = deciding[-1] if deciding else ""
+        return res
     except _Derailed as e:
         return RampResult(model.name, None, f"derailed at {e.args[0]:g} m/s", np.array(speeds), np.array(amps),
                           rate_mps2)

@@ -41,14 +41,22 @@ def model_folders() -> list[Path]:
     return [user_models(), PACKAGED_MODELS]
 
 
-def writable_models_folder() -> Path:
-    """Where ``regenerate-model`` writes by default: the shipped folder when it can, else the user's folder."""
+def writable_models_folder(user_spec: bool = False) -> Path:
+    """Where ``regenerate-model`` writes by default: a user's own spec (``user_spec``) always to the user's
+    models folder, never into the installed package (a package upgrade would delete it); a shipped model to the
+    shipped folder when it can (a checkout), else to the user's folder."""
     env = os.environ.get("RAILHUNT_GENERATED")
     if env:
         return Path(env)
-    if os.access(PACKAGED_MODELS, os.W_OK):
+    if not user_spec and os.access(PACKAGED_MODELS, os.W_OK):
         return PACKAGED_MODELS
     return user_models()
+
+
+def model_sources(name: str) -> list[Path]:
+    """Every searched folder that holds model ``name``, in search order: the first one wins."""
+    roots = model_folders()
+    return [root / name for root in roots if (root / name / "manifest.json").is_file()]
 
 
 def find_model_folder(name: str) -> Path | None:

@@ -5,10 +5,12 @@ vehicle, so every controlled case reports two speeds:
 
 * the **onset speed**: the lowest speed at which a tiny disturbance (the thesis's disturbance scaled to
   ``tiny_m`` of leading-wheelset lateral displacement) is not decaying -- the centre has lost stability
-  (decaying: the last quarter's largest |y_w1 - y*| is below 0.995 x the third quarter's, or below 1e-5 x
-  the scale, *and* not above the initial displacement);
+  (decaying: on every wheelset the last quarter's largest |y_w - y*| is below 0.995 x the third quarter's, or
+  below 1e-5 x the scale, *and* not above the initial displacement);
 * the **flange-hunting speed**: the lowest speed at which the motion from the thesis's full disturbance
-  (6.35 mm) still reaches flange contact (excursion > y_FC) in the last quarter of the run;
+  (6.35 mm) still reaches flange contact in the last quarter of the run: any wheel in two-point or flange
+  contact by its contact regime (``nonlinear.off_tread``), which counts a wheel sliding along the two-point
+  boundary (its excursion stays at y_FC, so a test "excursion > y_FC" misses it);
 
 and the amplitude of the bounded motion at a stated speed.  Both speeds are bisected to ``tol_rel``.
 """
@@ -22,21 +24,22 @@ import numpy as np
 
 from .control import SwitchingLaw, controller, metrics
 from .model import Model
-from .nonlinear import quarter_peaks, run_length_s, shrinking
-from .simulate import _excursions, simulate
+from .nonlinear import lateral_motion, off_tread, quarter_peaks, run_length_s
+from .simulate import simulate
 from .stability import equilibrium
 
 
 @dataclass
 class Run:
     speed_mps: float
-    growing: bool           # not decaying (the module rule of nonlinear.py)
-    flange: bool            # flange contact in the last quarter of the run
-    amplitude_m: float      # largest |y_w1 - y*| in the last quarter (m)
+    growing: bool           # not decaying (the module rule of nonlinear.py, on every wheelset)
+    flange: bool            # flange contact in the last quarter of the run (any wheel)
+    amplitude_m: float      # largest |y_w - y*| of any wheelset in the last quarter (m)
     fraction_stiff: float
     switches_per_s: float
     peak_carbody_accel_mps2: float | None
     decay_time_s: float | None
+    wheelset: str = ""      # label of the wheelset that decides (largest in flange contact, else largest B2)
 
 
 def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | None, V: float, scale: float = 1.0,
@@ -52,20 +55,21 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
     if r.status == "derailed":  # climbed beyond the flange region: flange hunting, whatever else
         return Run(V, True, True, float("nan"), float("nan"), float("nan"), None, None)
     m = metrics(model, r, ctrl, xe)
-    iy = model.structure.wheelsets[0].lateral
-    y = np.abs(r.x[:, iy] - xe[iy])
-    n = len(y) // 4
+    y = lateral_motion(model, r.x, xe)
     b1, b2 = quarter_peaks(y)
-    yfc = model.flange_clearance(q)
-    flange = bool(_excursions(model, r.x[3 * n:]).max() > yfc)
-    # decaying: the module rule of nonlinear.py, and still inside the initial disturbance.  The second condition
-    # matters for laws that are soft below a threshold: from a tiny disturbance the unstable centre lets the
-    # motion grow until the law acts, and the bounded motion there may wax and wane (b2 < b1) -- it has left the
-    # centre all the same, so it is not decaying
-    a0 = abs(x0[iy] - xe[iy])
-    growing = flange or not (shrinking(b1, b2, 1e-5 * scale) and b2 <= a0)
-    return Run(V, growing, flange, float(b2), m.fraction_stiff, m.switches_per_s, m.peak_carbody_accel_mps2,
-               m.decay_time_s)
+    contact = off_tread(model, r, start=3 * (len(y) // 4))
+    flange = bool(contact.any())
+    # decaying: the module rule of nonlinear.py on every wheelset, and still inside the initial disturbance.  The
+    # second condition matters for laws that are soft below a threshold: from a tiny disturbance the unstable
+    # centre lets the motion grow until the law acts, and the bounded motion there may wax and wane (b2 < b1) --
+    # it has left the centre all the same, so it is not decaying
+    a0 = float(lateral_motion(model, x0[None, :], xe).max())
+    keeps = ~((b2 < 0.995 * b1) | (b2 < 1e-5 * scale))
+    growing = flange or bool(keeps.any()) or float(b2.max()) > a0
+    pool = np.flatnonzero(contact) if flange else np.arange(len(b2))
+    k = int(pool[np.argmax(b2[pool])])
+    return Run(V, growing, flange, float(b2.max()), m.fraction_stiff, m.switches_per_s, m.peak_carbody_accel_mps2,
+               m.decay_time_s, model.structure.wheelsets[k].label)
 
 
 def _lowest_speed(pred: Callable[[float], bool], v_lo: float, v_hi: float, tol_rel: float) -> tuple[float | None, str]:

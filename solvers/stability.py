@@ -89,16 +89,17 @@ def modes(model: Model, J: np.ndarray) -> list[Mode]:
 
 
 #: the leading wheelset measures a motion (as in the thesis) unless the mode moves it less than this share of the
-#: wheelset that moves most: vehicle_mixed's rear bogie hunts, and its leading wheelset moves 1.3 % as much; in
-#: the thesis's trucks and vehicles every wheelset moves at least 90 % as much as the largest
-REFERENCE_SHARE = 0.1
+#: wheelset that moves most: in the thesis's trucks and vehicles every wheelset moves at least 90 % as much as the
+#: largest (tested), so their measures stay the thesis's; vehicle_mixed's rear bogie hunts and its leading wheelset
+#: moves 1.3 % as much, and on a coach with stiffer leading axles (tests/test_anyone.py) the leading wheelset moves
+#: 0.3x the rear bogie's trailing one, which reaches its flange first
+REFERENCE_SHARE = 0.9
 
 
 def reference_wheelset(model: Model, mode: np.ndarray):
     """The wheelset (``model.structure.wheelsets`` entry) whose lateral displacement measures a motion of the
-    shape ``mode`` (complex, over the states): the leading one, unless the mode leaves it nearly still (under
-    REFERENCE_SHARE of the largest wheelset amplitude); then the one that moves most, which reaches its flange
-    first."""
+    shape ``mode`` (complex, over the states): the leading one, unless another moves more than 1/REFERENCE_SHARE
+    as much; then the one that moves most, which reaches its flange first."""
     ws = model.structure.wheelsets
     amps = [abs(mode[w.lateral]) for w in ws]
     if amps[0] >= REFERENCE_SHARE * max(amps):

@@ -29,6 +29,8 @@ from __future__ import annotations
 import copy
 import csv
 import difflib
+import errno
+import fcntl
 import hashlib
 import itertools
 import json
@@ -416,18 +418,23 @@ class CaseStore:
     """``DIR/cases.jsonl`` under an exclusive lock: read finished cases, append one record per line."""
 
     def __init__(self, outdir: Path):
-        import fcntl
-
         self.path = outdir / "cases.jsonl"
         self._lock = open(outdir / ".lock", "a+")  # noqa: SIM115 - held for the store's lifetime
+        self._lock.seek(0)
+        before = self._lock.read().strip()
         try:
-            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            self._lock.seek(0)
-            pid = self._lock.read().strip() or "?"
+            # a POSIX record lock belongs to this process alone: pool workers forked from it do not hold it, so
+            # the lock dies with its owner even when workers outlive it (flock's was shared with them)
+            fcntl.lockf(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as e:
+            if e.errno not in (errno.EACCES, errno.EAGAIN):
+                raise
             self._lock.close()
-            raise StudyError(f"--out {outdir} is in use by another running study (pid {pid}); wait for it to "
-                             f"finish or choose another --out") from None
+            raise StudyError(f"--out {outdir} is in use by another running study (pid {before or '?'}); wait for "
+                             f"it to finish or choose another --out") from None
+        if before and before != str(os.getpid()):
+            print(f"note: --out {outdir}: the run that held it (pid {before}) is gone; taking it over, its finished "
+                  f"cases are kept", file=sys.stderr)
         self._lock.seek(0)
         self._lock.truncate()
         self._lock.write(str(os.getpid()))
@@ -466,6 +473,10 @@ class CaseStore:
             os.close(fd)
 
     def close(self) -> None:
+        """Release the lock; the pid is cleared, so only a run that died leaves one behind."""
+        self._lock.seek(0)
+        self._lock.truncate()
+        self._lock.flush()
         self._lock.close()
 
     def __enter__(self):
@@ -586,7 +597,8 @@ def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
                 raise interrupted() from None
         else:
             ex = ProcessPoolExecutor(max_workers=min(workers or os.cpu_count() or 1, len(todo)),
-                                     initializer=ignore_in_worker)
+                                     initializer=ignore_in_worker,
+                                     initargs=(os.getpid(),))
             try:
                 futs = {ex.submit(_safe, study.model, s, method, study.options): (k, c) for k, c, s in todo}
                 for f in as_completed(futs):

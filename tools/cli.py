@@ -64,10 +64,11 @@ def cmd_regenerate(args) -> int:
     import difflib
     import os
     from concurrent.futures import ProcessPoolExecutor
+    from pathlib import Path
 
     from railhunt.modelgen.emit import model_names
     from railhunt.modelgen.options import OPTION_SETS
-    from railhunt.modelgen.spec import SpecError, load_spec
+    from railhunt.modelgen.spec import SpecError, load_spec, shipped_specs
     from railhunt.solvers.interrupt import ignore_in_worker, stop_pool
     from railhunt.solvers.paths import PACKAGED_MODELS, writable_models_folder
 
@@ -84,12 +85,20 @@ def cmd_regenerate(args) -> int:
         raise InputError("--spec FILE names the model itself; give either a model name, --all or --spec")
     for f in args.spec or []:
         try:
-            load_spec(f)  # every spec error before anything is derived or written
+            spec = load_spec(f)  # every spec error before anything is derived or written
         except SpecError as e:
             raise InputError(f"--spec {e}") from None
+        shipped = shipped_specs().get(spec.name)
+        if shipped is not None and shipped.resolve() != Path(f).resolve() and not args.replace:
+            raise InputError(f"--spec {f}: name = {spec.name!r} is a shipped model's; a user model of that name would "
+                             f"take its place in every command: rename it, or give --replace to shadow it on purpose")
+    if args.replace and not args.spec:
+        raise InputError("--replace applies only with --spec FILE")
     models = list(args.spec) if args.spec else (known if args.all or not args.model else [args.model])
     if args.models_dir:
         root = val.out_folder(args.models_dir, "--models-dir")
+    elif args.spec:  # a user's spec goes to the user's models folder, never into the installed package
+        root = writable_models_folder(user_spec=True)
     else:
         root = PACKAGED_MODELS if args.check else writable_models_folder()
     if not args.check:
@@ -106,7 +115,7 @@ def cmd_regenerate(args) -> int:
     if n_proc == 1:
         results = [_regenerate_one(*j) for j in jobs]
     else:  # derivation is CPU-bound sympy work: one process per model
-        ex = ProcessPoolExecutor(n_proc, initializer=ignore_in_worker)
+        ex = ProcessPoolExecutor(n_proc, initializer=ignore_in_worker, initargs=(os.getpid(),))
         try:
             results = list(ex.map(_regenerate_one, *zip(*jobs, strict=True)))
         except KeyboardInterrupt:
@@ -132,16 +141,17 @@ def cmd_regenerate(args) -> int:
 
 
 def cmd_models(args) -> int:
-    from railhunt.solvers.paths import find_model_folder
+    from railhunt.solvers.paths import model_sources
 
     rows = []
     for name in available_models():
-        folder = find_model_folder(name)
+        folder, *shadowed = model_sources(name)
         man = json.loads((folder / "manifest.json").read_text())
         structure = man.get("structure", {})
         rows.append({"name": name, "model": name, "spec": man.get("spec"), "description": man["description"],
                      "states": len(man["states"]), "inputs": len(man["inputs"]),
                      "wheelsets": len(structure.get("wheelsets", [])), "folder": str(folder),
+                     "shadows": [str(f) for f in shadowed],
                      "parameters": [{k: q[k] for k in ("name", "meaning", "unit", "default", "lower", "upper",
                                                        "lower_open")} for q in man["parameters"]]})
     if args.json:
@@ -151,6 +161,8 @@ def cmd_models(args) -> int:
         print(f"  {r['name']:20s} {r['states']:3d} states, {r['wheelsets']} wheelset(s), {len(r['parameters'])} "
               f"parameters  {r['description']}")
         print(f"  {'':20s} {r['folder']}")
+        for f in r["shadows"]:
+            print(f"  {'':20s} (wins over {f})")
     print("  (railhunt parameters --model NAME lists a model's parameters with units and ranges)")
     return 0
 
@@ -356,20 +368,29 @@ def cmd_bifurcation(args) -> int:
 
         bifurcation_diagram(b, str(plot))
     nl, how = b.nonlinear_critical_speed_mps, "continuation (lowest stable limit cycle on the branch)"
+    nl_status = b.status
     if b.hopf_speed_mps == b.hopf_speed_mps and b.points:
-        if b.hopf != "supercritical" and not b.folds_mps and not b.ends_at_grazing:
-            print(f"{b.hopf} branch without a fold: ramp method for the nonlinear speed ...", file=sys.stderr)
-        nl, method, status = nonlinear_speed(m, p, u, b, b.hopf_speed_mps, dwell_s=args.ramp_dwell)
+        def ramp_progress(line):
+            print(f"\r  {line}   ", end="", file=sys.stderr, flush=True)
+
+        try:
+            nl, method, nl_status = nonlinear_speed(m, p, u, b, b.hopf_speed_mps, dwell_s=args.ramp_dwell,
+                                                    skip_ramp=args.no_ramp, progress=ramp_progress)
+        finally:
+            print(file=sys.stderr)
         if method == "ramp":
-            how = f"ramp method ({status})"
+            how = f"ramp method ({nl_status})"
         elif b.ends_at_grazing and nl == b.grazing_mps:
             how = "continuation (where the branch's flange contact vanishes: grazing-sliding, extrapolated)"
+        if nl is None and nl_status.startswith("contradiction"):
+            how = "none: the methods contradict each other"
     hopf_v = b.hopf_speed_mps if b.hopf_speed_mps == b.hopf_speed_mps else None
     out = {
         "model": m.name,
         "linear_critical_speed_mps": hopf_v,
         "nonlinear_critical_speed_mps": nl,
         "nonlinear_method": how,
+        "nonlinear_status": nl_status,
         "hopf": b.hopf,
         "folds_mps": b.folds_mps,
         "grazing_mps": b.grazing_mps,
@@ -382,7 +403,10 @@ def cmd_bifurcation(args) -> int:
         "amplitude_wheelset": b.amplitude_wheelset,
         "branch": [{"speed_mps": q.speed_mps, "amplitude_m": q.amplitude_m, "period_s": q.period_s,
                     "stable": q.stable, "max_nontrivial_multiplier": float(sorted(abs(q.multipliers))[-2]),
-                    "contact_time_s": None if q.contact_s is None else q.contact_s.tolist()}
+                    "contact_time_s": None if q.contact_s is None else q.contact_s.tolist(),
+                    "wheelset_amplitudes_m": None if q.wheelset_amplitudes_m is None else
+                    dict(zip([w.label for w in m.structure.wheelsets], q.wheelset_amplitudes_m.tolist(),
+                             strict=True))}
                    for q in b.points],
         "parameters": m.parameter_dict(p),
     }
@@ -394,9 +418,15 @@ def cmd_bifurcation(args) -> int:
         return 0
     print(f"{m.name}: linear critical speed (Hopf) {hopf_v:.3f} m/s, {b.hopf}; nonlinear critical speed "
           f"{'-' if nl is None else f'{nl:.3f} m/s'} by {how}; branch: {b.status}")
+    if nl is None and nl_status != b.status:
+        print(f"  {nl_status}")
+    labels = [w.label for w in m.structure.wheelsets]
+    print(f"  amplitudes (mm) measured on {b.amplitude_wheelset}; per wheelset: {', '.join(labels)}")
     for q in b.points:
+        per = "" if q.wheelset_amplitudes_m is None else \
+            "  [" + " ".join(f"{1e3 * a:.3f}" for a in q.wheelset_amplitudes_m) + "]"
         print(f"  V = {q.speed_mps:8.3f} m/s  amplitude {1e3 * q.amplitude_m:6.3f} mm  period {q.period_s:.4f} s  "
-              f"{'stable' if q.stable else 'unstable'}")
+              f"{'stable' if q.stable else 'unstable'}{per}")
     return 0
 
 
@@ -464,8 +494,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--full", action="store_true",
                    help="with --check: regenerate and compare every byte (slow) instead of the hashes")
     r.add_argument("--models-dir", metavar="DIR",
-                   help="folder to write the models to (default: the installed one if writable, else the user's "
-                        "models folder; see RAILHUNT_MODELS)")
+                   help="folder to write the models to (default: for --spec the user's models folder, "
+                        "RAILHUNT_MODELS; for a shipped model the installed folder if writable, else the user's)")
+    r.add_argument("--replace", action="store_true",
+                   help="with --spec: let a user model take the name of a shipped one (it then wins in every "
+                        "command; `railhunt models` shows which)")
     r.set_defaults(func=cmd_regenerate)
 
     mo = sub.add_parser("models", help="list the available models and where each is loaded from")
@@ -554,6 +587,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "(default the thesis run length, 10 s for the truck and the vehicle; 60 s brings the "
                          "vehicle's ramp within about 1 %% of the fold on Table 4-3's k_px = 9.12e5 N/m cells, "
                          "benchmarks/RESULTS.md)")
+    bf.add_argument("--no-ramp", action="store_true",
+                    help="where the branch gives no nonlinear critical speed (a subcritical branch without a fold, "
+                         "or one that stops short of the flange), do not fall back on the ramp method (minutes of "
+                         "simulation); the answer is then '-'")
     bf.add_argument("--monodromy", choices=["auto", "saltation", "differences"], default="auto",
                     help="orbit Jacobians: CVODES sensitivities (with saltation matrices at contact switches), "
                          "central differences of the flow for every orbit, or auto (above 20 states: differences "
@@ -568,7 +605,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="time: k_px(t) per wheelset; speed: k_px(V_op); curving: k_px per wheelset for a curve "
                          "under the stability constraint")
     add_model(sc, "vehicle")
-    add_set(sc, "; k_py defaults to 5.84e5 N/m")
+    add_set(sc, "; every value not set is the model's own default")
     sc.add_argument("--speed", type=speed, default=30.0, help="time problem: forward speed in m/s (default 30)")
     sc.add_argument("--horizon", type=number("s", 0.0, 60.0, lo_open=True), default=2.0,
                     help="time problem: horizon in s, (0, 60] (default 2)")

@@ -18,7 +18,6 @@ def cmd_schedule(args) -> int:
 
     val.figure_file(args.plot)
     m = load_model(args.model)
-    st = val.settings(args.set)
     u, p = val.settings_without_speed(m, args.set, "give the speed with --speed (time problem) or --speeds "
                                                    "(speed problem), m/s")
     if not m.input_indices("k_px"):
@@ -41,8 +40,6 @@ def cmd_schedule(args) -> int:
         for v in args.speeds:
             val.speed(m, v, "--speeds")
             val.speed(m, v * args.margin, "--speeds x --margin")
-    if not any(k.startswith("k_py") for k in st):
-        u[m.input_indices("k_py")] = 5.84e5
     if args.problem == "curving":
         return _curving(args, m, p, u, plt)
     if args.problem == "speed":
