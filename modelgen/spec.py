@@ -44,6 +44,12 @@ CARBODY_KEYS = {"free": bool, "dofs": list}
 CARBODY_DOFS = ("lateral", "yaw", "roll")
 MAX_AXLES_PER_TRUCK = 6
 MAX_TRUCKS = 4
+#: a wagon's axles sit on its carbody: two or three in practice; more is a bogie vehicle (and each axle adds a
+#: wheelset to derive: 500 ran for minutes)
+MAX_WAGON_AXLES = 6
+#: positions in their units: a truck centre and a wagon axle within this many l_s of the carbody centre, a truck's
+#: axle within this many b of its centre (the thesis vehicle: +-1 in both)
+MAX_POSITION_UNITS = {"l_s": 2.0, "b": 4.0}
 
 
 class SpecError(ValueError):
@@ -173,6 +179,35 @@ def _profile(src: str, key: str, value, folder: Path) -> tuple[str, object]:
     return value, None
 
 
+def _position(src: str, key: str, v, unit: str) -> float:
+    """A truck or axle position in units of ``unit`` (``l_s`` or ``b``), within ``MAX_POSITION_UNITS``."""
+    x, lim = _number(src, key, v), MAX_POSITION_UNITS[unit]
+    if abs(x) > lim:
+        raise _err(src, key, f"{x:g} (units of {unit}) is outside [-{lim:g}, {lim:g}]: positions are in units of "
+                             f"{unit}, not metres")
+    return x
+
+
+def _check_axle_spacing(spec: VehicleSpec, src: str) -> None:
+    """Neighbouring axles at least a wheel diameter (2 r0, m) apart, with the spec's own l_s and b."""
+    def val(base, body=None):
+        return registry.default(registry.scoped(base, body) if body else base, spec.values)
+
+    l_s = val("l_s")
+    xs = []
+    for j, (xt, axles) in enumerate(spec.trucks):
+        b = 1.0 if spec.layout == "wagon" else val("b", f"f{j + 1}")
+        scale = l_s if spec.layout == "wagon" else b
+        xs += [(xt * l_s + a * scale, f"trucks[{j}]" if spec.layout == "trucks" else "axles") for a in axles]
+    for i in range(len(xs) - 1):
+        gap = xs[i][0] - xs[i + 1][0]
+        need = val("r0", f"w{i + 1}") + val("r0", f"w{i + 2}")
+        if gap < need:
+            raise _err(src, xs[i + 1][1], f"axles w{i + 1} and w{i + 2} are {gap:.6g} m apart (with l_s = {l_s:g} m"
+                                          f"{'' if spec.layout == 'wagon' else ', b'}), less than a wheel diameter "
+                                          f"({need:.4g} m): list them from the front, at least 2 r0 apart")
+
+
 def _number(src: str, key: str, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise _err(src, key, f"must be a number (SI units), got {v!r}")
@@ -271,7 +306,10 @@ def load_spec(path: str | Path) -> VehicleSpec:
         axles = data.get("axles")
         if not axles:
             raise _err(src, "axles", "missing or empty: give the axle positions in units of l_s, front first")
-        xs = tuple(_number(src, f"axles[{i}]", a) for i, a in enumerate(axles))
+        if len(axles) > MAX_WAGON_AXLES:
+            raise _err(src, "axles", f"{len(axles)} axles; a wagon takes at most {MAX_WAGON_AXLES} (more is a bogie "
+                                     f"vehicle: layout = \"trucks\")")
+        xs = tuple(_position(src, f"axles[{i}]", a, "l_s") for i, a in enumerate(axles))
         if len(set(xs)) != len(xs) or list(xs) != sorted(xs, reverse=True):
             raise _err(src, "axles", f"axle positions must be distinct and listed from the front, got {list(xs)}")
         if len(xs) < 2:
@@ -297,13 +335,13 @@ def load_spec(path: str | Path) -> VehicleSpec:
                     raise _err(src, f"{key}.{k}", f"unknown key (known: {', '.join(TRUCK_KEYS)})")
             if "x" not in t or "axles" not in t:
                 raise _err(src, key, "needs x (truck centre, units of l_s) and axles (units of b)")
-            x = _number(src, f"{key}.x", t["x"])
+            x = _position(src, f"{key}.x", t["x"], "l_s")
             axles = t["axles"]
             if not isinstance(axles, list) or not axles:
                 raise _err(src, f"{key}.axles", "must be a non-empty list of axle positions (units of b)")
             if len(axles) > MAX_AXLES_PER_TRUCK:
                 raise _err(src, f"{key}.axles", f"{len(axles)} axles; at most {MAX_AXLES_PER_TRUCK} per truck")
-            xs = tuple(_number(src, f"{key}.axles[{i}]", a) for i, a in enumerate(axles))
+            xs = tuple(_position(src, f"{key}.axles[{i}]", a, "b") for i, a in enumerate(axles))
             if len(set(xs)) != len(xs):
                 raise _err(src, f"{key}.axles", f"two axles at the same position ({list(xs)})")
             if list(xs) != sorted(xs, reverse=True):
@@ -336,6 +374,7 @@ def load_spec(path: str | Path) -> VehicleSpec:
     spec = replace(spec, elements=elements)
     spec = replace(spec, values={**element_values, **_check_values(spec, data.get("values", {}), src)})
     _check_restoring(spec, src)
+    _check_axle_spacing(spec, src)
     return spec
 
 

@@ -48,6 +48,8 @@ SPECTRA = tuple(f"fra{k}" for k in FRA) + ("erri_low", "erri_high")
 RAIL_SPACING_M = 1.5
 #: Largest irregularity accepted from a file (m): 50 mm is beyond any track in service (a file in mm read as m)
 MAX_IRREGULARITY_M = 0.05
+#: Rows of a measured irregularity file: the track-test's longest route (``MAX_ROUTE_M``) at 0.25 m spacing
+MAX_IRREGULARITY_ROWS = 200_000
 
 
 @dataclass(frozen=True)
@@ -154,10 +156,20 @@ def load_irregularities(path: str | Path, unit: str | None = None) -> Irregulari
     path = Path(path)
     if unit not in (None, "mm", "m"):
         raise ValueError(f"--irregularity-unit must be mm or m, got {unit!r}")
+    if path.is_dir():
+        raise ValueError(f"--irregularities {path}: is a folder, not a CSV file")
     if not path.is_file():
         raise ValueError(f"--irregularities {path}: no such file")
-    with open(path, newline="") as fh:
-        rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as fh:  # a spreadsheet's byte-order mark is no column
+            rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
+    except UnicodeDecodeError as e:
+        raise ValueError(f"irregularities {path}: not a text CSV file (byte {e.start} is not UTF-8)") from None
+    except csv.Error as e:
+        raise ValueError(f"irregularities {path}: not a CSV file ({e})") from None
+    if len(rows) - 1 > MAX_IRREGULARITY_ROWS:
+        raise ValueError(f"irregularities {path}: {len(rows) - 1} rows; at most {MAX_IRREGULARITY_ROWS} (a "
+                         f"{MAX_IRREGULARITY_ROWS // 1000} km route at 1 m spacing, or shorter at finer spacing)")
     if len(rows) < 3:
         raise ValueError(f"irregularities {path}: needs a header and at least two rows")
     header = [h.strip().lower() for h in rows[0]]
@@ -171,6 +183,9 @@ def load_irregularities(path: str | Path, unit: str | None = None) -> Irregulari
         cols[c[0]] = (i, c[1])
     if "s" not in cols:
         raise ValueError(f"irregularities {path}: missing column s_m")
+    if len(cols) == 1:
+        raise ValueError(f"irregularities {path}: only the column s_m; give at least one of alignment, cross_level, "
+                         f"gauge with its unit, e.g. alignment_mm")
     try:
         data = np.array([[float(v) for v in r] for r in rows[1:]])
     except ValueError:

@@ -8,15 +8,18 @@ third and the fourth quarter of the run, for *every* wheelset (the thesis watche
 vehicles every wheelset moves at least 90 % as much, but on a vehicle whose rear bogie hunts the leading wheelset
 may decay slowly while the rear one is in flange contact).  The motion is
 
-* "decaying" when every wheelset has B2 < ``decay_ratio`` * B1 (still shrinking over the second half; 0.995 by
-  default) or B2 < ``floor_m`` (settled at the centre), and no wheel is off its tread in the last quarter;
+* "decaying" when the wheelset that moves most in the last quarter (largest B2) has B2 < ``decay_ratio`` * B1
+  (still shrinking over the second half; 0.995 by default) or B2 < ``floor_m`` (settled at the centre), and no
+  wheel is off its tread in the last quarter;
 * "sustained" otherwise: growing, settled on a limit cycle of any amplitude, or flange hunting (any wheel in
   two-point or flange contact, by its contact regime, in the last quarter, including a wheel that slides along
   the two-point boundary: the peaks of flange impacts are irregular, so reaching the flange is hunting outright);
 * "derailed" when a wheel climbs beyond the flange region (counts as not decaying).
 
 The classification names the wheelset that decides it (``Classification.wheelset``): the one in flange contact
-or not shrinking with the largest B2, else the one with the largest B2.
+with the largest B2, else the one with the largest B2.  Judging the largest rather than each wheelset keeps a
+slowly decaying small motion elsewhere (a carbody mode at low speed, 0.1 % per second: B2/B1 above 0.995) from
+calling a decaying hunting motion sustained.
 
 Comparing quarter-run maxima rather than single peaks makes the rule insensitive to the irregular peaks of
 flange hunting, and comparing the end with the middle of the run (not with the disturbance) lets a stable
@@ -89,11 +92,10 @@ def judge(model: Model, r, xe: np.ndarray, floor_m: float, decay_ratio: float = 
     y = lateral_motion(model, r.x, xe)
     b1, b2 = quarter_peaks(y)
     flange = off_tread(model, r, start=3 * (len(y) // 4))
-    keeps = flange | ~((b2 < decay_ratio * b1) | (b2 < floor_m))
-    pool = np.flatnonzero(flange) if flange.any() else (np.flatnonzero(keeps) if keeps.any() else
-                                                        np.arange(len(b2)))
-    deciding = int(pool[np.argmax(b2[pool])])
-    return Judgement(not keeps.any(), deciding, b1, b2, flange)
+    pool = np.flatnonzero(flange) if flange.any() else np.arange(len(b2))
+    k = int(pool[np.argmax(b2[pool])])
+    decaying = not flange.any() and shrinking(float(b1[k]), float(b2[k]), floor_m, decay_ratio)
+    return Judgement(decaying, k, b1, b2, flange)
 
 
 def shrinking(b1: float, b2: float, floor_m: float, decay_ratio: float = 0.995) -> bool:

@@ -91,6 +91,8 @@ def load(name_or_path: str | Path, kind: str, unit: str | None = None) -> Profil
         return read(SHIPPED / entry["file"], kind, unit=entry.get("unit", unit), name=key,
                     inclination=float(entry.get("inclination", 0.0)), gauge_point=entry.get("gauge_point", ""))
     path = Path(name_or_path)
+    if path.is_dir():
+        raise ProfileError(f"{key}: is a folder, not a profile file")
     if not path.is_file():
         names = ", ".join(k for k, v in cat.items() if v["kind"] == kind)
         raise ProfileError(f"{key}: no such file, and not a shipped {kind} profile ({names})")
@@ -102,7 +104,14 @@ def load(name_or_path: str | Path, kind: str, unit: str | None = None) -> Profil
 _NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eEdD][-+]?\d+)?"
 
 
+#: a line of numbers written with decimal commas ("12,5  -3,25" or "12,5;-3,25"), as spreadsheets in much of
+#: Europe export them
+_DECIMAL_COMMA = re.compile(r"\s*[-+]?\d+,\d+(?:[eE][-+]?\d+)?(?:(?:\s+|\s*;\s*)[-+]?\d+,\d+(?:[eE][-+]?\d+)?)+\s*")
+
+
 def _floats(line: str) -> list[float] | None:
+    if _DECIMAL_COMMA.fullmatch(line):
+        line = line.replace(",", ".")
     parts = re.split(r"[\s,;]+", line.strip())
     try:
         return [float(p.replace("D", "e").replace("d", "e")) for p in parts if p]
@@ -145,6 +154,9 @@ def _simpack(path: Path, text: str) -> tuple[np.ndarray, dict, list[str]]:
     if num("rotate", 0.0) != 0.0:
         raise ProfileError(f"{path}: header key rotate = {keys['rotate']} is not supported (give 0 and incline "
                            f"the rail with --inclination)")
+    for k in ("mirror.y", "mirror.z"):
+        if num(k, 0) not in (0.0, 1.0):
+            raise ProfileError(f"{path}: header key {k} = {keys[k]} must be 0 or 1 (no mirror, mirror)")
     pts = pts + [num("shift.y", 0.0), num("shift.z", 0.0)]
     if num("mirror.y", 0) >= 1:
         pts[:, 0] = -pts[:, 0]
@@ -192,6 +204,9 @@ def _plain(path: Path, text: str, unit: str | None) -> tuple[np.ndarray, list[st
                 continue
             raise ProfileError(f"{path}: line {no} is not two numbers 'y z': {line!r}")
         rows.append(vals[:2])
+    if not rows:
+        raise ProfileError(f"{path}: no points found (expected lines of two numbers 'y z', the unit in a header "
+                           f"line '# unit: mm')")
     if unit and header_unit and unit != header_unit:
         raise ProfileError(f"{path}: the header says the unit is {header_unit} but {unit} was given")
     u = unit or header_unit
@@ -209,10 +224,19 @@ def read(path: str | Path, kind: str, unit: str | None = None, name: str | None 
     if kind not in ("wheel", "rail"):
         raise ValueError(f"profile kind must be 'wheel' or 'rail', not {kind!r}")
     path = Path(path)
+    if path.is_dir():
+        raise ProfileError(f"{path}: is a folder, not a profile file")
     try:
-        text = path.read_text(encoding="utf-8", errors="replace")
+        raw = path.read_bytes()
     except OSError as e:
         raise ProfileError(f"{path}: cannot read ({e.strerror})") from None
+    try:
+        if b"\x00" in raw:
+            raise UnicodeDecodeError("utf-8", raw, raw.index(b"\x00"), raw.index(b"\x00") + 1, "NUL byte")
+        text = raw.decode("utf-8-sig")  # a byte-order mark is no part of the first line
+    except UnicodeDecodeError as e:
+        raise ProfileError(f"{path}: not a text profile (byte {e.start} is not UTF-8 text); railhunt reads SIMPACK "
+                           f".prw/.prr, MiniProf .ban and plain 'y z' text") from None
     suffix = path.suffix.lower()
     if suffix in (".prw", ".prr"):
         pts, keys, notes = _simpack(path, text)

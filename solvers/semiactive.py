@@ -5,8 +5,8 @@ vehicle, so every controlled case reports two speeds:
 
 * the **onset speed**: the lowest speed at which a tiny disturbance (the thesis's disturbance scaled to
   ``tiny_m`` of leading-wheelset lateral displacement) is not decaying -- the centre has lost stability
-  (decaying: on every wheelset the last quarter's largest |y_w - y*| is below 0.995 x the third quarter's, or
-  below 1e-5 x the scale, *and* not above the initial displacement);
+  (decaying: on the wheelset that moves most the last quarter's largest |y_w - y*| is below 0.995 x the third
+  quarter's, or below 1e-5 x the scale, *and* not above the initial displacement);
 * the **flange-hunting speed**: the lowest speed at which the motion from the thesis's full disturbance
   (6.35 mm) still reaches flange contact in the last quarter of the run: any wheel in two-point or flange
   contact by its contact regime (``nonlinear.off_tread``), which counts a wheel sliding along the two-point
@@ -24,7 +24,7 @@ import numpy as np
 
 from .control import SwitchingLaw, controller, metrics
 from .model import Model
-from .nonlinear import lateral_motion, off_tread, quarter_peaks, run_length_s
+from .nonlinear import lateral_motion, off_tread, quarter_peaks, run_length_s, shrinking
 from .simulate import simulate
 from .stability import equilibrium
 
@@ -59,15 +59,14 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
     b1, b2 = quarter_peaks(y)
     contact = off_tread(model, r, start=3 * (len(y) // 4))
     flange = bool(contact.any())
-    # decaying: the module rule of nonlinear.py on every wheelset, and still inside the initial disturbance.  The
-    # second condition matters for laws that are soft below a threshold: from a tiny disturbance the unstable
-    # centre lets the motion grow until the law acts, and the bounded motion there may wax and wane (b2 < b1) --
-    # it has left the centre all the same, so it is not decaying
-    a0 = float(lateral_motion(model, x0[None, :], xe).max())
-    keeps = ~((b2 < 0.995 * b1) | (b2 < 1e-5 * scale))
-    growing = flange or bool(keeps.any()) or float(b2.max()) > a0
     pool = np.flatnonzero(contact) if flange else np.arange(len(b2))
     k = int(pool[np.argmax(b2[pool])])
+    # decaying: the module rule of nonlinear.py on the wheelset that moves most, and still inside the initial
+    # disturbance.  The second condition matters for laws that are soft below a threshold: from a tiny
+    # disturbance the unstable centre lets the motion grow until the law acts, and the bounded motion there may
+    # wax and wane (b2 < b1) -- it has left the centre all the same, so it is not decaying
+    a0 = float(lateral_motion(model, x0[None, :], xe).max())
+    growing = flange or not (shrinking(float(b1[k]), float(b2[k]), 1e-5 * scale) and float(b2[k]) <= a0)
     return Run(V, growing, flange, float(b2.max()), m.fraction_stiff, m.switches_per_s, m.peak_carbody_accel_mps2,
                m.decay_time_s, model.structure.wheelsets[k].label)
 

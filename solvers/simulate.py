@@ -261,6 +261,12 @@ def _cvodes(model: Model, rtol, atol, max_steps, dt, track=None) -> _Cvodes:
 MAX_RESULT_BYTES = 2 * 2**30
 
 
+def result_bytes_per_sample(model: Model) -> float:
+    """Memory (bytes) one output sample of a simulation of ``model`` takes: states, inputs and outputs, with the
+    working copies the integration and the outputs' evaluation hold."""
+    return 8.0 * (2 * model.nx + 2 * model.nu + len(model.output_names))
+
+
 def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_end: float = 10.0,
              inputs=None, control: Callable | None = None, method: str = "cvodes", rtol: float = 1e-6,
              atol: float = 1e-9, dt_out: float = 1e-3, switch_step: float = 2e-5, max_wall_s: float = 300.0,
@@ -303,7 +309,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
                              f" (its last position with the whole vehicle on it is {track.s_end:g} m)")
         src = _on_track(src, track, s_run0, V)
     n_out = int(round(t_end / dt_out))
-    n_bytes = 8.0 * (n_out + 1) * (2 * model.nx + 2 * model.nu + len(model.output_names))
+    n_bytes = (n_out + 1) * result_bytes_per_sample(model)
     if n_bytes > MAX_RESULT_BYTES:
         raise ValueError(f"t_end / dt_out = {t_end:g} s / {dt_out:g} s gives {n_out + 1:.3g} output samples "
                          f"({n_bytes / 2**30:.1f} GiB); at most {MAX_RESULT_BYTES / 2**30:g} GiB: shorten t_end or "

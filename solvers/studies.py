@@ -35,6 +35,7 @@ import hashlib
 import itertools
 import json
 import os
+import re
 import sys
 import traceback
 from collections.abc import Callable
@@ -44,6 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .control import KINDS
 from .interrupt import ignore_in_worker, reraise_interrupt, stop_pool
 
 if sys.version_info >= (3, 11):
@@ -243,7 +245,11 @@ def study_from_data(data: dict, origin: str, default_name: str, method: str | No
     thesis = data.get("thesis", {}).get("values")
     grid = data.get("grid") or {k: sorted({c[k] for c in data["cases"] if k in c}, key=str)
                                 for k in dict.fromkeys(k for c in data["cases"] for k in c)}
-    st = Study(data.get("name", default_name), data["model"], method or data.get("method", "linear"),
+    name = data.get("name", default_name)
+    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,80}", name) or ".." in name:
+        raise StudyError(f"study {origin}: name = {name!r} must be letters, digits, '_', '-' and '.' (it names the "
+                         f"output folder out/<name>; no '/' or '..')")
+    st = Study(name, data["model"], method or data.get("method", "linear"),
                data.get("set", {}), grid, thesis, data.get("title", ""), data.get("options", {}), data.get("cases"))
     if st.thesis is not None and len(st.thesis) != len(st.cases()):
         raise StudyError(f"thesis.values has {len(st.thesis)} entries for {len(st.cases())} cases")
@@ -265,7 +271,11 @@ def _check_against_model(st: Study) -> None:
         raise StudyError(str(e)) from None
     if st.method == "semi-active" and not m.input_indices("k_px"):
         raise StudyError(f"method semi-active needs a model with k_px inputs; {st.model} has none")
+    laws = (*KINDS, "passive_lo", "passive_hi")
     for i, c in enumerate(st.cases()):
+        if st.method == "semi-active" and {**st.fixed, **c}.get("law") not in laws:
+            raise StudyError(f"case {i + 1}: method semi-active needs law = one of {', '.join(laws)} in [set], "
+                             f"[grid] or the case, got {({**st.fixed, **c}).get('law')!r}")
         own = LAW_KEYS if st.method == "semi-active" else TRACK_KEYS if st.method == "track-test" else ()
         settings = {k: v for k, v in {**st.fixed, **c}.items() if k not in own}
         if st.method == "track-test":
@@ -295,7 +305,7 @@ def _check_track_case(i: int, settings: dict) -> None:
 
 
 #: Bumped when an analysis method changes its answer, so stored cases of the old method are not reused.
-ANALYSIS_VERSION = 3
+ANALYSIS_VERSION = 4
 
 
 def case_key(model_hash: str, settings: dict, method: str, options: dict | None = None) -> str:

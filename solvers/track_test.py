@@ -17,7 +17,7 @@ import numpy as np
 from . import batch
 from . import criteria as crit
 from .model import Model
-from .simulate import SimulationResult, simulate
+from .simulate import MAX_RESULT_BYTES, SimulationResult, result_bytes_per_sample, simulate
 from .stability import equilibrium
 from .track_inputs import TrackInputs
 
@@ -154,8 +154,19 @@ def lateral_acceleration(model: Model, sim: SimulationResult, body, xd: np.ndarr
     return a
 
 
+#: output interval of the on-track test's signals (s): 500 Hz, above the criteria's band limits (the 10 Hz low-pass
+#: of Sigma Y, the bogie acceleration's f0 + 2 Hz)
+DT_OUT_S = 2e-3
+
+
+def longest_route_m(model: Model, speed_mps: float, dt_out: float = DT_OUT_S) -> float:
+    """The longest route (m) a track test of ``model`` at ``speed_mps`` (m/s) can run: its signals, sampled every
+    ``dt_out`` s, must fit in the simulation's memory bound (``simulate.MAX_RESULT_BYTES``)."""
+    return speed_mps * dt_out * (MAX_RESULT_BYTES / result_bytes_per_sample(model) - 1)
+
+
 def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInputs, limits: Limits | None = None,
-                   dt_out: float = 2e-3, rtol: float = 1e-6, progress: Callable[[float], None] | None = None,
+                   dt_out: float = DT_OUT_S, rtol: float = 1e-6, progress: Callable[[float], None] | None = None,
                    max_wall_s: float = 3600.0, control: Callable | None = None) -> TrackTestResult:
     """Run ``model`` (parameters ``p``, speed p[V], inputs ``u``, or a feedback ``control(t, x) -> u`` such as a
     semi-active law of ``solvers.control``) over ``track`` and evaluate the criteria."""

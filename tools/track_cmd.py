@@ -86,9 +86,10 @@ def _write_json(path: Path, obj) -> None:
 
 
 def cmd_track_test(args) -> int:
+    from railhunt.solvers.simulate import MAX_RESULT_BYTES
     from railhunt.solvers.track_inputs import track_inputs
     from railhunt.solvers.track_plots import criteria_figure, histories_figure
-    from railhunt.solvers.track_test import Limits, run_track_test
+    from railhunt.solvers.track_test import DT_OUT_S, Limits, longest_route_m, run_track_test
     from railhunt.tools.cli import _load
 
     out = val.out_folder(args.out)
@@ -103,6 +104,12 @@ def cmd_track_test(args) -> int:
         route.check_speed(speed)
     except ValueError as e:
         raise InputError(str(e)) from None
+    longest = longest_route_m(m, speed)
+    if route.length_m > longest:
+        what = "--route" if args.route else "--length" if args.length else "--irregularities"
+        raise InputError(f"{what}: the route is {route.length_m:.0f} m; at {speed:g} m/s {m.name} can run at most "
+                         f"{longest:.0f} m (its signals at {1 / DT_OUT_S:g} Hz must fit in "
+                         f"{MAX_RESULT_BYTES / 2**30:g} GiB): split the route")
     track = track_inputs(m, p, route, irr)
     limits = Limits(y_over_q=args.y_over_q_limit, alpha=args.alpha, f0_hz=args.f0)
 
