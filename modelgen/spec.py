@@ -520,10 +520,11 @@ def _check_restoring(spec: VehicleSpec, src: str) -> None:
         if lateral and val("k_sy", f) == 0 and val("c_sy", f) == 0 and not held(f, "lateral"):
             raise _err(src, f"values.k_sy@{f}", "truck frame and carbody are not connected laterally (k_sy = c_sy = "
                                                  "0): the carbody has no restoring connection")
-        if spec.bolster and val("k_spsi", f) == 0 and val("c_spsi", f) == 0 and val("T_0", f) == 0 and not held(
-                f"b{j + 1}", "yaw"):
-            raise _err(src, f"values.k_spsi@{f}", "the bolster has no yaw connection (k_spsi = c_spsi = T_0 = 0): "
-                                                   "singular equilibrium")
+        if spec.bolster and val("k_spsi", f) == 0 and not held(f"b{j + 1}", "yaw", stiff=True):
+            # damping (c_spsi) and the centre plate's friction (T_0, C_0) act on the yaw rate: the yaw angle itself
+            # would be free (a zero eigenvalue, singular equilibrium)
+            raise _err(src, f"values.k_spsi@{f}", "the bolster's yaw has no stiffness (k_spsi = 0 N m/rad and no yaw "
+                                                   "spring element): its yaw angle is free (singular equilibrium)")
     unheld = all(val("k_sy", f"f{j + 1}") == 0 for j in range(len(spec.trucks))) and not held("c", "lateral", True)
     if spec.carbody_free and "lateral" in spec.carbody_dofs and unheld:
         raise _err(src, "values.k_sy", "k_sy = 0 on every truck: the free carbody has no lateral stiffness "

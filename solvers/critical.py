@@ -20,7 +20,7 @@ from scipy.optimize import brentq
 
 from .interrupt import reraise_interrupt
 from .model import Model
-from .stability import Mode, equilibrium, modes
+from .stability import EquilibriumError, Mode, equilibrium, free_motion, modes
 
 
 @dataclass
@@ -88,6 +88,21 @@ def least_damped(model: Model, p, u, V, x_guess=None):
     md = modes(model, model.jac_x(x, u, q))
     top = md[0]
     return top.eigenvalue.real, top, x
+
+
+#: an eigenvalue this small against the largest is a free motion (a coordinate nothing restores), whose real part
+#: is round-off: its sign flips at random along the speed scan, which once reported it as "hunting" at 0 Hz
+FREE_MOTION_REL = 1e-10
+
+
+def _refuse_free_motion(model: Model, p, u, V: float, x: np.ndarray) -> None:
+    """EquilibriumError naming the free coordinates if the Jacobian at speed V (m/s) has a zero eigenvalue."""
+    J = model.jac_x(x, u, _set_speed(model, p, V))
+    lam = np.abs(np.linalg.eigvals(J))
+    if lam.min() < FREE_MOTION_REL * lam.max():
+        raise EquilibriumError(f"{model.name} has a free motion at {V:g} m/s (eigenvalue {lam.min():.2e} 1/s against "
+                               f"{lam.max():.2e}): {free_motion(model, J)} has nothing restoring it; give it a "
+                               f"stiffness")
 
 
 _HOPF: dict = {}
@@ -204,6 +219,7 @@ def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     u = model.u_default if u is None else np.asarray(u, dtype=float)
     n_grid = max(int(n_grid), int(np.ceil((v_max - v_min) / max_step_mps)) + 1)
     speeds, g, xs = _scan(model, p, u, np.linspace(v_min, v_max, n_grid))
+    _refuse_free_motion(model, p, u, speeds[0], xs[0])
     n_grid = len(speeds)
     grid_modes = []
     crossings = []

@@ -18,6 +18,14 @@ class EquilibriumError(RuntimeError):
     pass
 
 
+def free_motion(model: Model, J: np.ndarray) -> str:
+    """The states (names, with their bodies) that make up the null space of ``J``: a motion nothing restores."""
+    _, sv, vt = np.linalg.svd(J)
+    v = np.abs(vt[-1])
+    big = [k for k in np.argsort(v)[::-1] if v[k] > 0.3 * v.max()][:3]
+    return ", ".join(model.state_names[k] for k in big)
+
+
 def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=None, tol: float = 1e-12,
                 max_iter: int = 50) -> np.ndarray:
     """Centred equilibrium x* with rhs(x*) = 0, by Newton from x0 (default 0) with the exact Jacobian.
@@ -26,7 +34,7 @@ def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=Non
     """
     x = np.zeros(model.nx) if x0 is None else model.check_state(x0, "initial guess").copy()
     scale = 1.0
-    for it in range(max_iter):
+    for _ in range(max_iter):
         f = model.rhs(x, u, p)
         res = np.max(np.abs(f))
         if res < tol * scale:
@@ -35,7 +43,8 @@ def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=Non
         try:
             dx = np.linalg.solve(J, -f)
         except np.linalg.LinAlgError:
-            raise EquilibriumError(f"singular Jacobian at Newton iteration {it}") from None
+            raise EquilibriumError(f"{model.name} has no equilibrium: {free_motion(model, J)} is free (the "
+                                   f"Jacobian is singular: nothing restores it; give it a stiffness)") from None
         x = x + dx
         scale = max(1.0, np.max(np.abs(J)) * 1e-6)
         # at the round-off floor the residual stops falling while the step is already negligible: converged

@@ -685,6 +685,7 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 def main(argv: list[str] | None = None) -> int:
     from railhunt.solvers.interrupt import install_handlers
     from railhunt.solvers.model import ModelError
+    from railhunt.solvers.stability import EquilibriumError
 
     try:
         args = build_parser().parse_args(argv)
@@ -711,6 +712,11 @@ def main(argv: list[str] | None = None) -> int:
             raise
         print(f"railhunt {args.command}: error: {_one_line(e)}", file=sys.stderr)
         return 2
+    except EquilibriumError as e:  # the model itself (its spec), not a numerical accident: no traceback hint
+        if args.debug:
+            raise
+        print(f"railhunt {args.command}: error: {_one_line(e)}", file=sys.stderr)
+        return 1
     except Exception as e:  # noqa: BLE001 - the command line never shows a traceback unless asked
         if args.debug:
             raise
