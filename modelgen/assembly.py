@@ -744,7 +744,7 @@ def build_functions(spec: AssemblySpec, sx_from_sympy, split_wheels: bool = True
     out_signals = []
     for i in range(na):
         for k in AXLE_REPORT:
-            unit = {"regime": "1", "YQ_L": "1", "YQ_R": "1"}.get(k, "N")
+            unit = registry.DIMENSIONLESS if k in ("regime", "YQ_L", "YQ_R") else "N"
             what = (f"wear number T gamma (creep force times creepage, N = J/m), wheel {k[-1]}" if k.startswith("TG")
                     else k)
             out_signals.append(Signal(f"{k}_w{i + 1}", unit, f"{what} of wheelset {i + 1}"))

@@ -196,7 +196,7 @@ class _PatchTerms:
         if scale is not None:
             # a tabulated patch can carry nothing (outside its branch): keep the saturation finite and smooth there
             lim = sp.Max(scale[k], 1) if tabulated else scale[k]
-            floor = 1e-3 if tabulated else None
+            floor = 1e-3 if tabulated else creep.FORCE_FLOOR_N
             polach = opts.creep_law == "polach"
             fx, fy, mz = creep.saturate(opts.creep_law, fx, fy, mz, lim, p["k_A"] if polach else None,
                                         p["k_S"] if polach else None, floor_n=floor)

@@ -14,6 +14,13 @@ def kalker_linear(xi_x, xi_y, xi_sp, f11, f12, f22, f33):
     return fx, fy, mz
 
 
+#: (N) added in quadrature to the resultant |(fx, fy)| of every closed-form patch: the saturation's square root
+#: has no derivative at zero force, where the saturated force's does (it is the linear law there); a vehicle
+#: without spin creep (f12 = 0) on a conical tread has exactly zero force at its centred equilibrium, and its
+#: Jacobian was NaN.  At the thesis's patch forces (1e2-1e4 N) the floor changes them by under 1e-15 relative.
+FORCE_FLOOR_N = 1e-6
+
+
 def vermeulen_johnson_factor(fx, fy, limit, floor_n=None):
     """Saturation coefficient epsilon of eq 2.10 with beta = |(fx, fy)| / limit.
 

@@ -58,6 +58,10 @@ class Parameter:
         return asdict(self)
 
 
+#: the unit written for a dimensionless quantity (a ratio, an index): "-", as engineers write it in tables
+DIMENSIONLESS = "-"
+
+
 def _p(name, latex, meaning, unit, default, lower, upper, lower_open=False, source=""):
     return Parameter(name, latex, meaning, unit, float(default), float(lower), float(upper), lower_open,
                      source)
@@ -82,13 +86,13 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in [
        "Table 2-1"),
     _p("F_N_star", "F_N^*", "nominal normal load of the creep coefficients (eq 2.8)", "N", 66800.0, 0.0, 1e7,
        True, "section 2.1.3.1"),
-    _p("lambda_", "\\lambda", "wheel conicity (tread slope; gravitational stiffness term)", "1", 0.125, 0.0,
+    _p("lambda_", "\\lambda", "wheel conicity (tread slope; gravitational stiffness term)", DIMENSIONLESS, 0.125, 0.0,
        1.0, True, "Table 2-1"),
-    _p("mu", "\\mu", "wheel/rail coefficient of friction", "1", 0.15, 0.0, 2.0, True, "Table 2-1"),
-    _p("k_A", "k_A", "Polach's reduction factor in the area of adhesion (creep_law = polach)", "1", 1.0, 0.0, 1.0,
-       True, "Polach, Wear 258 (2005) 992-1000: 1 is Kalker's slope"),
-    _p("k_S", "k_S", "Polach's reduction factor in the area of slip (creep_law = polach)", "1", 1.0, 0.0, 1.0,
-       True, "Polach 2005: dry rail about 0.4-1; 1 is Kalker's slope"),
+    _p("mu", "\\mu", "wheel/rail coefficient of friction", DIMENSIONLESS, 0.15, 0.0, 2.0, True, "Table 2-1"),
+    _p("k_A", "k_A", "Polach's reduction factor in the area of adhesion (creep_law = polach)", DIMENSIONLESS, 1.0,
+       0.0, 1.0, True, "Polach, Wear 258 (2005) 992-1000: 1 is Kalker's slope"),
+    _p("k_S", "k_S", "Polach's reduction factor in the area of slip (creep_law = polach)", DIMENSIONLESS, 1.0,
+       0.0, 1.0, True, "Polach 2005: dry rail about 0.4-1; 1 is Kalker's slope"),
     _p("muN", "\\mu N", "adhesion limit per contact patch used by the thesis code", "N", 12000.0, 0.0, 1e8,
        True, "main files (muN=12000)"),
     _p("N_axle", "N", "vertical axle load carried by the wheelset", "N", 100000.0, 0.0, 1e8, False,

@@ -137,11 +137,11 @@ def wheelset_model(name: str, opts: Options, profile_name, rigid_track: bool = F
         rr["YQ_L"] = rr["Y_L"] / rr["Q_L"]
         rr["YQ_R"] = rr["Y_R"] / rr["Q_R"]
     outs: list[tuple[Signal, sp.Expr]] = [
-        (Signal("regime_w1", "1", "contact regime index: 0 tread, 1 left two-point, 2 left flange, "
+        (Signal("regime_w1", registry.DIMENSIONLESS, "contact regime index: 0 tread, 1 left two-point, 2 left flange, "
                 "3 right two-point, 4 right flange (eq 2.44)"), _select(conds, per_regime, "regime")),
-        (Signal("regime_L_w1", "1", "left wheel: 0 tread, 1 two-point, 2 flange"),
+        (Signal("regime_L_w1", registry.DIMENSIONLESS, "left wheel: 0 tread, 1 two-point, 2 flange"),
          _select(conds, per_regime, "regime_L")),
-        (Signal("regime_R_w1", "1", "right wheel: 0 tread, 1 two-point, 2 flange"),
+        (Signal("regime_R_w1", registry.DIMENSIONLESS, "right wheel: 0 tread, 1 two-point, 2 flange"),
          _select(conds, per_regime, "regime_R")),
         (Signal("u_L_w1", "m", "left wheel excursion towards its flange, y_w - y_rail_L"), y - yrl),
         (Signal("u_R_w1", "m", "right wheel excursion towards its flange, y_rail_R - y_w"), yrr - y),
@@ -159,7 +159,7 @@ def wheelset_model(name: str, opts: Options, profile_name, rigid_track: bool = F
         outs.append((Signal(f"Y_{w}_w1", "N", f"lateral force of wheel {w} on its rail, positive outwards"),
                      _select(conds, per_regime, f"Y_{w}")))
         outs.append((Signal(f"Q_{w}_w1", "N", f"vertical wheel load, wheel {w}"), _select(conds, per_regime, f"Q_{w}")))
-        outs.append((Signal(f"YQ_{w}_w1", "1", f"derailment quotient Y/Q, wheel {w}"),
+        outs.append((Signal(f"YQ_{w}_w1", registry.DIMENSIONLESS, f"derailment quotient Y/Q, wheel {w}"),
                      _select(conds, per_regime, f"YQ_{w}")))
     for w in ("L", "R"):
         outs.append((Signal(f"TG_{w}_w1", "N", f"wear number T gamma (creep force times creepage), wheel {w}"),

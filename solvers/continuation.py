@@ -896,3 +896,51 @@ def _checked(branch: Branch, v_linear: float, v: float | None, how: str, status:
                            f"gives {v:.3f} m/s above it ({status}); no nonlinear critical speed is reported")
     return v, how, status
 
+
+
+@dataclass
+class NonlinearSpeed:
+    """A nonlinear critical speed by one method (``nonlinear_critical_speed``)."""
+
+    speed_mps: float | None
+    status: str
+    wheelset: str                   # label of the wheelset that decides ("" where none does)
+    hopf: str = ""                  # continuation: the Hopf type
+    folds_mps: list[float] = field(default_factory=list)
+
+
+def nonlinear_critical_speed(model: Model, p: np.ndarray, u: np.ndarray, method: str, v_linear: float,
+                             options: dict | None = None, progress: Callable[[str], None] | None = None
+                             ) -> NonlinearSpeed:
+    """The nonlinear critical speed (m/s) of one case by ``method``: "thesis" (``thesis_method`` bracketed from
+    the linear critical speed ``v_linear``), "ramp" (``ramp_method`` from ``ramp_start_factor`` x ``v_linear``) or
+    "continuation" (the branch from the Hopf point, ``nonlinear_speed``).  ``options``: the study options of
+    these methods (``tol_rel``, ``rate_mps2``, ``dwell_s``, ``ramp_start_factor``, ``n_points``, ``ds``,
+    ``amplitude0``); the command line and the studies both call this."""
+    from .nonlinear import ramp_method, thesis_method
+
+    o = options or {}
+    if method == "thesis":
+        r = thesis_method(model, p, u, guess=v_linear, tol_rel=o.get("tol_rel", 0.01))
+        return NonlinearSpeed(r.critical_speed_mps, r.status, r.wheelset)
+    if method == "ramp":
+        r = ramp_method(model, p, u, v_start=o.get("ramp_start_factor", 1.3) * v_linear,
+                        rate_mps2=o.get("rate_mps2", 0.05), tol_rel=o.get("tol_rel", 0.01),
+                        dwell_s=o.get("dwell_s"), progress=progress)
+        return NonlinearSpeed(r.critical_speed_mps, r.status, r.wheelset)
+    if method != "continuation":
+        raise ValueError(f"nonlinear method must be thesis, ramp or continuation, not {method!r}")
+
+    def step(pt, k, n):
+        if progress is not None:
+            progress(f"orbit {k}/{n}: {pt.speed_mps:.3f} m/s, {1e3 * pt.amplitude_m:.3f} mm")
+
+    b = continue_orbits(model, p, u, n_points=o.get("n_points", 30), ds=o.get("ds", 1e-2),
+                        amplitude0=o.get("amplitude0", 3e-4), progress=step)
+    v, how, status = nonlinear_speed(model, p, u, b, v_linear, rate_mps2=o.get("rate_mps2", 0.05),
+                                     dwell_s=o.get("dwell_s"), progress=progress)
+    label = next((w.label for w in model.structure.wheelsets if w.body == b.amplitude_wheelset), "")
+    if how == "ramp":
+        label = status.rpartition("decided by ")[2] if "decided by " in status else label
+    text = f"continuation: {status}" if how == "continuation" else f"continuation, then the ramp: {status}"
+    return NonlinearSpeed(v, text, label, b.hopf, list(b.folds_mps))

@@ -12,6 +12,7 @@ The hunting critical speed is the onset of the instability that persists to the 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -47,7 +48,9 @@ class CriticalSpeedResult:
     status: str
     parameters: dict
     inputs: dict
-    grid_modes: list[list[Mode]] = field(default_factory=list, repr=False)
+    grid_modes: list[Mode] = field(default_factory=list, repr=False)
+    #: the least-damped oscillatory mode at every grid speed (None where none is), with ``keep_modes``
+    grid_oscillatory: list[Mode | None] = field(default_factory=list, repr=False)
 
     def to_json(self) -> dict:
         return {
@@ -161,7 +164,7 @@ def _hopf_polish(model: Model, p, u, V0, x0, mode: Mode, tol=1e-12):
 MAX_GRID_STEP_MPS = 1.0
 
 
-def _scan(model: Model, p, u, speeds: np.ndarray, max_refinements: int = 6):
+def _scan(model: Model, p, u, speeds: np.ndarray, max_refinements: int = 6, progress=None):
     """Growth rate and equilibrium on a speed grid, refined around near-misses.
 
     A local maximum of the largest real part that stays below zero on the grid but whose parabola through the
@@ -169,9 +172,11 @@ def _scan(model: Model, p, u, speeds: np.ndarray, max_refinements: int = 6):
     maximum is resolved or the refinement limit is reached."""
     pts: list[tuple[float, float, np.ndarray]] = []
     xg = None
-    for V in speeds:
+    for k, V in enumerate(speeds):
         g, xg = growth_rate(model, p, u, V, xg)
         pts.append((float(V), g, xg))
+        if progress is not None and (k % 50 == 0 or k == len(speeds) - 1):
+            progress(k + 1, len(speeds))
     for _ in range(max_refinements):
         new = []
         for k in range(1, len(pts) - 1):
@@ -200,12 +205,14 @@ def _scan(model: Model, p, u, speeds: np.ndarray, max_refinements: int = 6):
 def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None,
                     v_min: float = 1.0, v_max: float = 150.0, n_grid: int = 150, xtol: float = 1e-3,
                     polish: bool = True, keep_modes: bool = False,
-                    max_step_mps: float = MAX_GRID_STEP_MPS) -> CriticalSpeedResult:
+                    max_step_mps: float = MAX_GRID_STEP_MPS,
+                    progress: Callable[[int, int], None] | None = None) -> CriticalSpeedResult:
     """Every instability interval of the centred equilibrium in [v_min, v_max] (m/s), crossings to ``xtol`` m/s.
 
     The grid has at least ``n_grid`` speeds and no step wider than ``max_step_mps`` (m/s), and is refined where
     the growth rate nearly touches zero; ``v_min``/``v_max`` must lie in the model's valid range of V.
-    ``keep_modes`` stores the least-damped mode at every grid speed (for root-locus plots).
+    ``keep_modes`` stores the least-damped mode at every grid speed (for root-locus plots); ``progress(done,
+    total)`` is called along the grid.
     """
     if not (0 < v_min < v_max):
         raise ValueError(f"speed range must satisfy 0 < v_min < v_max (m/s), got [{v_min}, {v_max}]")
@@ -218,7 +225,7 @@ def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     p = model.p_default if p is None else np.asarray(p, dtype=float)
     u = model.u_default if u is None else np.asarray(u, dtype=float)
     n_grid = max(int(n_grid), int(np.ceil((v_max - v_min) / max_step_mps)) + 1)
-    speeds, g, xs = _scan(model, p, u, np.linspace(v_min, v_max, n_grid))
+    speeds, g, xs = _scan(model, p, u, np.linspace(v_min, v_max, n_grid), progress=progress)
     _refuse_free_motion(model, p, u, speeds[0], xs[0])
     n_grid = len(speeds)
     grid_modes = []
@@ -239,8 +246,12 @@ def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
                 freq = w / (2 * np.pi)
         crossings.append(Crossing(float(Vc), float(freq), "destabilising" if g[k] <= 0 else "stabilising",
                                   top.dominant, (float(a), float(b)), float(re), top.shape))
+    grid_osc = []
     if keep_modes:
-        grid_modes = [least_damped(model, p, u, V, xs[k])[1] for k, V in enumerate(speeds)]
+        for k, V in enumerate(speeds):
+            md = modes(model, model.jac_x(xs[k], u, _set_speed(model, p, V)))
+            grid_modes.append(md[0])
+            grid_osc.append(next((q for q in md if abs(q.eigenvalue.imag) > 1e-9), None))
     # instability intervals: [onset, end], None for an open end of the speed range
     intervals: list[list[float | None]] = []
     lo: float | None = None
@@ -272,4 +283,4 @@ def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         Vc, f, modename = None, None, None
     return CriticalSpeedResult(model.name, speeds, g, crossings, intervals, Vc, f, modename, status,
                                model.parameter_dict(p), dict(zip(model.input_names, u.tolist(), strict=True)),
-                               grid_modes)
+                               grid_modes, grid_osc)

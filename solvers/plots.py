@@ -16,23 +16,27 @@ def damping_vs_speed(result, path: str) -> None:
     eigenvalue) the left panel marks the speed separately instead of plotting it as zeta = 1."""
     lam = np.array([m.eigenvalue for m in result.grid_modes])
     osc = np.abs(lam.imag) > 1e-9
-    zeta = np.array([m.damping_ratio for m in result.grid_modes])
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
-    a1.plot(result.speeds, np.where(osc, zeta, np.nan), "b-", label="least-damped mode (oscillatory)")
+    z_osc = np.array([np.nan if q is None else q.damping_ratio for q in result.grid_oscillatory])
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.8))
+    # the least-damped *oscillatory* mode (the hunting mode near V_c) on its own line: where a real eigenvalue is
+    # the least damped, plotting the least-damped mode alone hid the hunting mode's approach to zero damping
+    a1.plot(result.speeds, z_osc, "b-", label="least-damped oscillatory mode")
     if np.any(~osc):
         a1.plot(result.speeds[~osc], np.zeros((~osc).sum()), "x", color="0.4", ms=4,
-                label="least-damped mode non-oscillatory (real eigenvalue, no damping ratio)")
+                label="a real eigenvalue is the least damped there (no damping ratio)")
     a1.axhline(0, color="k", lw=0.8)
     for c in result.crossings:
         a1.axvline(c.speed_mps, color="r", ls="--", lw=0.8)
         a1.annotate(f"{c.speed_mps:.2f} m/s", (c.speed_mps, 0), rotation=90, va="bottom", fontsize=8)
     if result.critical_speed_mps is not None:
         a1.plot([], [], "r--", lw=0.8, label=f"V_c = {result.critical_speed_mps:.2f} m/s "
-                                             f"({3.6 * result.critical_speed_mps:.0f} km/h)")
+                                             f"({3.6 * result.critical_speed_mps:.0f} km/h), "
+                                             f"{result.frequency_hz:.2f} Hz")
     a1.set_xlabel("speed V (m/s)")
-    a1.set_ylabel("damping ratio of least-damped mode (-)")
+    a1.set_ylabel("damping ratio zeta (-)")
     a1.set_title(f"{result.model}: linear stability")
-    a1.legend(fontsize=7, loc="best")
+    # below the axes: a legend inside covered the curve near V_c
+    a1.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1)
     a1.grid(True)
     sc = a2.scatter(lam.real, lam.imag / (2 * np.pi), c=result.speeds, cmap="viridis", s=10)
     a2.axvline(0, color="k", lw=0.8)
@@ -76,20 +80,22 @@ def simulation_figures(res, outdir) -> list[str]:
     y_fc = res.parameters.get(clearances.pop()) if len(clearances) == 1 else None
     if y_fc:
         for s in (1, -1):
-            axs[0].axhline(s * 1e3 * y_fc, color="r", lw=0.6, ls=":")
+            axs[0].axhline(s * 1e3 * y_fc, color="r", lw=0.6, ls=":",
+                           label=f"flange clearance +-{1e3 * y_fc:.3g} mm" if s == 1 else None)
     axs[0].set_ylabel("lateral displacement (mm)")
     axs[1].set_ylabel("yaw angle (mrad)")
     axs[1].set_xlabel("time (s)")
     axs[0].set_title(title)
     for a in axs:
         a.grid(True)
-        a.legend(fontsize=7, loc="upper right")
+        # beside the axes: inside, a legend hides the curves it names
+        a.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     save(fig, "time_histories.png")
 
     fig, axs = plt.subplots(1, 2, figsize=(10, 4.5))
     for w in wheelsets:
         axs[0].plot(1e3 * res.x[:, w.lateral], res.x[:, w.lateral_rate], lw=0.7, label=w.label)
-        axs[1].plot(1e3 * res.x[:, w.yaw], res.x[:, w.yaw_rate], lw=0.7)
+        axs[1].plot(1e3 * res.x[:, w.yaw], res.x[:, w.yaw_rate], lw=0.7, label=w.label)
     axs[0].set_xlabel("lateral displacement (mm)")
     axs[0].set_ylabel("lateral velocity (m/s)")
     axs[1].set_xlabel("yaw angle (mrad)")
@@ -98,6 +104,7 @@ def simulation_figures(res, outdir) -> list[str]:
     axs[1].set_title("yaw phase portrait")
     for a in axs:
         a.grid(True)
+        a.legend(fontsize=7, loc="best")
     save(fig, "phase_portraits.png")
 
     on_rails = [w for w in wheelsets if w.rail_left is not None]

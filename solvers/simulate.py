@@ -45,6 +45,9 @@ from .interrupt import reraise_interrupt
 from .model import Model
 from .structure import Structure
 
+#: The integrators ``simulate`` offers (module docstring).
+METHODS = ("cvodes", "radau", "bdf")
+
 
 class IntegrationError(RuntimeError):
     """The integration failed or hit a limit; carries the time (s) and the state where it stopped."""
@@ -98,10 +101,22 @@ class SimulationResult:
     def output(self, name: str) -> np.ndarray:
         return self.y[:, self.output_names.index(name)]
 
-    def to_csv(self, path: str | Path) -> None:
+    def to_csv(self, path: str | Path, units: Model | None = None) -> None:
+        """Every sample as a CSV row; with ``units`` (the model), each column's unit in its header, ``name (unit)``
+        ("-" for a dimensionless one)."""
+        if units is not None:
+            def named(names, unit_list):
+                return [f"{n} ({unit if unit not in ('', '1') else '-'})" for n, unit in zip(names, unit_list,
+                                                                                            strict=True)]
+
+            head = (["t (s)"] + named(self.state_names, units.state_units)
+                    + named(self.input_names, [q["unit"] for q in units.manifest["inputs"]])
+                    + named(self.output_names, [q["unit"] for q in units.manifest["outputs"]]))
+        else:
+            head = ["t_s"] + self.state_names + self.input_names + self.output_names
         with open(path, "w", newline="") as fh:
             w = csv.writer(fh)
-            w.writerow(["t_s"] + self.state_names + self.input_names + self.output_names)
+            w.writerow(head)
             for k in range(len(self.t)):
                 w.writerow([f"{self.t[k]:.9g}"] + [f"{v:.9g}" for v in self.x[k]] + [f"{v:.9g}" for v in self.u[k]]
                            + [f"{v:.9g}" for v in self.y[k]])
@@ -292,7 +307,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
         raise ValueError(f"dt_out must be in (0, t_end] s, got {dt_out}")
     if switch_handling not in ("error_control", "restart"):
         raise ValueError(f"unknown switch_handling {switch_handling!r}; choose error_control or restart")
-    if method not in ("cvodes", "radau", "bdf"):
+    if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; choose cvodes, radau or bdf")
     p = model.parameters(params) if (params is None or isinstance(params, dict)) else np.asarray(params, float)
     x = model.initial_state() if x0 is None else model.check_state(x0, "initial state").copy()

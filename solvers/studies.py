@@ -317,9 +317,8 @@ def case_key(model_hash: str, settings: dict, method: str, options: dict | None 
 def run_case(model_name: str, settings: dict, method: str, options: dict) -> dict:
     """One case, in any process: load the generated model by name and compute its critical speed (m/s)."""
     from . import load_model
-    from .continuation import continue_orbits, nonlinear_speed
+    from .continuation import nonlinear_critical_speed
     from .critical import critical_speeds
-    from .nonlinear import ramp_method, thesis_method
 
     m = load_model(model_name)
     if method == "semi-active":
@@ -336,26 +335,14 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
     elif vc is None:
         out["critical_speed_mps"] = None
         out["nonlinear_status"] = f"no linear hunting onset below {options.get('v_max', 150.0):g} m/s"
-    elif method == "thesis":
-        r = thesis_method(m, p, u, guess=vc, tol_rel=options.get("tol_rel", 0.01))
-        out["critical_speed_mps"] = r.critical_speed_mps
-        out["nonlinear_status"] = r.status
-    elif method == "ramp":
-        r = ramp_method(m, p, u, v_start=options.get("ramp_start_factor", 1.3) * vc,
-                        rate_mps2=options.get("rate_mps2", 0.05), tol_rel=options.get("tol_rel", 0.01),
-                        dwell_s=options.get("dwell_s"))
-        out["critical_speed_mps"] = r.critical_speed_mps
-        out["nonlinear_status"] = r.status
     else:
-        b = continue_orbits(m, p, u, n_points=options.get("n_points", 30), ds=options.get("ds", 1e-2),
-                            amplitude0=options.get("amplitude0", 3e-4))
-        out["hopf"] = b.hopf
-        out["folds_mps"] = b.folds_mps
-        v_nl, how, status = nonlinear_speed(m, p, u, b, vc, rate_mps2=options.get("rate_mps2", 0.05),
-                                            dwell_s=options.get("dwell_s"))
-        out["critical_speed_mps"] = v_nl
-        out["nonlinear_status"] = (f"continuation: {status}" if how == "continuation"
-                                   else f"continuation: subcritical up to the flange; ramp: {status}")
+        nl = nonlinear_critical_speed(m, p, u, method, vc, options)
+        out["critical_speed_mps"] = nl.speed_mps
+        out["nonlinear_status"] = nl.status
+        out["wheelset"] = nl.wheelset
+        if method == "continuation":
+            out["hopf"] = nl.hopf
+            out["folds_mps"] = nl.folds_mps
     return out
 
 
@@ -387,7 +374,7 @@ def _track_case(m, settings: dict, options: dict) -> dict:
     from .irregularity import synthesise
     from .route import tangent
     from .track_inputs import track_inputs
-    from .track_test import run_track_test
+    from .track_test import GROUPS, run_track_test
 
     track = {k: settings[k] for k in TRACK_KEYS if k in settings}
     u, p = m.split_settings({k: v for k, v in settings.items() if k not in TRACK_KEYS})
@@ -402,7 +389,7 @@ def _track_case(m, settings: dict, options: dict) -> dict:
         q[i_v] = v
         r = run_track_test(m, q, u, track_inputs(m, q, tangent(length), irr), rtol=options.get("rtol", 1e-6))
         c = r.criteria
-        stab = [c[k]["passed"] for k in ("sum_Y_rms", "bogie_accel_rms") if c[k]["passed"] is not None]
+        stab = [c[k]["passed"] for k in GROUPS["stability"] if c[k]["passed"] is not None]
         runs.append({"speed_mps": v, "status": r.sim.status, "sum_Y_rms_kN": c["sum_Y_rms"]["value"],
                      "sum_Y_rms_ratio": c["sum_Y_rms"]["value"] / c["sum_Y_rms"]["limit"],
                      "bogie_accel_rms_mps2": c["bogie_accel_rms"]["value"], "stable_by_standard": all(stab)})

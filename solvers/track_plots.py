@@ -16,10 +16,11 @@ _PANELS = (("sum_Y_rms", "Sigma Y rms, f0 +- 2 Hz, 100 m (kN)", 1e-3),
 
 
 def criteria_figure(res, path) -> None:
-    """Four panels, one per EN 14363 criterion: every wheel's/axle's/bogie's windowed value along the track,
-    the limit, and the worst value marked; pass/fail in each title."""
-    fig, axes = plt.subplots(2, 2, figsize=(12, 7.5), sharex=True)
-    for ax, (key, label, scale) in zip(axes.ravel(), _PANELS, strict=True):
+    """One panel per EN 14363 criterion: every wheel's/axle's/bogie's windowed value along the track, the limit,
+    and the worst value marked; pass/fail in each title; the ride panel: the carbody lateral acceleration along
+    the track with Sperling's Wz and its limit; each group's verdict in the title."""
+    fig, axes = plt.subplots(3, 2, figsize=(12, 10))
+    for ax, (key, label, scale) in zip(axes.ravel()[:4], _PANELS, strict=True):
         c = res.criteria[key]
         series = res.windows.get(key, {})
         for name, (x, v) in series.items():
@@ -31,18 +32,42 @@ def criteria_figure(res, path) -> None:
             if c["at_m"] is not None:
                 ax.plot([c["at_m"]], [c["value"]], "kv", ms=8, label=f"worst {c['value']:.3g} {c['unit']}")
         verdict = "" if c["passed"] is None else (" - passed" if c["passed"] else " - FAILED")
-        ax.set_title(f"{key}{verdict}", fontsize=10, color="k" if c["passed"] is not False else "r")
+        ax.set_title(f"{c.get('group', '')}: {key}{verdict}", fontsize=10,
+                     color="k" if c["passed"] is not False else "r")
         ax.set_ylabel(label, fontsize=8)
+        ax.set_xlabel("distance along the track s (m)", fontsize=8)
         ax.grid(True)
         if series or c["value"] is not None:
-            ax.legend(fontsize=6, loc="best")
-    for ax in axes[-1]:
-        ax.set_xlabel("distance along the track s (m)")
+            ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(0.0, -0.18), ncol=3)
+    _ride_panel(axes[2, 0], res)
+    axes[2, 1].axis("off")
+    verdicts = res.as_dict()["verdicts"]
+    axes[2, 1].text(0.0, 0.9, "\n".join(f"{g}: {'-' if v is None else ('passed' if v else 'FAILED')}"
+                                        for g, v in verdicts.items()), va="top", fontsize=11,
+                    transform=axes[2, 1].transAxes)
     fig.suptitle(f"{res.model} at {res.speed_mps:.2f} m/s ({3.6 * res.speed_mps:.0f} km/h), f0 = {res.f0_hz:.2f} Hz: "
                  f"EN 14363 running behaviour", fontsize=11)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def _ride_panel(ax, res) -> None:
+    """Carbody lateral acceleration (m/s^2) along the track, Sperling's Wz (-) against its limit in the title."""
+    c = res.criteria.get("sperling_Wz", {"value": None, "what": "no ride index"})
+    sig = res.signals
+    if "accel_carbody_m/s2" in sig:
+        ax.plot(sig["s_m"], sig["accel_carbody_m/s2"], lw=0.5, color="0.3", label="carbody lateral acceleration")
+        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(0.0, -0.18))
+    if c["value"] is None:
+        ax.set_title(f"ride: {c['what']}", fontsize=10)
+    else:
+        verdict = "passed" if c["passed"] else "FAILED"
+        ax.set_title(f"ride: sperling_Wz {c['value']:.2f} (limit {c['limit']:.2f}) - {verdict}", fontsize=10,
+                     color="k" if c["passed"] else "r")
+    ax.set_xlabel("distance along the track s (m)", fontsize=8)
+    ax.set_ylabel("carbody lateral acceleration (m/s^2)", fontsize=8)
+    ax.grid(True)
 
 
 def histories_figure(res, path) -> None:
@@ -55,8 +80,8 @@ def histories_figure(res, path) -> None:
     fig, axes = plt.subplots(4, 1, figsize=(11, 10), sharex=True)
     for w in st.wheelsets:
         axes[0].plot(s, 1e3 * sim.x[:, w.lateral], lw=0.7, label=w.label)
-        axes[1].plot(s, sig[f"YQ_{w.body}_L_1"], lw=0.6, label=f"{w.label} left")
-        axes[1].plot(s, sig[f"YQ_{w.body}_R_1"], lw=0.6, ls=":", label=f"{w.label} right")
+        axes[1].plot(s, sig[f"YQ_{w.body}_L_-"], lw=0.6, label=f"{w.label} left")
+        axes[1].plot(s, sig[f"YQ_{w.body}_R_-"], lw=0.6, ls=":", label=f"{w.label} right")
         axes[2].plot(s, 1e-3 * sig[f"sum_Y_{w.body}_N"], lw=0.7, label=w.label)
     for k in sig:
         if k.startswith("accel_"):

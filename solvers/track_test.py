@@ -22,6 +22,20 @@ from .stability import equilibrium
 from .track_inputs import TrackInputs
 
 CRITERIA = ("sum_Y_rms", "bogie_accel_rms", "Y_over_Q_2m", "sum_Y_2m", "sperling_Wz")
+#: Which of the standard's questions each criterion answers: running stability (EN 14363 7.6.3.2.5, the
+#: "stability" criteria), running safety (derailment and track shifting, 7.6.3.2.2-7.6.3.2.3) and ride comfort;
+#: each group has its own verdict, so that a ride index does not fail a run whose stability criteria pass.
+GROUPS = {"stability": ("sum_Y_rms", "bogie_accel_rms"), "safety": ("Y_over_Q_2m", "sum_Y_2m"),
+          "ride": ("sperling_Wz", "carbody_accel_rms")}
+
+
+def group_verdicts(criteria: dict[str, dict]) -> dict[str, bool | None]:
+    """Per group: False if any of its criteria failed, True if they all passed, None if none could be judged."""
+    out: dict[str, bool | None] = {}
+    for g, keys in GROUPS.items():
+        judged = [criteria[k]["passed"] for k in keys if k in criteria and criteria[k]["passed"] is not None]
+        out[g] = None if not judged else all(judged)
+    return out
 
 
 @dataclass
@@ -57,7 +71,9 @@ class TrackTestResult:
     def as_dict(self) -> dict:
         return {"model": self.model, "speed_mps": self.speed_mps, "speed_kmh": 3.6 * self.speed_mps,
                 "f0_hz": self.f0_hz, "f0_source": self.f0_source, "criteria": self.criteria,
-                "passed": all(c["passed"] is not False for c in self.criteria.values()),
+                "verdicts": group_verdicts(self.criteria),
+                # the on-track test passes on stability and safety; ride comfort is reported beside it
+                "passed": all(v is not False for g, v in group_verdicts(self.criteria).items() if g != "ride"),
                 "realtime_factor": self.realtime_factor, "wall_time_s": self.wall_time_s,
                 "simulated_time_s": float(self.sim.t[-1]), "status": self.sim.status,
                 "evaluated_from_m": self.evaluated_from_m, "static_axle_load_kN": self.static_axle_load_n / 1e3,
@@ -198,10 +214,10 @@ def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInput
         for side in ("L", "R"):
             sig[f"Y_{tag}_{side}_N"] = Y[:, o[f"Y_{side}"]]
             sig[f"Q_{tag}_{side}_N"] = Y[:, o[f"Q_{side}"]]
-            sig[f"YQ_{tag}_{side}_1"] = Y[:, o[f"YQ_{side}"]]
+            sig[f"YQ_{tag}_{side}_-"] = Y[:, o[f"YQ_{side}"]]
             if f"TG_{side}" in o:
                 sig[f"Tgamma_{tag}_{side}_N"] = Y[:, o[f"TG_{side}"]]
-            yq[f"{w.label}, {'left' if side == 'L' else 'right'} wheel"] = sig[f"YQ_{tag}_{side}_1"]
+            yq[f"{w.label}, {'left' if side == 'L' else 'right'} wheel"] = sig[f"YQ_{tag}_{side}_-"]
         sig[f"sum_Y_{tag}_N"] = sig[f"Y_{tag}_L_N"] - sig[f"Y_{tag}_R_N"]
         sig[f"angle_of_attack_{tag}_rad"] = sim.x[:, w.yaw]
         sumY[w.label] = sig[f"sum_Y_{tag}_N"]
@@ -230,7 +246,8 @@ def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInput
     windows: dict[str, dict] = {}
 
     def record(key, value, limit, unit, where, what, series):
-        out[key] = {"value": value, "limit": limit, "unit": unit,
+        group = next(g for g, keys in GROUPS.items() if key in keys)
+        out[key] = {"value": value, "limit": limit, "unit": unit, "group": group,
                     "passed": None if value is None else bool(value <= limit), "at_m": where, "what": what}
         windows[key] = series
 
@@ -247,7 +264,7 @@ def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInput
         record("bogie_accel_rms", None, None, "m/s^2", None, "the model has no bogie frame", {})
     low = {k: crit.lowpass(x, fs, crit.SAFETY_LOWPASS_HZ)[keep] for k, x in yq.items()}
     v, at, who, ser = crit.worst(sk, low, crit.SAFETY_WINDOW_M, crit.SAFETY_STEP_M, "mean", allow_short=short)
-    record("Y_over_Q_2m", v, limits.y_over_q, "1", at, f"{who}: Y/Q low-passed 20 Hz, mean over 2 m", ser)
+    record("Y_over_Q_2m", v, limits.y_over_q, "-", at, f"{who}: Y/Q low-passed 20 Hz, mean over 2 m", ser)
     low = {k: crit.lowpass(x, fs, crit.SAFETY_LOWPASS_HZ)[keep] for k, x in sumY.items()}
     v, at, who, ser = crit.worst(sk, low, crit.SAFETY_WINDOW_M, crit.SAFETY_STEP_M, "mean", absolute=True,
                                  allow_short=short)
@@ -257,13 +274,13 @@ def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInput
     if car is not None:
         a = sig["accel_carbody_m/s2"][keep]
         wz = crit.sperling_wz(a, fs) if len(a) > fs else None
-        record("sperling_Wz", wz, limits.sperling, "1", None, "carbody lateral acceleration, worst 5 s section", {})
+        record("sperling_Wz", wz, limits.sperling, "-", None, "carbody lateral acceleration, worst 5 s section", {})
         ride = crit.bandpass(a, fs, *crit.RIDE_BAND_HZ) if len(a) > 3 * fs else a
         out["carbody_accel_rms"] = {"value": float(np.sqrt(np.mean(ride ** 2))), "limit": None, "unit": "m/s^2",
-                                    "passed": None, "at_m": None,
+                                    "group": "ride", "passed": None, "at_m": None,
                                     "what": "carbody lateral acceleration 0.4-10 Hz, rms over the run"}
     else:
-        record("sperling_Wz", None, None, "1", None, "the model has no carbody", {})
+        record("sperling_Wz", None, None, "-", None, "the model has no carbody", {})
     if sim.status != "completed":
         notes.append(f"the run stopped early ({sim.status}): {sim.message}; every criterion fails, windows longer "
                      f"than the record cover what there is")

@@ -13,7 +13,10 @@ import sys
 import time
 import warnings
 
+import numpy as np
+
 from railhunt.solvers.paths import available_models
+from railhunt.solvers.simulate import METHODS as SIMULATION_METHODS
 from railhunt.tools import validate as val
 from railhunt.tools.output import bar
 from railhunt.tools.validate import InputError, number
@@ -22,6 +25,8 @@ from railhunt.tools.validate import InputError, number
 MAX_T_END_S = 3600.0
 #: Largest number of continuation steps of `bifurcation`.
 MAX_POINTS = 1000
+#: `critical-speed --method`: the linear onset alone, or with a nonlinear method (``nonlinear_critical_speed``)
+CRITICAL_METHODS = ("linear", "thesis", "ramp", "continuation")
 
 
 class Parser(argparse.ArgumentParser):
@@ -188,8 +193,6 @@ def cmd_parameters(args) -> int:
 # -- analyses -------------------------------------------------------------------------------------------
 
 def cmd_demo(args) -> int:
-    import numpy as np
-
     from railhunt.solvers import stability
 
     m = _load(args.model)
@@ -217,11 +220,15 @@ def cmd_demo(args) -> int:
     if args.vehicle:
         from railhunt.solvers.critical import critical_speeds
 
-        veh = _load("vehicle")
-        r = critical_speeds(veh)
-        print(f"full vehicle ({veh.nx} states, thesis defaults): linear critical speed V_c = "
-              f"{r.critical_speed_mps:.3f} m/s ({3.6 * r.critical_speed_mps:.1f} km/h) at {r.frequency_hz:.2f} Hz, "
-              f"mode {r.hunting_mode}; unstable intervals {r.intervals} m/s")
+        r = critical_speeds(m, p, u)
+        if r.critical_speed_mps is None:
+            print(f"{m.name}: {r.status}")
+        else:
+            spans = "; ".join(f"{'V_min' if a is None else f'{a:.2f}'} to {'V_max' if b is None else f'{b:.2f}'}"
+                              for a, b in r.intervals)
+            print(f"{m.name} ({m.nx} states): linear critical speed V_c = {r.critical_speed_mps:.3f} m/s "
+                  f"({3.6 * r.critical_speed_mps:.1f} km/h) at {r.frequency_hz:.2f} Hz, mode {r.hunting_mode}; "
+                  f"unstable from {spans} m/s")
     return 0 if np.all(np.isfinite(J)) else 1
 
 
@@ -235,13 +242,39 @@ def cmd_critical_speed(args) -> int:
     v_min, v_max = val.speed(m, args.v_min, "--v-min"), val.speed(m, args.v_max, "--v-max")
     if not v_min < v_max:
         raise InputError(f"--v-min {v_min:g} m/s must be below --v-max {v_max:g} m/s")
-    r = critical_speeds(m, p, u, v_min=v_min, v_max=v_max, n_grid=args.grid, keep_modes=bool(plot))
+
+    def grid_progress(done, total):
+        bar(done / max(total, 1), f"{done}/{total} speeds", prefix=f"{m.name}: ")
+
+    try:
+        r = critical_speeds(m, p, u, v_min=v_min, v_max=v_max, n_grid=args.grid, keep_modes=bool(plot),
+                            progress=grid_progress if args.grid > 400 else None)
+    finally:
+        if args.grid > 400:
+            print(file=sys.stderr)
     if plot:
         from railhunt.solvers.plots import damping_vs_speed
 
         damping_vs_speed(r, str(plot))
+    nl = None
+    if args.method != "linear" and r.critical_speed_mps is not None:
+        from railhunt.solvers.continuation import nonlinear_critical_speed
+
+        def nl_progress(line):
+            if not args.json:
+                print(f"\r  {line}   ", end="", file=sys.stderr, flush=True)
+
+        print(f"{m.name}: nonlinear critical speed by the {args.method} method ...", file=sys.stderr)
+        try:
+            nl = nonlinear_critical_speed(m, p, u, args.method, r.critical_speed_mps, progress=nl_progress)
+        finally:
+            print(file=sys.stderr)
     if args.json:
-        print(json.dumps(r.to_json(), indent=2))
+        out = r.to_json()
+        if nl is not None:
+            out.update({"nonlinear_method": args.method, "nonlinear_critical_speed_mps": nl.speed_mps,
+                        "nonlinear_status": nl.status, "deciding_wheelset": nl.wheelset})
+        print(json.dumps(out, indent=2))
         return 0
     if r.critical_speed_mps is None:
         print(f"{m.name}: {r.status}")
@@ -249,6 +282,10 @@ def cmd_critical_speed(args) -> int:
         print(f"{m.name}: linear critical speed V_c = {r.critical_speed_mps:.3f} m/s "
               f"({r.critical_speed_mps * 3.6:.1f} km/h), hunting frequency {r.frequency_hz:.3f} Hz, "
               f"mode {r.hunting_mode}")
+    if nl is not None:
+        v = "-" if nl.speed_mps is None else f"{nl.speed_mps:.3f} m/s ({nl.speed_mps * 3.6:.1f} km/h)"
+        print(f"  nonlinear critical speed ({args.method} method): {v}, decided by {nl.wheelset or '-'}; "
+              f"{nl.status}")
     for lo, hi in r.intervals:
         a = f"V_min = {v_min:g}" if lo is None else f"{lo:.3f}"
         b = f"V_max = {v_max:g}" if hi is None else f"{hi:.3f}"
@@ -268,18 +305,29 @@ def cmd_simulate(args) -> int:
     def progress(f):
         bar(f, f"{100 * f:5.1f} %")
 
-    r = simulate(m, p, t_end=args.t_end, inputs=u, method=args.method, rtol=args.rtol, atol=args.rtol * 1e-3,
-                 progress=progress)
+    offsets = val.disturbance(m, args.disturbance)
+    x0 = None
+    if offsets is not None:
+        from railhunt.solvers.stability import equilibrium
+
+        x0 = equilibrium(m, p, u)
+        for k, v in offsets.items():
+            x0[k] += v
+    r = simulate(m, p, x0=x0, t_end=args.t_end, inputs=u, method=args.method, rtol=args.rtol,
+                 atol=args.rtol * 1e-3, progress=progress)
     print(file=sys.stderr)
     out.mkdir(parents=True, exist_ok=True)
-    r.to_csv(out / "simulation.csv")
+    r.to_csv(out / "simulation.csv", units=m)
     r.to_npz(out / "simulation.npz")
     files = simulation_figures(r, out)
-    w1 = m.structure.wheelsets[0]
-    tail = r.x[len(r.t) // 2:, w1.lateral]
-    print(f"{m.name} at V = {speed:g} m/s for {r.t[-1]:g} s: {r.status} ({r.message}); "
-          f"{args.method} in {r.wall_time_s:.2f} s")
-    print(f"  max |lateral displacement| of {w1.label} over the second half: {1e3 * abs(tail).max():.3f} mm")
+    half = r.x[len(r.t) // 2:]
+    amps = [(w, float(np.abs(half[:, w.lateral]).max())) for w in m.structure.wheelsets]
+    big = max(amps, key=lambda a: a[1])[0]
+    print(f"{m.name} at V = {speed:g} m/s for {r.t[-1]:g} s from "
+          f"{'the thesis disturbance' if x0 is None else 'the centred equilibrium with --disturbance'}: "
+          f"{r.status} ({r.message}); {args.method} in {r.wall_time_s:.2f} s")
+    print("  max |lateral displacement| over the second half: "
+          + ", ".join(f"{w.label} {1e3 * a:.3f} mm" for w, a in amps) + f" (largest: {big.label})")
     print(f"  wrote {out / 'simulation.csv'}, {out / 'simulation.npz'} and {len(files)} figures")
     return 0
 
@@ -475,8 +523,9 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--debug", action="store_true", help="show the Python traceback of a failure")
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=Parser)
 
-    def add_model(p, default):
-        p.add_argument("--model", default=default, type=model_type, help=f"{model_help} (default {default})")
+    def add_model(p):
+        p.add_argument("--model", default=val.DEFAULT_MODEL, type=model_type,
+                       help=f"{model_help} (default {val.DEFAULT_MODEL})")
 
     def add_set(p, extra=""):
         p.add_argument("--set", action="append", metavar="NAME=VALUE",
@@ -506,20 +555,20 @@ def build_parser() -> argparse.ArgumentParser:
     mo.set_defaults(func=cmd_models)
 
     pa = sub.add_parser("parameters", help="list a model's parameters and inputs: unit, default, valid range")
-    add_model(pa, "wheelset")
+    add_model(pa)
     pa.add_argument("--json", action="store_true", help="print JSON")
     pa.set_defaults(func=cmd_parameters)
 
     d = sub.add_parser("demo", help="centred equilibrium, eigenvalues and evaluation time of a model")
-    add_model(d, "wheelset")
+    add_model(d)
     d.add_argument("--speed", type=speed, help="forward speed V in m/s (default 30)")
     add_set(d)
-    d.add_argument("--no-vehicle", dest="vehicle", action="store_false",
-                   help="skip the full vehicle's critical speed at the end")
+    d.add_argument("--no-critical-speed", "--no-vehicle", dest="vehicle", action="store_false",
+                   help="skip the model's linear critical speed at the end")
     d.set_defaults(func=cmd_demo)
 
     c = sub.add_parser("critical-speed", help="linear critical speed and every instability interval")
-    add_model(c, "wheelset")
+    add_model(c)
     add_set(c)
     c.add_argument("--v-min", type=speed, default=1.0, help="lowest speed of the scan, m/s (default 1)")
     c.add_argument("--v-max", type=speed, default=150.0,
@@ -527,17 +576,26 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--grid", type=number("speeds", 10, 100000, integer=True), default=150,
                    help="least number of speeds in the bracketing grid, 10-100000 (default 150); the grid is "
                         "never coarser than 1 m/s and refines itself where the growth rate nearly touches zero")
+    c.add_argument("--method", choices=CRITICAL_METHODS, default="linear",
+                   help="linear: the eigenvalue onset only (default); thesis, ramp, continuation: also the nonlinear "
+                        "critical speed by that method (simulations from the thesis disturbance bisected, the "
+                        "ramp down from the hunting motion, or the limit-cycle branch from the Hopf point), with "
+                        "the wheelset that decides")
     c.add_argument("--json", action="store_true", help="print one JSON object")
     c.add_argument("--plot", metavar="FILE", help="write a damping-ratio / root-locus figure (PNG, PDF, SVG)")
     c.set_defaults(func=cmd_critical_speed)
 
     s = sub.add_parser("simulate", help="time simulation from the thesis initial disturbance, with figures")
-    add_model(s, "wheelset")
+    add_model(s)
     s.add_argument("--speed", type=speed, help="forward speed V in m/s (or --set V=...)")
     add_set(s)
     s.add_argument("--t-end", type=number("s", 0.0, MAX_T_END_S, lo_open=True), default=10.0,
                    help=f"simulated time in s, (0, {MAX_T_END_S:g}] (default 10)")
-    s.add_argument("--method", default="cvodes", choices=["cvodes", "radau", "bdf"], help="integrator")
+    s.add_argument("--method", default="cvodes", choices=SIMULATION_METHODS, help="integrator")
+    s.add_argument("--disturbance", action="append", metavar="COORD@BODY=VALUE",
+                   help="start from the centred equilibrium with this offset, m or rad (e.g. y@w1=0.005, "
+                        "psi@w3=0.002; repeatable; bodies and coordinates as in `railhunt parameters`' structure) "
+                        "instead of the thesis disturbance")
     s.add_argument("--rtol", type=number("", 1e-12, 1e-2), default=1e-6,
                    help="relative tolerance, [1e-12, 1e-2] (default 1e-6)")
     s.add_argument("--out", default="out/simulation", help="output folder for data and figures")
@@ -559,7 +617,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     bf = sub.add_parser("bifurcation", help="limit-cycle branch from the Hopf point (shooting with saltation "
                                             "matrices across contact switches; pseudo-arclength or amplitude steps)")
-    add_model(bf, "wheelset")
+    add_model(bf)
     add_set(bf)
     bf.add_argument("--amplitude0", type=number("m", 0.0, 0.01, lo_open=True), default=2e-4,
                     help="lateral amplitude of the first orbit, m, (0, 0.01] (default 2e-4)")
@@ -604,7 +662,7 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("problem", choices=["time", "speed", "curving"],
                     help="time: k_px(t) per wheelset; speed: k_px(V_op); curving: k_px per wheelset for a curve "
                          "under the stability constraint")
-    add_model(sc, "vehicle")
+    add_model(sc)
     add_set(sc, "; every value not set is the model's own default")
     sc.add_argument("--speed", type=speed, default=30.0, help="time problem: forward speed in m/s (default 30)")
     sc.add_argument("--horizon", type=number("s", 0.0, 60.0, lo_open=True), default=2.0,

@@ -19,7 +19,7 @@ def add_parsers(sub) -> None:
     from railhunt.solvers.irregularity import SPECTRA
 
     t = sub.add_parser("track-test", help="simulated EN 14363 on-track test over a route and/or irregular track")
-    t.add_argument("--model", default="vehicle", help="model name (default vehicle)")
+    t.add_argument("--model", default=val.DEFAULT_MODEL, help=f"model name (default {val.DEFAULT_MODEL})")
     t.add_argument("--route", metavar="FILE", help="route file: TOML segments or CSV points (docs/track.md)")
     t.add_argument("--spectrum", help=f"synthesise irregularities from a spectrum: {', '.join(SPECTRA)}")
     t.add_argument("--irregularities", metavar="FILE", help="measured irregularities, CSV (s_m, alignment_mm, "
@@ -89,7 +89,7 @@ def cmd_track_test(args) -> int:
     from railhunt.solvers.simulate import MAX_RESULT_BYTES
     from railhunt.solvers.track_inputs import track_inputs
     from railhunt.solvers.track_plots import criteria_figure, histories_figure
-    from railhunt.solvers.track_test import DT_OUT_S, Limits, longest_route_m, run_track_test
+    from railhunt.solvers.track_test import DT_OUT_S, GROUPS, Limits, longest_route_m, run_track_test
     from railhunt.tools.cli import _load
 
     out = val.out_folder(args.out)
@@ -135,15 +135,21 @@ def cmd_track_test(args) -> int:
         return 0
     print(f"{m.name} at {speed:g} m/s ({3.6 * speed:.0f} km/h) over {route.length_m:.0f} m "
           f"({summary['track']['irregularities'] or 'no irregularities'}): f0 = {res.f0_hz:.2f} Hz ({res.f0_source})")
-    for k, c in res.criteria.items():
-        if c["value"] is None:
-            print(f"  {k:18s} n/a ({c['what']})")
-            continue
-        verdict = "" if c["passed"] is None else ("pass" if c["passed"] else "FAIL")
-        lim = "" if c["limit"] is None else f" (limit {c['limit']:.4g} {c['unit']})"
-        print(f"  {k:18s} {c['value']:10.4g} {c['unit']:6s}{lim} {verdict}")
-    print(f"  {'passed' if summary['passed'] else 'FAILED'}; {res.realtime_factor:.1f}x real time "
-          f"({res.sim.t[-1]:.1f} s simulated in {res.wall_time_s:.1f} s)")
+    for group, keys in GROUPS.items():
+        verdict = summary["verdicts"][group]
+        print(f"  {group}: {'-' if verdict is None else ('passed' if verdict else 'FAILED')}")
+        for k in keys:
+            c = res.criteria.get(k)
+            if c is None:
+                continue
+            if c["value"] is None:
+                print(f"    {k:18s} n/a ({c['what']})")
+                continue
+            mark = "" if c["passed"] is None else ("pass" if c["passed"] else "FAIL")
+            lim = "" if c["limit"] is None else f" (limit {c['limit']:.4g} {c['unit']})"
+            print(f"    {k:18s} {c['value']:10.4g} {c['unit']:6s}{lim} {mark}")
+    print(f"  on-track test (stability and safety) {'passed' if summary['passed'] else 'FAILED'}; "
+          f"{res.realtime_factor:.1f}x real time ({res.sim.t[-1]:.1f} s simulated in {res.wall_time_s:.1f} s)")
     for n in res.notes:
         print(f"  note: {n}")
     print(f"  wrote {out / 'track_test.csv'}, {out / 'criteria.json'} and figures in {out}")

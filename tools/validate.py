@@ -12,6 +12,8 @@ import math
 import os
 from pathlib import Path
 
+#: The model every command takes without --model: the thesis's full vehicle (chapter 4).
+DEFAULT_MODEL = "vehicle"
 #: Figure formats matplotlib's Agg backend writes.
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff", ".webp")
 
@@ -87,6 +89,42 @@ def model_name(available: list[str]):
 
     parse.__name__ = "model"
     return parse
+
+
+def disturbance(model, pairs: list[str] | None):
+    """The initial state of ``simulate --disturbance COORD@BODY=VALUE`` (m, rad; repeatable): the centred
+    equilibrium's state with each named coordinate offset by VALUE, for every coordinate a body of the model has
+    (``y``, ``psi``, ``phi`` of ``w1``, ``f2``, ``c``, ...).  None without pairs (the thesis disturbance)."""
+    if not pairs:
+        return None
+    bodies = {b.name: b for b in model.structure.bodies}
+    out: dict[int, float] = {}
+    for item in pairs:
+        coord, _, rest = item.partition("@")
+        body, eq, text = rest.partition("=")
+        if not eq or not coord or not body:
+            raise InputError(f"--disturbance expects COORD@BODY=VALUE (m or rad), e.g. y@w1=0.005, got {item!r}")
+        if body not in bodies:
+            raise InputError(f"--disturbance {item}: {model.name} has no body {body!r} (bodies: "
+                             f"{', '.join(bodies)})")
+        b = bodies[body]
+        if coord not in b.coordinates:
+            raise InputError(f"--disturbance {item}: {body} has no coordinate {coord!r} (it has "
+                             f"{', '.join(b.coordinates)})")
+        k = b.coordinates[coord]
+        unit = model.state_units[k]
+        try:
+            v = float(text)
+        except ValueError:
+            raise InputError(f"--disturbance {item}: {text!r} is not a number ({unit})") from None
+        lim = 0.05 if unit == "m" else 0.1
+        if not math.isfinite(v) or abs(v) > lim:
+            raise InputError(f"--disturbance {item}: {text} {unit} is out of range; allowed [-{lim:g}, {lim:g}] "
+                             f"{unit}")
+        if k in out:
+            raise InputError(f"--disturbance {coord}@{body} is given twice")
+        out[k] = v
+    return out
 
 
 def settings(pairs: list[str] | None) -> dict[str, float]:

@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 04eaffd901fb37ef7faa8ebd7823a62c0b1f9bc65900a425ff048771689c5bf2 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 324aab6d5debdb3b7abfe4baa083a29436e34e6b67f9cf6154bc88128ef305aa */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 04eaffd901fb37ef7faa8ebd7823a62c0b1f9bc65900a425ff048771689c5bf2 */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 324aab6d5debdb3b7abfe4baa083a29436e34e6b67f9cf6154bc88128ef305aa */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14
@@ -45,7 +45,7 @@
 #define RAILHUNT_BOGIE_BUMPSTOPS_P_F12_T 3  /* lateral/spin creep coefficient, tread [N m], default 1200.0 */
 #define RAILHUNT_BOGIE_BUMPSTOPS_P_F22_T 4  /* spin creep coefficient, tread [N m^2], default 1000.0 */
 #define RAILHUNT_BOGIE_BUMPSTOPS_P_F33_T 5  /* longitudinal creep coefficient, tread [N], default 10230000.0 */
-#define RAILHUNT_BOGIE_BUMPSTOPS_P_LAMBDA_ 6  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.1 */
+#define RAILHUNT_BOGIE_BUMPSTOPS_P_LAMBDA_ 6  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.1 */
 #define RAILHUNT_BOGIE_BUMPSTOPS_P_MUN 7  /* adhesion limit per contact patch used by the thesis code [N], default 12000.0 */
 #define RAILHUNT_BOGIE_BUMPSTOPS_P_N_AXLE 8  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_BOGIE_BUMPSTOPS_P_R0 9  /* centred rolling radius [m], default 0.3556 */
@@ -72,7 +72,7 @@
 #define RAILHUNT_BOGIE_BUMPSTOPS_P_D_BS 30  /* lateral bump-stop clearance between truck frame and carbody [m], default 0.02 */
 #define RAILHUNT_BOGIE_BUMPSTOPS_P_C_0 31  /* centre-plate viscous yaw damping of the Coulomb band [N m s/rad], default 35000000.0 */
 /* outputs */
-#define RAILHUNT_BOGIE_BUMPSTOPS_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
+#define RAILHUNT_BOGIE_BUMPSTOPS_Y_REGIME_W1 0  /* regime of wheelset 1 [-] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_FN_LF_W1 2  /* FN_LF of wheelset 1 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_FN_RT_W1 3  /* FN_RT of wheelset 1 [N] */
@@ -81,11 +81,11 @@
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_Q_L_W1 6  /* Q_L of wheelset 1 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_Y_R_W1 7  /* Y_R of wheelset 1 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_Q_R_W1 8  /* Q_R of wheelset 1 [N] */
-#define RAILHUNT_BOGIE_BUMPSTOPS_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [1] */
-#define RAILHUNT_BOGIE_BUMPSTOPS_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [1] */
+#define RAILHUNT_BOGIE_BUMPSTOPS_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [-] */
+#define RAILHUNT_BOGIE_BUMPSTOPS_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [-] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_TG_L_W1 11  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 1 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_TG_R_W1 12  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 1 [N] */
-#define RAILHUNT_BOGIE_BUMPSTOPS_Y_REGIME_W2 13  /* regime of wheelset 2 [1] */
+#define RAILHUNT_BOGIE_BUMPSTOPS_Y_REGIME_W2 13  /* regime of wheelset 2 [-] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_FN_LT_W2 14  /* FN_LT of wheelset 2 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_FN_LF_W2 15  /* FN_LF of wheelset 2 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_FN_RT_W2 16  /* FN_RT of wheelset 2 [N] */
@@ -94,8 +94,8 @@
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_Q_L_W2 19  /* Q_L of wheelset 2 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_Y_R_W2 20  /* Y_R of wheelset 2 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_Q_R_W2 21  /* Q_R of wheelset 2 [N] */
-#define RAILHUNT_BOGIE_BUMPSTOPS_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [1] */
-#define RAILHUNT_BOGIE_BUMPSTOPS_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [1] */
+#define RAILHUNT_BOGIE_BUMPSTOPS_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [-] */
+#define RAILHUNT_BOGIE_BUMPSTOPS_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [-] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_TG_L_W2 24  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 2 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_TG_R_W2 25  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 2 [N] */
 #define RAILHUNT_BOGIE_BUMPSTOPS_Y_T_COUL1 26  /* centre-plate torque on bolster 1 (eq 3.8) [N m] */

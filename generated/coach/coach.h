@@ -1,4 +1,4 @@
-/* railhunt generated model "coach" -- source sha256: 70c4da36f103e73e4a76f6753e55f5e939ee3aaa2dfda7f1f1088abb8179989c */
+/* railhunt generated model "coach" -- source sha256: 1b5f53574f40c18d1218c4191d695c6fb1561b6e5f7e1bc2793f7c195cdf58d8 */
 #ifndef RAILHUNT_COACH_H
 #define RAILHUNT_COACH_H
 #include "coach_model.h"

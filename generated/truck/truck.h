@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 5e2e1a07670ec924c62a76cf3c2be791de492db0a04bd6012f306d1b1b7c3622 */
+/* railhunt generated model "truck" -- source sha256: 3ed4bd6f2e65b705fbc9257f4c88ee9a9f6dc34a70364bca94bad10400c8a93f */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

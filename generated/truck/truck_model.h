@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 5e2e1a07670ec924c62a76cf3c2be791de492db0a04bd6012f306d1b1b7c3622 */
+/* Named indices of railhunt model "truck" -- source sha256: 3ed4bd6f2e65b705fbc9257f4c88ee9a9f6dc34a70364bca94bad10400c8a93f */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18
@@ -53,7 +53,7 @@
 #define RAILHUNT_TRUCK_P_F12_F 7  /* lateral/spin creep coefficient, flange [N m], default 1200.0 */
 #define RAILHUNT_TRUCK_P_F22_F 8  /* spin creep coefficient, flange [N m^2], default 1000.0 */
 #define RAILHUNT_TRUCK_P_F33_F 9  /* longitudinal creep coefficient, flange [N], default 10230000.0 */
-#define RAILHUNT_TRUCK_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
+#define RAILHUNT_TRUCK_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.125 */
 #define RAILHUNT_TRUCK_P_MUN 11  /* adhesion limit per contact patch used by the thesis code [N], default 12000.0 */
 #define RAILHUNT_TRUCK_P_N_AXLE 12  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_TRUCK_P_R0 13  /* centred rolling radius [m], default 0.3556 */
@@ -80,7 +80,7 @@
 #define RAILHUNT_TRUCK_P_T_0 34  /* centre-plate breakaway torque [N m], default 10168.0 */
 #define RAILHUNT_TRUCK_P_C_0 35  /* centre-plate viscous yaw damping of the Coulomb band [N m s/rad], default 35000000.0 */
 /* outputs */
-#define RAILHUNT_TRUCK_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
+#define RAILHUNT_TRUCK_Y_REGIME_W1 0  /* regime of wheelset 1 [-] */
 #define RAILHUNT_TRUCK_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_Y_FN_LF_W1 2  /* FN_LF of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_Y_FN_RT_W1 3  /* FN_RT of wheelset 1 [N] */
@@ -89,11 +89,11 @@
 #define RAILHUNT_TRUCK_Y_Q_L_W1 6  /* Q_L of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_Y_Y_R_W1 7  /* Y_R of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_Y_Q_R_W1 8  /* Q_R of wheelset 1 [N] */
-#define RAILHUNT_TRUCK_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [1] */
-#define RAILHUNT_TRUCK_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [1] */
+#define RAILHUNT_TRUCK_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [-] */
+#define RAILHUNT_TRUCK_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [-] */
 #define RAILHUNT_TRUCK_Y_TG_L_W1 11  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_Y_TG_R_W1 12  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 1 [N] */
-#define RAILHUNT_TRUCK_Y_REGIME_W2 13  /* regime of wheelset 2 [1] */
+#define RAILHUNT_TRUCK_Y_REGIME_W2 13  /* regime of wheelset 2 [-] */
 #define RAILHUNT_TRUCK_Y_FN_LT_W2 14  /* FN_LT of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_Y_FN_LF_W2 15  /* FN_LF of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_Y_FN_RT_W2 16  /* FN_RT of wheelset 2 [N] */
@@ -102,8 +102,8 @@
 #define RAILHUNT_TRUCK_Y_Q_L_W2 19  /* Q_L of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_Y_Y_R_W2 20  /* Y_R of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_Y_Q_R_W2 21  /* Q_R of wheelset 2 [N] */
-#define RAILHUNT_TRUCK_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [1] */
-#define RAILHUNT_TRUCK_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [1] */
+#define RAILHUNT_TRUCK_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [-] */
+#define RAILHUNT_TRUCK_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [-] */
 #define RAILHUNT_TRUCK_Y_TG_L_W2 24  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_Y_TG_R_W2 25  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_Y_T_COUL1 26  /* centre-plate torque on bolster 1 (eq 3.8) [N m] */

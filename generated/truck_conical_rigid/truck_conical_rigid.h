@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: e4f7b5b2f5bc327dc1198c4364238a1d1280871f4b9e2177266ea2e3dfa8a56f */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 31160f564143bed2ae9faf8e7699e78c69f5bc6d892504e884273688d31c0161 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: e40d93ce0ef23565bfcfd5a8412535723c3b0b94a475204b0319a5368290f8f2 */
+/* railhunt generated model "truck_s1002" -- source sha256: 536eaf3d832f12aa2243f9430d18e9c2ec499c24ca6c67051ff8a5b922712c9a */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: e40d93ce0ef23565bfcfd5a8412535723c3b0b94a475204b0319a5368290f8f2 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 536eaf3d832f12aa2243f9430d18e9c2ec499c24ca6c67051ff8a5b922712c9a */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18
@@ -45,7 +45,7 @@
 /* parameters */
 #define RAILHUNT_TRUCK_S1002_P_V 0  /* forward speed [m/s], default 20.0 */
 #define RAILHUNT_TRUCK_S1002_P_G 1  /* acceleration due to gravity [m/s^2], default 9.81 */
-#define RAILHUNT_TRUCK_S1002_P_MU 2  /* wheel/rail coefficient of friction [1], default 0.15 */
+#define RAILHUNT_TRUCK_S1002_P_MU 2  /* wheel/rail coefficient of friction [-], default 0.15 */
 #define RAILHUNT_TRUCK_S1002_P_N_AXLE 3  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_TRUCK_S1002_P_R0 4  /* centred rolling radius [m], default 0.3556 */
 #define RAILHUNT_TRUCK_S1002_P_A 5  /* half track gauge (contact point lateral distance) [m], default 0.75 */
@@ -69,7 +69,7 @@
 #define RAILHUNT_TRUCK_S1002_P_T_0 23  /* centre-plate breakaway torque [N m], default 10168.0 */
 #define RAILHUNT_TRUCK_S1002_P_C_0 24  /* centre-plate viscous yaw damping of the Coulomb band [N m s/rad], default 35000000.0 */
 /* outputs */
-#define RAILHUNT_TRUCK_S1002_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_REGIME_W1 0  /* regime of wheelset 1 [-] */
 #define RAILHUNT_TRUCK_S1002_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_FN_LF_W1 2  /* FN_LF of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_FN_RT_W1 3  /* FN_RT of wheelset 1 [N] */
@@ -78,11 +78,11 @@
 #define RAILHUNT_TRUCK_S1002_Y_Q_L_W1 6  /* Q_L of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_Y_R_W1 7  /* Y_R of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_Q_R_W1 8  /* Q_R of wheelset 1 [N] */
-#define RAILHUNT_TRUCK_S1002_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [1] */
-#define RAILHUNT_TRUCK_S1002_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [-] */
+#define RAILHUNT_TRUCK_S1002_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [-] */
 #define RAILHUNT_TRUCK_S1002_Y_TG_L_W1 11  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 1 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_TG_R_W1 12  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 1 [N] */
-#define RAILHUNT_TRUCK_S1002_Y_REGIME_W2 13  /* regime of wheelset 2 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_REGIME_W2 13  /* regime of wheelset 2 [-] */
 #define RAILHUNT_TRUCK_S1002_Y_FN_LT_W2 14  /* FN_LT of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_FN_LF_W2 15  /* FN_LF of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_FN_RT_W2 16  /* FN_RT of wheelset 2 [N] */
@@ -91,8 +91,8 @@
 #define RAILHUNT_TRUCK_S1002_Y_Q_L_W2 19  /* Q_L of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_Y_R_W2 20  /* Y_R of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_Q_R_W2 21  /* Q_R of wheelset 2 [N] */
-#define RAILHUNT_TRUCK_S1002_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [1] */
-#define RAILHUNT_TRUCK_S1002_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [1] */
+#define RAILHUNT_TRUCK_S1002_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [-] */
+#define RAILHUNT_TRUCK_S1002_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [-] */
 #define RAILHUNT_TRUCK_S1002_Y_TG_L_W2 24  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_TG_R_W2 25  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 2 [N] */
 #define RAILHUNT_TRUCK_S1002_Y_T_COUL1 26  /* centre-plate torque on bolster 1 (eq 3.8) [N m] */

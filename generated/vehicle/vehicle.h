@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 34e903a54e2e526888d0fb0b847e5b0ed625facb6f35d9faf39cae0657749fc5 */
+/* railhunt generated model "vehicle" -- source sha256: e27dcf6d4ec5157ed7c6459a05cd482d41c9e6a8d25b89282be3830b0bde7fdd */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 1a0e596c0c5fcadfc436026c4c84390bd9a274a01a9070d2e97425b7a637b08e */
+/* railhunt generated model "vehicle_3axle" -- source sha256: e96987d45b6a3ebd70258d1c0f447b85bc12581247cd7fb58e08ad313532c787 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

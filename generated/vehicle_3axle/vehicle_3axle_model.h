@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 1a0e596c0c5fcadfc436026c4c84390bd9a274a01a9070d2e97425b7a637b08e */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: e96987d45b6a3ebd70258d1c0f447b85bc12581247cd7fb58e08ad313532c787 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54
@@ -129,7 +129,7 @@
 #define RAILHUNT_VEHICLE_3AXLE_P_F12_F 7  /* lateral/spin creep coefficient, flange [N m], default 1200.0 */
 #define RAILHUNT_VEHICLE_3AXLE_P_F22_F 8  /* spin creep coefficient, flange [N m^2], default 1000.0 */
 #define RAILHUNT_VEHICLE_3AXLE_P_F33_F 9  /* longitudinal creep coefficient, flange [N], default 10230000.0 */
-#define RAILHUNT_VEHICLE_3AXLE_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
+#define RAILHUNT_VEHICLE_3AXLE_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.125 */
 #define RAILHUNT_VEHICLE_3AXLE_P_MUN 11  /* adhesion limit per contact patch used by the thesis code [N], default 12000.0 */
 #define RAILHUNT_VEHICLE_3AXLE_P_N_AXLE 12  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_VEHICLE_3AXLE_P_R0 13  /* centred rolling radius [m], default 0.3556 */
@@ -164,7 +164,7 @@
 #define RAILHUNT_VEHICLE_3AXLE_P_T_0 42  /* centre-plate breakaway torque [N m], default 10168.0 */
 #define RAILHUNT_VEHICLE_3AXLE_P_C_0 43  /* centre-plate viscous yaw damping of the Coulomb band [N m s/rad], default 35000000.0 */
 /* outputs */
-#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W1 0  /* regime of wheelset 1 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LF_W1 2  /* FN_LF of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_RT_W1 3  /* FN_RT of wheelset 1 [N] */
@@ -173,11 +173,11 @@
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_L_W1 6  /* Q_L of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Y_R_W1 7  /* Y_R of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_R_W1 8  /* Q_R of wheelset 1 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [1] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [-] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_L_W1 11  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_R_W1 12  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 1 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W2 13  /* regime of wheelset 2 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W2 13  /* regime of wheelset 2 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LT_W2 14  /* FN_LT of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LF_W2 15  /* FN_LF of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_RT_W2 16  /* FN_RT of wheelset 2 [N] */
@@ -186,11 +186,11 @@
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_L_W2 19  /* Q_L of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Y_R_W2 20  /* Y_R of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_R_W2 21  /* Q_R of wheelset 2 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [1] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [-] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_L_W2 24  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_R_W2 25  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 2 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W3 26  /* regime of wheelset 3 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W3 26  /* regime of wheelset 3 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LT_W3 27  /* FN_LT of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LF_W3 28  /* FN_LF of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_RT_W3 29  /* FN_RT of wheelset 3 [N] */
@@ -199,11 +199,11 @@
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_L_W3 32  /* Q_L of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Y_R_W3 33  /* Y_R of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_R_W3 34  /* Q_R of wheelset 3 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W3 35  /* YQ_L of wheelset 3 [1] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W3 36  /* YQ_R of wheelset 3 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W3 35  /* YQ_L of wheelset 3 [-] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W3 36  /* YQ_R of wheelset 3 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_L_W3 37  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_R_W3 38  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 3 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W4 39  /* regime of wheelset 4 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W4 39  /* regime of wheelset 4 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LT_W4 40  /* FN_LT of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LF_W4 41  /* FN_LF of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_RT_W4 42  /* FN_RT of wheelset 4 [N] */
@@ -212,11 +212,11 @@
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_L_W4 45  /* Q_L of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Y_R_W4 46  /* Y_R of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_R_W4 47  /* Q_R of wheelset 4 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W4 48  /* YQ_L of wheelset 4 [1] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W4 49  /* YQ_R of wheelset 4 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W4 48  /* YQ_L of wheelset 4 [-] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W4 49  /* YQ_R of wheelset 4 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_L_W4 50  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_R_W4 51  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 4 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W5 52  /* regime of wheelset 5 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W5 52  /* regime of wheelset 5 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LT_W5 53  /* FN_LT of wheelset 5 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LF_W5 54  /* FN_LF of wheelset 5 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_RT_W5 55  /* FN_RT of wheelset 5 [N] */
@@ -225,11 +225,11 @@
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_L_W5 58  /* Q_L of wheelset 5 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Y_R_W5 59  /* Y_R of wheelset 5 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_R_W5 60  /* Q_R of wheelset 5 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W5 61  /* YQ_L of wheelset 5 [1] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W5 62  /* YQ_R of wheelset 5 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W5 61  /* YQ_L of wheelset 5 [-] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W5 62  /* YQ_R of wheelset 5 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_L_W5 63  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 5 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_R_W5 64  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 5 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W6 65  /* regime of wheelset 6 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_REGIME_W6 65  /* regime of wheelset 6 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LT_W6 66  /* FN_LT of wheelset 6 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_LF_W6 67  /* FN_LF of wheelset 6 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_FN_RT_W6 68  /* FN_RT of wheelset 6 [N] */
@@ -238,8 +238,8 @@
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_L_W6 71  /* Q_L of wheelset 6 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Y_R_W6 72  /* Y_R of wheelset 6 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_Q_R_W6 73  /* Q_R of wheelset 6 [N] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W6 74  /* YQ_L of wheelset 6 [1] */
-#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W6 75  /* YQ_R of wheelset 6 [1] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_L_W6 74  /* YQ_L of wheelset 6 [-] */
+#define RAILHUNT_VEHICLE_3AXLE_Y_YQ_R_W6 75  /* YQ_R of wheelset 6 [-] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_L_W6 76  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 6 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_TG_R_W6 77  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 6 [N] */
 #define RAILHUNT_VEHICLE_3AXLE_Y_T_COUL1 78  /* centre-plate torque on bolster 1 (eq 3.8) [N m] */

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: ec86e57c4a6df244c6437b4b8ca2e0f6cbdfdfcb19b4828613701b10401427f3 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 2b6fe65adbcfa44c9ae6b9b5a1a95cd7d3423a923ccce82a774b27852ef49775 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

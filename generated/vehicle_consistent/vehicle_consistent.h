@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 0cdde77ece2f614511796bb929d16002f6b25e554bd9e94fc7bf5663f1bc87fc */
+/* railhunt generated model "vehicle_consistent" -- source sha256: e4820244cd1841e54720199dc601b612366c97702e4e00504bf0ef1fbe1196ad */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

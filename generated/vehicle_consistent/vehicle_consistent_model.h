@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 0cdde77ece2f614511796bb929d16002f6b25e554bd9e94fc7bf5663f1bc87fc */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: e4820244cd1841e54720199dc601b612366c97702e4e00504bf0ef1fbe1196ad */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42
@@ -101,8 +101,8 @@
 #define RAILHUNT_VEHICLE_CONSISTENT_P_F12_F 7  /* lateral/spin creep coefficient, flange [N m], default 1200.0 */
 #define RAILHUNT_VEHICLE_CONSISTENT_P_F22_F 8  /* spin creep coefficient, flange [N m^2], default 1000.0 */
 #define RAILHUNT_VEHICLE_CONSISTENT_P_F33_F 9  /* longitudinal creep coefficient, flange [N], default 10230000.0 */
-#define RAILHUNT_VEHICLE_CONSISTENT_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
-#define RAILHUNT_VEHICLE_CONSISTENT_P_MU 11  /* wheel/rail coefficient of friction [1], default 0.15 */
+#define RAILHUNT_VEHICLE_CONSISTENT_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.125 */
+#define RAILHUNT_VEHICLE_CONSISTENT_P_MU 11  /* wheel/rail coefficient of friction [-], default 0.15 */
 #define RAILHUNT_VEHICLE_CONSISTENT_P_N_AXLE 12  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_VEHICLE_CONSISTENT_P_R0 13  /* centred rolling radius [m], default 0.3556 */
 #define RAILHUNT_VEHICLE_CONSISTENT_P_A 14  /* half track gauge (contact point lateral distance) [m], default 0.716 */
@@ -136,7 +136,7 @@
 #define RAILHUNT_VEHICLE_CONSISTENT_P_T_0 42  /* centre-plate breakaway torque [N m], default 10168.0 */
 #define RAILHUNT_VEHICLE_CONSISTENT_P_C_0 43  /* centre-plate viscous yaw damping of the Coulomb band [N m s/rad], default 35000000.0 */
 /* outputs */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_REGIME_W1 0  /* regime of wheelset 1 [-] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_LF_W1 2  /* FN_LF of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_RT_W1 3  /* FN_RT of wheelset 1 [N] */
@@ -145,11 +145,11 @@
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Q_L_W1 6  /* Q_L of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Y_R_W1 7  /* Y_R of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Q_R_W1 8  /* Q_R of wheelset 1 [N] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [1] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [1] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [-] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [-] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_TG_L_W1 11  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 1 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_TG_R_W1 12  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 1 [N] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_REGIME_W2 13  /* regime of wheelset 2 [1] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_REGIME_W2 13  /* regime of wheelset 2 [-] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_LT_W2 14  /* FN_LT of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_LF_W2 15  /* FN_LF of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_RT_W2 16  /* FN_RT of wheelset 2 [N] */
@@ -158,11 +158,11 @@
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Q_L_W2 19  /* Q_L of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Y_R_W2 20  /* Y_R of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Q_R_W2 21  /* Q_R of wheelset 2 [N] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [1] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [1] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [-] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [-] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_TG_L_W2 24  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 2 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_TG_R_W2 25  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 2 [N] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_REGIME_W3 26  /* regime of wheelset 3 [1] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_REGIME_W3 26  /* regime of wheelset 3 [-] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_LT_W3 27  /* FN_LT of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_LF_W3 28  /* FN_LF of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_RT_W3 29  /* FN_RT of wheelset 3 [N] */
@@ -171,11 +171,11 @@
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Q_L_W3 32  /* Q_L of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Y_R_W3 33  /* Y_R of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Q_R_W3 34  /* Q_R of wheelset 3 [N] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_L_W3 35  /* YQ_L of wheelset 3 [1] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_R_W3 36  /* YQ_R of wheelset 3 [1] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_L_W3 35  /* YQ_L of wheelset 3 [-] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_R_W3 36  /* YQ_R of wheelset 3 [-] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_TG_L_W3 37  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 3 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_TG_R_W3 38  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 3 [N] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_REGIME_W4 39  /* regime of wheelset 4 [1] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_REGIME_W4 39  /* regime of wheelset 4 [-] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_LT_W4 40  /* FN_LT of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_LF_W4 41  /* FN_LF of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_FN_RT_W4 42  /* FN_RT of wheelset 4 [N] */
@@ -184,8 +184,8 @@
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Q_L_W4 45  /* Q_L of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Y_R_W4 46  /* Y_R of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_Q_R_W4 47  /* Q_R of wheelset 4 [N] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_L_W4 48  /* YQ_L of wheelset 4 [1] */
-#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_R_W4 49  /* YQ_R of wheelset 4 [1] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_L_W4 48  /* YQ_L of wheelset 4 [-] */
+#define RAILHUNT_VEHICLE_CONSISTENT_Y_YQ_R_W4 49  /* YQ_R of wheelset 4 [-] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_TG_L_W4 50  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_TG_R_W4 51  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 4 [N] */
 #define RAILHUNT_VEHICLE_CONSISTENT_Y_T_COUL1 52  /* centre-plate torque on bolster 1 (eq 3.8) [N m] */

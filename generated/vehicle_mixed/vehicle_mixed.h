@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: fdea20ada5dfc2036c545bcf763870c0b461fe128191ffc973dc5b34513f16d3 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 9a7cb8a97f27d8b7a2c3bccd68de49dbb34387ba7e7ec3e2865531e885c1ba32 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

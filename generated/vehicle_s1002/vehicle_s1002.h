@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: b933f06a209c8e5efa1915046cc6e42a346e6e0f66829bdd48ec4008523e184a */
+/* railhunt generated model "vehicle_s1002" -- source sha256: c23314adc049938a984a508d2072583b526481933a3aacb95387d3e9ef6feff1 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

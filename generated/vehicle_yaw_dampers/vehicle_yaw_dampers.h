@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 21616e07e4d428653c4276acd1f07c952fff4b64f8db395671692b0249f44b4e */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: cc1c6c41828f238a607b34d74d0a5debbce6fe9010d4027de0f2c530666ac990 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: b2abdaee29edb0f7f8048c09ce2c70f5ba9df24d27a68ee3243a359bc20f1ea6 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 3916d596ddf334244edaab755d04f44f954a383dc5b275ee9f8cf6040062cc21 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: b2abdaee29edb0f7f8048c09ce2c70f5ba9df24d27a68ee3243a359bc20f1ea6 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 3916d596ddf334244edaab755d04f44f954a383dc5b275ee9f8cf6040062cc21 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16
@@ -51,7 +51,7 @@
 #define RAILHUNT_WAGON_2AXLE_P_F12_F 7  /* lateral/spin creep coefficient, flange [N m], default 1200.0 */
 #define RAILHUNT_WAGON_2AXLE_P_F22_F 8  /* spin creep coefficient, flange [N m^2], default 1000.0 */
 #define RAILHUNT_WAGON_2AXLE_P_F33_F 9  /* longitudinal creep coefficient, flange [N], default 10230000.0 */
-#define RAILHUNT_WAGON_2AXLE_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
+#define RAILHUNT_WAGON_2AXLE_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.125 */
 #define RAILHUNT_WAGON_2AXLE_P_MUN 11  /* adhesion limit per contact patch used by the thesis code [N], default 12000.0 */
 #define RAILHUNT_WAGON_2AXLE_P_N_AXLE 12  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_WAGON_2AXLE_P_R0 13  /* centred rolling radius [m], default 0.3556 */
@@ -70,7 +70,7 @@
 #define RAILHUNT_WAGON_2AXLE_P_C_PX 26  /* primary longitudinal damping (per damper) [N s/m], default 20000.0 */
 #define RAILHUNT_WAGON_2AXLE_P_C_PY 27  /* primary lateral damping (per damper) [N s/m], default 20000.0 */
 /* outputs */
-#define RAILHUNT_WAGON_2AXLE_Y_REGIME_W1 0  /* regime of wheelset 1 [1] */
+#define RAILHUNT_WAGON_2AXLE_Y_REGIME_W1 0  /* regime of wheelset 1 [-] */
 #define RAILHUNT_WAGON_2AXLE_Y_FN_LT_W1 1  /* FN_LT of wheelset 1 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_FN_LF_W1 2  /* FN_LF of wheelset 1 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_FN_RT_W1 3  /* FN_RT of wheelset 1 [N] */
@@ -79,11 +79,11 @@
 #define RAILHUNT_WAGON_2AXLE_Y_Q_L_W1 6  /* Q_L of wheelset 1 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_Y_R_W1 7  /* Y_R of wheelset 1 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_Q_R_W1 8  /* Q_R of wheelset 1 [N] */
-#define RAILHUNT_WAGON_2AXLE_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [1] */
-#define RAILHUNT_WAGON_2AXLE_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [1] */
+#define RAILHUNT_WAGON_2AXLE_Y_YQ_L_W1 9  /* YQ_L of wheelset 1 [-] */
+#define RAILHUNT_WAGON_2AXLE_Y_YQ_R_W1 10  /* YQ_R of wheelset 1 [-] */
 #define RAILHUNT_WAGON_2AXLE_Y_TG_L_W1 11  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 1 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_TG_R_W1 12  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 1 [N] */
-#define RAILHUNT_WAGON_2AXLE_Y_REGIME_W2 13  /* regime of wheelset 2 [1] */
+#define RAILHUNT_WAGON_2AXLE_Y_REGIME_W2 13  /* regime of wheelset 2 [-] */
 #define RAILHUNT_WAGON_2AXLE_Y_FN_LT_W2 14  /* FN_LT of wheelset 2 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_FN_LF_W2 15  /* FN_LF of wheelset 2 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_FN_RT_W2 16  /* FN_RT of wheelset 2 [N] */
@@ -92,8 +92,8 @@
 #define RAILHUNT_WAGON_2AXLE_Y_Q_L_W2 19  /* Q_L of wheelset 2 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_Y_R_W2 20  /* Y_R of wheelset 2 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_Q_R_W2 21  /* Q_R of wheelset 2 [N] */
-#define RAILHUNT_WAGON_2AXLE_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [1] */
-#define RAILHUNT_WAGON_2AXLE_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [1] */
+#define RAILHUNT_WAGON_2AXLE_Y_YQ_L_W2 22  /* YQ_L of wheelset 2 [-] */
+#define RAILHUNT_WAGON_2AXLE_Y_YQ_R_W2 23  /* YQ_R of wheelset 2 [-] */
 #define RAILHUNT_WAGON_2AXLE_Y_TG_L_W2 24  /* wear number T gamma (creep force times creepage, N = J/m), wheel L of wheelset 2 [N] */
 #define RAILHUNT_WAGON_2AXLE_Y_TG_R_W2 25  /* wear number T gamma (creep force times creepage, N = J/m), wheel R of wheelset 2 [N] */
 #endif

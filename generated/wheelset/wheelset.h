@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 2d5f20c32a195502f658f3e7bfa95d0870801e76a1c62bae4dded10c18dcd062 */
+/* railhunt generated model "wheelset" -- source sha256: 23140f76e6adecc7f6e75f841bbe31c2fffdd9698cd2d68dc37d7c3ae756233a */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 2d5f20c32a195502f658f3e7bfa95d0870801e76a1c62bae4dded10c18dcd062 */
+/* Named indices of railhunt model "wheelset" -- source sha256: 23140f76e6adecc7f6e75f841bbe31c2fffdd9698cd2d68dc37d7c3ae756233a */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6
@@ -29,7 +29,7 @@
 #define RAILHUNT_WHEELSET_P_F12_F 7  /* lateral/spin creep coefficient, flange [N m], default 1200.0 */
 #define RAILHUNT_WHEELSET_P_F22_F 8  /* spin creep coefficient, flange [N m^2], default 1000.0 */
 #define RAILHUNT_WHEELSET_P_F33_F 9  /* longitudinal creep coefficient, flange [N], default 10230000.0 */
-#define RAILHUNT_WHEELSET_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
+#define RAILHUNT_WHEELSET_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.125 */
 #define RAILHUNT_WHEELSET_P_MUN 11  /* adhesion limit per contact patch used by the thesis code [N], default 12000.0 */
 #define RAILHUNT_WHEELSET_P_N_AXLE 12  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_WHEELSET_P_R0 13  /* centred rolling radius [m], default 0.3556 */
@@ -45,9 +45,9 @@
 #define RAILHUNT_WHEELSET_P_C_PX 23  /* primary longitudinal damping (per damper) [N s/m], default 8376.9 */
 #define RAILHUNT_WHEELSET_P_C_PY 24  /* primary lateral damping (per damper) [N s/m], default 9048.2 */
 /* outputs */
-#define RAILHUNT_WHEELSET_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [1] */
-#define RAILHUNT_WHEELSET_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [1] */
-#define RAILHUNT_WHEELSET_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [-] */
+#define RAILHUNT_WHEELSET_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [-] */
+#define RAILHUNT_WHEELSET_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [-] */
 #define RAILHUNT_WHEELSET_Y_U_L_W1 3  /* left wheel excursion towards its flange, y_w - y_rail_L [m] */
 #define RAILHUNT_WHEELSET_Y_U_R_W1 4  /* right wheel excursion towards its flange, y_rail_R - y_w [m] */
 #define RAILHUNT_WHEELSET_Y_PHI_W1 5  /* wheelset roll angle (eq 2.1) [rad] */
@@ -65,10 +65,10 @@
 #define RAILHUNT_WHEELSET_Y_FCY_RF_W1 17  /* lateral creep force (track frame), patch RF [N] */
 #define RAILHUNT_WHEELSET_Y_Y_L_W1 18  /* lateral force of wheel L on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_Y_Q_L_W1 19  /* vertical wheel load, wheel L [N] */
-#define RAILHUNT_WHEELSET_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [1] */
+#define RAILHUNT_WHEELSET_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [-] */
 #define RAILHUNT_WHEELSET_Y_Y_R_W1 21  /* lateral force of wheel R on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_Y_Q_R_W1 22  /* vertical wheel load, wheel R [N] */
-#define RAILHUNT_WHEELSET_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [1] */
+#define RAILHUNT_WHEELSET_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [-] */
 #define RAILHUNT_WHEELSET_Y_TG_L_W1 24  /* wear number T gamma (creep force times creepage), wheel L [N] */
 #define RAILHUNT_WHEELSET_Y_TG_R_W1 25  /* wear number T gamma (creep force times creepage), wheel R [N] */
 #endif

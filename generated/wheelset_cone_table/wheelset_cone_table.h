@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: 642ecf704925053f9ce24c74be159ab1625c0bfd4089de07faa36e937cb95ae0 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: c9c03c881537871dd195edceddc5771ca64781f094f3ba9693fb53e8a51734ca */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

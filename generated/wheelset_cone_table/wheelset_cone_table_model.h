@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 642ecf704925053f9ce24c74be159ab1625c0bfd4089de07faa36e937cb95ae0 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: c9c03c881537871dd195edceddc5771ca64781f094f3ba9693fb53e8a51734ca */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6
@@ -25,7 +25,7 @@
 #define RAILHUNT_WHEELSET_CONE_TABLE_P_F12_T 3  /* lateral/spin creep coefficient, tread [N m], default 1200.0 */
 #define RAILHUNT_WHEELSET_CONE_TABLE_P_F22_T 4  /* spin creep coefficient, tread [N m^2], default 1000.0 */
 #define RAILHUNT_WHEELSET_CONE_TABLE_P_F33_T 5  /* longitudinal creep coefficient, tread [N], default 10230000.0 */
-#define RAILHUNT_WHEELSET_CONE_TABLE_P_LAMBDA_ 6  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
+#define RAILHUNT_WHEELSET_CONE_TABLE_P_LAMBDA_ 6  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.125 */
 #define RAILHUNT_WHEELSET_CONE_TABLE_P_MUN 7  /* adhesion limit per contact patch used by the thesis code [N], default 12000.0 */
 #define RAILHUNT_WHEELSET_CONE_TABLE_P_N_AXLE 8  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_WHEELSET_CONE_TABLE_P_R0 9  /* centred rolling radius [m], default 0.3556 */
@@ -39,9 +39,9 @@
 #define RAILHUNT_WHEELSET_CONE_TABLE_P_C_PX 17  /* primary longitudinal damping (per damper) [N s/m], default 83760.0 */
 #define RAILHUNT_WHEELSET_CONE_TABLE_P_C_PY 18  /* primary lateral damping (per damper) [N s/m], default 45240.0 */
 /* outputs */
-#define RAILHUNT_WHEELSET_CONE_TABLE_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [1] */
-#define RAILHUNT_WHEELSET_CONE_TABLE_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [1] */
-#define RAILHUNT_WHEELSET_CONE_TABLE_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_CONE_TABLE_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [-] */
+#define RAILHUNT_WHEELSET_CONE_TABLE_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [-] */
+#define RAILHUNT_WHEELSET_CONE_TABLE_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [-] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_U_L_W1 3  /* left wheel excursion towards its flange, y_w - y_rail_L [m] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_U_R_W1 4  /* right wheel excursion towards its flange, y_rail_R - y_w [m] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_PHI_W1 5  /* wheelset roll angle (eq 2.1) [rad] */
@@ -59,10 +59,10 @@
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_FCY_RF_W1 17  /* lateral creep force (track frame), patch RF [N] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_Y_L_W1 18  /* lateral force of wheel L on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_Q_L_W1 19  /* vertical wheel load, wheel L [N] */
-#define RAILHUNT_WHEELSET_CONE_TABLE_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [1] */
+#define RAILHUNT_WHEELSET_CONE_TABLE_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [-] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_Y_R_W1 21  /* lateral force of wheel R on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_Q_R_W1 22  /* vertical wheel load, wheel R [N] */
-#define RAILHUNT_WHEELSET_CONE_TABLE_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [1] */
+#define RAILHUNT_WHEELSET_CONE_TABLE_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [-] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_TG_L_W1 24  /* wear number T gamma (creep force times creepage), wheel L [N] */
 #define RAILHUNT_WHEELSET_CONE_TABLE_Y_TG_R_W1 25  /* wear number T gamma (creep force times creepage), wheel R [N] */
 #endif

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: bf08f0deb1fe136194760010c45a537d36ede17ae036bc275cb9a2862c27707d */
+/* railhunt generated model "wheelset_conical" -- source sha256: f0dc8f95f8ff509e0c523755e48e186f97a0761e37fba5dcce3edbe0702a3061 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

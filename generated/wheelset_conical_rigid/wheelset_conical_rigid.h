@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: ec4458de98d8246b36852711a17a13d46f51788600a3cd22239a4b1fb481e697 */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: d4d2d481d3eeef3d77350356f37864ef385a5e6e138b8fb272f2f048841c17ff */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

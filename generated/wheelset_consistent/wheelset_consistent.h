@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 4864659293bc3cc18bbbb4182c5dd1f6915d05a6b962a864a0c3432c98fe45fb */
+/* railhunt generated model "wheelset_consistent" -- source sha256: aa7f3127d677d8511c6dcc3cdc5cef1a304c9ec398542eb6b7ad95a15b2713fb */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

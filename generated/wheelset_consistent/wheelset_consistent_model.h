@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 4864659293bc3cc18bbbb4182c5dd1f6915d05a6b962a864a0c3432c98fe45fb */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: aa7f3127d677d8511c6dcc3cdc5cef1a304c9ec398542eb6b7ad95a15b2713fb */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6
@@ -29,8 +29,8 @@
 #define RAILHUNT_WHEELSET_CONSISTENT_P_F12_F 7  /* lateral/spin creep coefficient, flange [N m], default 1200.0 */
 #define RAILHUNT_WHEELSET_CONSISTENT_P_F22_F 8  /* spin creep coefficient, flange [N m^2], default 1000.0 */
 #define RAILHUNT_WHEELSET_CONSISTENT_P_F33_F 9  /* longitudinal creep coefficient, flange [N], default 10230000.0 */
-#define RAILHUNT_WHEELSET_CONSISTENT_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
-#define RAILHUNT_WHEELSET_CONSISTENT_P_MU 11  /* wheel/rail coefficient of friction [1], default 0.15 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.125 */
+#define RAILHUNT_WHEELSET_CONSISTENT_P_MU 11  /* wheel/rail coefficient of friction [-], default 0.15 */
 #define RAILHUNT_WHEELSET_CONSISTENT_P_N_AXLE 12  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_WHEELSET_CONSISTENT_P_R0 13  /* centred rolling radius [m], default 0.3556 */
 #define RAILHUNT_WHEELSET_CONSISTENT_P_A 14  /* half track gauge (contact point lateral distance) [m], default 0.716 */
@@ -45,9 +45,9 @@
 #define RAILHUNT_WHEELSET_CONSISTENT_P_C_PX 23  /* primary longitudinal damping (per damper) [N s/m], default 8376.9 */
 #define RAILHUNT_WHEELSET_CONSISTENT_P_C_PY 24  /* primary lateral damping (per damper) [N s/m], default 9048.2 */
 /* outputs */
-#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [1] */
-#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [1] */
-#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [-] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [-] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [-] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_U_L_W1 3  /* left wheel excursion towards its flange, y_w - y_rail_L [m] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_U_R_W1 4  /* right wheel excursion towards its flange, y_rail_R - y_w [m] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_PHI_W1 5  /* wheelset roll angle (eq 2.1) [rad] */
@@ -65,10 +65,10 @@
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_FCY_RF_W1 17  /* lateral creep force (track frame), patch RF [N] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_Y_L_W1 18  /* lateral force of wheel L on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_Q_L_W1 19  /* vertical wheel load, wheel L [N] */
-#define RAILHUNT_WHEELSET_CONSISTENT_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [1] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [-] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_Y_R_W1 21  /* lateral force of wheel R on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_Q_R_W1 22  /* vertical wheel load, wheel R [N] */
-#define RAILHUNT_WHEELSET_CONSISTENT_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [1] */
+#define RAILHUNT_WHEELSET_CONSISTENT_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [-] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_TG_L_W1 24  /* wear number T gamma (creep force times creepage), wheel L [N] */
 #define RAILHUNT_WHEELSET_CONSISTENT_Y_TG_R_W1 25  /* wear number T gamma (creep force times creepage), wheel R [N] */
 #endif

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: d80a97bd1b2ea0ac29c5dfafe07ae5cb37106fcd9068459813b727070a2a5ab1 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 3b9b2c888cfe6f5701a8a356897758ad24167233d6e85457b83ef4901d34bfe6 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: d80a97bd1b2ea0ac29c5dfafe07ae5cb37106fcd9068459813b727070a2a5ab1 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 3b9b2c888cfe6f5701a8a356897758ad24167233d6e85457b83ef4901d34bfe6 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6
@@ -29,7 +29,7 @@
 #define RAILHUNT_WHEELSET_NEW_TABLE_P_F12_F 7  /* lateral/spin creep coefficient, flange [N m], default 1200.0 */
 #define RAILHUNT_WHEELSET_NEW_TABLE_P_F22_F 8  /* spin creep coefficient, flange [N m^2], default 1000.0 */
 #define RAILHUNT_WHEELSET_NEW_TABLE_P_F33_F 9  /* longitudinal creep coefficient, flange [N], default 10230000.0 */
-#define RAILHUNT_WHEELSET_NEW_TABLE_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [1], default 0.125 */
+#define RAILHUNT_WHEELSET_NEW_TABLE_P_LAMBDA_ 10  /* wheel conicity (tread slope; gravitational stiffness term) [-], default 0.125 */
 #define RAILHUNT_WHEELSET_NEW_TABLE_P_MUN 11  /* adhesion limit per contact patch used by the thesis code [N], default 12000.0 */
 #define RAILHUNT_WHEELSET_NEW_TABLE_P_N_AXLE 12  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_WHEELSET_NEW_TABLE_P_R0 13  /* centred rolling radius [m], default 0.3556 */
@@ -43,9 +43,9 @@
 #define RAILHUNT_WHEELSET_NEW_TABLE_P_C_PX 21  /* primary longitudinal damping (per damper) [N s/m], default 8376.9 */
 #define RAILHUNT_WHEELSET_NEW_TABLE_P_C_PY 22  /* primary lateral damping (per damper) [N s/m], default 9048.2 */
 /* outputs */
-#define RAILHUNT_WHEELSET_NEW_TABLE_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [1] */
-#define RAILHUNT_WHEELSET_NEW_TABLE_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [1] */
-#define RAILHUNT_WHEELSET_NEW_TABLE_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_NEW_TABLE_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [-] */
+#define RAILHUNT_WHEELSET_NEW_TABLE_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [-] */
+#define RAILHUNT_WHEELSET_NEW_TABLE_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [-] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_U_L_W1 3  /* left wheel excursion towards its flange, y_w - y_rail_L [m] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_U_R_W1 4  /* right wheel excursion towards its flange, y_rail_R - y_w [m] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_PHI_W1 5  /* wheelset roll angle (eq 2.1) [rad] */
@@ -63,10 +63,10 @@
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_FCY_RF_W1 17  /* lateral creep force (track frame), patch RF [N] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_Y_L_W1 18  /* lateral force of wheel L on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_Q_L_W1 19  /* vertical wheel load, wheel L [N] */
-#define RAILHUNT_WHEELSET_NEW_TABLE_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [1] */
+#define RAILHUNT_WHEELSET_NEW_TABLE_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [-] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_Y_R_W1 21  /* lateral force of wheel R on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_Q_R_W1 22  /* vertical wheel load, wheel R [N] */
-#define RAILHUNT_WHEELSET_NEW_TABLE_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [1] */
+#define RAILHUNT_WHEELSET_NEW_TABLE_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [-] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_TG_L_W1 24  /* wear number T gamma (creep force times creepage), wheel L [N] */
 #define RAILHUNT_WHEELSET_NEW_TABLE_Y_TG_R_W1 25  /* wear number T gamma (creep force times creepage), wheel R [N] */
 #endif

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: fcb3c17764c68af6991c10b7194f99d91643bfe4054a271e68c797a29d377591 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 91ebabdc928d01a4cc64b7a395d2061617bd859d0348559b06a6dc5b0fbfcd8f */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: fcb3c17764c68af6991c10b7194f99d91643bfe4054a271e68c797a29d377591 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 91ebabdc928d01a4cc64b7a395d2061617bd859d0348559b06a6dc5b0fbfcd8f */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6
@@ -21,7 +21,7 @@
 /* parameters */
 #define RAILHUNT_WHEELSET_S1002_P_V 0  /* forward speed [m/s], default 20.0 */
 #define RAILHUNT_WHEELSET_S1002_P_G 1  /* acceleration due to gravity [m/s^2], default 9.81 */
-#define RAILHUNT_WHEELSET_S1002_P_MU 2  /* wheel/rail coefficient of friction [1], default 0.15 */
+#define RAILHUNT_WHEELSET_S1002_P_MU 2  /* wheel/rail coefficient of friction [-], default 0.15 */
 #define RAILHUNT_WHEELSET_S1002_P_N_AXLE 3  /* vertical axle load carried by the wheelset [N], default 100000.0 */
 #define RAILHUNT_WHEELSET_S1002_P_R0 4  /* centred rolling radius [m], default 0.3556 */
 #define RAILHUNT_WHEELSET_S1002_P_A 5  /* half track gauge (contact point lateral distance) [m], default 0.75 */
@@ -34,9 +34,9 @@
 #define RAILHUNT_WHEELSET_S1002_P_C_PX 12  /* primary longitudinal damping (per damper) [N s/m], default 8376.9 */
 #define RAILHUNT_WHEELSET_S1002_P_C_PY 13  /* primary lateral damping (per damper) [N s/m], default 9048.2 */
 /* outputs */
-#define RAILHUNT_WHEELSET_S1002_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [1] */
-#define RAILHUNT_WHEELSET_S1002_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [1] */
-#define RAILHUNT_WHEELSET_S1002_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [1] */
+#define RAILHUNT_WHEELSET_S1002_Y_REGIME_W1 0  /* contact regime index: 0 tread, 1 left two-point, 2 left flange, 3 right two-point, 4 right flange (eq 2.44) [-] */
+#define RAILHUNT_WHEELSET_S1002_Y_REGIME_L_W1 1  /* left wheel: 0 tread, 1 two-point, 2 flange [-] */
+#define RAILHUNT_WHEELSET_S1002_Y_REGIME_R_W1 2  /* right wheel: 0 tread, 1 two-point, 2 flange [-] */
 #define RAILHUNT_WHEELSET_S1002_Y_U_L_W1 3  /* left wheel excursion towards its flange, y_w - y_rail_L [m] */
 #define RAILHUNT_WHEELSET_S1002_Y_U_R_W1 4  /* right wheel excursion towards its flange, y_rail_R - y_w [m] */
 #define RAILHUNT_WHEELSET_S1002_Y_PHI_W1 5  /* wheelset roll angle (eq 2.1) [rad] */
@@ -54,10 +54,10 @@
 #define RAILHUNT_WHEELSET_S1002_Y_FCY_RF_W1 17  /* lateral creep force (track frame), patch RF [N] */
 #define RAILHUNT_WHEELSET_S1002_Y_Y_L_W1 18  /* lateral force of wheel L on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_S1002_Y_Q_L_W1 19  /* vertical wheel load, wheel L [N] */
-#define RAILHUNT_WHEELSET_S1002_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [1] */
+#define RAILHUNT_WHEELSET_S1002_Y_YQ_L_W1 20  /* derailment quotient Y/Q, wheel L [-] */
 #define RAILHUNT_WHEELSET_S1002_Y_Y_R_W1 21  /* lateral force of wheel R on its rail, positive outwards [N] */
 #define RAILHUNT_WHEELSET_S1002_Y_Q_R_W1 22  /* vertical wheel load, wheel R [N] */
-#define RAILHUNT_WHEELSET_S1002_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [1] */
+#define RAILHUNT_WHEELSET_S1002_Y_YQ_R_W1 23  /* derailment quotient Y/Q, wheel R [-] */
 #define RAILHUNT_WHEELSET_S1002_Y_TG_L_W1 24  /* wear number T gamma (creep force times creepage), wheel L [N] */
 #define RAILHUNT_WHEELSET_S1002_Y_TG_R_W1 25  /* wear number T gamma (creep force times creepage), wheel R [N] */
 #endif
