@@ -88,6 +88,8 @@ class Branch:
     #: the branch ends there (a run just below the grazing left the cycle: a non-smooth fold); else the cycle
     #: persisted on the tread and the branch goes on past it
     ends_at_grazing: bool = False
+    #: label of the wheelset that decided the ramp's answer where ``nonlinear_speed`` fell back on it
+    decided_by: str = ""
 
 
 #: CVODES step cap of one shooting integration: a hunting period takes 1-3 thousand steps at rtol 1e-9; an
@@ -878,7 +880,8 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
     r = ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2, dwell_s=dwell_s, progress=progress)
     if v_cont is not None and (r.critical_speed_mps is None or v_cont <= r.critical_speed_mps):
         return _checked(branch, v_linear, v_cont, "continuation", f"{branch.status}; the ramp method: {r.status}")
-    return _checked(branch, v_linear, r.critical_speed_mps, "ramp", f"{r.status}; decided by {r.wheelset}")
+    branch.decided_by = getattr(r, "wheelset", "")
+    return _checked(branch, v_linear, r.critical_speed_mps, "ramp", r.status)
 
 
 #: a subcritical branch's nonlinear critical speed may lie at most this far (relative) above its Hopf point: the
@@ -939,8 +942,7 @@ def nonlinear_critical_speed(model: Model, p: np.ndarray, u: np.ndarray, method:
                         amplitude0=o.get("amplitude0", 3e-4), progress=step)
     v, how, status = nonlinear_speed(model, p, u, b, v_linear, rate_mps2=o.get("rate_mps2", 0.05),
                                      dwell_s=o.get("dwell_s"), progress=progress)
-    label = next((w.label for w in model.structure.wheelsets if w.body == b.amplitude_wheelset), "")
-    if how == "ramp":
-        label = status.rpartition("decided by ")[2] if "decided by " in status else label
+    label = b.decided_by if how == "ramp" else next(
+        (w.label for w in model.structure.wheelsets if w.body == b.amplitude_wheelset), "")
     text = f"continuation: {status}" if how == "continuation" else f"continuation, then the ramp: {status}"
     return NonlinearSpeed(v, text, label, b.hopf, list(b.folds_mps))

@@ -21,7 +21,7 @@ from scipy.optimize import brentq
 
 from .interrupt import reraise_interrupt
 from .model import Model
-from .stability import EquilibriumError, Mode, equilibrium, free_motion, modes
+from .stability import EquilibriumError, Mode, equilibrium, modes
 
 
 @dataclass
@@ -93,19 +93,19 @@ def least_damped(model: Model, p, u, V, x_guess=None):
     return top.eigenvalue.real, top, x
 
 
-#: an eigenvalue this small against the largest is a free motion (a coordinate nothing restores), whose real part
-#: is round-off: its sign flips at random along the speed scan, which once reported it as "hunting" at 0 Hz
-FREE_MOTION_REL = 1e-10
-
-
 def _refuse_free_motion(model: Model, p, u, V: float, x: np.ndarray) -> None:
-    """EquilibriumError naming the free coordinates if the Jacobian at speed V (m/s) has a zero eigenvalue."""
+    """EquilibriumError naming a coordinate nothing restores: a body coordinate (one with a rate) on which no
+    right-hand side depends (its Jacobian column is zero).  Its eigenvalue is then zero and its real part
+    round-off, whose sign flips at random along the scan: it was once reported as "hunting" at 0 Hz.  (An
+    eigenvalue test cannot tell it from a slow, stiffly damped mode: at 1 m/s the thesis vehicle has one of 4e-5
+    1/s beside 3e8.)"""
     J = model.jac_x(x, u, _set_speed(model, p, V))
-    lam = np.abs(np.linalg.eigvals(J))
-    if lam.min() < FREE_MOTION_REL * lam.max():
-        raise EquilibriumError(f"{model.name} has a free motion at {V:g} m/s (eigenvalue {lam.min():.2e} 1/s against "
-                               f"{lam.max():.2e}): {free_motion(model, J)} has nothing restoring it; give it a "
-                               f"stiffness")
+    scale = np.abs(J).max()
+    free = [model.state_names[k] for b in model.structure.bodies for c, k in b.coordinates.items()
+            if c in b.rates and not np.abs(J[:, k]).max() > 1e-14 * scale]
+    if free:
+        raise EquilibriumError(f"{model.name}: nothing restores {', '.join(free)} (no force or moment depends on "
+                               f"it: a free motion with a zero eigenvalue at every speed); give it a stiffness")
 
 
 _HOPF: dict = {}

@@ -414,9 +414,17 @@ def _safe(model_name, settings, method, options):
 class CaseStore:
     """``DIR/cases.jsonl`` under an exclusive lock: read finished cases, append one record per line."""
 
+    #: lock files this process holds: a POSIX record lock does not keep out a second store in the same process
+    _held: set[str] = set()
+
     def __init__(self, outdir: Path):
         self.path = outdir / "cases.jsonl"
+        key = str((outdir / ".lock").resolve())
+        if key in CaseStore._held:
+            raise StudyError(f"--out {outdir} is in use by another running study (pid {os.getpid()}); wait for it "
+                             f"to finish or choose another --out")
         self._lock = open(outdir / ".lock", "a+")  # noqa: SIM115 - held for the store's lifetime
+        self._key = key
         self._lock.seek(0)
         before = self._lock.read().strip()
         try:
@@ -436,6 +444,7 @@ class CaseStore:
         self._lock.truncate()
         self._lock.write(str(os.getpid()))
         self._lock.flush()
+        CaseStore._held.add(key)
         self._repair()
 
     def _repair(self) -> None:
@@ -475,6 +484,7 @@ class CaseStore:
         self._lock.truncate()
         self._lock.flush()
         self._lock.close()
+        CaseStore._held.discard(self._key)
 
     def __enter__(self):
         return self

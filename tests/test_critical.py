@@ -57,7 +57,7 @@ def test_table_2_4_linear_within_5_percent_of_thesis(ws):
 
 
 def test_cli_json_matches_api(capsys, ws):
-    assert main(["critical-speed", "--json", "--set", "k_px=2.85e5", "--grid", "60"]) == 0
+    assert main(["critical-speed", "--model", "wheelset", "--json", "--set", "k_px=2.85e5", "--grid", "60"]) == 0
     out = json.loads(capsys.readouterr().out)
     api = critical_speeds(ws, ws.p_default, uniform_inputs(ws, 2.85e5, ws.u_default[ws.input_indices("k_py")[0]]),
                           n_grid=60)

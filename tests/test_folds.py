@@ -71,10 +71,10 @@ def test_a_subcritical_branch_that_stops_on_stable_tread_cycles_short_of_the_fla
     yfc = m.flange_clearance(p)
     ramps, dwells = [], [None, 60.0]
 
-    def fake_ramp(model, p, u, v_start, rate_mps2, dwell_s=None):
+    def fake_ramp(model, p, u, v_start, rate_mps2, dwell_s=None, progress=None):
         ramps.append(v_start)
         assert dwell_s == dwells[len(ramps) - 1]
-        return SimpleNamespace(critical_speed_mps=40.0, status="oscillation died")
+        return SimpleNamespace(critical_speed_mps=40.0, status="oscillation died", wheelset="wheelset 1")
 
     monkeypatch.setattr(nl, "ramp_method", fake_ramp)
 

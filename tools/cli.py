@@ -94,7 +94,7 @@ def cmd_regenerate(args) -> int:
         except SpecError as e:
             raise InputError(f"--spec {e}") from None
         shipped = shipped_specs().get(spec.name)
-        if shipped is not None and shipped.resolve() != Path(f).resolve() and not args.replace:
+        if shipped is not None and shipped.resolve() != Path(f).resolve() and not (args.replace or args.check):
             raise InputError(f"--spec {f}: name = {spec.name!r} is a shipped model's; a user model of that name would "
                              f"take its place in every command: rename it, or give --replace to shadow it on purpose")
     if args.replace and not args.spec:
@@ -427,7 +427,7 @@ def cmd_bifurcation(args) -> int:
         finally:
             print(file=sys.stderr)
         if method == "ramp":
-            how = f"ramp method ({nl_status})"
+            how = f"ramp method ({nl_status}; decided by {b.decided_by})"
         elif b.ends_at_grazing and nl == b.grazing_mps:
             how = "continuation (where the branch's flange contact vanishes: grazing-sliding, extrapolated)"
         if nl is None and nl_status.startswith("contradiction"):
