@@ -17,6 +17,7 @@ import math
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import time
 import warnings
@@ -119,9 +120,18 @@ def compile_library(c_file: Path, c_sha: str, model: str, link: tuple[str, ...] 
     target_dir.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(suffix=".so", dir=target_dir)
     os.close(fd)
+    # 10-25 s of silence on a model's first use looked like a hang: say what happens (on a terminal only, so that
+    # piped output and the one-line errors stay as they are)
+    tell = sys.stderr.isatty()
+    if tell:
+        print(f"compiling {model} ({c_file.stat().st_size // 1024} KiB of C, once; cached in {target_dir}) ...",
+              end="", file=sys.stderr, flush=True)
+    t0 = time.perf_counter()
     try:
         subprocess.run([cc, *CFLAGS, str(c_file), *link, "-o", tmp, "-lm"], check=True, capture_output=True,
                        text=True)
+        if tell:
+            print(f" {time.perf_counter() - t0:.1f} s", file=sys.stderr)
         # the checksum goes first: a library without a valid one is never trusted
         sums_tmp = Path(tmp + ".sha256")
         sums_tmp.write_text(_sha256(Path(tmp)) + "\n")

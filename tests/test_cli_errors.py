@@ -125,6 +125,49 @@ CASES = [
                                                              'inclination = ["1:40"]\n'}, "model"),
     ("profile-study-value", ["study", "p.toml"], {"p.toml": 'model = "wheelset_s1002"\n[profile_grid]\n'
                                                              'gauge = [3.0]\n'}, "profile.gauge"),
+    # found by trying 214 bad inputs as a new user would (issue "Right on anyone's vehicle")
+    ("spec-binary", ["regenerate-model", "--spec", "b.toml"], {"b.toml": b"\x7fELF\x02\x01\x00\xff\xfe"},
+     "not a text file"),
+    ("spec-folder", ["regenerate-model", "--spec", "d.toml"], {"d.toml": None}, "is a folder"),
+    ("spec-without-name", ["regenerate-model", "--spec", "n.toml"], {"n.toml": 'extends = "vehicle"\n'}, "name"),
+    ("spec-shadows-shipped", ["regenerate-model", "--spec", "v.toml"],
+     {"v.toml": 'extends = "vehicle"\nname = "vehicle"\n'}, "--replace"),
+    ("spec-axle-1e308", ["regenerate-model", "--spec", "a.toml"],
+     {"a.toml": 'extends = "vehicle"\nname = "far"\n[[trucks]]\nx = 1.0\naxles = [1e308, -1.0]\n'
+                '[[trucks]]\nx = -1.0\naxles = [1.0, -1.0]\n'}, "trucks[0].axles[0]"),
+    ("spec-axles-1um-apart", ["regenerate-model", "--spec", "a.toml"],
+     {"a.toml": 'extends = "vehicle"\nname = "close"\n[[trucks]]\nx = 1.0\naxles = [1.0, 0.999999]\n'
+                '[[trucks]]\nx = -1.0\naxles = [1.0, -1.0]\n'}, "wheel diameter"),
+    ("spec-wagon-500-axles", ["regenerate-model", "--spec", "w.toml"],
+     {"w.toml": 'name = "long"\nlayout = "wagon"\naxles = [' + ", ".join(f"{1 - i / 250:g}" for i in range(500))
+                + "]\n"}, "at most 6"),
+    ("spec-wagon-axle-65m-out", ["regenerate-model", "--spec", "w.toml"],
+     {"w.toml": 'name = "out"\nlayout = "wagon"\naxles = [9.0, -1.0]\n'}, "axles[0]"),
+    ("spec-bolster-yaw-without-stiffness", ["regenerate-model", "--spec", "y.toml"],
+     {"y.toml": 'extends = "vehicle"\nname = "loose"\n[values]\nk_spsi = 0.0\nT_0 = 0.0\n'}, "k_spsi"),
+    ("profile-empty", ["contact-geometry", "--wheel", "e.txt", "--rail", "UIC60"], {"e.txt": ""}, "no points"),
+    ("profile-no-numbers", ["contact-geometry", "--wheel", "t.txt", "--rail", "UIC60"],
+     {"t.txt": "a wheel\nprofile\n"}, "no points"),
+    ("profile-bom-header-only", ["contact-geometry", "--wheel", "b.txt", "--rail", "UIC60"],
+     {"b.txt": "\ufeff# unit: mm\n"}, "no points"),
+    ("profile-binary", ["contact-geometry", "--wheel", "w.prw", "--rail", "UIC60"],
+     {"w.prw": b"\x00\x01\x02\xff\xfe"}, "not a text profile"),
+    ("profile-folder", ["contact-geometry", "--wheel", "prof", "--rail", "UIC60"], {"prof": None}, "is a folder"),
+    ("prr-mirror-2", ["contact-geometry", "--wheel", "S1002", "--rail", "r.prr"],
+     {"r.prr": "header.begin\n type = 0\n mirror.y = 2\nheader.end\npoint.begin\n0 0\n1 1\npoint.end\n"},
+     "mirror.y"),
+    ("irregularities-only-s", ["track-test", "--irregularities", "i.csv", "--speed", "30"],
+     {"i.csv": "s_m\n0\n1\n2\n3\n"}, "only the column s_m"),
+    ("irregularities-folder", ["track-test", "--irregularities", "i.csv", "--speed", "30"], {"i.csv": None},
+     "is a folder"),
+    ("track-test-longer-than-memory", ["track-test", "--spectrum", "erri_high", "--length", "100000", "--speed",
+                                       "30"], {}, "--length"),
+    ("study-name-leaves-out", ["study", "s.toml"], {"s.toml": 'name = "../../x"\n' + STUDY_OK}, "name"),
+    ("study-semi-active-without-law", ["study", "s.toml", "--method", "semi-active"],
+     {"s.toml": 'model = "vehicle"\n[grid]\nk_py = [5e5]\n'}, "law"),
+    ("simulate-disturbance-body", ["simulate", "--speed", "30", "--disturbance", "y@w9=0.001"], {}, "w9"),
+    ("simulate-disturbance-range", ["simulate", "--speed", "30", "--disturbance", "y@w1=1"], {}, "--disturbance"),
+    ("replace-without-spec", ["regenerate-model", "wheelset", "--replace"], {}, "--replace"),
     ("no-command", [], {}, "COMMAND"),
     ("unknown-command", ["hunt"], {}, "hunt"),
 ]
@@ -144,8 +187,10 @@ def test_bad_input_is_one_clear_line(argv, files, culprit, tmp_path, monkeypatch
     for name, text in files.items():
         if text is None:
             (tmp_path / name).mkdir()
+        elif isinstance(text, bytes):
+            (tmp_path / name).write_bytes(text)
         else:
-            (tmp_path / name).write_text(text)
+            (tmp_path / name).write_text(text, encoding="utf-8")
     before = _tree(tmp_path)
     code = main(argv)
     cap = capsys.readouterr()

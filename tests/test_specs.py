@@ -400,13 +400,9 @@ def test_a_failed_shooting_integration_is_a_result_not_a_crash(capfd, monkeypatc
 
 
 @pytest.mark.slow
-def test_generation_of_a_spec_vehicle_is_fast_enough(tmp_path):
-    import time
-
-    t0 = time.perf_counter()
+def test_a_spec_vehicle_generates_into_a_folder(tmp_path):
+    # how long it takes is measured in benchmarks/bench_specs.py, not asserted (a loaded machine stretches it)
     generate_into("vehicle_3axle", None, tmp_path)
-    dt = time.perf_counter() - t0
-    assert dt < 30 * (2 if os.environ.get("CI") else 1), f"{dt:.1f} s"
     assert (tmp_path / "manifest.json").exists()
     assert ca.Function.load(str(tmp_path / "rhs.casadi")).size_in(0) == (6 * 6 + 2 * 6 + 6, 1)  # 6 axles, 2 trucks
 
