@@ -201,7 +201,7 @@ def thesis_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | Non
         else:
             lo = mid
     deciding = next((c.wheelset for c in reversed(runs) if c.speed_mps == hi), "")
-    return NonlinearResult(model.name, "thesis", 0.5 * (lo + hi), f"bracketed; decided by {deciding}", (lo, hi),
+    return NonlinearResult(model.name, "thesis", 0.5 * (lo + hi), "bracketed", (lo, hi),
                            runs, deciding)
 
 

@@ -29,6 +29,7 @@ Every point is verified by the critical-speed calculator.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -568,14 +569,15 @@ def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray,
                     k_hi: float, schedule: TimeSchedule | None = None, laws=(), decay_fraction: float = 0.1,
                     decay_norm: str = "rms") -> list[dict]:
     """Full-model runs of the schedule and of each law from ``x0`` over ``t_end`` s: stiffness use (s), peak
-    carbody lateral acceleration (m/s^2), decay time (s), end amplitude of y_w1 (m), share stiff on the way out;
+    carbody lateral acceleration (m/s^2), decay time (s), end amplitude (the largest |y - y*| of any wheelset over
+    the last tenth, m), share stiff on the way out;
     "decayed": the end amplitude within ``decay_fraction`` of the initial one (5 % leeway); "decay_ratio": the
     time problem's own decay condition on every wheelset (``decay_ratio``, ``t_end`` the horizon; <= 1 meets it).
 
     With a schedule, the passive yardstick runs too: a constant k_px = k_lo + s (k_hi - k_lo) on every wheelset
     with the schedule's share s = use / (t_end n_wheelsets), the same stiffness use spent without switching."""
     from .control import controller, metrics
-    from .simulate import simulate
+    from .simulate import IntegrationError, simulate
 
     u_lo = np.asarray(u0, dtype=float).copy()
     u_lo[model.input_indices("k_px")] = k_lo
@@ -592,14 +594,19 @@ def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray,
                      simulate(model, p, x0=x0, t_end=t_end, inputs=passive)))
     for law in laws:
         c = controller(model, law, u_lo)
-        runs.append((f"{law.kind} {law.label.split(' ', 1)[1]}", c, simulate(model, p, x0=x0, t_end=t_end,
-                                                                           control=c)))
+        name = f"{law.kind} {law.label.split(' ', 1)[1]}"
+        try:
+            runs.append((name, c, simulate(model, p, x0=x0, t_end=t_end, control=c)))
+        except IntegrationError as e:  # a law that lets the motion run wild is no yardstick; the schedule is
+            warnings.warn(f"the run under {name} failed ({str(e).split(' at t = ')[0]}); it is left out of the "
+                          f"comparison", stacklevel=2)
     out = []
-    il = model.structure.wheelsets[0].lateral
-    y0 = abs(x0[il] - xe[il])
+    lat = [w.lateral for w in model.structure.wheelsets]
+    y0 = float(np.abs(np.asarray(x0)[lat] - xe[lat]).max())
     for name, c, r in runs:
         mt = metrics(model, r, c, xe)
-        y = np.abs(r.x[:, il] - xe[il])
+        # every wheelset: the largest |y - y*| of any of them over the last tenth of the run
+        y = np.abs(r.x[:, lat] - xe[lat]).max(axis=1)
         end = float(y[-int(0.1 * len(y)) - 1:].max())
         out.append({"name": name, "stiffness_use_s": stiffness_use_s(model, r, k_lo, k_hi),
                     "peak_carbody_accel_mps2": mt.peak_carbody_accel_mps2, "decay_time_s": mt.decay_time_s,

@@ -360,9 +360,10 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
                         jac=lambda t, z: np.array(fns["jac_x"](z, u_at(t), p)), rtol=rtol, atol=atol,
                         max_step=max_step)
         if not sol.success:
+            # with t_eval and a failure before its first point, solve_ivp returns plain empty lists
+            ts, ys = np.asarray(sol.t), np.asarray(sol.y)
             raise IntegrationError(f"scipy {'BDF' if method == 'bdf' else 'Radau'} failed: {sol.message}",
-                                   sol.t[-1] if sol.t.size else t0,
-                                   sol.y[:, -1] if sol.y.size else x0, model.state_names)
+                                   ts[-1] if ts.size else t0, ys[:, -1] if ys.size else x0, model.state_names)
         return sol.y.T
 
     def run(x0, u, t0, n, max_step=None):

@@ -556,7 +556,8 @@ def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
     from . import load_model
 
     method = study.method
-    model_hash = load_model(study.model).source_hash
+    model = load_model(study.model)
+    model_hash = model.source_hash
     done = store.finished()
     cases = study.cases()
     todo = []
@@ -621,7 +622,7 @@ def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
                "linear_critical_speed_mps": rec.get("linear_critical_speed_mps"),
                "thesis_critical_speed_mps": (study.thesis[i] if study.thesis else None),
                "status": rec.get("nonlinear_status", ""), "hopf": rec.get("hopf", ""),
-               "error": rec.get("error", "")}
+               "wheelset": rec.get("wheelset", ""), "error": rec.get("error", "")}
         if method == "track-test":
             row["runs"] = json.dumps(rec.get("runs", []))
         if method == "semi-active":
@@ -634,11 +635,29 @@ def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
                                               "peak_carbody_accel_mps2", "decay_time_s")},
                    "method": method, "error": rec.get("error", "")}
         rows.append(row)
+    names = list(rows[0])
     with open(out / "results.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+        w = csv.writer(fh)
+        w.writerow([_with_unit(model, k) if k in study.grid or k in study.fixed else k for k in names])
+        w.writerows([[r.get(k, "") for k in names] for r in rows])
     return rows
+
+
+def _with_unit(model, name: str) -> str:
+    """A results.csv column for the setting ``name``: its name with its SI unit (``k_px_N/m``, ``lambda__-``),
+    as the result columns carry theirs (``critical_speed_mps``); names without a unit (a law, a spectrum) as
+    they are."""
+    if name in model.params:
+        unit = model.params[name].unit
+    else:
+        try:
+            targets = model.input_targets(name)
+        except ValueError:
+            targets = None
+        if not targets:
+            return name
+        unit = model.manifest["inputs"][targets[0]]["unit"]
+    return f"{name}_{unit if unit not in ('', '1') else '-'}"
 
 
 def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:

@@ -341,10 +341,13 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
 def test_time_schedules_on_new_vehicles(capsys):
     """``schedule-stiffness time`` on the two-axle wagon converges (IPOPT Solve_Succeeded) and its answer decays on
     the exact model; on the bump-stop bogie, whose rigid rails have no states, the tread constraints take the
-    rails' rest positions from the track inputs (they indexed a missing rail state and stopped)."""
+    rails' rest positions from the track inputs (they indexed a missing rail state and stopped).  The wagon runs
+    with k_py = 5.84e5 N/m: with its own 1.2e6 it is in its carbody instability at 30 m/s (19-39.5 m/s), where
+    no k_px schedule decays and the command says the problem is infeasible."""
     import json
 
-    assert main(["schedule-stiffness", "time", "--model", "wagon_2axle", "--control-dt", "0.2", "--json"]) == 0
+    assert main(["schedule-stiffness", "time", "--model", "wagon_2axle", "--control-dt", "0.2", "--set",
+                 "k_py=5.84e5", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["success"] and d["ipopt_status"] == "Solve_Succeeded", d["ipopt_status"]
     assert d["comparison"][0]["name"] == "optimal schedule" and d["comparison"][0]["decayed"]

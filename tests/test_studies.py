@@ -14,7 +14,7 @@ def test_builtin_table_study_linear_matches_thesis_within_5_percent(tmp_path):
     assert len(rows) == 20
     for r in rows:
         assert abs(r["critical_speed_mps"] / r["thesis_critical_speed_mps"] - 1) < 0.05
-    assert (tmp_path / "results.csv").read_text().startswith("k_px,k_py,method,critical_speed_mps")
+    assert (tmp_path / "results.csv").read_text().startswith("k_px_N/m,k_py_N/m,method,critical_speed_mps")
 
 
 def test_interrupted_study_resumes_computing_each_case_once(tmp_path, monkeypatch):

@@ -156,9 +156,9 @@ def cmd_schedule(args) -> int:
     verified = rows[0]["decay_ratio"] <= VERIFY_RATIO
     if not verified:
         print(f"not verified: on the exact model the schedule misses the decay condition by "
-              f"{rows[0]['decay_ratio']:.3g}x (the optimiser's smooth model met it; end amplitude "
-              f"{1e3 * rows[0]['end_amplitude_m']:.3g} mm of {m.structure.wheelsets[0].label}'s lateral "
-              f"displacement); do not use it", file=sys.stderr)
+              f"{rows[0]['decay_ratio']:.3g}x (IPOPT on the smooth model: {sched.status}; end amplitude "
+              f"{1e3 * rows[0]['end_amplitude_m']:.3g} mm, the largest wheelset's lateral displacement); do not "
+              f"use it", file=sys.stderr)
     elif not sched.success:
         print("IPOPT did not converge; its last iterate decays on the exact model: feasible, not optimal",
               file=sys.stderr)
