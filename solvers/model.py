@@ -282,18 +282,24 @@ class Model:
         clearance; 0 without one."""
         return self._flange_wheelsets(p)[0][1]
 
+    def derailment_excursions(self, p: np.ndarray | None = None) -> np.ndarray:
+        """``derailment_excursion`` of every wheelset, in axle order (m; inf where the flange is a spring or
+        absent): each wheel is judged against its own profile's."""
+        p = self.p_default if p is None else p
+        out = []
+        for w in self.structure.wheelsets:
+            fc = self._flange_value(w.flange_clearance, p, float("inf"))
+            band = self._flange_value(w.two_point_band, p, 0.0)
+            out.append(float(w.derailment_excursion) if w.derailment_excursion is not None
+                       else fc + band if band > 0 else float("inf"))
+        return np.array(out)
+
     def derailment_excursion(self, p: np.ndarray | None = None) -> float:
         """Wheel excursion (m) beyond which the model no longer describes the wheel on its rail: the end of the
         new wheel's flange region (y_FC + y_FCTOL, eq 2.44), a tabulated profile's flange-climbing excursion (its
         steepest flange contact); inf for profiles whose flange is a spring or absent.  The smallest of the
         wheelsets'."""
-        out = float("inf")
-        for fc, band, w in self._flange_wheelsets(p):
-            if w.derailment_excursion is not None:
-                out = min(out, float(w.derailment_excursion))
-            elif band > 0:
-                out = min(out, fc + band)
-        return out
+        return float(self.derailment_excursions(p).min())
 
     def smooth_rhs(self) -> ca.Function:
         """The serialized right-hand side with the friction kinks regularised (manifest ``smooth_rhs``: which

@@ -336,7 +336,8 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
     reg_idx = _regime_indices(model)
     yfc = model.flange_clearance(p)
     tol = model.two_point_band(p)
-    derail = model.derailment_excursion(p)
+    # each wheel against its own wheelset's limit (_excursions' columns: u_L, u_R of each wheelset in turn)
+    derail = np.repeat(model.derailment_excursions(p), 2)
     cv = _cvodes(model, rtol, atol, max_steps, dt_out, track) if method == "cvodes" else None
     fns = model.functions
     t_wall = time.perf_counter()
@@ -420,7 +421,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
                 stats["fallbacks"] += 1
                 continue
             status = "derailed"
-            message = (f"flange climbed beyond the flange region (u > {1e3 * derail:.2f} mm) at t = {e.t:.4f} s, "
+            message = (f"flange climbed beyond the flange region (u > {1e3 * derail.min():.2f} mm) at t = {e.t:.4f} s, "
                        f"where the integrator stopped")
             last = k
             break
@@ -460,8 +461,10 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
             if hit.size:
                 kk = k + 1 + int(hit[0])
                 status = "derailed"
-                message = (f"flange climbed beyond the flange region (u = {1e3 * exc[hit[0]].max():.2f} mm > "
-                           f"{1e3 * derail:.2f} mm) at t = {ts[kk]:.4f} s")
+                j = int(np.argmax(exc[hit[0]] - derail))
+                who = model.structure.wheelsets[j // 2].label + (" left" if j % 2 == 0 else " right")
+                message = (f"flange climbed beyond the flange region ({who} wheel: u = {1e3 * exc[hit[0], j]:.2f} "
+                           f"mm > {1e3 * derail[j]:.2f} mm) at t = {ts[kk]:.4f} s")
                 last = kk
                 break
         k += m_ok
