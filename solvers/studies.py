@@ -643,10 +643,9 @@ def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
     return rows
 
 
-def _with_unit(model, name: str) -> str:
-    """A results.csv column for the setting ``name``: its name with its SI unit (``k_px_N/m``, ``lambda__-``),
-    as the result columns carry theirs (``critical_speed_mps``); names without a unit (a law, a spectrum) as
-    they are."""
+def _unit(model, name: str) -> str | None:
+    """The SI unit of the setting ``name`` of ``model`` ("-" for a dimensionless one), None for a setting that is
+    no parameter or input (a law, a spectrum)."""
     if name in model.params:
         unit = model.params[name].unit
     else:
@@ -655,14 +654,23 @@ def _with_unit(model, name: str) -> str:
         except ValueError:
             targets = None
         if not targets:
-            return name
+            return None
         unit = model.manifest["inputs"][targets[0]]["unit"]
-    return f"{name}_{unit if unit not in ('', '1') else '-'}"
+    return unit if unit not in ("", "1") else "-"
+
+
+def _with_unit(model, name: str) -> str:
+    """A results.csv column for the setting ``name``: its name with its SI unit (``k_px_N/m``, ``lambda__-``),
+    as the result columns carry theirs (``critical_speed_mps``); names without a unit (a law, a spectrum) as
+    they are."""
+    unit = _unit(model, name)
+    return name if unit is None else f"{name}_{unit}"
 
 
 def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:
     """Critical speed versus the study's first grid parameter, one curve per combination of the others (thesis
     Figures 2-27, 2-33, 2-43, 3-9, 3-13, 3-17, 3-20, 4-15); the thesis's printed values dotted."""
+    from . import load_model
     from .plots import plt
 
     keys = list(study.grid)
@@ -671,6 +679,12 @@ def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:
         return  # nothing to put on an axis (a study over names only): results.csv holds everything
     xkey = numeric[0]
     others = [k for k in keys if k != xkey]
+    model = load_model(study.model)
+
+    def unit_of(k):
+        u = _unit(model, k)
+        return f" {u}" if u not in (None, "-") else ""
+
     fig, ax = plt.subplots(figsize=(7.5, 4.8))
     groups: dict[tuple, list[dict]] = {}
     for r in rows:
@@ -678,8 +692,10 @@ def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:
     xs_all = [r[xkey] for r in rows]
     logx = min(xs_all) > 0 and max(xs_all) / min(xs_all) > 10
     plot = ax.semilogx if logx else ax.plot
+    has_thesis = False
     for g, sub in groups.items():
-        label = ", ".join(f"{k} = {v:g}" if _is_number(v) else f"{v}" for k, v in zip(others, g, strict=True)) or None
+        label = ", ".join(f"{k} = {v:g}{unit_of(k)}" if _is_number(v) else f"{v}"
+                          for k, v in zip(others, g, strict=True)) or None
         vals = [np.nan if r["critical_speed_mps"] in (None, "") else r["critical_speed_mps"] for r in sub]
         line = plot([r[xkey] for r in sub], vals, "o-", label=label)[0]
         if rows[0]["method"] == "track-test":  # the theory's answer beside the standard's
@@ -688,19 +704,23 @@ def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:
                  color=line.get_color(), alpha=0.5)
         th = [r["thesis_critical_speed_mps"] for r in sub]
         if any(t is not None and t == t for t in th):
+            has_thesis = True
             plot([r[xkey] for r in sub], [np.nan if t is None else t for t in th], "s:", color=line.get_color(),
                  alpha=0.6)
-    unit = {"k": "N/m", "c": "N s/m", "T": "N m", "l": "-"}.get(xkey[0], "")
-    ax.set_xlabel(f"{xkey} ({unit})")
+    ax.set_xlabel(f"{xkey} ({_unit(model, xkey) or '-'})")
+    # the line styles' meaning in the legend itself, and only for what is drawn
+    ax.plot([], [], "ko-", label=f"{rows[0]['method']} method")
+    if has_thesis:
+        ax.plot([], [], "ks:", alpha=0.6, label="the thesis's printed value")
     if rows[0]["method"] == "track-test":
+        ax.plot([], [], "k--", alpha=0.5, label="linear critical speed")
         ax.set_ylabel("speed failing the EN 14363 stability criterion (m/s)")
-        ax.set_title(f"{study.name}: {study.model} (dashed = linear critical speed)", fontsize=10)
     else:
         ax.set_ylabel("critical speed (m/s)")
-        ax.set_title(f"{study.name}: {study.model} ({rows[0]['method']}; dotted = thesis)", fontsize=10)
+    ax.set_title(f"{study.name}: {study.model}", fontsize=10)
     ax.grid(True, which="both")
-    if len(groups) > 1:
-        ax.legend(fontsize=6 if len(groups) > 8 else 8, ncol=2 if len(groups) > 8 else 1)
+    ax.legend(fontsize=6 if len(groups) > 8 else 8, ncol=2 if len(groups) > 8 else 1, loc="upper left",
+              bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
