@@ -73,9 +73,9 @@ def simulation_figures(res, outdir) -> list[str]:
     for w in wheelsets:
         axs[0].plot(res.t, 1e3 * res.x[:, w.lateral], label=w.label)
         axs[1].plot(res.t, 1e3 * res.x[:, w.yaw], label=w.label)
-    for b in structure.bodies_of("truck_frame"):
-        if "y" in b.coordinates:
-            axs[0].plot(res.t, 1e3 * res.x[:, b.coordinates["y"]], "k--", lw=0.8, label=b.label)
+    for b, ls in zip(structure.bodies_of("truck_frame"), ("--", ":", "-.", (0, (5, 1, 1, 1))), strict=False):
+        if "y" in b.coordinates:  # each frame its own dash, so the legend tells them apart
+            axs[0].plot(res.t, 1e3 * res.x[:, b.coordinates["y"]], color="k", ls=ls, lw=0.8, label=b.label)
     clearances = {w.flange_clearance for w in wheelsets if w.flange_clearance}
     y_fc = res.parameters.get(clearances.pop()) if len(clearances) == 1 else None
     if y_fc:
