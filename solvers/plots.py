@@ -139,7 +139,7 @@ def simulation_figures(res, outdir) -> list[str]:
 
 def bifurcation_diagram(branch, path: str) -> None:
     """Limit-cycle amplitude versus speed: stable solid, unstable dashed; Hopf, folds and a grazing end marked."""
-    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    fig, ax = plt.subplots(figsize=(10, 4.8))
     V = np.array([q.speed_mps for q in branch.points])
     A = np.array([1e3 * q.amplitude_m for q in branch.points])
     st = np.array([q.stable for q in branch.points])
@@ -163,11 +163,23 @@ def bifurcation_diagram(branch, path: str) -> None:
         k = int(np.argmin(np.abs(V - v)))
         sym, name = marks[kind]
         ax.plot(V[k], A[k], sym, color="m", ms=7, label=f"{name} {v:.2f} m/s")
+    per = [q.wheelset_amplitudes_m for q in branch.points]
+    if per and all(a is not None for a in per) and len(per[0]) > 1:
+        W = 1e3 * np.array(per)
+        for j in range(W.shape[1]):  # every wheelset's amplitude, thin, to see which one hunts most
+            ax.plot(V, W[:, j], lw=0.7, alpha=0.7, marker=".", ms=3, label=f"w{j + 1}, its own amplitude")
+    ax.plot([], [], "b-", lw=1.6, label="stable: cycles, and the centred equilibrium at 0")
+    ax.plot([], [], "r--", lw=1.6, label="unstable")
+    if branch.nonlinear_critical_speed_mps is not None:
+        v = branch.nonlinear_critical_speed_mps
+        k = int(np.argmin(np.abs(V - v)))
+        ax.plot(V[k], A[k], "*", color="k", ms=11, label=f"lowest stable cycle {v:.2f} m/s")
     ax.set_xlabel("speed V (m/s)")
-    ax.set_ylabel(f"limit-cycle amplitude of wheelset {branch.amplitude_wheelset or 'w1'} lateral (mm)")
-    ax.set_title(f"{branch.model}: periodic orbits (solid stable, dashed unstable)")
+    ax.set_ylabel(f"limit-cycle amplitude of {branch.amplitude_wheelset or 'w1'}, lateral (mm)")
+    ax.set_title(f"{branch.model}: periodic orbits", fontsize=10)
     ax.grid(True)
-    ax.legend(fontsize=8)
+    # beside the axes: inside, the legend covered the branch
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
