@@ -97,13 +97,16 @@ VERIFY_RATIO = 1.1
 
 
 def _decay_amplitudes(model: Model, dx0: np.ndarray) -> dict[int, float]:
-    """The initial amplitude (m or rad) each wheelset's lateral displacement and yaw must decay from: its own
-    initial deviation or the leading wheelset's, whichever is larger (a trailing wheelset may start centred)."""
-    lead = model.structure.wheelsets[0]
+    """The initial amplitude (m or rad) each wheelset's lateral displacement and yaw must decay from: the largest
+    initial deviation of any wheelset (a wheelset may start centred; on the thesis's disturbance the leading
+    wheelset's, as before)."""
+    ws = model.structure.wheelsets
+    lat = max(abs(dx0[w.lateral]) for w in ws)
+    yaw = max(abs(dx0[w.yaw]) for w in ws)
     out = {}
-    for w in model.structure.wheelsets:
-        out[w.lateral] = max(abs(dx0[w.lateral]), abs(dx0[lead.lateral]))
-        out[w.yaw] = max(abs(dx0[w.yaw]), abs(dx0[lead.yaw]))
+    for w in ws:
+        out[w.lateral] = lat
+        out[w.yaw] = yaw
     return out
 
 

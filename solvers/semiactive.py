@@ -91,7 +91,8 @@ def law_speeds(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | 
                v_hi: float = 120.0, tol_rel: float = 0.02, tiny_m: float = 1e-4, amplitude_speed_mps: float = 30.0,
                dt_out: float = 2e-3) -> dict:
     """Onset and flange-hunting speeds (m/s) of ``law`` and the bounded amplitude (m) at ``amplitude_speed_mps``."""
-    scale = tiny_m / abs(model.initial_state()[0])
+    x0 = model.initial_state()
+    scale = tiny_m / float(np.abs(x0[[w.lateral for w in model.structure.wheelsets]]).max())
     onset, s1 = _lowest_speed(lambda V: run_law(model, p, u0, law, V, scale, dt_out=dt_out).growing, v_lo, v_hi,
                               tol_rel)
     flange, s2 = _lowest_speed(lambda V: run_law(model, p, u0, law, V, 1.0, dt_out=dt_out).flange, v_lo, v_hi,

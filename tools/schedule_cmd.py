@@ -140,12 +140,15 @@ def cmd_schedule(args) -> int:
                          f"({'verified' if ratio_opt <= VERIFY_RATIO else 'NOT verified'})", fontsize=9)
         axs[0].set_ylabel("k_px (N/m)")
         axs[0].legend(fontsize=7)
+        # the wheelset that moves most under the schedule, whichever it is
+        lat = [w.lateral for w in m.structure.wheelsets]
+        big = m.structure.wheelsets[int(np.argmax(np.abs(rows[0]["_result"].x[:, lat]).max(axis=0)))]
         for r in rows:
             res = r["_result"]
-            axs[1].plot(res.t, 1e3 * res.x[:, m.structure.wheelsets[0].lateral], lw=0.8, label=r["name"])
+            axs[1].plot(res.t, 1e3 * res.x[:, big.lateral], lw=0.8, label=r["name"])
         axs[1].axvspan(args.horizon - 0.3, args.horizon, color="0.9", zorder=0, label="decay window (last 0.3 s)")
         axs[1].set_xlabel("time (s)")
-        axs[1].set_ylabel(f"{m.structure.wheelsets[0].label} lateral displacement (mm)")
+        axs[1].set_ylabel(f"{big.label} lateral displacement (mm)")
         axs[1].legend(fontsize=7)
         for a in axs:
             a.grid(True)
