@@ -161,15 +161,18 @@ def load_irregularities(path: str | Path, unit: str | None = None) -> Irregulari
     if not path.is_file():
         raise ValueError(f"--irregularities {path}: no such file")
     try:
+        rows = []
         with open(path, newline="", encoding="utf-8-sig") as fh:  # a spreadsheet's byte-order mark is no column
-            rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
+            for r in csv.reader(fh):
+                if r and not r[0].lstrip().startswith("#"):
+                    rows.append(r)
+                    if len(rows) - 1 > MAX_IRREGULARITY_ROWS:  # said at once, not after reading it all
+                        raise ValueError(f"irregularities {path}: more than {MAX_IRREGULARITY_ROWS} rows (a "
+                                         f"{MAX_IRREGULARITY_ROWS // 4000} km route at 0.25 m spacing); split it")
     except UnicodeDecodeError as e:
         raise ValueError(f"irregularities {path}: not a text CSV file (byte {e.start} is not UTF-8)") from None
     except csv.Error as e:
         raise ValueError(f"irregularities {path}: not a CSV file ({e})") from None
-    if len(rows) - 1 > MAX_IRREGULARITY_ROWS:
-        raise ValueError(f"irregularities {path}: {len(rows) - 1} rows; at most {MAX_IRREGULARITY_ROWS} (a "
-                         f"{MAX_IRREGULARITY_ROWS // 1000} km route at 1 m spacing, or shorter at finer spacing)")
     if len(rows) < 3:
         raise ValueError(f"irregularities {path}: needs a header and at least two rows")
     header = [h.strip().lower() for h in rows[0]]
