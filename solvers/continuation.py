@@ -858,8 +858,9 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
     v_cont = branch.nonlinear_critical_speed_mps
     if branch.hopf == "from a simulated cycle" and branch.folds_mps:
         # the run's branch turned back at its fold: its lowest stable cycle is the speed down to which that hunting
-        # lasts (whatever the Hopf branch does, which this branch was not followed from)
-        return v_cont, "continuation", branch.status
+        # lasts (whatever the Hopf branch does, which this branch was not followed from), unless a run from it
+        # just below the fold settles onto another cycle
+        return _below_fold(model, p, u, branch, v_linear, rate_mps2, dwell_s, progress, skip_ramp)
     if branch.hopf == "from a simulated cycle" and branch.ends_at_grazing:
         # stable to its end, where the flange contact that carries the cycle vanishes: a non-smooth fold
         return branch.grazing_mps, "continuation", branch.status
@@ -868,6 +869,8 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
                        and max(q.amplitude_m for q in branch.points) < y_fc)
     if branch.hopf == "supercritical" or branch.folds_mps:
         if branch.left_range or not branch.points or (branch.points[-1].stable and not short_of_flange):
+            if branch.folds_mps and branch.points:
+                return _below_fold(model, p, u, branch, v_linear, rate_mps2, dwell_s, progress, skip_ramp)
             return _checked(branch, v_linear, v_cont, "continuation", branch.status)
     from .nonlinear import ramp_method
 
@@ -882,6 +885,49 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
         return _checked(branch, v_linear, v_cont, "continuation", f"{branch.status}; the ramp method: {r.status}")
     branch.decided_by = getattr(r, "wheelset", "")
     return _checked(branch, v_linear, r.critical_speed_mps, "ramp", r.status)
+
+
+#: a run from a branch's lowest stable cycle, this far (relative) below it, says whether the hunting ends there: a
+#: fold ends one branch of cycles, and below it the motion may settle onto another (the coach's branch from a run
+#: at 40 m/s, both bogies hunting, folds at 39.80 m/s, while below it the rear bogie alone goes on hunting in flange
+#: contact, 30 s runs at 39.0 m/s included)
+FOLD_CHECK_REL = 0.01
+#: the length of that run (s): the ramp's longest settle (``SLOW_DECAY_DWELLS`` vehicle dwells) and more
+FOLD_CHECK_S = 60.0
+
+
+def _below_fold(model: Model, p, u, branch: Branch, v_linear: float, rate_mps2: float, dwell_s: float | None,
+                progress, skip_ramp: bool) -> tuple[float | None, str, str]:
+    """The answer of a branch that folds, its lowest stable cycle, checked by a run from that cycle
+    ``FOLD_CHECK_REL`` below it for ``FOLD_CHECK_S`` s: where the run decays, the hunting ends at the fold; where
+    it keeps hunting, it has settled onto another cycle, and the ramp from that run's end gives the speed down to
+    which the hunting lasts (the lower of the two is the answer)."""
+    from .nonlinear import classify, ramp_method
+
+    v_cont = branch.nonlinear_critical_speed_mps
+    low = min((q for q in branch.points if q.stable), key=lambda q: q.speed_mps, default=None)
+    if low is None:
+        return _checked(branch, v_linear, v_cont, "continuation", branch.status)
+    below = (1 - FOLD_CHECK_REL) * low.speed_mps
+    q = p.copy()
+    q[model.params["V"].index] = below
+    if progress is not None:
+        progress(f"checking the fold: {FOLD_CHECK_S:g} s from the lowest stable cycle at {below:.3f} m/s")
+    c = classify(model, q, u, t_end=FOLD_CHECK_S, x0=low.x0)
+    if c.verdict == "decaying":
+        return _checked(branch, v_linear, v_cont, "continuation",
+                        f"{branch.status}; a run from the lowest stable cycle decays at {below:.3f} m/s")
+    seen = f"a run from the lowest stable cycle keeps hunting at {below:.3f} m/s on {c.wheelset} ({c.verdict})"
+    if skip_ramp:
+        return None, "continuation", f"{branch.status}; {seen}: the fold is not the end of the hunting, and the " \
+                                     f"ramp method was skipped"
+    r = ramp_method(model, p, u, v_start=below, rate_mps2=rate_mps2, dwell_s=dwell_s, progress=progress,
+                    x_start=c.end_state)
+    branch.decided_by = r.wheelset or c.wheelset
+    if r.critical_speed_mps is None:
+        return None, "ramp", f"{seen}; the ramp from there: {r.status}"
+    return _checked(branch, v_linear, min(r.critical_speed_mps, below), "ramp", f"{seen}; the ramp from there: "
+                    f"{r.status}")
 
 
 #: a subcritical branch's nonlinear critical speed may lie at most this far (relative) above its Hopf point: the

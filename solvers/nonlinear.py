@@ -220,7 +220,7 @@ class RampResult:
 def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None = None, v_start: float = 80.0,
                 v_stop: float = 5.0, rate_mps2: float = 0.25, dwell_s: float | None = None, tol_rel: float = 0.01,
                 state: int | None = None, progress: Callable[[str], None] | None = None,
-                **classify_kw) -> RampResult:
+                x_start: np.ndarray | None = None, **classify_kw) -> RampResult:
     """Deceleration method: settle on the hunting motion at ``v_start`` (m/s), then lower the speed in steps
     of ``rate_mps2 * dwell_s`` (m/s), each held for ``dwell_s`` s (default the thesis run length) and started
     from the end state of the previous one, so the speed is a slowly decreasing staircase input with mean
@@ -261,7 +261,7 @@ def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None 
 
     speeds, amps = [], []
     try:
-        res = _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps)
+        res = _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps, x_start)
         res.wheelset = deciding[-1] if deciding else ""
         return res
     except _Derailed as e:
@@ -278,8 +278,8 @@ class _Derailed(Exception):
     pass
 
 
-def _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps) -> RampResult:
-    c, x = dwell_at(v_start, None)
+def _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps, x_start=None) -> RampResult:
+    c, x = dwell_at(v_start, x_start)
     if c.verdict == "decaying":
         return RampResult(model.name, None, f"no hunting at {v_start:g} m/s", np.array([v_start]),
                           np.array([c.final_amplitude_m]), rate_mps2)

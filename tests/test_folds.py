@@ -114,7 +114,43 @@ def test_a_branch_from_a_simulated_cycle_that_folds_gives_its_fold_without_the_r
     b.points = [OrbitPoint(v, 0.5, yfc + da, s, np.ones(2), np.zeros(m.nx))
                 for v, da, s in [(48.0, 2e-4, True), (44.0, 1e-4, True), (41.3, 0.0, True), (42.0, -5e-4, False)]]
     b.nonlinear_critical_speed_mps = 41.3
-    assert nonlinear_speed(m, m.p_default, m.u_default, b, 45.0) == (41.3, "continuation", b.status)
+    v, how, status = nonlinear_speed(m, m.p_default, m.u_default, b, 45.0)
+    assert (v, how) == (41.3, "continuation") and "decays at 40.887 m/s" in status
+
+
+def test_a_fold_below_which_a_run_keeps_hunting_hands_over_to_the_ramp_from_that_run(monkeypatch):
+    """A fold ends one branch of cycles; where a run from the lowest stable cycle just below the fold settles onto
+    another cycle instead of decaying (the coach: both bogies hunt on the branch from 40 m/s, which folds at 39.80
+    m/s, and below it the rear bogie alone keeps hunting), the hunting goes on below the fold: the ramp from that
+    run's end gives the answer."""
+    from types import SimpleNamespace
+
+    from railhunt.solvers import load_model
+    from railhunt.solvers import nonlinear as nl
+    from railhunt.solvers.continuation import Branch, nonlinear_speed
+
+    m = load_model("wheelset")
+    b = Branch(m.name, 45.0, "from a simulated cycle", folds_mps=[41.2], left_range=False)
+    b.points = [OrbitPoint(v, 0.5, 8e-3, s, np.ones(2), np.full(m.nx, k))
+                for k, (v, s) in enumerate([(44.0, True), (41.3, True), (42.0, False)])]
+    b.nonlinear_critical_speed_mps = 41.3
+    end = np.full(m.nx, 7.0)
+    seen = {}
+
+    def hunting(model, p, u, t_end=None, x0=None, **kw):
+        seen["classify"] = (float(p[model.params["V"].index]), x0[0], t_end)
+        return SimpleNamespace(verdict="sustained", wheelset="wheelset 1", end_state=end)
+
+    def ramp(model, p, u, v_start, rate_mps2, dwell_s=None, progress=None, x_start=None):
+        seen["ramp"] = (v_start, x_start)
+        return SimpleNamespace(critical_speed_mps=39.0, status="oscillation died", wheelset="wheelset 1")
+
+    monkeypatch.setattr(nl, "classify", hunting)
+    monkeypatch.setattr(nl, "ramp_method", ramp)
+    v, how, status = nonlinear_speed(m, m.p_default, m.u_default, b, 45.0)
+    assert (v, how) == (39.0, "ramp") and "keeps hunting at 40.887 m/s" in status
+    assert seen["classify"] == (pytest.approx(40.887), 1.0, 60.0)   # from the lowest stable cycle (x0 = 1)
+    assert seen["ramp"][0] == pytest.approx(40.887) and seen["ramp"][1] is end
 
 
 def test_a_grazing_end_is_where_the_squared_contact_time_extrapolates_to_zero():
