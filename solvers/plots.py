@@ -137,8 +137,10 @@ def simulation_figures(res, outdir) -> list[str]:
     return files
 
 
-def bifurcation_diagram(branch, path: str) -> None:
-    """Limit-cycle amplitude versus speed: stable solid, unstable dashed; Hopf, folds and a grazing end marked."""
+def bifurcation_diagram(branch, path: str, answer: tuple[float | None, str] | None = None) -> None:
+    """Limit-cycle amplitude versus speed: stable solid, unstable dashed; Hopf, folds and a grazing end marked;
+    ``answer`` (speed m/s, how): the command's nonlinear critical speed, marked where it is not the branch's own
+    (the ramp's, below a fold a run did not stop at)."""
     fig, ax = plt.subplots(figsize=(10, 4.8))
     V = np.array([q.speed_mps for q in branch.points])
     A = np.array([1e3 * q.amplitude_m for q in branch.points])
@@ -174,6 +176,9 @@ def bifurcation_diagram(branch, path: str) -> None:
         v = branch.nonlinear_critical_speed_mps
         k = int(np.argmin(np.abs(V - v)))
         ax.plot(V[k], A[k], "*", color="k", ms=11, label=f"lowest stable cycle {v:.2f} m/s")
+    if answer is not None and answer[0] is not None and answer[0] != branch.nonlinear_critical_speed_mps:
+        ax.axvline(answer[0], color="k", lw=1.6, label=f"nonlinear critical speed {answer[0]:.2f} m/s "
+                                                       f"({answer[1]})")
     ax.set_xlabel("speed V (m/s)")
     ax.set_ylabel(f"limit-cycle amplitude of {branch.amplitude_wheelset or 'w1'}, lateral (mm)")
     ax.set_title(f"{branch.model}: periodic orbits", fontsize=10)

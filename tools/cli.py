@@ -411,10 +411,6 @@ def cmd_bifurcation(args) -> int:
                             da_min=args.da_min, start=start)
     finally:
         print(file=sys.stderr)
-    if plot and b.points:
-        from railhunt.solvers.plots import bifurcation_diagram
-
-        bifurcation_diagram(b, str(plot))
     nl, how = b.nonlinear_critical_speed_mps, "continuation (lowest stable limit cycle on the branch)"
     nl_status = b.status
     if b.hopf_speed_mps == b.hopf_speed_mps and b.points:
@@ -432,6 +428,10 @@ def cmd_bifurcation(args) -> int:
             how = "continuation (where the branch's flange contact vanishes: grazing-sliding, extrapolated)"
         if nl is None and nl_status.startswith("contradiction"):
             how = "none: the methods contradict each other"
+    if plot and b.points:
+        from railhunt.solvers.plots import bifurcation_diagram
+
+        bifurcation_diagram(b, str(plot), (nl, "ramp method" if how.startswith("ramp") else "continuation"))
     hopf_v = b.hopf_speed_mps if b.hopf_speed_mps == b.hopf_speed_mps else None
     out = {
         "model": m.name,
