@@ -228,6 +228,8 @@ def _from_csv(path: Path, spacing: float = 1.5) -> Route:
 def load_route(path: str | Path) -> Route:
     """A route from a TOML (segments) or CSV (points) file; ValueError with a one-line message if it is bad."""
     path = Path(path)
+    if path.is_dir():
+        raise ValueError(f"--route {path}: is a folder, not a route file (TOML or CSV)")
     if not path.is_file():
         raise ValueError(f"--route {path}: no such file")
     if path.suffix.lower() == ".toml":

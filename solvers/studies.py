@@ -225,6 +225,8 @@ def load_study(name_or_file: str, method: str | None = None) -> Study:
         origin = name_or_file
     else:
         path = Path(name_or_file)
+        if path.is_dir():
+            raise StudyError(f"study {path}: is a folder, not a study file (TOML)")
         if not path.is_file():
             close = difflib.get_close_matches(name_or_file, list(BUILTIN), n=3)
             hint = f"did you mean {', '.join(close)}? " if close else ""

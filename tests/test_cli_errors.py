@@ -167,6 +167,8 @@ CASES = [
      {"s.toml": 'model = "vehicle"\n[grid]\nk_py = [5e5]\n'}, "law"),
     ("simulate-disturbance-body", ["simulate", "--speed", "30", "--disturbance", "y@w9=0.001"], {}, "w9"),
     ("simulate-disturbance-range", ["simulate", "--speed", "30", "--disturbance", "y@w1=1"], {}, "--disturbance"),
+    ("study-folder", ["study", "s.toml"], {"s.toml": None}, "is a folder"),
+    ("route-folder", ["track-test", "--route", "r.toml", "--speed", "30"], {"r.toml": None}, "is a folder"),
     ("replace-without-spec", ["regenerate-model", "wheelset", "--replace"], {}, "--replace"),
     ("no-command", [], {}, "COMMAND"),
     ("unknown-command", ["hunt"], {}, "hunt"),
