@@ -215,8 +215,13 @@ def cmd_demo(args) -> int:
         print(f"                        {vm.timing(repeat=300) * 1e6:.2f} us per call (CasADi VM)")
     rails = m.structure.bodies_of("rail")
     if rails:
-        print("rails pushed outwards at the centre: "
-              + ", ".join(f"{b.label} {x[b.coordinates['y']] * 1e6:+.1f} um" for b in rails))
+        push = [abs(x[b.coordinates["y"]]) * 1e6 for b in rails]
+        if max(push) - min(push) < 0.05:  # every rail alike: one number, not a list of them
+            print(f"rails pushed outwards at the centre: {push[0]:.1f} um each, under all {len(rails) // 2} "
+                  f"wheelset(s)")
+        else:
+            print("rails pushed outwards at the centre: "
+                  + ", ".join(f"{b.label} {x[b.coordinates['y']] * 1e6:+.1f} um" for b in rails))
     if args.vehicle:
         from railhunt.solvers.critical import critical_speeds
 
