@@ -469,16 +469,23 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         return z[iy] - xe_v[iy] - amplitude0, dg
 
     if start is not None:
-        z, phase[:] = _cycle_from_run(model, p, u, start[0], float(start[1]), iyd)
+        z, phase[:] = _cycle_from_run(model, p, u, start[0], float(start[1]), iyd, report=stats)
         amp_cond = at_speed(z[n + 1])   # the first orbit at the run's speed; pseudo-arclength from there
 
     z, J, ok = newton(z, amp_cond)
     branch = Branch(model.name, Vh, "unknown", amplitude_wheelset=ref.body)
     if not ok:
         why = stats.get("integration_error")
+        drift, t_run = stats.get("settle_drift", (0.0, 0.0))
+        # a run that never settles has no periodic orbit to start on: the bogies' motions beat (the coach at 45 m/s,
+        # both bogies in flange contact, its section drifting 1e-3 per period after 240 s), and Newton cannot
+        # converge; that is the answer, not a numerical failure
+        unsettled = (f" (the run did not settle on a periodic cycle: its section still moves {drift:.1e} per "
+                     f"period after {t_run:g} s, so the hunting there is quasi-periodic or chaotic; start from a "
+                     f"lower speed)") if drift >= CYCLE_SETTLED else ""
         branch.status = ("Newton failed on the first orbit " + ("near the Hopf point" if start is None else
                                                                  f"from the run at {start[1]:g} m/s")
-                         + (f" (the shooting integration failed: CVODES {why})" if why else ""))
+                         + (f" (the shooting integration failed: CVODES {why})" if why else "") + unsettled)
         return branch
 
     def point(z, J):
@@ -655,11 +662,12 @@ def _section_drift(t: np.ndarray, X: np.ndarray, k: int, c: float, rising: bool)
 
 
 def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V: float, iyd: int,
-                    t_run: float = 60.0) -> tuple[np.ndarray, tuple[int, float]]:
+                    t_run: float = 60.0, report: dict | None = None) -> tuple[np.ndarray, tuple[int, float]]:
     """z = (x0, T, V) of the cycle a run from state ``x`` at ``V`` (m/s) settles on, and the phase condition
     (k, c), x0[k] = c, it is to be continued with.  The run goes on ``t_run`` s at a time until it has settled
     (``CYCLE_SETTLED``) or for CYCLE_RUN_MAX_S.  T (s) is the mean of its last four periods (``_mean_period``).
-    A starting guess for Newton, not an orbit."""
+    A starting guess for Newton, not an orbit.  ``report`` (a dict) receives the last period-to-period drift and
+    the time run, ``settle_drift`` = (drift, s)."""
     from .simulate import simulate
 
     q = np.asarray(p, dtype=float).copy()
@@ -671,6 +679,8 @@ def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V
         z, (k, c), i0 = _cycle_in_run(model, r, V, iyd, t_done)
         drift = _section_drift(r.t, r.x, k, c, rising=bool(r.x[min(i0 + 1, len(r.t) - 1), k] >= r.x[i0, k]))
         if drift < CYCLE_SETTLED or t_done >= CYCLE_RUN_MAX_S:
+            if report is not None:
+                report["settle_drift"] = (drift, t_done)
             return z, (k, c)
         xs = r.x[-1]
         interrupt_check()

@@ -286,3 +286,16 @@ def test_a_wheelset_without_spin_creep_has_a_finite_jacobian_continuous_in_f12(t
     assert np.all(np.isfinite(J))
     v0, v1 = critical_speeds(m0).critical_speed_mps, critical_speeds(m1).critical_speed_mps
     assert v0 == pytest.approx(v1, rel=1e-6)
+
+
+@pytest.mark.slow
+def test_a_run_that_never_settles_on_a_cycle_is_reported_as_such(coach):
+    """At 45 m/s both of the coach's bogies hunt in flange contact and their motions beat: the run's section keeps
+    moving 1e-3 per period after 240 s, so there is no periodic orbit to start a branch on, and the command says
+    that rather than "Newton failed" alone."""
+    from railhunt.solvers.continuation import continue_orbits
+    from railhunt.solvers.nonlinear import hunting_state
+
+    p, u = coach.p_default, coach.u_default
+    b = continue_orbits(coach, p, u, ds=0.05, n_points=1, start=(hunting_state(coach, p, u), 45.0))
+    assert not b.points and "did not settle on a periodic cycle" in b.status
