@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from . import nonlinear
 from .critical import critical_speeds
 from .interrupt import check as interrupt_check
 from .interrupt import reraise_interrupt
@@ -882,18 +883,17 @@ def nonlinear_speed(model: Model, p: np.ndarray, u: np.ndarray, branch: Branch, 
             if branch.folds_mps and branch.points:
                 return _below_fold(model, p, u, branch, v_linear, rate_mps2, dwell_s, progress, skip_ramp)
             return _checked(branch, v_linear, v_cont, "continuation", branch.status)
-    from .nonlinear import ramp_method
-
     if skip_ramp:
         return None, "continuation", (f"{branch.status}; no nonlinear critical speed from the branch, and the ramp "
                                       f"method was skipped")
     if progress is not None:
         progress(f"{branch.hopf} branch {'without a fold' if not branch.folds_mps else 'not settled'}: the ramp "
                  f"method from {1.3 * v_linear:.2f} m/s for the nonlinear speed")
-    r = ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2, dwell_s=dwell_s, progress=progress)
+    r = nonlinear.ramp_method(model, p, u, v_start=1.3 * v_linear, rate_mps2=rate_mps2, dwell_s=dwell_s,
+                              progress=progress)
     if v_cont is not None and (r.critical_speed_mps is None or v_cont <= r.critical_speed_mps):
         return _checked(branch, v_linear, v_cont, "continuation", f"{branch.status}; the ramp method: {r.status}")
-    branch.decided_by = getattr(r, "wheelset", "")
+    branch.decided_by = r.wheelset
     return _checked(branch, v_linear, r.critical_speed_mps, "ramp", r.status)
 
 
@@ -911,9 +911,7 @@ def _below_fold(model: Model, p, u, branch: Branch, v_linear: float, rate_mps2: 
     """The answer of a branch that folds, its lowest stable cycle, checked by a run from that cycle
     ``FOLD_CHECK_REL`` below it for ``FOLD_CHECK_S`` s: where the run decays, the hunting ends at the fold; where
     it keeps hunting, it has settled onto another cycle, and the ramp from that run's end gives the speed down to
-    which the hunting lasts (the lower of the two is the answer)."""
-    from .nonlinear import classify, ramp_method
-
+    which the hunting lasts."""
     v_cont = branch.nonlinear_critical_speed_mps
     low = min((q for q in branch.points if q.stable), key=lambda q: q.speed_mps, default=None)
     if low is None:
@@ -923,7 +921,7 @@ def _below_fold(model: Model, p, u, branch: Branch, v_linear: float, rate_mps2: 
     q[model.params["V"].index] = below
     if progress is not None:
         progress(f"checking the fold: {FOLD_CHECK_S:g} s from the lowest stable cycle at {below:.3f} m/s")
-    c = classify(model, q, u, t_end=FOLD_CHECK_S, x0=low.x0)
+    c = nonlinear.classify(model, q, u, t_end=FOLD_CHECK_S, x0=low.x0)
     if c.verdict == "decaying":
         return _checked(branch, v_linear, v_cont, "continuation",
                         f"{branch.status}; a run from the lowest stable cycle decays at {below:.3f} m/s")
@@ -931,13 +929,12 @@ def _below_fold(model: Model, p, u, branch: Branch, v_linear: float, rate_mps2: 
     if skip_ramp:
         return None, "continuation", f"{branch.status}; {seen}: the fold is not the end of the hunting, and the " \
                                      f"ramp method was skipped"
-    r = ramp_method(model, p, u, v_start=below, rate_mps2=rate_mps2, dwell_s=dwell_s, progress=progress,
-                    x_start=c.end_state)
+    r = nonlinear.ramp_method(model, p, u, v_start=below, rate_mps2=rate_mps2, dwell_s=dwell_s,
+                              progress=progress, x_start=c.end_state)
     branch.decided_by = r.wheelset or c.wheelset
     if r.critical_speed_mps is None:
         return None, "ramp", f"{seen}; the ramp from there: {r.status}"
-    return _checked(branch, v_linear, min(r.critical_speed_mps, below), "ramp", f"{seen}; the ramp from there: "
-                    f"{r.status}")
+    return _checked(branch, v_linear, r.critical_speed_mps, "ramp", f"{seen}; the ramp from there: {r.status}")
 
 
 #: a subcritical branch's nonlinear critical speed may lie at most this far (relative) above its Hopf point: the
@@ -954,7 +951,6 @@ def _checked(branch: Branch, v_linear: float, v: float | None, how: str, status:
         return None, how, (f"contradiction: the Hopf at {v_linear:.3f} m/s is subcritical, yet the {how} method "
                            f"gives {v:.3f} m/s above it ({status}); no nonlinear critical speed is reported")
     return v, how, status
-
 
 
 @dataclass
@@ -976,16 +972,14 @@ def nonlinear_critical_speed(model: Model, p: np.ndarray, u: np.ndarray, method:
     "continuation" (the branch from the Hopf point, ``nonlinear_speed``).  ``options``: the study options of
     these methods (``tol_rel``, ``rate_mps2``, ``dwell_s``, ``ramp_start_factor``, ``n_points``, ``ds``,
     ``amplitude0``); the command line and the studies both call this."""
-    from .nonlinear import ramp_method, thesis_method
-
     o = options or {}
     if method == "thesis":
-        r = thesis_method(model, p, u, guess=v_linear, tol_rel=o.get("tol_rel", 0.01))
+        r = nonlinear.thesis_method(model, p, u, guess=v_linear, tol_rel=o.get("tol_rel", 0.01))
         return NonlinearSpeed(r.critical_speed_mps, r.status, r.wheelset)
     if method == "ramp":
-        r = ramp_method(model, p, u, v_start=o.get("ramp_start_factor", 1.3) * v_linear,
-                        rate_mps2=o.get("rate_mps2", 0.05), tol_rel=o.get("tol_rel", 0.01),
-                        dwell_s=o.get("dwell_s"), progress=progress)
+        r = nonlinear.ramp_method(model, p, u, v_start=o.get("ramp_start_factor", 1.3) * v_linear,
+                                  rate_mps2=o.get("rate_mps2", 0.05), tol_rel=o.get("tol_rel", 0.01),
+                                  dwell_s=o.get("dwell_s"), progress=progress)
         return NonlinearSpeed(r.critical_speed_mps, r.status, r.wheelset)
     if method != "continuation":
         raise ValueError(f"nonlinear method must be thesis, ramp or continuation, not {method!r}")

@@ -35,6 +35,12 @@ FUNCTIONS = ("rhs", "jac_x", "jac_u", "jac_p", "outputs")
 CFLAGS = ("-O1", "-fPIC", "-shared")
 
 
+def shown_unit(unit: str) -> str:
+    """A unit as tables and CSV headers show it: "-" for a dimensionless quantity (manifests before the
+    generator wrote "-" said "1" or nothing)."""
+    return unit if unit not in ("", "1") else "-"
+
+
 def _broadcasts_first(settings: dict, is_broadcast) -> list[tuple[str, float]]:
     """The settings with every model-wide name before every per-body one (stable otherwise), so that applying
     them in turn lets a per-body value win over a broadcast one whichever was given first."""
@@ -350,6 +356,17 @@ class Model:
                                  f"(known: {', '.join(self.param_names)})")
             p[self.params[name].index] = self.params[name].check(value)
         return p
+
+    def unit_of(self, name: str) -> str | None:
+        """The SI unit (``shown_unit``) of a settings name (a parameter, per-body or not, or an input or input
+        role as in ``input_targets``); None for a name that is neither (a law, a spectrum)."""
+        if name in self.params:
+            return shown_unit(self.params[name].unit)
+        try:
+            targets = self.input_targets(name)
+        except ValueError:
+            targets = None
+        return shown_unit(self.manifest["inputs"][targets[0]]["unit"]) if targets else None
 
     def input_targets(self, name: str) -> list[int] | None:
         """Input indices a settings name addresses, None if it names no input.

@@ -3,8 +3,8 @@
 Classification rule (stated, and tested on clear cases).  After the thesis's initial disturbance (sections
 2.3.2.1, 3.3.1, 4.3.1) the model runs for the thesis's run length (``THESIS_RUN_S``: 50 s for the wheelset as in
 its main file, 10 s for the vehicle as in its main file, 10 s for the truck, whose main file's 1.5 s is too short
-to judge a 1 Hz motion).  Let B1 and B2 be the largest |y_w1 - y_w1*| (y_w1* the centred equilibrium) in the
-third and the fourth quarter of the run, for *every* wheelset (the thesis watched the leading one; on its
+to judge a 1 Hz motion).  Let B1 and B2 be the largest |y_w - y_w*| (y_w* the centred equilibrium) in the third
+and the fourth quarter of the run, for every wheelset w (the thesis watched the leading one; on its
 vehicles every wheelset moves at least 90 % as much, but on a vehicle whose rear bogie hunts the leading wheelset
 may decay slowly while the rear one is in flange contact).  The motion is
 

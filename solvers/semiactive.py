@@ -24,7 +24,7 @@ import numpy as np
 
 from .control import SwitchingLaw, controller, metrics
 from .model import Model
-from .nonlinear import lateral_motion, off_tread, quarter_peaks, run_length_s, shrinking
+from .nonlinear import judge, lateral_motion, run_length_s
 from .simulate import simulate
 from .stability import equilibrium
 
@@ -32,7 +32,7 @@ from .stability import equilibrium
 @dataclass
 class Run:
     speed_mps: float
-    growing: bool           # not decaying (the module rule of nonlinear.py, on every wheelset)
+    growing: bool           # not decaying (the module rule of nonlinear.py, on the wheelset that moves most)
     flange: bool            # flange contact in the last quarter of the run (any wheel)
     amplitude_m: float      # largest |y_w - y*| of any wheelset in the last quarter (m)
     fraction_stiff: float
@@ -55,20 +55,15 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
     if r.status == "derailed":  # climbed beyond the flange region: flange hunting, whatever else
         return Run(V, True, True, float("nan"), float("nan"), float("nan"), None, None)
     m = metrics(model, r, ctrl, xe)
-    y = lateral_motion(model, r.x, xe)
-    b1, b2 = quarter_peaks(y)
-    contact = off_tread(model, r, start=3 * (len(y) // 4))
-    flange = bool(contact.any())
-    pool = np.flatnonzero(contact) if flange else np.arange(len(b2))
-    k = int(pool[np.argmax(b2[pool])])
-    # decaying: the module rule of nonlinear.py on the wheelset that moves most, and still inside the initial
-    # disturbance.  The second condition matters for laws that are soft below a threshold: from a tiny
-    # disturbance the unstable centre lets the motion grow until the law acts, and the bounded motion there may
-    # wax and wane (b2 < b1) -- it has left the centre all the same, so it is not decaying
+    j = judge(model, r, xe, floor_m=1e-5 * scale)
+    # decaying: the module rule of nonlinear.py (``judge``), and still inside the initial disturbance.  The second
+    # condition matters for laws that are soft below a threshold: from a tiny disturbance the unstable centre lets
+    # the motion grow until the law acts, and the bounded motion there may wax and wane (b2 < b1) -- it has left
+    # the centre all the same, so it is not decaying
     a0 = float(lateral_motion(model, x0[None, :], xe).max())
-    growing = flange or not (shrinking(float(b1[k]), float(b2[k]), 1e-5 * scale) and float(b2[k]) <= a0)
-    return Run(V, growing, flange, float(b2.max()), m.fraction_stiff, m.switches_per_s, m.peak_carbody_accel_mps2,
-               m.decay_time_s, model.structure.wheelsets[k].label)
+    growing = not j.decaying or float(j.b2_m[j.deciding]) > a0
+    return Run(V, growing, bool(j.off_tread.any()), float(j.b2_m.max()), m.fraction_stiff, m.switches_per_s,
+               m.peak_carbody_accel_mps2, m.decay_time_s, model.structure.wheelsets[j.deciding].label)
 
 
 def _lowest_speed(pred: Callable[[float], bool], v_lo: float, v_hi: float, tol_rel: float) -> tuple[float | None, str]:

@@ -42,7 +42,7 @@ from scipy.integrate import solve_ivp
 from . import batch, track_ode
 from .interrupt import check as check_interrupt
 from .interrupt import reraise_interrupt
-from .model import Model
+from .model import Model, shown_unit
 from .structure import Structure
 
 #: The integrators ``simulate`` offers (module docstring).
@@ -101,17 +101,16 @@ class SimulationResult:
     def output(self, name: str) -> np.ndarray:
         return self.y[:, self.output_names.index(name)]
 
-    def to_csv(self, path: str | Path, units: Model | None = None) -> None:
-        """Every sample as a CSV row; with ``units`` (the model), each column's unit in its header, ``name (unit)``
+    def to_csv(self, path: str | Path, model: Model | None = None) -> None:
+        """Every sample as a CSV row; with the ``model``, each column's unit in its header, ``name (unit)``
         ("-" for a dimensionless one)."""
-        if units is not None:
-            def named(names, unit_list):
-                return [f"{n} ({unit if unit not in ('', '1') else '-'})" for n, unit in zip(names, unit_list,
-                                                                                            strict=True)]
+        if model is not None:
+            def named(names, units):
+                return [f"{n} ({shown_unit(unit)})" for n, unit in zip(names, units, strict=True)]
 
-            head = (["t (s)"] + named(self.state_names, units.state_units)
-                    + named(self.input_names, [q["unit"] for q in units.manifest["inputs"]])
-                    + named(self.output_names, [q["unit"] for q in units.manifest["outputs"]]))
+            head = (["t (s)"] + named(self.state_names, model.state_units)
+                    + named(self.input_names, [q["unit"] for q in model.manifest["inputs"]])
+                    + named(self.output_names, [q["unit"] for q in model.manifest["outputs"]]))
         else:
             head = ["t_s"] + self.state_names + self.input_names + self.output_names
         with open(path, "w", newline="") as fh:

@@ -19,8 +19,8 @@ class EquilibriumError(RuntimeError):
 
 
 def free_motion(model: Model, J: np.ndarray) -> str:
-    """The states (names, with their bodies) that make up the null space of ``J``: a motion nothing restores."""
-    _, sv, vt = np.linalg.svd(J)
+    """The names of the states (up to three) that make up the null space of ``J``: a motion nothing restores."""
+    vt = np.linalg.svd(J)[2]
     v = np.abs(vt[-1])
     big = [k for k in np.argsort(v)[::-1] if v[k] > 0.3 * v.max()][:3]
     return ", ".join(model.state_names[k] for k in big)

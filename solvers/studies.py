@@ -645,27 +645,11 @@ def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
     return rows
 
 
-def _unit(model, name: str) -> str | None:
-    """The SI unit of the setting ``name`` of ``model`` ("-" for a dimensionless one), None for a setting that is
-    no parameter or input (a law, a spectrum)."""
-    if name in model.params:
-        unit = model.params[name].unit
-    else:
-        try:
-            targets = model.input_targets(name)
-        except ValueError:
-            targets = None
-        if not targets:
-            return None
-        unit = model.manifest["inputs"][targets[0]]["unit"]
-    return unit if unit not in ("", "1") else "-"
-
-
 def _with_unit(model, name: str) -> str:
     """A results.csv column for the setting ``name``: its name with its SI unit (``k_px_N/m``, ``lambda__-``),
     as the result columns carry theirs (``critical_speed_mps``); names without a unit (a law, a spectrum) as
     they are."""
-    unit = _unit(model, name)
+    unit = model.unit_of(name)
     return name if unit is None else f"{name}_{unit}"
 
 
@@ -684,7 +668,7 @@ def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:
     model = load_model(study.model)
 
     def unit_of(k):
-        u = _unit(model, k)
+        u = model.unit_of(k)
         return f" {u}" if u not in (None, "-") else ""
 
     fig, ax = plt.subplots(figsize=(7.5, 4.8))
@@ -709,7 +693,7 @@ def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:
             has_thesis = True
             plot([r[xkey] for r in sub], [np.nan if t is None else t for t in th], "s:", color=line.get_color(),
                  alpha=0.6)
-    ax.set_xlabel(f"{xkey} ({_unit(model, xkey) or '-'})")
+    ax.set_xlabel(f"{xkey} ({model.unit_of(xkey) or '-'})")
     # the line styles' meaning in the legend itself, and only for what is drawn
     ax.plot([], [], "ko-", label=f"{rows[0]['method']} method")
     if has_thesis:

@@ -322,7 +322,7 @@ def cmd_simulate(args) -> int:
                  atol=args.rtol * 1e-3, progress=progress)
     print(file=sys.stderr)
     out.mkdir(parents=True, exist_ok=True)
-    r.to_csv(out / "simulation.csv", units=m)
+    r.to_csv(out / "simulation.csv", model=m)
     r.to_npz(out / "simulation.npz")
     files = simulation_figures(r, out)
     half = r.x[len(r.t) // 2:]

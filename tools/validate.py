@@ -91,6 +91,11 @@ def model_name(available: list[str]):
     return parse
 
 
+#: largest --disturbance offset per unit: 50 mm (beyond every flange and its climb) and 0.1 rad (far beyond the
+#: small angles the models are derived for)
+DISTURBANCE_LIMITS = {"m": 0.05, "rad": 0.1}
+
+
 def disturbance(model, pairs: list[str] | None):
     """The initial state of ``simulate --disturbance COORD@BODY=VALUE`` (m, rad; repeatable): the centred
     equilibrium's state with each named coordinate offset by VALUE, for every coordinate a body of the model has
@@ -117,7 +122,7 @@ def disturbance(model, pairs: list[str] | None):
             v = float(text)
         except ValueError:
             raise InputError(f"--disturbance {item}: {text!r} is not a number ({unit})") from None
-        lim = 0.05 if unit == "m" else 0.1
+        lim = DISTURBANCE_LIMITS.get(unit, DISTURBANCE_LIMITS["rad"])
         if not math.isfinite(v) or abs(v) > lim:
             raise InputError(f"--disturbance {item}: {text} {unit} is out of range; allowed [-{lim:g}, {lim:g}] "
                              f"{unit}")
