@@ -17,9 +17,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from baseline import BASELINES, P0, fd_jacobian  # noqa: E402
 
 from railhunt.solvers import load_model  # noqa: E402
-from railhunt.solvers.critical import critical_speeds  # noqa: E402
-from railhunt.solvers.model import Model  # noqa: E402
-from railhunt.solvers.simulate import simulate  # noqa: E402
+from railhunt.solvers.dynamics.critical import critical_speeds  # noqa: E402
+from railhunt.solvers.dynamics.simulate import simulate  # noqa: E402
+from railhunt.solvers.runtime.model import Model  # noqa: E402
 
 
 def best(f, repeat=5, number=1):

@@ -24,11 +24,11 @@ import time
 import numpy as np
 
 from railhunt.solvers import load_model
-from railhunt.solvers.continuation import continue_orbits
-from railhunt.solvers.nonlinear import hunting_state, ramp_method
-from railhunt.solvers.simulate import simulate
-from railhunt.solvers.stability import equilibrium
-from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
+from railhunt.solvers.dynamics.continuation import continue_orbits
+from railhunt.solvers.dynamics.nonlinear import hunting_state, ramp_method
+from railhunt.solvers.dynamics.simulate import simulate
+from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.studies.tables import THESIS_TABLES, uniform_inputs
 
 
 def cell(m, p, u, label: str, points: int, da_min: float | None = None, from_hunting: float | None = None) -> None:
@@ -67,7 +67,7 @@ def cell(m, p, u, label: str, points: int, da_min: float | None = None, from_hun
 def ramps(m, p, u, label: str, dwells: list[float]) -> None:
     """The ramp method alone from 1.3 x the Hopf speed at 0.05 m/s^2, once with each dwell (s): its bias below a
     fold, where the motion decays slowly, shrinks as the dwell grows (``ramp_method``)."""
-    from railhunt.solvers.critical import critical_speeds
+    from railhunt.solvers.dynamics.critical import critical_speeds
 
     vc = critical_speeds(m, p, u).critical_speed_mps
     for dw in dwells:

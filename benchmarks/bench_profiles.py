@@ -18,10 +18,10 @@ import time
 
 import numpy as np
 
-from railhunt.solvers import conicity as co
-from railhunt.solvers import contact_geometry as cg
 from railhunt.solvers import load_model
-from railhunt.solvers import profile_io as pi
+from railhunt.solvers.wheelrail import conicity as co
+from railhunt.solvers.wheelrail import contact_geometry as cg
+from railhunt.solvers.wheelrail import profile_io as pi
 
 
 def _table_time(p, ys, repeat=3):
@@ -77,7 +77,7 @@ def main() -> None:
     if "--table" in sys.argv:
         import dataclasses
 
-        from railhunt.solvers.studies import load_study, run_study
+        from railhunt.solvers.studies.study import load_study, run_study
 
         st = dataclasses.replace(load_study("thesis-4-3", method="thesis"), model="vehicle_s1002", thesis=None,
                                  name="thesis-4-3-s1002")

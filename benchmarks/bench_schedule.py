@@ -18,11 +18,11 @@ import platform
 import time
 
 from railhunt.solvers import load_model
-from railhunt.solvers.control import SwitchingLaw
-from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule
-from railhunt.solvers.stability import equilibrium
-from railhunt.solvers.tables import uniform_inputs
+from railhunt.solvers.control.laws import SwitchingLaw
+from railhunt.solvers.control.schedule import compare_on_case, optimal_time_schedule
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.studies.tables import uniform_inputs
 
 K_LO, K_HI = 2.85e5, 2.85e6
 

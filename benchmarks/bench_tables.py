@@ -19,8 +19,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import numpy as np  # noqa: E402
 
 from railhunt.solvers import load_model  # noqa: E402
-from railhunt.solvers.nonlinear import classify  # noqa: E402
-from railhunt.solvers.studies import load_study, run_study  # noqa: E402
+from railhunt.solvers.dynamics.nonlinear import classify  # noqa: E402
+from railhunt.solvers.studies.study import load_study, run_study  # noqa: E402
 
 
 def one_run_ratio(model_name: str, V: float, t_end: float) -> tuple[float, float]:

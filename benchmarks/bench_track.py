@@ -18,12 +18,12 @@ import time
 from pathlib import Path
 
 from railhunt.solvers import load_model
-from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.irregularity import synthesise
-from railhunt.solvers.route import load_route, tangent
-from railhunt.solvers.simulate import simulate
-from railhunt.solvers.track_inputs import track_inputs
-from railhunt.solvers.track_test import run_track_test
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.simulate import simulate
+from railhunt.solvers.ontrack.run import run_track_test
+from railhunt.solvers.track.inputs import track_inputs
+from railhunt.solvers.track.irregularity import synthesise
+from railhunt.solvers.track.route import load_route, tangent
 
 CURVE = """
 [[segment]]

@@ -42,8 +42,8 @@ def _generate(args):
 def _analyse(args):
     name, nonlinear = args
     from railhunt.solvers import load_model
-    from railhunt.solvers.critical import critical_speeds
-    from railhunt.solvers.nonlinear import thesis_method
+    from railhunt.solvers.dynamics.critical import critical_speeds
+    from railhunt.solvers.dynamics.nonlinear import thesis_method
 
     m = load_model(name)
     lin = critical_speeds(m, m.p_default, m.u_default)
@@ -58,9 +58,9 @@ def _analyse(args):
 
 
 def _conicity(pair_text: str) -> tuple[float, float]:
-    from railhunt.solvers import conicity as co
-    from railhunt.solvers import contact_geometry as cg
-    from railhunt.solvers import profile_io as pio
+    from railhunt.solvers.wheelrail import conicity as co
+    from railhunt.solvers.wheelrail import contact_geometry as cg
+    from railhunt.solvers.wheelrail import profile_io as pio
 
     kv = dict(item.split(" = ") for item in pair_text.split(", "))
     w = pio.load(kv["wheel"].strip('"'), "wheel")

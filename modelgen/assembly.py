@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 import casadi as ca
 import sympy as sp
 
-from . import registry
-from .contact import (
+from railhunt.modelgen import registry
+from railhunt.modelgen.contact import (
     RATE_SYMBOLS,
     REGIMES,
     WheelsetState,
@@ -32,16 +32,16 @@ from .contact import (
     tabulated_wheel_terms,
     tread_excursion_rates,
 )
-from .elements import BodyMotion, generalised_forces
-from .options import Options
-from .profiles import profile_object
-from .spline_jets import SplineCalls
-from .structure import AxleLayout
-from .suspension import PlanarBody, primary_suspension
-from .topology import Signal, _select, parameter_symbols
-from .track import BodyTrack, body_track, manifest_block, unbalanced_force
-from .track import signals as track_signals
-from .wheel_terms import split_contact_functions
+from railhunt.modelgen.elements import BodyMotion, generalised_forces
+from railhunt.modelgen.options import Options
+from railhunt.modelgen.profiles import profile_object
+from railhunt.modelgen.spline_jets import SplineCalls
+from railhunt.modelgen.structure import AxleLayout
+from railhunt.modelgen.suspension import PlanarBody, primary_suspension
+from railhunt.modelgen.topology import Signal, _select, parameter_symbols
+from railhunt.modelgen.track import BodyTrack, body_track, manifest_block, unbalanced_force
+from railhunt.modelgen.track import signals as track_signals
+from railhunt.modelgen.wheel_terms import split_contact_functions
 
 #: Contact outputs of one wheelset used by the body balances.
 CONTACT_OUTPUTS = ("Fy", "Mz", "F_rail_L", "F_rail_R", "phi")

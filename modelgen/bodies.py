@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .frames import resal_frame, truncate_matrix
-from .options import Options
+from railhunt.modelgen.frames import resal_frame, truncate_matrix
+from railhunt.modelgen.options import Options
 
 
 def wheelset_gyroscopic(st, phi, phid, p, opts: Options):

@@ -23,10 +23,10 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from . import creep
-from .bodies import wheelset_gyroscopic
-from .frames import cross, resal_frame, small_angle_trig, truncate, truncate_matrix
-from .options import Options
+from railhunt.modelgen import creep
+from railhunt.modelgen.bodies import wheelset_gyroscopic
+from railhunt.modelgen.frames import cross, resal_frame, small_angle_trig, truncate, truncate_matrix
+from railhunt.modelgen.options import Options
 
 #: Order of the five contact regimes (eq 2.44, checked in this order as in `wheelset.m`).
 REGIMES = ("tread", "left_two_point", "left_flange", "right_two_point", "right_flange")

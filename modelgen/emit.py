@@ -24,15 +24,15 @@ import jinja2
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from . import registry
-from .assembly import Topology, assemble, assemble_wagon, build_functions
-from .elements import PARAMETERS as ELEMENT_PARAMETERS
-from .options import Options, option_set
-from .spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
-from .spline_jets import SplineCalls
-from .structure import structure_block
-from .tabulated import INTERPOLANTS
-from .topology import ModelSpec, wheelset_model
+from railhunt.modelgen import registry
+from railhunt.modelgen.assembly import Topology, assemble, assemble_wagon, build_functions
+from railhunt.modelgen.elements import PARAMETERS as ELEMENT_PARAMETERS
+from railhunt.modelgen.options import Options, option_set
+from railhunt.modelgen.spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
+from railhunt.modelgen.spline_jets import SplineCalls
+from railhunt.modelgen.structure import structure_block
+from railhunt.modelgen.tabulated import INTERPOLANTS
+from railhunt.modelgen.topology import ModelSpec, wheelset_model
 
 GENERATOR_VERSION = "0.1.0"
 ROOT = Path(__file__).resolve().parent.parent
@@ -104,8 +104,8 @@ def flange_of(profile) -> tuple:
 
 @functools.lru_cache(maxsize=8)
 def _tabulated(pair, folder: str, values: tuple):
-    from .profiles import Tabulated
-    from .tabulated import build
+    from railhunt.modelgen.profiles import Tabulated
+    from railhunt.modelgen.tabulated import build
 
     p = {n: registry.default(n, dict(values)) for n in ("lambda_", "r0", "y_fc", "y_fctol", "a")}
     return Tabulated(build(pair, p, folder))

@@ -18,7 +18,7 @@ import hashlib
 import json
 from dataclasses import asdict, dataclass, fields, replace
 
-from .creep import CREEP_LAWS
+from railhunt.modelgen.creep import CREEP_LAWS
 
 
 @dataclass(frozen=True)

@@ -93,7 +93,7 @@ class Tabulated:
     regimes = ("tread",)
 
     def __init__(self, tables: dict):
-        from .tabulated import LOAD_EXPONENTS, interpolant
+        from railhunt.modelgen.tabulated import LOAD_EXPONENTS, interpolant
 
         self.tables = tables
         self._fns = {}
@@ -137,7 +137,7 @@ class Tabulated:
     def spline_values(self, side: str, grid: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
         """The ``side`` wheel's branch splines on ``grid`` (m): shares (n_branch x n_u) and Kalker creep
         coefficients (n_branch x 4 x n_u, thesis naming f11, f12, f22, f33; None without tabulated ones)."""
-        from .tabulated import INTERPOLANTS
+        from railhunt.modelgen.tabulated import INTERPOLANTS
 
         fns = self._fns[side]
         key = fns["branches"][0]["share"].__name__.rpartition("__")[0]
@@ -153,7 +153,7 @@ class Tabulated:
     def branch_cases(self, side: str) -> list[tuple[float, float, tuple]]:
         """[(u_lo, u_hi, branch indices)] (m): where along its excursion each of the ``side`` wheel's branches
         carries anything (``tabulated.branch_cases``, on the splines themselves, 4 points per table step)."""
-        from .tabulated import branch_cases
+        from railhunt.modelgen.tabulated import branch_cases
 
         t = self.tables[side]
         grid = np.linspace(t.u[0], t.u[-1], 4 * (len(t.u) - 1) + 1)

@@ -20,8 +20,8 @@ import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from . import registry
-from .options import OPTION_SETS
+from railhunt.modelgen import registry
+from railhunt.modelgen.options import OPTION_SETS
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -165,7 +165,7 @@ def _read(path: Path, seen: tuple[Path, ...] = ()) -> tuple[dict, list[str]]:
 def _profile(src: str, key: str, value, folder: Path) -> tuple[str, object]:
     """(profile name, tabulated pair or None) of a spec's ``profile`` (or one wheelset's)."""
     if isinstance(value, dict):
-        from .tabulated import check_files, check_pair
+        from railhunt.modelgen.tabulated import check_files, check_pair
 
         def err(k, why):
             return _err(src, key + k[len("profile"):], why)
@@ -252,7 +252,7 @@ def load_spec(path: str | Path) -> VehicleSpec:
     derivation = data.get("derivation", {})
     from dataclasses import fields as _fields
 
-    from .options import CHOICES, Options
+    from railhunt.modelgen.options import CHOICES, Options
 
     valid = {f.name: f for f in _fields(Options)}
     for k, v in derivation.items():
@@ -416,7 +416,7 @@ MAX_ARM = 50.0
 
 def _check_elements(spec: VehicleSpec, raw: list, src: str) -> tuple[tuple, dict[str, float]]:
     """The ``[[elements]]`` list as ``elements.Element`` objects, and their parameter values (``k_e@<name>``)."""
-    from .elements import AXES, KEYS, KINDS, PARAMETERS, Element
+    from railhunt.modelgen.elements import AXES, KEYS, KINDS, PARAMETERS, Element
 
     if raw and spec.layout == "single_wheelset":
         raise _err(src, "elements", "the single_wheelset layout has one body on a fixed frame; elements connect "
@@ -535,7 +535,7 @@ def spec_hash_blob(spec: VehicleSpec) -> bytes:
     """What of a spec enters the model's source hash: its resolved content (and the content of the profile files
     and contact-geometry code a tabulated profile is built from), not where the files live."""
     blob = {"text": spec.text_sha256, "values": spec.values}
-    from .tabulated import source_digest
+    from railhunt.modelgen.tabulated import source_digest
 
     if spec.contact_pair is not None:
         blob["contact"] = source_digest(spec.contact_pair, spec.folder)

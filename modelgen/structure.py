@@ -1,7 +1,7 @@
 """The manifest's ``structure`` block: what each state, input and output of a generated model is.
 
 The generator knows the bodies it assembled; it writes them down here so that the runtime never has to
-recognise a state by its name (``solvers/structure.py`` reads the block).  Indices are 0-based positions in
+recognise a state by its name (``solvers/runtime/structure.py`` reads the block).  Indices are 0-based positions in
 the model's state, input and output vectors.
 """
 

@@ -1,7 +1,7 @@
 """Tabulated contact: a wheel/rail profile pair (or a closed-form profile sampled) as functions of the wheel's
 excursion u towards its flange, entering the generated model as CasADi B-spline interpolants.
 
-The table is the rigid-profile contact search of ``solvers/contact_geometry.py`` with each wheel lowered onto its
+The table is the rigid-profile contact search of ``solvers/wheelrail/contact_geometry.py`` with each wheel lowered onto its
 own rail (no roll), so that each wheel's contact depends on its own excursion u only, as the thesis's profile
 functions R(u), delta(u) do: u = y for the right wheel of the table, u = -y for the left one.
 
@@ -267,7 +267,7 @@ def _annotate(step_points, y: float, side: str):
 
 
 def _wheel_tables(pair, u: np.ndarray, creep: str, creep_factor: float) -> dict[str, WheelTable]:
-    from railhunt.solvers import contact_geometry as cg
+    from railhunt.solvers.wheelrail import contact_geometry as cg
 
     ys = u.copy()
     steps = cg.table(pair, ys)
@@ -320,7 +320,7 @@ def _finish(u, rise, r0, branches) -> WheelTable:
 def closed_form_table(name: str, u: np.ndarray, p: dict) -> WheelTable:
     """The thesis's profile ``name`` sampled (thesis 2.1, `rolling_radius.m`): the new wheel's tread and flange as two
     branches sharing the load linearly across the two-point band y_FC .. y_FC + y_FCTOL; the cone as one."""
-    from .profiles import FLANGE_CURVATURE, FLANGE_RADIUS_SLOPE, FLANGE_SLOPE_RATE
+    from railhunt.modelgen.profiles import FLANGE_CURVATURE, FLANGE_RADIUS_SLOPE, FLANGE_SLOPE_RATE
 
     lam, r0, yfc, tol, a = (float(p[k]) for k in ("lambda_", "r0", "y_fc", "y_fctol", "a"))
     n = len(u)
@@ -385,7 +385,7 @@ def check_pair(src: str, raw: dict, err) -> PairSpec:
     out = dict(raw)
     out["creep"] = creep
     if "inclination" in out:
-        from railhunt.solvers.profile_io import parse_inclination
+        from railhunt.solvers.wheelrail.profile_io import parse_inclination
 
         try:
             out["inclination"] = parse_inclination(str(out["inclination"]))
@@ -397,7 +397,7 @@ def check_pair(src: str, raw: dict, err) -> PairSpec:
 def _profile_path(pair: PairSpec, kind: str, side: str, base_dir):
     from pathlib import Path
 
-    from railhunt.solvers import profile_io as pio
+    from railhunt.solvers.wheelrail import profile_io as pio
 
     src = pair.get(f"{kind}_{side}") or pair.get(kind)
     if src in pio.catalogue():
@@ -412,7 +412,7 @@ def check_files(pair: PairSpec, base_dir, err) -> None:
     """Read every profile the pair names (before anything is derived); a bad one is the spec error of its key."""
     if pair.get("closed_form"):
         return
-    from railhunt.solvers import profile_io as pio
+    from railhunt.solvers.wheelrail import profile_io as pio
 
     for kind in ("wheel", "rail"):
         for side in ("left", "right"):
@@ -428,7 +428,7 @@ def source_digest(pair: PairSpec, base_dir) -> str:
     contact-geometry code (so a changed file or search regenerates the model)."""
     from pathlib import Path
 
-    from railhunt.solvers import contact_geometry, hertz, kalker, profile_io
+    from railhunt.solvers.wheelrail import contact_geometry, hertz, kalker, profile_io
 
     h = hashlib.sha256(repr(pair.values).encode())
     if not pair.get("closed_form"):
@@ -453,8 +453,8 @@ def build(pair: PairSpec, p: dict, base_dir=None) -> dict[str, WheelTable]:
     if closed:
         t = closed_form_table(closed, u, p)
         return {"left": t, "right": t}
-    from railhunt.solvers import contact_geometry as cg
-    from railhunt.solvers import profile_io as pio
+    from railhunt.solvers.wheelrail import contact_geometry as cg
+    from railhunt.solvers.wheelrail import profile_io as pio
 
     def prof(kind, side):
         return pio.load(_profile_path(pair, kind, side, base_dir), kind, unit=pair.get(f"{kind}_unit"))

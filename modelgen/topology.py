@@ -11,9 +11,9 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from . import registry
-from .bodies import wheelset_balances
-from .contact import (
+from railhunt.modelgen import registry
+from railhunt.modelgen.bodies import wheelset_balances
+from railhunt.modelgen.contact import (
     REGIMES,
     SLOTS,
     WheelsetState,
@@ -22,12 +22,12 @@ from .contact import (
     sliding_rates,
     tabulated_regime_outputs,
 )
-from .options import Options
-from .profiles import profile_object
-from .structure import AxleLayout
-from .suspension import GROUND, PlanarBody, primary_suspension
-from .track import BodyTrack, body_track, manifest_block, unbalanced_force
-from .track import signals as track_signals
+from railhunt.modelgen.options import Options
+from railhunt.modelgen.profiles import profile_object
+from railhunt.modelgen.structure import AxleLayout
+from railhunt.modelgen.suspension import GROUND, PlanarBody, primary_suspension
+from railhunt.modelgen.track import BodyTrack, body_track, manifest_block, unbalanced_force
+from railhunt.modelgen.track import signals as track_signals
 
 
 @dataclass

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import casadi as ca
 
-from .contact import ROLL_SYMBOLS, WHEEL_TERMS, combine_wheel_terms
-from .spline_jets import SplineCalls
+from railhunt.modelgen.contact import ROLL_SYMBOLS, WHEEL_TERMS, combine_wheel_terms
+from railhunt.modelgen.spline_jets import SplineCalls
 
 CSE = {"cse": True}
 

@@ -1,5 +1,5 @@
 """railhunt runtime: loads generated models and analyses them.  Never imports sympy or modelgen."""
 
-from .model import Model, ModelError, load_model
+from railhunt.solvers.runtime.model import Model, ModelError, load_model
 
 __all__ = ["Model", "ModelError", "load_model"]

@@ -16,7 +16,7 @@ def ws():
 
 @pytest.fixture(scope="session")
 def ws_vm():
-    from railhunt.solvers.model import Model
+    from railhunt.solvers.runtime.model import Model
 
     return Model("wheelset", backend="vm")
 

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from railhunt.solvers.profile_io import Profile
+from railhunt.solvers.wheelrail.profile_io import Profile
 
 
 def _path(start, heading0, pieces, ds=2e-5):

@@ -19,12 +19,12 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.continuation import Branch, OrbitPoint, nonlinear_speed
-from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.nonlinear import classify, lateral_motion, quarter_peaks, thesis_method
-from railhunt.solvers.simulate import _excursions, simulate
-from railhunt.solvers.stability import equilibrium, hunting_wheelset
-from railhunt.solvers.studies import CaseStore
+from railhunt.solvers.dynamics.continuation import Branch, OrbitPoint, nonlinear_speed
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.nonlinear import classify, lateral_motion, quarter_peaks, thesis_method
+from railhunt.solvers.dynamics.simulate import _excursions, simulate
+from railhunt.solvers.dynamics.stability import equilibrium, hunting_wheelset
+from railhunt.solvers.studies.study import CaseStore
 from railhunt.tools.cli import main
 
 RAILHUNT = [str(Path(sys.executable).with_name("railhunt"))]
@@ -88,7 +88,7 @@ def test_the_coach_thesis_method_speed_agrees_with_longer_runs_on_every_wheelset
 
 @pytest.mark.slow
 def test_the_coach_ramp_speed_lies_below_the_linear_one_and_is_decided_by_w4(coach):
-    from railhunt.solvers.nonlinear import ramp_method
+    from railhunt.solvers.dynamics.nonlinear import ramp_method
 
     vc = critical_speeds(coach).critical_speed_mps
     r = ramp_method(coach, coach.p_default, coach.u_default, v_start=1.3 * vc, rate_mps2=0.05)
@@ -100,8 +100,8 @@ def test_a_wheel_sliding_along_the_two_point_boundary_is_in_flange_contact():
     slide along it (the sliding-mode rule), so their excursion never exceeds y_FC; the contact regime says
     two-point contact, and the flange-hunting verdict follows it (it read 43.4 m/s instead of 30.09 while it
     compared the excursion with y_FC)."""
-    from railhunt.solvers.control import SwitchingLaw, controller
-    from railhunt.solvers.semiactive import run_law
+    from railhunt.solvers.control.laws import SwitchingLaw, controller
+    from railhunt.solvers.control.semiactive import run_law
 
     m = load_model("vehicle")
     u0 = m.u_default.copy()
@@ -124,7 +124,7 @@ def _branch(m, hopf, speeds, stable):
 
 
 def test_a_subcritical_answer_above_the_linear_speed_is_reported_as_a_contradiction(monkeypatch):
-    from railhunt.solvers import nonlinear as nl
+    from railhunt.solvers.dynamics import nonlinear as nl
 
     m = load_model("wheelset")
     monkeypatch.setattr(nl, "ramp_method", lambda *a, **k: SimpleNamespace(critical_speed_mps=47.0, status="died",
@@ -159,7 +159,7 @@ def test_every_command_takes_the_spec_values_not_the_thesis_defaults(coach, caps
     out = json.loads(capsys.readouterr().out)
     assert out["parameters"]["m_c"] == 42000.0 and out["parameters"]["b"] == 1.25
     assert out["inputs"]["k_py1"] == 5e5 and out["inputs"]["k_px1"] == 1.5e6 and out["inputs"]["k_px2"] == 1e6
-    from railhunt.solvers import schedule
+    from railhunt.solvers.control import schedule
 
     seen = {}
 
@@ -185,7 +185,7 @@ def test_every_command_takes_the_spec_values_not_the_thesis_defaults(coach, caps
 
 
 def test_user_specs_go_to_the_users_folder_and_shadow_only_when_asked(tmp_path, monkeypatch, capsys):
-    from railhunt.solvers.paths import PACKAGED_MODELS
+    from railhunt.solvers.runtime.paths import PACKAGED_MODELS
 
     user = tmp_path / "mine"
     monkeypatch.setenv("RAILHUNT_MODELS", str(user))
@@ -253,7 +253,7 @@ def test_a_study_killed_with_sigkill_leaves_no_worker_and_resumes(tmp_path):
 
 
 def test_a_decimal_comma_profile_reads_as_its_decimal_point_twin(tmp_path):
-    from railhunt.solvers.profile_io import SHIPPED, read
+    from railhunt.solvers.wheelrail.profile_io import SHIPPED, read
 
     dots = (SHIPPED / "RUIC519A.dat").read_text()
     (tmp_path / "dot.txt").write_text("# unit: mm\n" + dots)
@@ -263,7 +263,7 @@ def test_a_decimal_comma_profile_reads_as_its_decimal_point_twin(tmp_path):
 
 
 def test_an_irregularity_file_with_a_byte_order_mark_reads_as_without(tmp_path):
-    from railhunt.solvers.irregularity import load_irregularities
+    from railhunt.solvers.track.irregularity import load_irregularities
 
     text = "s_m,alignment_mm\n" + "".join(f"{s},{np.sin(s / 7):.4f}\n" for s in range(50))
     (tmp_path / "a.csv").write_text(text)
@@ -293,8 +293,8 @@ def test_a_run_that_never_settles_on_a_cycle_is_reported_as_such(coach):
     """At 45 m/s both of the coach's bogies hunt in flange contact and their motions beat: the run's section keeps
     moving 1e-3 per period after 240 s, so there is no periodic orbit to start a branch on, and the command says
     that rather than "Newton failed" alone."""
-    from railhunt.solvers.continuation import continue_orbits
-    from railhunt.solvers.nonlinear import hunting_state
+    from railhunt.solvers.dynamics.continuation import continue_orbits
+    from railhunt.solvers.dynamics.nonlinear import hunting_state
 
     p, u = coach.p_default, coach.u_default
     b = continue_orbits(coach, p, u, ds=0.05, n_points=1, start=(hunting_state(coach, p, u), 45.0))

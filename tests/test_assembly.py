@@ -6,8 +6,9 @@ import sympy as sp
 
 from railhunt.modelgen.assembly import TOPOLOGIES, assemble, centre_plate_torque
 from railhunt.modelgen.options import THESIS
-from railhunt.solvers import load_model, stability
-from railhunt.solvers.model import Model
+from railhunt.solvers import load_model
+from railhunt.solvers.dynamics import stability
+from railhunt.solvers.runtime.model import Model
 
 
 @pytest.fixture(scope="module")

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from profile_shapes import circular_rail, cone_wheel, flanged_wheel, hyperbolic_rail
 
-from railhunt.solvers import conicity as co
-from railhunt.solvers import contact_geometry as cg
+from railhunt.solvers.wheelrail import conicity as co
+from railhunt.solvers.wheelrail import contact_geometry as cg
 from railhunt.tools.cli import main
 
 

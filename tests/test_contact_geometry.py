@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from profile_shapes import circular_rail, cone_wheel, flanged_wheel, hyperbolic_offset, hyperbolic_rail
 
-from railhunt.solvers import contact_geometry as cg
-from railhunt.solvers import hertz, kalker
-from railhunt.solvers import profile_io as pi
+from railhunt.solvers.wheelrail import contact_geometry as cg
+from railhunt.solvers.wheelrail import hertz, kalker
+from railhunt.solvers.wheelrail import profile_io as pi
 
 
 @pytest.fixture(scope="module")

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from railhunt.solvers.continuation import continue_orbits
-from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.simulate import simulate
-from railhunt.solvers.tables import uniform_inputs
+from railhunt.solvers.dynamics.continuation import continue_orbits
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.simulate import simulate
+from railhunt.solvers.studies.tables import uniform_inputs
 
 #: every test here runs the nonlinear analyses (tens of seconds): CI runs them, the fast subset does not
 pytestmark = pytest.mark.slow
@@ -54,7 +54,7 @@ def test_bifurcation_command_reports_both_speeds_and_the_hopf_type(capsys):
     import json
 
     from railhunt.solvers import load_model
-    from railhunt.solvers.critical import critical_speeds
+    from railhunt.solvers.dynamics.critical import critical_speeds
     from railhunt.tools.cli import main
 
     assert main(["bifurcation", "--model", "wheelset_conical", "--points", "6", "--json"]) == 0
@@ -75,7 +75,7 @@ def test_new_wheel_branch_folds_where_the_ramp_says_and_continues_through_two_po
     the nonlinear critical speed: it must agree with the ramp method (itself bisected to 1 %) within 2 %, and the
     orbits beyond the flange clearance must be genuine: stable, in two-point contact, periodic in a long run."""
     from railhunt.solvers import load_model
-    from railhunt.solvers.nonlinear import ramp_method
+    from railhunt.solvers.dynamics.nonlinear import ramp_method
 
     m = load_model("wheelset")
     p, u = m.p_default, m.u_default
@@ -110,7 +110,7 @@ def test_new_wheel_branch_folds_where_the_ramp_says_and_continues_through_two_po
 
 
 def test_secondary_bifurcations_from_the_multipliers():
-    from railhunt.solvers.continuation import MULTIPLIER_TOL, OrbitPoint, secondary_bifurcations
+    from railhunt.solvers.dynamics.continuation import MULTIPLIER_TOL, OrbitPoint, secondary_bifurcations
 
     def orbit(mult, source="sensitivities"):
         return OrbitPoint(1.0, 1.0, 1e-3, False, np.array(mult), np.zeros(1), MULTIPLIER_TOL[source])
@@ -145,7 +145,7 @@ def test_conical_wheelset_folds_where_the_ramp_says_beyond_its_subcritical_hopf(
     """The constant-conicity wheelset has no flange: its subcritical branch bends back in speed on the cone
     until creep saturation turns it; the fold by amplitude continuation and the ramp method's
     speed (bisected to 1 %) are independent answers to the same question and must agree within 2 %."""
-    from railhunt.solvers.nonlinear import ramp_method
+    from railhunt.solvers.dynamics.nonlinear import ramp_method
 
     m, b = conical
     assert b.hopf == "subcritical" and b.folds_mps, b.status
@@ -194,7 +194,7 @@ def test_a_run_is_continued_from_a_section_in_tread_contact():
     wheel is in tread contact (at the turning point the wheel slides on the two-point boundary, where the flow map
     is not differentiable), the phase condition holds there and its state crosses the section, not turns on it."""
     from railhunt.solvers import load_model
-    from railhunt.solvers.continuation import _cycle_from_run
+    from railhunt.solvers.dynamics.continuation import _cycle_from_run
 
     m = load_model("wheelset")
     p, u = m.parameters(V=48.0), m.u_default

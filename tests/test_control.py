@@ -5,12 +5,12 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.control import SwitchingLaw, controller
-from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.schedule import compare_on_case, optimal_time_schedule, speed_schedule
-from railhunt.solvers.semiactive import _lowest_speed, run_law
-from railhunt.solvers.simulate import simulate
-from railhunt.solvers.tables import uniform_inputs
+from railhunt.solvers.control.laws import SwitchingLaw, controller
+from railhunt.solvers.control.schedule import compare_on_case, optimal_time_schedule, speed_schedule
+from railhunt.solvers.control.semiactive import _lowest_speed, run_law
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.simulate import simulate
+from railhunt.solvers.studies.tables import uniform_inputs
 
 K_LO, K_HI = 2.85e5, 2.85e6
 

@@ -99,8 +99,8 @@ def test_a_shen_hedrick_elkins_wheelset_tends_to_the_thesis_law_as_saturation_va
     from railhunt.modelgen.emit import generate_into
     from railhunt.modelgen.spec import load_spec
     from railhunt.solvers import load_model
-    from railhunt.solvers.critical import critical_speeds
-    from railhunt.solvers.model import Model
+    from railhunt.solvers.dynamics.critical import critical_speeds
+    from railhunt.solvers.runtime.model import Model
 
     spec = tmp_path / "ws_she.toml"
     spec.write_text('extends = "wheelset"\nname = "wheelset_she"\n[derivation]\ncreep_law = "shen_hedrick_elkins"\n')

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.critical import critical_speeds, least_damped
-from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
+from railhunt.solvers.dynamics.critical import critical_speeds, least_damped
+from railhunt.solvers.studies.tables import THESIS_TABLES, uniform_inputs
 from railhunt.tools.cli import main
 
 

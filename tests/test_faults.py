@@ -15,9 +15,9 @@ from pathlib import Path
 
 import pytest
 
-from railhunt.solvers.model import Model, ModelError
-from railhunt.solvers.paths import PACKAGED_MODELS
-from railhunt.solvers.studies import CaseStore, load_study, run_study
+from railhunt.solvers.runtime.model import Model, ModelError
+from railhunt.solvers.runtime.paths import PACKAGED_MODELS
+from railhunt.solvers.studies.study import CaseStore, load_study, run_study
 from railhunt.tools.cli import main
 
 RAILHUNT = [sys.executable, "-m", "railhunt.tools.cli"]
@@ -28,7 +28,7 @@ SLOW_STUDY = 'model = "wheelset"\nmethod = "thesis"\n[grid]\nk_px = [2.85e4, 9.1
 def test_damaged_cached_library_is_detected_and_rebuilt(tmp_path):
     # every load happens in a child process: damaging a library this process had mapped would crash it (SIGBUS),
     # which is what the checksum prevents in the child
-    code = ("import warnings, railhunt.solvers.model as m; warnings.simplefilter('always');"
+    code = ("import warnings, railhunt.solvers.runtime.model as m; warnings.simplefilter('always');"
             "x = m.Model('wheelset_conical'); print(x.backend, x.rhs(x.initial_state())[0])")
     env = {**os.environ, "RAILHUNT_CACHE": str(tmp_path / "cache")}
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from railhunt.solvers.continuation import FOLD_DV_MPS, OrbitPoint, folds_of
+from railhunt.solvers.dynamics.continuation import FOLD_DV_MPS, OrbitPoint, folds_of
 
 
 def _branch(a, v):
@@ -63,8 +63,8 @@ def test_a_subcritical_branch_that_stops_on_stable_tread_cycles_short_of_the_fla
     from types import SimpleNamespace
 
     from railhunt.solvers import load_model
-    from railhunt.solvers import nonlinear as nl
-    from railhunt.solvers.continuation import Branch, nonlinear_speed
+    from railhunt.solvers.dynamics import nonlinear as nl
+    from railhunt.solvers.dynamics.continuation import Branch, nonlinear_speed
 
     m = load_model("wheelset")
     p = m.p_default
@@ -101,8 +101,8 @@ def test_a_branch_from_a_simulated_cycle_that_folds_gives_its_fold_without_the_r
     unstable, gives the speed down to which that hunting lasts by itself, its lowest stable cycle; the ramp does
     not run (on the vehicle it would take minutes and answer for a different motion)."""
     from railhunt.solvers import load_model
-    from railhunt.solvers import nonlinear as nl
-    from railhunt.solvers.continuation import Branch, nonlinear_speed
+    from railhunt.solvers.dynamics import nonlinear as nl
+    from railhunt.solvers.dynamics.continuation import Branch, nonlinear_speed
 
     def no_ramp(*args, **kwargs):
         raise AssertionError("the ramp ran")
@@ -126,8 +126,8 @@ def test_a_fold_below_which_a_run_keeps_hunting_hands_over_to_the_ramp_from_that
     from types import SimpleNamespace
 
     from railhunt.solvers import load_model
-    from railhunt.solvers import nonlinear as nl
-    from railhunt.solvers.continuation import Branch, nonlinear_speed
+    from railhunt.solvers.dynamics import nonlinear as nl
+    from railhunt.solvers.dynamics.continuation import Branch, nonlinear_speed
 
     m = load_model("wheelset")
     b = Branch(m.name, 45.0, "from a simulated cycle", folds_mps=[41.2], left_range=False)
@@ -157,7 +157,7 @@ def test_a_grazing_end_is_where_the_squared_contact_time_extrapolates_to_zero():
     """Near a grazing-sliding bifurcation a wheel's time on the two-point boundary goes as the square root of the
     distance in speed (``grazing_speed``): from two orbits of t = sqrt(c (V - V_g)) the extrapolation gives V_g;
     the wheelset whose contact falls decides, and without falling contact there is no estimate."""
-    from railhunt.solvers.continuation import grazing_speed
+    from railhunt.solvers.dynamics.continuation import grazing_speed
 
     def orbit(v, contact):
         return OrbitPoint(v, 0.25, 8.1e-3, True, np.ones(2), np.zeros(1), contact_s=np.array(contact))
@@ -180,7 +180,7 @@ def test_a_grazing_is_located_by_the_square_root_law_with_its_next_term_through_
     where the line through the last two misses it (as on the vehicle, 10-20 ms from the grazing); an earlier
     orbit whose contact is not larger, or a parabola without a root beyond the last orbit, leaves the line's
     estimate."""
-    from railhunt.solvers.continuation import grazing_speed
+    from railhunt.solvers.dynamics.continuation import grazing_speed
 
     def orbit(v, t):
         return OrbitPoint(v, 0.25, 8.1e-3, True, np.ones(2), np.zeros(1), contact_s=np.array([t, 0.0]))
@@ -204,8 +204,8 @@ def test_a_branch_from_a_run_that_ends_at_a_grazing_gives_the_grazing_speed(monk
     """A branch from a simulated cycle, stable down to where its flange contact vanishes, gives that grazing speed
     as the speed down to which the hunting lasts; the ramp does not run."""
     from railhunt.solvers import load_model
-    from railhunt.solvers import nonlinear as nl
-    from railhunt.solvers.continuation import Branch, nonlinear_speed
+    from railhunt.solvers.dynamics import nonlinear as nl
+    from railhunt.solvers.dynamics.continuation import Branch, nonlinear_speed
 
     monkeypatch.setattr(nl, "ramp_method", lambda *a, **k: (_ for _ in ()).throw(AssertionError("the ramp ran")))
     m = load_model("wheelset")
@@ -219,7 +219,7 @@ def test_the_parabolic_predictor_beats_the_tangent_on_a_curved_branch():
     """``_predictor``: on a branch that curves (a circle of radius 1 in two unknowns), the parabola through the
     last three orbits in chord length guesses the next with the extrapolation error of a parabola,
     |z'''| ds (2 ds) (3 ds) / 6 = ds^3, where the tangent step's is ds^2/2."""
-    from railhunt.solvers.continuation import _predictor
+    from railhunt.solvers.dynamics.continuation import _predictor
 
     def on_circle(s):
         return np.array([np.cos(s), np.sin(s)])
@@ -239,7 +239,7 @@ def test_the_period_of_a_run_is_not_fooled_by_flange_bounces():
     period; the period (s) comes from the displacement's rising crossings through its mean, with hysteresis, so a
     bounce near each turning point (three falls of the rate through zero a period, as measured on Table 4-3's
     (2.85e6, 1.84e6) vehicle cell at 52 m/s) leaves it exact."""
-    from railhunt.solvers.continuation import _mean_period
+    from railhunt.solvers.dynamics.continuation import _mean_period
 
     T = 0.23
     t = np.arange(0.0, 10.0, 1e-4)
@@ -256,7 +256,7 @@ def test_the_section_drift_of_a_run_is_its_state_change_from_one_period_to_the_n
     """A spiral x = (e^-at sin wt, e^-at cos wt) crosses the section x0 = 0 upwards once a period; between the
     last two crossings its state (0, e^-at) has changed by e^-at (1 - e^-aT) at the earlier one, and a circle's
     not at all."""
-    from railhunt.solvers.continuation import _section_drift
+    from railhunt.solvers.dynamics.continuation import _section_drift
 
     a, w = 0.2, 2 * np.pi / 0.25
     t = np.arange(0.0, 3.0, 1e-5)

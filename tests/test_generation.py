@@ -10,7 +10,7 @@ import pytest
 from railhunt.modelgen import emit
 from railhunt.modelgen.options import THESIS
 from railhunt.modelgen.spec import SPEC_DIR
-from railhunt.solvers.model import Model, ModelError, library_hash
+from railhunt.solvers.runtime.model import Model, ModelError, library_hash
 from railhunt.tools.cli import main
 
 
@@ -158,7 +158,7 @@ def test_solvers_does_not_import_sympy_or_modelgen():
 
 
 def test_without_compiler_falls_back_to_the_vm_with_one_warning(tmp_path, monkeypatch):
-    import railhunt.solvers.model as sm
+    import railhunt.solvers.runtime.model as sm
 
     monkeypatch.setenv("RAILHUNT_CACHE", str(tmp_path / "cache"))
     monkeypatch.setattr(sm, "_compiler", lambda: None)

@@ -48,7 +48,7 @@ def test_wheel_installs_into_a_fresh_venv_and_runs_from_anywhere(tmp_path):
     installed = json.loads(r.stdout)
 
     from railhunt.solvers import load_model
-    from railhunt.solvers.critical import critical_speeds
+    from railhunt.solvers.dynamics.critical import critical_speeds
 
     here = critical_speeds(load_model("vehicle"))
     assert installed["critical_speed_mps"] == pytest.approx(here.critical_speed_mps, rel=1e-9)

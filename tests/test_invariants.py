@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 from conftest import regime_states
 
-from railhunt.solvers import load_model, stability
-from railhunt.solvers.tables import uniform_inputs
+from railhunt.solvers import load_model
+from railhunt.solvers.dynamics import stability
+from railhunt.solvers.studies.tables import uniform_inputs
 
 
 @pytest.mark.parametrize("regime", ["tread", "left_two_point", "left_flange", "right_two_point", "right_flange"])

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.nonlinear import classify, ramp_method, thesis_method
-from railhunt.solvers.tables import uniform_inputs
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.nonlinear import classify, ramp_method, thesis_method
+from railhunt.solvers.studies.tables import uniform_inputs
 
 SUPERCRITICAL = np.array([2.85e6, 1.84e6])  # k_px, k_py (N/m): Table 2-4's last cell, Hopf supercritical
 
@@ -55,7 +55,7 @@ def test_ramp_takes_a_slow_decay_over_many_dwells_for_the_end_of_the_hunting_whe
     where the rule first sees a decay (the case of Table 4-3's (2.85e5, 5.84e4) cell on the vehicle)."""
     from types import SimpleNamespace
 
-    from railhunt.solvers.nonlinear import SLOW_DECAY_DWELLS, _ramp
+    from railhunt.solvers.dynamics.nonlinear import SLOW_DECAY_DWELLS, _ramp
 
     def run(verdicts):
         def dwell_at(V, x):

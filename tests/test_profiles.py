@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from profile_shapes import cone_wheel, write
 
-from railhunt.solvers import profile_io as pi
+from railhunt.solvers.wheelrail import profile_io as pi
 
 
 def test_every_shipped_profile_reads_and_has_its_licence():

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.saltation import PiecewiseFlow
-from railhunt.solvers.simulate import simulate
+from railhunt.solvers.dynamics.saltation import PiecewiseFlow
+from railhunt.solvers.dynamics.simulate import simulate
 
 V = 51.9   # m/s, 1.15 x the wheelset's linear critical speed (45.2 m/s)
 T = 0.2    # s, about one hunting period
@@ -72,7 +72,7 @@ def test_jacobian_by_differences_of_the_flow_matches_the_saltation_sensitivities
     """The shooting's Jacobian by central differences of the compiled flow (``monodromy="differences"``, the
     vehicle's default), against the saltation sensitivities on the same switching orbit: d x_end / d x0, the
     field at the end (d / dT) and d x_end / dV."""
-    from railhunt.solvers.continuation import _Shooting
+    from railhunt.solvers.dynamics.continuation import _Shooting
 
     m, pf, x0, s = flange_orbit
     sh = _Shooting(m, m.u_default, m.parameters(V=V))

@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.collocation import defects, point_times, radau
-from railhunt.solvers.control import SwitchingLaw
-from railhunt.solvers.schedule import VERIFY_RATIO, compare_on_case, optimal_time_schedule
-from railhunt.solvers.stability import equilibrium
-from railhunt.solvers.tables import uniform_inputs
+from railhunt.solvers.control.laws import SwitchingLaw
+from railhunt.solvers.control.collocation import defects, point_times, radau
+from railhunt.solvers.control.schedule import VERIFY_RATIO, compare_on_case, optimal_time_schedule
+from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.studies.tables import uniform_inputs
 
 K_LO, K_HI = 2.85e5, 2.85e6
 
@@ -125,7 +125,7 @@ def test_vehicle_time_schedule_converges_and_its_re_simulation_on_the_exact_mode
 
 
 def test_a_start_schedule_on_another_control_grid_is_refused_before_solving():
-    from railhunt.solvers.schedule import TimeSchedule
+    from railhunt.solvers.control.schedule import TimeSchedule
 
     m = load_model("vehicle")
     u0 = uniform_inputs(m, K_LO, 5.84e5)
@@ -138,7 +138,7 @@ def test_a_start_schedule_on_another_control_grid_is_refused_before_solving():
 def test_rms_decay_row_puts_a_sinusoid_on_the_same_edge_as_the_peak_rows():
     """A late-horizon sinusoid whose peak is the decay fraction of the initial amplitude meets the peak rows
     with equality, and the rms row (mean square / (fraction a)^2 <= 1/2) too; 10 % larger fails both."""
-    from railhunt.solvers.schedule import _node_constraints, _state_scale, decay_ratio
+    from railhunt.solvers.control.schedule import _node_constraints, _state_scale, decay_ratio
 
     m = load_model("truck")
     p, u = m.p_default, m.u_default
@@ -182,7 +182,7 @@ def test_the_stiffest_passive_vehicle_tells_when_the_time_problem_is_infeasible(
     """The decay condition (10 % within the horizon) is out of reach of k_hi on every wheelset at 60 m/s over
     2 s (the trailing wheelsets' yaw: the stiff vehicle's onset is near 67 m/s), within reach over 3 s and at
     30 m/s: the time problem says so before IPOPT spends minutes to report it infeasible."""
-    from railhunt.solvers.schedule import stiff_decay_ratio
+    from railhunt.solvers.control.schedule import stiff_decay_ratio
 
     m = load_model("vehicle")
     u0 = uniform_inputs(m, K_LO, 5.84e5)
@@ -201,7 +201,7 @@ def test_verification_passes_tighten_the_optimisers_decay_until_the_exact_model_
     1.74 sqrt(fraction / 0.1): each pass divides the optimiser's fraction by the miss and starts from the last
     answer, it stops once the exact model meets the condition asked for (within VERIFY_RATIO) and after at most
     ``passes`` re-solves."""
-    from railhunt.solvers import schedule as sc
+    from railhunt.solvers.control import schedule as sc
 
     calls = []
 

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.simulate import IntegrationError, simulate
-from railhunt.solvers.tables import uniform_inputs
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.simulate import IntegrationError, simulate
+from railhunt.solvers.studies.tables import uniform_inputs
 
 
 @pytest.fixture(scope="module")
@@ -133,7 +133,7 @@ def test_integration_error_survives_a_process_boundary():
 
     import numpy as np
 
-    from railhunt.solvers.simulate import IntegrationError
+    from railhunt.solvers.dynamics.simulate import IntegrationError
 
     e = IntegrationError("CVODES failed", 1.5, np.array([1e-3, 2e-3]), ["y_a", "y_b"])
     back = pickle.loads(pickle.dumps(e))

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.simulate import simulate
+from railhunt.solvers.dynamics.simulate import simulate
 
 RAIL_OFFSET_M = -0.010
 RELEASE_S, END_S = 1.5, 1.6

@@ -15,10 +15,10 @@ from railhunt.modelgen.emit import _input_scope, derive, generate_into, resolve,
 from railhunt.modelgen.options import CONSISTENT, THESIS
 from railhunt.modelgen.spec import SPEC_DIR, SpecError, load_spec
 from railhunt.solvers import load_model
-from railhunt.solvers.critical import critical_speeds
-from railhunt.solvers.model import Model
-from railhunt.solvers.paths import PACKAGED_MODELS
-from railhunt.solvers.stability import equilibrium
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.runtime.model import Model
+from railhunt.solvers.runtime.paths import PACKAGED_MODELS
 from railhunt.tools.cli import main
 
 
@@ -311,10 +311,10 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
     schedule, each through the same entry points as the thesis's vehicles."""
     import json
 
-    from railhunt.solvers.continuation import continue_orbits
-    from railhunt.solvers.control import SwitchingLaw
-    from railhunt.solvers.nonlinear import classify
-    from railhunt.solvers.semiactive import run_law
+    from railhunt.solvers.control.laws import SwitchingLaw
+    from railhunt.solvers.control.semiactive import run_law
+    from railhunt.solvers.dynamics.continuation import continue_orbits
+    from railhunt.solvers.dynamics.nonlinear import classify
 
     m = load_model(name)
     vc = critical_speeds(m).critical_speed_mps
@@ -368,8 +368,8 @@ def test_a_vehicle_whose_rear_bogie_hunts_is_measured_on_the_rear_bogie():
     (watching the leading wheelset, below the 10 um floor, it was, up to 35.9 m/s); and the branch's first orbit
     is the small one asked for, 0.2 mm on that wheelset (normalised on the leading wheelset it was 15 mm on the
     rear bogie, in flange contact, and CVODES gave up on it)."""
-    from railhunt.solvers.nonlinear import classify
-    from railhunt.solvers.stability import hunting_wheelset
+    from railhunt.solvers.dynamics.nonlinear import classify
+    from railhunt.solvers.dynamics.stability import hunting_wheelset
 
     m = load_model("vehicle_mixed")
     vc = critical_speeds(m).critical_speed_mps
@@ -390,7 +390,7 @@ def test_a_failed_shooting_integration_is_a_result_not_a_crash(capfd, monkeypatc
     dump of the failed call's inputs stays off the terminal."""
     import json
 
-    from railhunt.solvers import continuation
+    from railhunt.solvers.dynamics import continuation
 
     monkeypatch.setattr(continuation, "SHOOTING_MAX_STEPS", 200)
     assert main(["bifurcation", "--model", "vehicle_mixed", "--points", "1", "--json"]) == 0

@@ -94,7 +94,7 @@ def test_compiled_tabulated_model_equals_its_serialized_functions(name):
     """The generated C (the splines' C jets) against the serialized functions (CasADi's B-splines) with every
     wheelset somewhere across its excursion range, flange contact included, and one wheel beyond its table."""
     from railhunt.solvers import load_model
-    from railhunt.solvers.model import Model
+    from railhunt.solvers.runtime.model import Model
 
     c, vm = load_model(name), Model(name, backend="vm")
     assert c.backend == "c"

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.paths import PACKAGED_MODELS
+from railhunt.solvers.runtime.paths import PACKAGED_MODELS
 from railhunt.tools.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -79,8 +79,8 @@ def _json(capsys, argv):
 
 @pytest.mark.slow
 def test_a_model_with_other_names_gives_the_same_answers(tmp_path, monkeypatch, capsys):
-    from railhunt.solvers.control import SwitchingLaw
-    from railhunt.solvers.semiactive import run_law
+    from railhunt.solvers.control.laws import SwitchingLaw
+    from railhunt.solvers.control.semiactive import run_law
 
     law = SwitchingLaw("relative_yaw", 2.85e5, 2.85e6, threshold=0.001)
     truck = load_model("truck")

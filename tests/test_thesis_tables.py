@@ -7,8 +7,8 @@ measured deviation, so a change of the model that moves them shows up either way
 
 import pytest
 
-from railhunt.solvers.studies import load_study, run_study
-from railhunt.solvers.tables import THESIS_TABLES
+from railhunt.solvers.studies.study import load_study, run_study
+from railhunt.solvers.studies.tables import THESIS_TABLES
 
 #: every test here runs the nonlinear analyses (tens of seconds): CI runs them, the fast subset does not
 pytestmark = pytest.mark.slow

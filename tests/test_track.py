@@ -6,13 +6,13 @@ import json
 import numpy as np
 import pytest
 
-from railhunt.solvers import criteria as crit
-from railhunt.solvers import irregularity as ir
 from railhunt.solvers import load_model
-from railhunt.solvers.route import load_route, tangent
-from railhunt.solvers.stability import equilibrium
-from railhunt.solvers.tables import uniform_inputs
-from railhunt.solvers.track_inputs import track_inputs
+from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.ontrack import criteria as crit
+from railhunt.solvers.studies.tables import uniform_inputs
+from railhunt.solvers.track import irregularity as ir
+from railhunt.solvers.track.inputs import track_inputs
+from railhunt.solvers.track.route import load_route, tangent
 
 MIRROR = {"rail_left": ("rail_right", -1), "rail_right": ("rail_left", -1), "curvature": ("curvature", -1),
           "cant": ("cant", -1), "lateral": ("lateral", -1), "heading": ("heading", -1)}
@@ -312,7 +312,7 @@ def test_a_hunting_truck_fails_the_stability_criterion_and_hunting_shows_in_the_
     the thesis vehicle's light wheelsets and 8 mm flange clearance bound the hunting forces; closing note.)  The
     thesis truck (critical speed 30 m/s) hunting at 50 m/s fails the bogie-frame acceleration criterion, and
     passes at 20 m/s."""
-    from railhunt.solvers.track_test import run_track_test
+    from railhunt.solvers.ontrack.run import run_track_test
 
     m = load_model("vehicle")
     irr = ir.synthesise("erri_low", 500.0, seed=0)
@@ -337,7 +337,7 @@ def test_a_hunting_truck_fails_the_stability_criterion_and_hunting_shows_in_the_
 def test_curving_schedule_meets_the_stability_constraint_and_beats_the_stiff_spring():
     """schedule-stiffness curving: the per-wheelset optimum keeps the verified linear onset above margin x V_op
     and wears less on the curve than the uniformly stiff spring that also meets it."""
-    from railhunt.solvers.curving_schedule import curving_schedule
+    from railhunt.solvers.control.curving_schedule import curving_schedule
 
     m = load_model("vehicle")
     u = uniform_inputs(m, 2.85e5, 5.84e5)
@@ -366,7 +366,8 @@ def test_compiled_track_ode_is_the_mx_graph_and_refuses_derivatives_it_does_not_
     library, and asking for them is an error, never a number."""
     import casadi as ca
 
-    from railhunt.solvers import batch, track_ode
+    from railhunt.solvers.runtime import batch
+    from railhunt.solvers.track import ode as track_ode
 
     m = load_model("vehicle")
     p = m.parameters({"V": 30.0})
@@ -392,8 +393,8 @@ def test_compiled_track_ode_is_the_mx_graph_and_refuses_derivatives_it_does_not_
 
 
 def test_a_track_run_gives_the_same_answer_compiled_or_in_the_vm(monkeypatch):
-    from railhunt.solvers import simulate as S
-    from railhunt.solvers.track_test import run_track_test
+    from railhunt.solvers.dynamics import simulate as S
+    from railhunt.solvers.ontrack.run import run_track_test
 
     m = load_model("vehicle")
     p = m.parameters({"V": 30.0})

@@ -15,8 +15,8 @@ import warnings
 
 import numpy as np
 
-from railhunt.solvers.paths import available_models
-from railhunt.solvers.simulate import METHODS as SIMULATION_METHODS
+from railhunt.solvers.dynamics.simulate import METHODS as SIMULATION_METHODS
+from railhunt.solvers.runtime.paths import available_models
 from railhunt.tools import validate as val
 from railhunt.tools.output import bar
 from railhunt.tools.validate import InputError, number
@@ -74,8 +74,8 @@ def cmd_regenerate(args) -> int:
     from railhunt.modelgen.emit import model_names
     from railhunt.modelgen.options import OPTION_SETS
     from railhunt.modelgen.spec import SpecError, load_spec, shipped_specs
-    from railhunt.solvers.interrupt import ignore_in_worker, stop_pool
-    from railhunt.solvers.paths import PACKAGED_MODELS, writable_models_folder
+    from railhunt.solvers.runtime.interrupt import ignore_in_worker, stop_pool
+    from railhunt.solvers.runtime.paths import PACKAGED_MODELS, writable_models_folder
 
     known = model_names()
     if args.model and args.model not in known:
@@ -146,7 +146,7 @@ def cmd_regenerate(args) -> int:
 
 
 def cmd_models(args) -> int:
-    from railhunt.solvers.paths import model_sources
+    from railhunt.solvers.runtime.paths import model_sources
 
     rows = []
     for name in available_models():
@@ -193,7 +193,7 @@ def cmd_parameters(args) -> int:
 # -- analyses -------------------------------------------------------------------------------------------
 
 def cmd_demo(args) -> int:
-    from railhunt.solvers import stability
+    from railhunt.solvers.dynamics import stability
 
     m = _load(args.model)
     u, p, speed = val.speed_and_settings(m, args.speed, args.set, default=30.0)
@@ -209,7 +209,7 @@ def cmd_demo(args) -> int:
     t_c = m.timing()
     print(f"rhs + jac_x evaluation: {t_c * 1e6:.2f} us per call ({m.backend}, buffered)")
     if m.backend == "c":
-        from railhunt.solvers.model import Model
+        from railhunt.solvers.runtime.model import Model
 
         vm = Model(m.name, backend="vm")
         print(f"                        {vm.timing(repeat=300) * 1e6:.2f} us per call (CasADi VM)")
@@ -223,7 +223,7 @@ def cmd_demo(args) -> int:
             print("rails pushed outwards at the centre: "
                   + ", ".join(f"{b.label} {x[b.coordinates['y']] * 1e6:+.1f} um" for b in rails))
     if args.vehicle:
-        from railhunt.solvers.critical import critical_speeds
+        from railhunt.solvers.dynamics.critical import critical_speeds
 
         r = critical_speeds(m, p, u)
         if r.critical_speed_mps is None:
@@ -238,7 +238,7 @@ def cmd_demo(args) -> int:
 
 
 def cmd_critical_speed(args) -> int:
-    from railhunt.solvers.critical import critical_speeds
+    from railhunt.solvers.dynamics.critical import critical_speeds
 
     plot = val.figure_file(args.plot)
     m = _load(args.model)
@@ -258,12 +258,12 @@ def cmd_critical_speed(args) -> int:
         if args.grid > 400:
             print(file=sys.stderr)
     if plot:
-        from railhunt.solvers.plots import damping_vs_speed
+        from railhunt.tools.figures.dynamics import damping_vs_speed
 
         damping_vs_speed(r, str(plot))
     nl = None
     if args.method != "linear" and r.critical_speed_mps is not None:
-        from railhunt.solvers.continuation import nonlinear_critical_speed
+        from railhunt.solvers.dynamics.continuation import nonlinear_critical_speed
 
         def nl_progress(line):
             if not args.json:
@@ -300,8 +300,8 @@ def cmd_critical_speed(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    from railhunt.solvers.plots import simulation_figures
-    from railhunt.solvers.simulate import simulate
+    from railhunt.solvers.dynamics.simulate import simulate
+    from railhunt.tools.figures.dynamics import simulation_figures
 
     out = val.out_folder(args.out)
     m = _load(args.model)
@@ -313,7 +313,7 @@ def cmd_simulate(args) -> int:
     offsets = val.disturbance(m, args.disturbance)
     x0 = None
     if offsets is not None:
-        from railhunt.solvers.stability import equilibrium
+        from railhunt.solvers.dynamics.stability import equilibrium
 
         x0 = equilibrium(m, p, u)
         for k, v in offsets.items():
@@ -339,7 +339,7 @@ def cmd_simulate(args) -> int:
 
 def cmd_study(args) -> int:
 
-    from railhunt.solvers.studies import BUILTIN, load_study, plot_study, run_study
+    from railhunt.solvers.studies.study import BUILTIN, load_study, plot_study, run_study
 
     if args.list or not args.study:
         for name, d in BUILTIN.items():
@@ -353,7 +353,7 @@ def cmd_study(args) -> int:
         return 0
     if args.scheduler and args.workers and args.scheduler != "local":
         raise InputError("--workers applies to the local pool or --scheduler local, not to a remote scheduler")
-    from railhunt.tools.profile_study import has_profile_grid, run_profile_study
+    from railhunt.tools.commands.profile_study import has_profile_grid, run_profile_study
 
     if has_profile_grid(args.study):  # each profile setting is a model of its own
         return run_profile_study(args)
@@ -370,7 +370,7 @@ def cmd_study(args) -> int:
     finally:
         print(file=sys.stderr)
     if st.method == "semi-active":
-        from railhunt.tools.semiactive_report import report_semi_active
+        from railhunt.tools.commands.semiactive_report import report_semi_active
 
         return report_semi_active(st, rows, out, time.perf_counter() - t0)
     plot_study(st, rows, out / "critical_speed.png")
@@ -390,8 +390,8 @@ def cmd_study(args) -> int:
 
 
 def cmd_bifurcation(args) -> int:
-    from railhunt.solvers.continuation import continue_orbits, nonlinear_speed
-    from railhunt.solvers.nonlinear import hunting_state
+    from railhunt.solvers.dynamics.continuation import continue_orbits, nonlinear_speed
+    from railhunt.solvers.dynamics.nonlinear import hunting_state
 
     plot = val.figure_file(args.plot)
     m = _load(args.model)
@@ -434,7 +434,7 @@ def cmd_bifurcation(args) -> int:
         if nl is None and nl_status.startswith("contradiction"):
             how = "none: the methods contradict each other"
     if plot and b.points:
-        from railhunt.solvers.plots import bifurcation_diagram
+        from railhunt.tools.figures.dynamics import bifurcation_diagram
 
         bifurcation_diagram(b, str(plot), (nl, "ramp method" if how.startswith("ramp") else "continuation"))
     hopf_v = b.hopf_speed_mps if b.hopf_speed_mps == b.hopf_speed_mps else None
@@ -484,8 +484,8 @@ def cmd_bifurcation(args) -> int:
 
 
 def cmd_table(args) -> int:
-    from railhunt.solvers.critical import critical_speeds
-    from railhunt.solvers.tables import THESIS_TABLES, uniform_inputs
+    from railhunt.solvers.dynamics.critical import critical_speeds
+    from railhunt.solvers.studies.tables import THESIS_TABLES, uniform_inputs
 
     tab = THESIS_TABLES[args.table]
     m = _load(tab["model"])
@@ -508,7 +508,7 @@ def cmd_table(args) -> int:
 
 
 def cmd_schedule(args) -> int:
-    from railhunt.tools.schedule_cmd import cmd_schedule as run
+    from railhunt.tools.commands.schedule import cmd_schedule as run
 
     return run(args)
 
@@ -722,11 +722,11 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("--plot", metavar="FILE", help="write a figure (PNG, PDF, SVG)")
     sc.set_defaults(func=cmd_schedule)
 
-    from railhunt.tools.profile_cmd import add_parsers as add_profile_commands
+    from railhunt.tools.commands.profile import add_parsers as add_profile_commands
 
     add_profile_commands(sub)
 
-    from railhunt.tools.track_cmd import add_parsers as add_track_commands
+    from railhunt.tools.commands.track import add_parsers as add_track_commands
 
     add_track_commands(sub)
 
@@ -746,9 +746,9 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 
 
 def main(argv: list[str] | None = None) -> int:
-    from railhunt.solvers.interrupt import install_handlers
-    from railhunt.solvers.model import ModelError
-    from railhunt.solvers.stability import EquilibriumError
+    from railhunt.solvers.dynamics.stability import EquilibriumError
+    from railhunt.solvers.runtime.interrupt import install_handlers
+    from railhunt.solvers.runtime.model import ModelError
 
     try:
         args = build_parser().parse_args(argv)
@@ -760,7 +760,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except KeyboardInterrupt as e:
-        from railhunt.solvers.studies import StudyInterrupted
+        from railhunt.solvers.studies.study import StudyInterrupted
 
         what = str(e) if isinstance(e, StudyInterrupted) else "interrupted; nothing half-written is kept"
         print(f"railhunt {args.command}: {what}", file=sys.stderr)

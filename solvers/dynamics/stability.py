@@ -1,0 +1,136 @@
+"""Linear stability: centred equilibrium, eigenvalues with frequency, damping and mode shapes.
+
+The centred equilibrium is not x = 0: the lateral components of the tread normal forces push each rail
+outwards by a few tens of micrometres (MODEL_NOTES.md), so it is solved for by Newton's method with the
+exact Jacobian.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from railhunt.solvers.runtime.model import Model
+
+
+class EquilibriumError(RuntimeError):
+    pass
+
+
+def free_motion(model: Model, J: np.ndarray) -> str:
+    """The names of the states (up to three) that make up the null space of ``J``: a motion nothing restores."""
+    vt = np.linalg.svd(J)[2]
+    v = np.abs(vt[-1])
+    big = [k for k in np.argsort(v)[::-1] if v[k] > 0.3 * v.max()][:3]
+    return ", ".join(model.state_names[k] for k in big)
+
+
+def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=None, tol: float = 1e-12,
+                max_iter: int = 50) -> np.ndarray:
+    """Centred equilibrium x* with rhs(x*) = 0, by Newton from x0 (default 0) with the exact Jacobian.
+
+    Raises EquilibriumError naming the residual if Newton does not converge.
+    """
+    x = np.zeros(model.nx) if x0 is None else model.check_state(x0, "initial guess").copy()
+    scale = 1.0
+    for _ in range(max_iter):
+        f = model.rhs(x, u, p)
+        res = np.max(np.abs(f))
+        if res < tol * scale:
+            return x
+        J = model.jac_x(x, u, p)
+        try:
+            dx = np.linalg.solve(J, -f)
+        except np.linalg.LinAlgError:
+            raise EquilibriumError(f"{model.name} has no equilibrium: {free_motion(model, J)} is free (the "
+                                   f"Jacobian is singular: nothing restores it; give it a stiffness)") from None
+        x = x + dx
+        scale = max(1.0, np.max(np.abs(J)) * 1e-6)
+        # at the round-off floor the residual stops falling while the step is already negligible: converged
+        if np.max(np.abs(dx)) <= 1e-14 * max(1.0, np.max(np.abs(x))) and res < 1e-9 * scale:
+            return x
+    raise EquilibriumError(f"Newton did not converge in {max_iter} iterations (residual {res:.3e})")
+
+
+@dataclass
+class Mode:
+    eigenvalue: complex
+    frequency_hz: float
+    damping_ratio: float
+    shape: dict[str, complex]
+    dominant: str
+
+    def describe(self) -> str:
+        lam = self.eigenvalue
+        return (f"{lam.real:+11.4f} {lam.imag:+11.4f}j  f = {self.frequency_hz:7.3f} Hz  "
+                f"zeta = {self.damping_ratio:+.4f}  ({self.dominant})")
+
+
+def body_of(model: Model, index: int) -> str:
+    """Label of the body that state ``index`` belongs to (from the structure block)."""
+    b = model.structure.body_of_state(index)
+    return b.label if b is not None else "state"
+
+
+def modes(model: Model, J: np.ndarray) -> list[Mode]:
+    """Eigenvalues of J sorted by decreasing real part, with frequency (Hz), damping ratio and mode shape.
+
+    The shape is normalised on the largest displacement-type state (metres and radians are compared as they
+    are, as engineers read them: 1 mrad yaw against 1 mm lateral).
+    """
+    lam, vec = np.linalg.eig(J)
+    order = np.argsort(-lam.real)
+    out = []
+    disp_idx = sorted({k for b in model.structure.bodies for k in b.coordinates.values()})
+    for k in order:
+        l_k, v = lam[k], vec[:, k]
+        if l_k.imag < -1e-9:
+            continue  # report each complex pair once
+        w = abs(l_k)
+        zeta = -l_k.real / w if w > 0 else 1.0
+        ref = disp_idx[int(np.argmax(np.abs(v[disp_idx])))] if disp_idx else int(np.argmax(np.abs(v)))
+        v = v / v[ref] if abs(v[ref]) > 0 else v
+        shape = {n: complex(v[i]) for i, n in enumerate(model.state_names)}
+        out.append(Mode(complex(l_k), abs(l_k.imag) / (2 * np.pi), float(zeta), shape,
+                        body_of(model, ref) + " " + model.state_names[ref]))
+    return out
+
+
+#: the leading wheelset measures a motion (as in the thesis) unless the mode moves it less than this share of the
+#: wheelset that moves most: in the thesis's trucks and vehicles every wheelset moves at least 90 % as much as the
+#: largest (tested), so their measures stay the thesis's; vehicle_mixed's rear bogie hunts and its leading wheelset
+#: moves 1.3 % as much, and on a coach with stiffer leading axles (tests/test_anyone.py) the leading wheelset moves
+#: 0.3x the rear bogie's trailing one, which reaches its flange first
+REFERENCE_SHARE = 0.9
+
+
+def reference_wheelset(model: Model, mode: np.ndarray):
+    """The wheelset (``model.structure.wheelsets`` entry) whose lateral displacement measures a motion of the
+    shape ``mode`` (complex, over the states): the leading one, unless another moves more than 1/REFERENCE_SHARE
+    as much; then the one that moves most, which reaches its flange first."""
+    ws = model.structure.wheelsets
+    amps = [abs(mode[w.lateral]) for w in ws]
+    if amps[0] >= REFERENCE_SHARE * max(amps):
+        return ws[0]
+    return ws[int(np.argmax(amps))]
+
+
+def hunting_wheelset(model: Model, p: np.ndarray, u: np.ndarray | None = None, x: np.ndarray | None = None):
+    """``reference_wheelset`` of the least-damped oscillatory mode about the centred equilibrium (or ``x``)."""
+    if len(model.structure.wheelsets) == 1:
+        return model.structure.wheelsets[0]
+    x = equilibrium(model, p, u) if x is None else x
+    lam, vec = np.linalg.eig(model.jac_x(x, u, p))
+    osc = [k for k in range(len(lam)) if lam[k].imag > 1e-9]
+    if not osc:
+        return model.structure.wheelsets[0]
+    k = max(osc, key=lambda k: lam[k].real)
+    return reference_wheelset(model, vec[:, k])
+
+
+def linearise(model: Model, p: np.ndarray, u: np.ndarray | None = None):
+    """(x*, J(x*), modes) at the centred equilibrium."""
+    x = equilibrium(model, p, u)
+    J = model.jac_x(x, u, p)
+    return x, J, modes(model, J)

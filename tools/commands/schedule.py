@@ -1,0 +1,206 @@
+"""`railhunt schedule-stiffness`: optimal k_px schedules in time or speed (solvers/control/schedule.py)."""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+
+from railhunt.tools import validate as val
+from railhunt.tools.validate import InputError
+
+
+def cmd_schedule(args) -> int:
+    import numpy as np
+
+    from railhunt.solvers import load_model
+    from railhunt.tools.figures.dynamics import plt
+
+    val.figure_file(args.plot)
+    m = load_model(args.model)
+    u, p = val.settings_without_speed(m, args.set, "give the speed with --speed (time problem) or --speeds "
+                                                   "(speed problem), m/s")
+    if not m.input_indices("k_px"):
+        raise InputError(f"--model {m.name} has no primary stiffness input k_px to schedule")
+    if not args.k_lo < args.k_hi:
+        raise InputError(f"--k-lo {args.k_lo:g} N/m must be below --k-hi {args.k_hi:g} N/m")
+    if args.problem in ("time", "curving"):
+        val.speed(m, args.speed, "--speed")
+        if args.problem == "curving":
+            val.speed(m, args.speed * args.margin, "--speed x --margin")
+            if not m.structure.track:
+                raise InputError(f"--model {m.name} has no track inputs; regenerate it")
+        if args.control_dt > args.horizon:
+            raise InputError(f"--control-dt {args.control_dt:g} s must not exceed --horizon {args.horizon:g} s")
+        per = args.control_dt / args.collocation_dt
+        if args.problem == "time" and args.method == "collocation" and abs(per - round(per)) > 1e-9 * per:
+            raise InputError(f"--collocation-dt {args.collocation_dt:g} s must divide --control-dt "
+                             f"{args.control_dt:g} s into whole intervals")
+    else:
+        for v in args.speeds:
+            val.speed(m, v, "--speeds")
+            val.speed(m, v * args.margin, "--speeds x --margin")
+    if args.problem == "curving":
+        return _curving(args, m, p, u, plt)
+    if args.problem == "speed":
+        from railhunt.solvers.control.schedule import speed_schedule
+
+        t0 = time.perf_counter()
+        pts = speed_schedule(m, p, u, args.speeds, margin=args.margin)
+        wall = time.perf_counter() - t0
+        data = {"problem": "speed", "model": m.name, "margin": args.margin, "wall_time_s": wall,
+                "points": [pt.__dict__ for pt in pts]}
+        if args.json:
+            print(json.dumps(data, indent=1))
+        else:
+            print(f"speed schedule of {m.name}: smallest uniform k_px with linear onset >= {args.margin:g} x V_op "
+                  f"({wall:.1f} s)")
+            for pt in pts:
+                k = "-" if pt.k_px is None else f"{pt.k_px:.4g} N/m"
+                on = "-" if pt.linear_onset_mps is None else f"{pt.linear_onset_mps:.2f}"
+                print(f"  V_op {pt.operating_speed_mps:6.1f} m/s: k_px {k:>14s}  onset {on:>7s} m/s "
+                      f"(required {pt.required_mps:.1f})  IPOPT: {pt.status}")
+        if args.plot:
+            fig, ax = plt.subplots(figsize=(6.5, 4))
+            ax.semilogy([q.operating_speed_mps for q in pts], [np.nan if q.k_px is None else q.k_px for q in pts],
+                        "o-")
+            ax.set_xlabel("operating speed V_op (m/s)")
+            ax.set_ylabel("smallest k_px (N/m)")
+            ax.set_title(f"{m.name}: linear onset >= {args.margin:g} V_op")
+            ax.grid(True, which="both")
+            fig.tight_layout()
+            fig.savefig(args.plot, dpi=110)
+        return 0 if all(q.k_px is not None for q in pts) else 1
+    from railhunt.solvers.control.laws import SwitchingLaw
+    from railhunt.solvers.control.schedule import (
+        VERIFY_RATIO,
+        compare_on_case,
+        stiff_decay_ratio,
+        verified_time_schedule,
+    )
+
+    q = p.copy()
+    q[m.params["V"].index] = args.speed
+    x0 = m.initial_state()
+    t0 = time.perf_counter()
+    how = (f"Radau collocation every {args.collocation_dt:g} s of the smooth model" if args.method == "collocation"
+           else "multiple shooting on the exact model")
+    print(f"time schedule of {m.name} at {args.speed:g} m/s over {args.horizon:g} s (IPOPT, {how}) ...",
+          file=sys.stderr)
+    ratio = stiff_decay_ratio(m, q, u, x0, args.k_lo, args.k_hi, args.horizon, args.decay_fraction,
+                              args.decay_norm)
+    if ratio > 1:   # IPOPT takes minutes to say "infeasible"; say why first
+        print(f"note: with --k-hi on every wheelset the motion misses the decay condition by {ratio:.2g}x "
+              f"(--decay-fraction {args.decay_fraction:g} within --horizon {args.horizon:g} s): the problem is "
+              f"likely infeasible; lengthen --horizon or raise --decay-fraction", file=sys.stderr)
+    def said(rec):
+        print(f"  IPOPT with decay fraction {rec['decay_fraction']:.3g}: {rec['ipopt_status']}, "
+              f"{rec['iterations']} iterations, {rec['wall_time_s']:.0f} s; on the exact model the decay "
+              f"condition at {rec['exact_decay_ratio']:.2f} of its bound", file=sys.stderr)
+
+    sched, passes = verified_time_schedule(
+        m, q, u, x0, k_lo=args.k_lo, k_hi=args.k_hi, passes=args.verify_passes, progress=said,
+        horizon_s=args.horizon, control_dt_s=args.control_dt, max_iter=args.max_iter, max_cpu_s=args.max_cpu,
+        method=args.method, collocation_dt_s=args.collocation_dt, start=args.start,
+        decay_penalty=args.decay_penalty, decay_norm=args.decay_norm, decay_fraction=args.decay_fraction,
+        # collocation starts from a passive run: from a law's run IPOPT stalled on the vehicle (500 iterations at
+        # 30 m/s, measured)
+        warm_law=SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=5e-4)
+        if args.method == "shooting" else None)
+    laws = [SwitchingLaw("relative_yaw", args.k_lo, args.k_hi, threshold=t) for t in (0.0, 0.001, 0.003)] + [
+        SwitchingLaw("yaw_work", args.k_lo, args.k_hi)]
+    rows = compare_on_case(m, q, u, x0, args.horizon, args.k_lo, args.k_hi, sched, laws, args.decay_fraction,
+                           args.decay_norm)
+    wall = time.perf_counter() - t0
+    clean = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
+    data = {"problem": "time", "model": m.name, "speed_mps": args.speed, "method": sched.method,
+            "ipopt_status": sched.status, "success": sched.success, "ipopt_iterations": sched.iterations,
+            "solve_time_s": sched.wall_time_s, "wall_time_s": wall, "stiff_decay_ratio": sched.stiff_decay_ratio,
+            "verified": bool(rows[0]["decay_ratio"] <= VERIFY_RATIO), "passes": passes,
+            "t_control_s": sched.t_control_s.tolist(), "k_px": sched.k_px.tolist(), "comparison": clean}
+    if args.json:
+        print(json.dumps(data, indent=1))
+    else:
+        print(f"IPOPT ({sched.method}): {sched.status} after {sched.iterations} iterations in "
+              f"{sched.wall_time_s:.1f} s; stiffness use {sched.stiffness_use_s:.3f} s "
+              f"(sum over wheelsets of the time at k_hi-equivalent)")
+        print(f"  {'run (full model)':28s} {'use s':>7s} {'peak a_c':>9s} {'decay s':>8s} {'end mm':>7s} "
+              f"{'away':>5s} {'decay cond.':>11s}")
+        for r in clean:
+            dec = "-" if r["decay_time_s"] is None else f"{r['decay_time_s']:.2f}"
+            acc = r["peak_carbody_accel_mps2"]
+            print(f"  {r['name']:28s} {r['stiffness_use_s']:7.3f} {'-' if acc is None else f'{acc:.3f}':>9s} "
+                  f"{dec:>8s} {1e3 * r['end_amplitude_m']:7.3f} {r['away_share']:5.2f} {r['decay_ratio']:11.2f}")
+        print("  (decay cond.: each wheelset's lateral displacement and yaw over the horizon's last 0.3 s against "
+              "the decay bound, <= 1 meets it)")
+    if args.plot:
+        fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        t_steps = np.append(sched.t_control_s, args.horizon)    # the last interval drawn to the horizon
+        for j in range(sched.k_px.shape[1]):
+            axs[0].step(t_steps, np.append(sched.k_px[:, j], sched.k_px[-1, j]), where="post",
+                        label=f"wheelset {j + 1}")
+        ratio_opt = rows[0]["decay_ratio"]
+        axs[0].set_title(f"{m.name} at {args.speed:g} m/s: schedule uses {rows[0]['stiffness_use_s']:.2f} wheelset-s "
+                         f"of {args.horizon * sched.k_px.shape[1]:g}; decay condition at {ratio_opt:.2f} of its bound "
+                         f"({'verified' if ratio_opt <= VERIFY_RATIO else 'NOT verified'})", fontsize=9)
+        axs[0].set_ylabel("k_px (N/m)")
+        axs[0].legend(fontsize=7)
+        # the wheelset that moves most under the schedule, whichever it is
+        lat = [w.lateral for w in m.structure.wheelsets]
+        big = m.structure.wheelsets[int(np.argmax(np.abs(rows[0]["_result"].x[:, lat]).max(axis=0)))]
+        for r in rows:
+            res = r["_result"]
+            axs[1].plot(res.t, 1e3 * res.x[:, big.lateral], lw=0.8, label=r["name"])
+        axs[1].axvspan(args.horizon - 0.3, args.horizon, color="0.9", zorder=0, label="decay window (last 0.3 s)")
+        axs[1].set_xlabel("time (s)")
+        axs[1].set_ylabel(f"{big.label} lateral displacement (mm)")
+        axs[1].legend(fontsize=7)
+        for a in axs:
+            a.grid(True)
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=110)
+    # the answer counts only once the exact model confirms it: an open-loop schedule above the soft vehicle's onset
+    # amplifies the optimiser's model error (smooth centre plate, collocation), at 60 m/s into flange hunting
+    verified = rows[0]["decay_ratio"] <= VERIFY_RATIO
+    if not verified:
+        print(f"not verified: on the exact model the schedule misses the decay condition by "
+              f"{rows[0]['decay_ratio']:.3g}x (IPOPT on the smooth model: {sched.status}; end amplitude "
+              f"{1e3 * rows[0]['end_amplitude_m']:.3g} mm, the largest wheelset's lateral displacement); do not "
+              f"use it", file=sys.stderr)
+    elif not sched.success:
+        print("IPOPT did not converge; its last iterate decays on the exact model: feasible, not optimal",
+              file=sys.stderr)
+    return 0 if verified else 1
+
+
+def _curving(args, m, p, u, plt) -> int:
+    from railhunt.solvers.control.curving_schedule import curving_schedule
+
+    print(f"curving schedule of {m.name} at {args.speed:g} m/s on R = {args.radius:g} m, {args.cant_mm:g} mm cant "
+          f"(IPOPT) ...", file=sys.stderr)
+    r = curving_schedule(m, p, u, args.speed, args.radius, args.cant_mm * 1e-3 / 1.5, margin=args.margin,
+                         objective=args.objective)
+    data = {"problem": "curving", "model": m.name, **r.__dict__}
+    if args.json:
+        print(json.dumps(data, indent=1))
+    else:
+        print(f"IPOPT: {r.status} in {r.wall_time_s:.1f} s; minimise {r.objective} on R = {r.radius_m:g} m at "
+              f"{r.speed_mps:g} m/s with linear onset >= {r.required_mps:.1f} m/s (verified: "
+              f"{'-' if r.linear_onset_mps is None else f'{r.linear_onset_mps:.2f}'} m/s)")
+        for w, k in zip(r.wheelsets, r.k_px, strict=True):
+            print(f"  {w['wheelset']}: k_px {k:10.4g} N/m  angle of attack {1e3 * w['angle_of_attack_rad']:7.3f} mrad  "
+                  f"Sigma Y {1e-3 * w['sum_Y_N']:7.2f} kN  T gamma {w['wear_number_N']:7.2f} N")
+        print(f"  objective {r.objective_value:.3f} N; passive: " + ", ".join(
+            f"k_px {k} N/m -> {v['objective_N']:.3f} N (onset {v['linear_onset_mps']:.1f} m/s)"
+            for k, v in r.passive.items()))
+    if args.plot:
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        ax.bar([w["wheelset"] for w in r.wheelsets], r.k_px)
+        ax.set_yscale("log")
+        ax.set_ylabel("optimal k_px (N/m)")
+        ax.set_title(f"{m.name}: min {r.objective} on R {r.radius_m:g} m at {r.speed_mps:g} m/s, onset >= "
+                     f"{r.required_mps:.1f} m/s", fontsize=9)
+        ax.grid(True, axis="y", which="both")
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=110)
+    return 0 if r.success else 1
