@@ -12,7 +12,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from railhunt.modelgen.emit import generate_into
+from railhunt.modelgen.emit.writer import generate_into
 from railhunt.solvers import load_model
 
 

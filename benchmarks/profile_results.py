@@ -32,7 +32,7 @@ KINDS = ("wheelset", "truck", "vehicle")
 
 
 def _generate(args):
-    from railhunt.modelgen import emit
+    from railhunt.modelgen.emit import writer as emit
 
     spec_file, root = args
     emit.regenerate(spec_file, None, target_root=Path(root), log=lambda s: None)

@@ -18,8 +18,22 @@ import hashlib
 import json
 from dataclasses import asdict, dataclass, fields, replace
 
-from railhunt.modelgen.creep import CREEP_LAWS
-
+#: The values each string option accepts (a spec's [derivation] table is checked against them before anything
+#: is derived).
+CHOICES: dict[str, tuple[str, ...]] = {
+    "pitch_rate": ("nominal",),
+    "lateral_creepage": ("tangent", "projection"),
+    "roll_rate_slope": ("contact_angle", "radius_derivative"),
+    "adhesion_limit": ("constant", "normal_force"),
+    "creep_law": ("vermeulen_johnson", "shen_hedrick_elkins", "polach"),
+    "gravity_term": ("conicity", "roll", "none"),
+    "right_two_point": ("mirror", "thesis_bug"),
+    "truck_bolster_moment": ("bolster", "frame"),
+    "centre_plate": ("coulomb", "tanh"),
+    "two_point_entry": ("sliding", "excursion"),
+}
+#: (m) the open interval sliding_layer_m may take
+SLIDING_LAYER_RANGE_M = (0.0, 1e-4)
 
 @dataclass(frozen=True)
 class Options:
@@ -87,6 +101,17 @@ class Options:
     #: profile (1e-7 m is 0.1 um; the flange force it can shift is k_rail times that).
     sliding_layer_m: float = 1e-7
 
+    def __post_init__(self) -> None:
+        # options are checked once, here; the derivation's use sites rely on it and restate no allowed values
+        for name, allowed in CHOICES.items():
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"derivation option {name} = {getattr(self, name)!r}: choose one of "
+                                 f"{', '.join(allowed)}")
+        lo, hi = SLIDING_LAYER_RANGE_M
+        if not lo < self.sliding_layer_m < hi:
+            raise ValueError(f"derivation option sliding_layer_m must be in ({lo:g}, {hi:g}) m, "
+                             f"not {self.sliding_layer_m!r}")
+
     def to_dict(self) -> dict:
         return asdict(self)
 
@@ -97,23 +122,6 @@ class Options:
         """Fields where ``other`` differs from ``self``: {name: (self value, other value)}."""
         return {f.name: (getattr(self, f.name), getattr(other, f.name)) for f in fields(self)
                 if getattr(self, f.name) != getattr(other, f.name)}
-
-
-#: The values each string option accepts (a spec's [derivation] table is checked against them before anything
-#: is derived).
-CHOICES: dict[str, tuple[str, ...]] = {
-    "pitch_rate": ("nominal",),
-    "lateral_creepage": ("tangent", "projection"),
-    "roll_rate_slope": ("contact_angle", "radius_derivative"),
-    "adhesion_limit": ("constant", "normal_force"),
-    "creep_law": CREEP_LAWS,
-    "gravity_term": ("conicity", "roll", "none"),
-    "right_two_point": ("mirror", "thesis_bug"),
-    "truck_bolster_moment": ("bolster", "frame"),
-    "centre_plate": ("coulomb", "tanh"),
-    "two_point_entry": ("sliding", "excursion"),
-}
-
 
 THESIS = Options()
 CONSISTENT = replace(
@@ -127,7 +135,6 @@ CONSISTENT = replace(
 OPTION_SETS: dict[str, Options] = {"thesis": THESIS, "consistent": CONSISTENT}
 
 #: Generated variants derived with another option set than ``thesis`` (so both can be compared side by side).
-
 
 def option_set(name: str, **overrides) -> Options:
     """Named option set with individual fields overridden; unknown names raise ``ValueError``."""

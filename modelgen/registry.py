@@ -11,6 +11,7 @@ This module is pure Python on purpose: no sympy, so it is cheap to import anywhe
 
 from __future__ import annotations
 
+import difflib
 import math
 import re
 from dataclasses import asdict, dataclass
@@ -156,7 +157,7 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in [
        False, "spec bump_stops"),
     _p("C_0", "C_0", "centre-plate viscous yaw damping of the Coulomb band", "N m s/rad", 3.5e7, 0.0, _BIG, True,
        "Table 3-1"),
-    # a spec's own suspension elements ([[elements]], modelgen/elements.py); each has its own, k_e@<element>
+    # a spec's own suspension elements ([[elements]], modelgen/physics/elements.py); each has its own, k_e@<element>
     _p("k_e", "k_e", "stiffness of a spec suspension element (spring-damper, bump stop)", "N/m", 0.0, 0.0, _BIG,
        False, "spec [[elements]]"),
     _p("c_e", "c_e", "damping of a spec suspension element (spring-damper)", "N s/m", 0.0, 0.0, _BIG, False,
@@ -175,7 +176,7 @@ PER_BODY = {
     # share: they stay one value per model
     "wheelset": ("c_px", "c_py", "d_p"),
     "truck": ("m_f", "m_b", "I_fz", "I_bz", "b", "k_sy", "c_sy", "k_spsi", "c_spsi", "T_0", "C_0", "k_bs", "d_bs"),
-    # a spec's [[elements]] (modelgen/elements.py): every element has its own
+    # a spec's [[elements]] (modelgen/physics/elements.py): every element has its own
     "element": ("k_e", "c_e", "k_e_yaw", "c_e_yaw", "d_e", "T_0", "C_0"),
 }
 #: Time-varying inputs of every wheelset (their defaults may be given per wheelset: ``k_px@w3``).
@@ -212,7 +213,6 @@ def get(name: str) -> Parameter:
     try:
         return PARAMETERS[name]
     except KeyError:
-        import difflib
 
         close = difflib.get_close_matches(name, PARAMETERS, n=3)
         hint = f"; did you mean {', '.join(close)}?" if close else ""

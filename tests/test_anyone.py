@@ -159,7 +159,7 @@ def test_every_command_takes_the_spec_values_not_the_thesis_defaults(coach, caps
     out = json.loads(capsys.readouterr().out)
     assert out["parameters"]["m_c"] == 42000.0 and out["parameters"]["b"] == 1.25
     assert out["inputs"]["k_py1"] == 5e5 and out["inputs"]["k_px1"] == 1.5e6 and out["inputs"]["k_px2"] == 1e6
-    from railhunt.solvers.control import schedule
+    from railhunt.tools.commands import schedule
 
     seen = {}
 

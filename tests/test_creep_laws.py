@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from railhunt.modelgen import creep
+from railhunt.modelgen.physics import creep
 from railhunt.tools.cli import main
 
 FX, FY, LIM, KA, KS = sp.symbols("fx fy lim kA kS", real=True)
@@ -84,8 +84,6 @@ def test_shen_hedrick_elkins_scales_the_forces_as_eq_2_10_and_leaves_the_spin_mo
         eps = 1 - beta / 3 + beta**2 / 27 if beta < 3 else 1 / beta        # eq 2.10
         assert vj == pytest.approx([eps * fx, eps * fy, eps * m], rel=1e-12)
         assert she[:2] == pytest.approx(vj[:2], rel=1e-12) and she[2] == m
-    with pytest.raises(ValueError, match="unknown creep_law 'kalker'.*shen_hedrick_elkins"):
-        creep.saturate("kalker", FX, FY, mz, lim)
 
 
 @pytest.mark.slow
@@ -96,8 +94,8 @@ def test_a_shen_hedrick_elkins_wheelset_tends_to_the_thesis_law_as_saturation_va
     near the VJ one."""
     import json
 
-    from railhunt.modelgen.emit import generate_into
-    from railhunt.modelgen.spec import load_spec
+    from railhunt.modelgen.assembly.spec import load_spec
+    from railhunt.modelgen.emit.writer import generate_into
     from railhunt.solvers import load_model
     from railhunt.solvers.dynamics.critical import critical_speeds
     from railhunt.solvers.runtime.model import Model
@@ -127,7 +125,14 @@ def test_a_shen_hedrick_elkins_wheelset_tends_to_the_thesis_law_as_saturation_va
     assert critical_speeds(she).critical_speed_mps == pytest.approx(critical_speeds(vj).critical_speed_mps, rel=0.10)
 
 
-def test_the_option_choices_name_every_creep_law():
-    from railhunt.modelgen.options import CHOICES
+def test_the_option_choices_are_the_laws_the_derivation_knows_and_nothing_else():
+    import sympy as sp
 
-    assert CHOICES["creep_law"] == creep.CREEP_LAWS
+    from railhunt.modelgen.options import CHOICES, Options
+
+    fx, fy, mz = sp.symbols("fx fy mz", real=True)
+    for law in CHOICES["creep_law"]:
+        forces = creep.saturate(law, fx, fy, mz, 1e4, k_a=0.5, k_s=0.5)
+        assert all(sp.sympify(f).free_symbols for f in forces)
+    with pytest.raises(ValueError, match="creep_law.*choose one of vermeulen_johnson"):
+        Options(creep_law="coulomb")

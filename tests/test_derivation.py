@@ -61,8 +61,8 @@ def test_compiled_vm_and_sympy_agree(ws, ws_vm):
 
     import sympy as sp
 
+    from railhunt.modelgen.assembly.topology import MODELS
     from railhunt.modelgen.options import THESIS
-    from railhunt.modelgen.topology import MODELS
 
     spec = MODELS["wheelset"](THESIS)
     pn = spec.used_parameters()

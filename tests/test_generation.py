@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from railhunt.modelgen import emit
+from railhunt.modelgen.assembly.spec import SPEC_DIR
+from railhunt.modelgen.emit import writer as emit
 from railhunt.modelgen.options import THESIS
-from railhunt.modelgen.spec import SPEC_DIR
 from railhunt.solvers.runtime.model import Model, ModelError, library_hash
 from railhunt.tools.cli import main
 
@@ -173,7 +173,7 @@ def test_thesis_code_bolster_bug_is_an_option():
     """The single-truck program's bolster yaw uses the frame moment; eq 3.11 (default) uses the bolster's."""
     import sympy as sp
 
-    from railhunt.modelgen.assembly import TOPOLOGIES, assemble
+    from railhunt.modelgen.assembly.vehicle import TOPOLOGIES, assemble
     from railhunt.modelgen.options import option_set
 
     fixed = assemble(TOPOLOGIES["truck"], option_set("thesis"))

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.control.laws import SwitchingLaw
 from railhunt.solvers.control.collocation import defects, point_times, radau
+from railhunt.solvers.control.laws import SwitchingLaw
 from railhunt.solvers.control.schedule import VERIFY_RATIO, compare_on_case, optimal_time_schedule
 from railhunt.solvers.dynamics.stability import equilibrium
 from railhunt.solvers.studies.tables import uniform_inputs

@@ -1,4 +1,4 @@
-"""The tabulated splines' C jets (``modelgen/spline_jets.py``) against CasADi's B-spline interpolant they stand
+"""The tabulated splines' C jets (``tabulated/spline_jets.py``) against CasADi's B-spline interpolant they stand
 for in the generated code: values, first and second derivatives, at knots, between them, at the table's ends,
 outside it and on NaN; and the placeholders' chain rule against CasADi differentiating through the spline."""
 
@@ -11,8 +11,8 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from railhunt.modelgen import spline_jets as sj
-from railhunt.modelgen import tabulated
+from railhunt.modelgen.tabulated import spline_jets as sj
+from railhunt.modelgen.tabulated import tables as tabulated
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None and shutil.which("cc") is None,
                                 reason="needs a C compiler")

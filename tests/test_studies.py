@@ -4,8 +4,8 @@ import json
 
 import pytest
 
-from railhunt.solvers.studies.study import load_study, run_study
 from railhunt.solvers.studies import study as studies
+from railhunt.solvers.studies.study import load_study, run_study
 
 
 def test_builtin_table_study_linear_matches_thesis_within_5_percent(tmp_path):

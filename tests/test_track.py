@@ -76,8 +76,8 @@ def test_jacobians_against_finite_differences_with_track_inputs(name):
 @pytest.mark.slow
 def test_zero_track_inputs_equal_the_model_without_track():
     """The generated wheelset at zero track inputs against the same derivation without any track input."""
-    from railhunt.modelgen.emit import build_sx, make_functions, options_of, resolve
-    from railhunt.modelgen.topology import wheelset_model
+    from railhunt.modelgen.assembly.topology import wheelset_model
+    from railhunt.modelgen.emit.writer import build_sx, make_functions, options_of, resolve
 
     m = load_model("wheelset")
     spec = wheelset_model("wheelset_notrack", options_of(resolve("wheelset")), "new_wheel", track_inputs=False)

@@ -1,4 +1,4 @@
-"""A tabulated contact evaluated wheel by wheel with its loaded branches only (modelgen/wheel_terms.py) is the
+"""A tabulated contact evaluated wheel by wheel with its loaded branches only (modelgen/tabulated/wheel_terms.py) is the
 contact that evaluates every branch: equal values and Jacobians across every interval of S1002/UIC60, its
 Jacobian against finite differences, and no branch that carries load is ever left out."""
 
@@ -11,12 +11,12 @@ import numpy as np
 import pytest
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.assembly import CONTACT_OUTPUTS, _shared_contact
-from railhunt.modelgen.emit import options_of, profiles_of, sx_from_sympy
-from railhunt.modelgen.spec import SPEC_DIR, load_spec
-from railhunt.modelgen.tabulated import BRANCH_CUT
-from railhunt.modelgen.topology import parameter_symbols
-from railhunt.modelgen.wheel_terms import split_contact_functions
+from railhunt.modelgen.assembly.spec import SPEC_DIR, load_spec
+from railhunt.modelgen.assembly.topology import parameter_symbols
+from railhunt.modelgen.assembly.vehicle import CONTACT_OUTPUTS, _shared_contact
+from railhunt.modelgen.emit.writer import options_of, profiles_of, sx_from_sympy
+from railhunt.modelgen.tabulated.tables import BRANCH_CUT
+from railhunt.modelgen.tabulated.wheel_terms import split_contact_functions
 
 
 @functools.lru_cache(maxsize=1)

@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 324aab6d5debdb3b7abfe4baa083a29436e34e6b67f9cf6154bc88128ef305aa */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 816bbca07ebd1932e5bff0b8f892b91423bb60e674e3544e40648c7e6718736c */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

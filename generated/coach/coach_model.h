@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "coach" -- source sha256: 1b5f53574f40c18d1218c4191d695c6fb1561b6e5f7e1bc2793f7c195cdf58d8 */
+/* Named indices of railhunt model "coach" -- source sha256: 090f805bcbb68a167db0613fcf8d1e96bb8589c1d9ca2f746a66b4589fb5ff27 */
 #ifndef RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 3ed4bd6f2e65b705fbc9257f4c88ee9a9f6dc34a70364bca94bad10400c8a93f */
+/* railhunt generated model "truck" -- source sha256: a195a0b670ed304881ca1dda014c9298fa9f53c479bb82e49de55ad10acc10d2 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

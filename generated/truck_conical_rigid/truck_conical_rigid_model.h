@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 31160f564143bed2ae9faf8e7699e78c69f5bc6d892504e884273688d31c0161 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 88312b7fe4d14d2d481b18a13c955526a6fba10d13ed04436c53a8c7755124ca */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

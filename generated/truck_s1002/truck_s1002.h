@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: 536eaf3d832f12aa2243f9430d18e9c2ec499c24ca6c67051ff8a5b922712c9a */
+/* railhunt generated model "truck_s1002" -- source sha256: 5d9c688a13418e60ea77c670242d77f8ff85f5c65b8bd598188b6e871758c508 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

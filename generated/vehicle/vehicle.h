@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: e27dcf6d4ec5157ed7c6459a05cd482d41c9e6a8d25b89282be3830b0bde7fdd */
+/* railhunt generated model "vehicle" -- source sha256: 3b14c34c5eee7763d353a7bfea9ed2b67711ae2a4a3edec7f83cd15d9cb28e4f */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

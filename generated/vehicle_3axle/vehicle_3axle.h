@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: e96987d45b6a3ebd70258d1c0f447b85bc12581247cd7fb58e08ad313532c787 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: bd86bc331c21b80c9c9056774bd4ffa2830a0ac83ed3c0c84a9902984a268bca */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

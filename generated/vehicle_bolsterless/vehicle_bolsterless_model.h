@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 2b6fe65adbcfa44c9ae6b9b5a1a95cd7d3423a923ccce82a774b27852ef49775 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 8fb31a49b4b55d0e75f0588c94e00af21c5c3b345c2809fbceb21e13f41b898c */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: e4820244cd1841e54720199dc601b612366c97702e4e00504bf0ef1fbe1196ad */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: e245a9e4bb3fe213888ef55e5e961324992013449fa7121649a43423fdc80d64 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 9a7cb8a97f27d8b7a2c3bccd68de49dbb34387ba7e7ec3e2865531e885c1ba32 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 2ba3fb36ec9cc2dbe2d3635fe3c50d5b453c85cf8b56c261758dcd9f3db42cac */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: c23314adc049938a984a508d2072583b526481933a3aacb95387d3e9ef6feff1 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: db2784d57c91d7dbfae9bbe338d043ce42e0d265da8a01eebaeecaa1a348a30c */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

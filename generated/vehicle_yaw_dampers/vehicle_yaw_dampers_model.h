@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: cc1c6c41828f238a607b34d74d0a5debbce6fe9010d4027de0f2c530666ac990 */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 6ac069f89e26b881f825d1fc711d2ad031edfe6bee35991d5a3ff7948e017206 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 3916d596ddf334244edaab755d04f44f954a383dc5b275ee9f8cf6040062cc21 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 79722835a3efde5ba92148b68db086f5c59956cae58497f084421872782f0bad */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

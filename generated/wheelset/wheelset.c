@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: 23140f76e6adecc7f6e75f841bbe31c2fffdd9698cd2d68dc37d7c3ae756233a
+ * source sha256: bf96afa7e61bfb252766edb2b89c0057de91a52f1a1d9108e22932538bd5f325
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -27714,7 +27714,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_all_work_bytes(casadi_int *sz_arg, cas
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "23140f76e6adecc7f6e75f841bbe31c2fffdd9698cd2d68dc37d7c3ae756233a"; }
+const char* railhunt_wheelset_source_hash(void) { return "bf96afa7e61bfb252766edb2b89c0057de91a52f1a1d9108e22932538bd5f325"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 23140f76e6adecc7f6e75f841bbe31c2fffdd9698cd2d68dc37d7c3ae756233a */
+/* Named indices of railhunt model "wheelset" -- source sha256: bf96afa7e61bfb252766edb2b89c0057de91a52f1a1d9108e22932538bd5f325 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

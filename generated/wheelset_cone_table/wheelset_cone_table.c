@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: c9c03c881537871dd195edceddc5771ca64781f094f3ba9693fb53e8a51734ca
+ * source sha256: cc4cb9100d9e1e12feb60d0770be404be3e06a456eb917bb9dc9d8eff492e762
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -9600,7 +9600,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "c9c03c881537871dd195edceddc5771ca64781f094f3ba9693fb53e8a51734ca"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "cc4cb9100d9e1e12feb60d0770be404be3e06a456eb917bb9dc9d8eff492e762"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

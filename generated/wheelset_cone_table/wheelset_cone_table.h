@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: c9c03c881537871dd195edceddc5771ca64781f094f3ba9693fb53e8a51734ca */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: cc4cb9100d9e1e12feb60d0770be404be3e06a456eb917bb9dc9d8eff492e762 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

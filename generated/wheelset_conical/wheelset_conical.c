@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: f0dc8f95f8ff509e0c523755e48e186f97a0761e37fba5dcce3edbe0702a3061
+ * source sha256: 8637a5119d26b28c9c47aefd81ecfe050ae465897de3a20117e37f82a8ce1e85
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4856,7 +4856,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_work_bytes(casadi_int *sz_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "f0dc8f95f8ff509e0c523755e48e186f97a0761e37fba5dcce3edbe0702a3061"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "8637a5119d26b28c9c47aefd81ecfe050ae465897de3a20117e37f82a8ce1e85"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

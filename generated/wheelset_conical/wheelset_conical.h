@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: f0dc8f95f8ff509e0c523755e48e186f97a0761e37fba5dcce3edbe0702a3061 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 8637a5119d26b28c9c47aefd81ecfe050ae465897de3a20117e37f82a8ce1e85 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: d4d2d481d3eeef3d77350356f37864ef385a5e6e138b8fb272f2f048841c17ff
+ * source sha256: d2b662e2a0a5687e2075f40de45d8533bd0ab2901e6a5403a1736e7e1fc1f33c
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4050,7 +4050,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_all_work_bytes(casadi_in
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "d4d2d481d3eeef3d77350356f37864ef385a5e6e138b8fb272f2f048841c17ff"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "d2b662e2a0a5687e2075f40de45d8533bd0ab2901e6a5403a1736e7e1fc1f33c"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

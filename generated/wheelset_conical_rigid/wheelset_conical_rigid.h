@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: d4d2d481d3eeef3d77350356f37864ef385a5e6e138b8fb272f2f048841c17ff */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: d2b662e2a0a5687e2075f40de45d8533bd0ab2901e6a5403a1736e7e1fc1f33c */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

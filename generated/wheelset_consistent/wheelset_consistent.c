@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: aa7f3127d677d8511c6dcc3cdc5cef1a304c9ec398542eb6b7ad95a15b2713fb
+ * source sha256: b73dbc6ab5b0bb0c0c85f29b4e5695f5f55d88a08749fe1ea3b1041877622c1c
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -36314,7 +36314,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "aa7f3127d677d8511c6dcc3cdc5cef1a304c9ec398542eb6b7ad95a15b2713fb"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "b73dbc6ab5b0bb0c0c85f29b4e5695f5f55d88a08749fe1ea3b1041877622c1c"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

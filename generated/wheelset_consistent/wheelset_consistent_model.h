@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: aa7f3127d677d8511c6dcc3cdc5cef1a304c9ec398542eb6b7ad95a15b2713fb */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: b73dbc6ab5b0bb0c0c85f29b4e5695f5f55d88a08749fe1ea3b1041877622c1c */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

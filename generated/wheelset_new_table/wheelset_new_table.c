@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: 3b9b2c888cfe6f5701a8a356897758ad24167233d6e85457b83ef4901d34bfe6
+ * source sha256: 80cdf11422c286e8a71ee37752ebfb9e8912a071d583489ecb70c200180142ae
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -14948,7 +14948,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "3b9b2c888cfe6f5701a8a356897758ad24167233d6e85457b83ef4901d34bfe6"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "80cdf11422c286e8a71ee37752ebfb9e8912a071d583489ecb70c200180142ae"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 3b9b2c888cfe6f5701a8a356897758ad24167233d6e85457b83ef4901d34bfe6 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 80cdf11422c286e8a71ee37752ebfb9e8912a071d583489ecb70c200180142ae */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

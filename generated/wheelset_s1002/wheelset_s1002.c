@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: 91ebabdc928d01a4cc64b7a395d2061617bd859d0348559b06a6dc5b0fbfcd8f
+ * source sha256: 817577101a2f3a9be11d131a6f9de5eb601e3a69d567d0aa57bfefab22154e67
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -28359,7 +28359,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "91ebabdc928d01a4cc64b7a395d2061617bd859d0348559b06a6dc5b0fbfcd8f"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "817577101a2f3a9be11d131a6f9de5eb601e3a69d567d0aa57bfefab22154e67"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

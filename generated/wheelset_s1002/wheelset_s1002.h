@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 91ebabdc928d01a4cc64b7a395d2061617bd859d0348559b06a6dc5b0fbfcd8f */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 817577101a2f3a9be11d131a6f9de5eb601e3a69d567d0aa57bfefab22154e67 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"

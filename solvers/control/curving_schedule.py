@@ -16,12 +16,15 @@ curvature and cant at every body, heading x/R and lateral offset x^2/(2R) of the
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
-from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.simulate import _excursions
+from railhunt.solvers.dynamics.stability import EquilibriumError, equilibrium
 from railhunt.solvers.runtime.model import Model
 from railhunt.solvers.track.inputs import body_positions
 
@@ -51,8 +54,6 @@ def curving_state(model: Model, p: np.ndarray, u: np.ndarray, radius_m: float, c
     The curve is approached from tangent track in ``CURVE_STEPS`` steps of curvature and cant, each Newton
     started from the last equilibrium; a result outside the model's contact range (a wheel beyond its
     derailment excursion, or an angle of attack above 20 mrad) raises EquilibriumError."""
-    from railhunt.solvers.dynamics.simulate import _excursions
-    from railhunt.solvers.dynamics.stability import EquilibriumError
 
     x = None
     for f in np.linspace(1.0 / CURVE_STEPS, 1.0, CURVE_STEPS):
@@ -74,7 +75,6 @@ def curving_state(model: Model, p: np.ndarray, u: np.ndarray, radius_m: float, c
 
 
 def _objective(model, p, u0, idx, radius, cant, kind):
-    from railhunt.solvers.dynamics.stability import EquilibriumError
 
     def f(z):
         u = np.asarray(u0, dtype=float).copy()
@@ -178,9 +178,7 @@ def curving_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speed_mps: flo
                      k_max: float = 2.85e7, sigma_min: float = 1e-3, n_check: int = 4,
                      passive_k: tuple[float, ...] = (2.85e5, 2.85e6)) -> CurvingSchedule:
     """Per-wheelset k_px minimising the steady-curving ``objective`` with the linear onset >= margin x V_op."""
-    import time
 
-    from railhunt.solvers.dynamics.critical import critical_speeds
 
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")

@@ -29,6 +29,7 @@ Every point is verified by the critical-speed calculator.
 
 from __future__ import annotations
 
+import time
 import warnings
 from dataclasses import dataclass, field
 
@@ -37,10 +38,24 @@ import numpy as np
 import scipy.linalg as sla
 
 from railhunt.solvers.control.collocation import defects, point_times, radau
+from railhunt.solvers.control.laws import controller, metrics, relative_yaw
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.simulate import IntegrationError, simulate
 from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.runtime.choices import one_of
 from railhunt.solvers.runtime.interrupt import requested as interrupt_requested
 from railhunt.solvers.runtime.interrupt import reraise_interrupt
 from railhunt.solvers.runtime.model import Model
+
+#: Transcriptions of the time schedule's optimal control problem: Radau collocation of the smooth model, or
+#: multiple shooting with CVODES on the exact one
+TRANSCRIPTIONS = ("collocation", "shooting")
+#: The decay condition on the horizon's last 0.3 s: every node within the fraction, or the rms
+DECAY_NORMS = ("peak", "rms")
+#: IPOPT's initial guess: every k_px stiff, or halfway between soft and stiff
+STARTS = ("stiff", "half")
+#: The stiffness-schedule problems of ``railhunt schedule-stiffness``
+PROBLEMS = ("time", "speed", "curving")
 
 
 def affine_jacobians(model: Model, p: np.ndarray, u0: np.ndarray, idx: list[int], k_lo: float):
@@ -133,7 +148,6 @@ def stiff_decay_ratio(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarra
     ``horizon_s`` (s), about the equilibrium at ``k_lo`` (the time problem's): above 1 the stiffest passive
     vehicle misses the decay condition (the vehicle at 60 m/s over 2 s: 1.7, measured), so the time problem is
     likely infeasible (longer horizon or a larger decay fraction).  ``run``: that run, if already simulated."""
-    from railhunt.solvers.dynamics.simulate import simulate
 
     idx = model.input_indices("k_px")
     u_lo = np.asarray(u0, dtype=float).copy()
@@ -222,14 +236,10 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     ``plate_band_factor`` widens the regularised centre plate's viscous band (C_0 divided by it in the smooth
     rhs; collocation only); ``switch_weight`` adds ``switch_weight`` dt sum (w_k+1 - w_k)^2 to the objective
     (w the stiffness share, 0..1).  Both default to off: neither helped convergence (benchmarks/RESULTS.md)."""
-    import time
 
-    if method not in ("collocation", "shooting"):
-        raise ValueError(f"method must be 'collocation' or 'shooting', not {method!r}")
-    if decay_norm not in ("peak", "rms"):
-        raise ValueError(f"decay_norm must be 'peak' or 'rms', not {decay_norm!r}")
-    if start not in ("stiff", "half"):
-        raise ValueError(f"start must be 'stiff' or 'half', not {start!r}")
+    one_of("method", method, TRANSCRIPTIONS)
+    one_of("decay_norm", decay_norm, DECAY_NORMS)
+    one_of("start", start, STARTS)
     t0 = time.perf_counter()
     idx = model.input_indices("k_px")
     n, m = model.nx, len(idx)
@@ -332,7 +342,6 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
         return ca.nlpsol("time_schedule", "ipopt", nlp, opts), lbg + lbn, ubg + ubn, S.numel()
 
-    from railhunt.solvers.dynamics.simulate import simulate
 
     if start_schedule is not None:
         if start_schedule.k_px.shape != (nc, m):
@@ -343,7 +352,6 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
                          dt_out=min(control_dt_s, 0.005), stop_on_derailment=False)
         w0 = np.clip((start_schedule.k_px.T - k_lo) / scale, 0, 1)
     elif warm_law is not None:
-        from railhunt.solvers.control.laws import controller
 
         ctrl = controller(model, warm_law, u_lo)
         guess = simulate(model, p, x0=x0, t_end=horizon_s, control=ctrl, stop_on_derailment=False)
@@ -518,7 +526,6 @@ def speed_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speeds_mps, marg
                    k_min: float = 2.85e4, k_max: float = 2.85e7, sigma_min: float = 1e-3,
                    n_check: int = 6) -> list[SpeedSchedulePoint]:
     """Smallest uniform k_px (N/m) keeping the linear onset >= margin x V_op for each V_op (m/s)."""
-    from railhunt.solvers.dynamics.critical import critical_speeds
 
     idx = model.input_indices("k_px")
     out = []
@@ -555,7 +562,6 @@ def speed_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speeds_mps, marg
 def away_share(model: Model, result, k_lo: float) -> float:
     """Share of the stiffness use (k_px - k_lo) spent while each wheelset's yaw relative to its frame moves away
     from zero (s ds/dt > 0): 1 = stiffens only on the way out (the yaw-work law), 0.5 = phase-blind."""
-    from railhunt.solvers.control.laws import relative_yaw
 
     num = den = 0.0
     for w in model.structure.wheelsets:
@@ -579,8 +585,6 @@ def compare_on_case(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray,
 
     With a schedule, the passive yardstick runs too: a constant k_px = k_lo + s (k_hi - k_lo) on every wheelset
     with the schedule's share s = use / (t_end n_wheelsets), the same stiffness use spent without switching."""
-    from railhunt.solvers.control.laws import controller, metrics
-    from railhunt.solvers.dynamics.simulate import IntegrationError, simulate
 
     u_lo = np.asarray(u0, dtype=float).copy()
     u_lo[model.input_indices("k_px")] = k_lo

@@ -23,6 +23,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from railhunt.solvers.control.laws import SwitchingLaw, controller, metrics
+from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.nonlinear import judge, lateral_motion, run_length_s
 from railhunt.solvers.dynamics.simulate import simulate
 from railhunt.solvers.dynamics.stability import equilibrium
@@ -104,7 +105,6 @@ def passive_tradeoff(model: Model, p: np.ndarray, u0: np.ndarray, k_lo: float, k
                      target: str = "k_px") -> list[dict]:
     """The yardstick: linear onset speed (m/s) for constant ``target`` stiffness between k_lo and k_hi (N/m),
     against the fraction of time stiff it corresponds to, f = (k - k_lo)/(k_hi - k_lo) (1 at k_hi)."""
-    from railhunt.solvers.dynamics.critical import critical_speeds
 
     out = []
     idx = model.input_indices(target)

@@ -31,7 +31,9 @@ import numpy as np
 from railhunt.solvers.dynamics import nonlinear
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.saltation import PiecewiseFlow
+from railhunt.solvers.dynamics.simulate import simulate
 from railhunt.solvers.dynamics.stability import equilibrium, modes, reference_wheelset
+from railhunt.solvers.runtime.choices import one_of
 from railhunt.solvers.runtime.interrupt import check as interrupt_check
 from railhunt.solvers.runtime.interrupt import reraise_interrupt
 from railhunt.solvers.runtime.model import Model
@@ -47,6 +49,15 @@ RESIDUAL_FLOOR = 1e-8
 #: the shooting's noise in V (about 3e-6 m/s, above) flips its sign, and three such orbits made "folds" at equal
 #: speeds (Table 4-3's soft cells on the vehicle, benchmarks/RESULTS.md); a turn that shallow is no critical speed
 FOLD_DV_MPS = 1e-3
+
+#: Continuation step parametrisations: pseudo-arclength in (orbit, period, speed), or steps in amplitude
+PARAMETRISATIONS = ("arclength", "amplitude")
+#: How orbit Jacobians (monodromy matrices) are found: auto, CVODES sensitivities with saltation, or differences
+MONODROMY = ("auto", "saltation", "differences")
+#: ``nonlinear_critical_speed``'s methods
+NONLINEAR_METHODS = ("thesis", "ramp", "continuation")
+#: ``critical-speed --method``: the linear onset alone, or with one of the nonlinear methods
+CRITICAL_METHODS = ("linear", *NONLINEAR_METHODS)
 
 
 @dataclass
@@ -201,7 +212,6 @@ def _orbit_measures(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k
     """max |x_k - x*_k| over the orbit z = (x0, T, V), the time (s) each wheelset spends off the tread on it
     (None without contact regimes), and every wheelset's max |y_w - y_w*| (m, axle order), from a dense
     re-integration with parameters p."""
-    from railhunt.solvers.dynamics.simulate import simulate
 
     n = model.nx
     T, V = z[n], z[n + 1]
@@ -297,10 +307,8 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     ``GRAZING_STOP_REL`` of it a run from the last orbit just below it decides: if it keeps the cycle, the branch
     goes on from that run's cycle on the tread; if not, it ends there (``ends_at_grazing``, a non-smooth fold).
     The branch's ``hopf`` is then "from a simulated cycle"."""
-    if parametrisation not in ("arclength", "amplitude"):
-        raise ValueError(f"parametrisation must be 'arclength' or 'amplitude', not {parametrisation!r}")
-    if monodromy not in ("auto", "saltation", "differences"):
-        raise ValueError(f"monodromy must be 'auto', 'saltation' or 'differences', not {monodromy!r}")
+    one_of("parametrisation", parametrisation, PARAMETRISATIONS)
+    one_of("monodromy", monodromy, MONODROMY)
     p = model.p_default.copy() if p is None else np.asarray(p, dtype=float).copy()
     u = model.u_default.copy() if u is None else np.asarray(u, dtype=float)
     lin = critical_speeds(model, p, u, n_grid=80, v_max=v_range[1])
@@ -669,7 +677,6 @@ def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V
     (``CYCLE_SETTLED``) or for CYCLE_RUN_MAX_S.  T (s) is the mean of its last four periods (``_mean_period``).
     A starting guess for Newton, not an orbit.  ``report`` (a dict) receives the last period-to-period drift and
     the time run, ``settle_drift`` = (drift, s)."""
-    from railhunt.solvers.dynamics.simulate import simulate
 
     q = np.asarray(p, dtype=float).copy()
     q[model.params["V"].index] = V
@@ -981,8 +988,7 @@ def nonlinear_critical_speed(model: Model, p: np.ndarray, u: np.ndarray, method:
                                   rate_mps2=o.get("rate_mps2", 0.05), tol_rel=o.get("tol_rel", 0.01),
                                   dwell_s=o.get("dwell_s"), progress=progress)
         return NonlinearSpeed(r.critical_speed_mps, r.status, r.wheelset)
-    if method != "continuation":
-        raise ValueError(f"nonlinear method must be thesis, ramp or continuation, not {method!r}")
+    one_of("nonlinear method", method, NONLINEAR_METHODS)
 
     def step(pt, k, n):
         if progress is not None:

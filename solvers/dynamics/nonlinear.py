@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.simulate import _excursions, simulate
 from railhunt.solvers.dynamics.stability import equilibrium
 from railhunt.solvers.runtime.model import Model
@@ -334,7 +335,6 @@ def hunting_state(model: Model, p: np.ndarray, u: np.ndarray, t_s: float = 20.0)
     """A state on the hunting motion: the end of a ``t_s`` s run at 1.3 x the linear critical speed (capped at the
     speed's upper bound) from the thesis disturbance, where the ramp method starts.  ValueError when the model has
     no linear critical speed in the speed range (no hunting to start from)."""
-    from railhunt.solvers.dynamics.critical import critical_speeds
 
     vc = critical_speeds(model, p, u).critical_speed_mps
     if vc is None:

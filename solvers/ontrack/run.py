@@ -14,8 +14,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from railhunt.solvers.dynamics.critical import _set_speed
 from railhunt.solvers.dynamics.simulate import MAX_RESULT_BYTES, SimulationResult, result_bytes_per_sample, simulate
-from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.dynamics.stability import equilibrium, modes
 from railhunt.solvers.ontrack import criteria as crit
 from railhunt.solvers.runtime import batch
 from railhunt.solvers.runtime.model import Model
@@ -131,8 +132,6 @@ def hunting_frequency(model: Model, p: np.ndarray, u: np.ndarray, speed: float) 
     """Frequency (Hz) of the hunting mode of the linearised model at ``speed`` (m/s): the least-damped
     oscillatory mode (above 0.5 Hz) in which the wheelsets move laterally at least as much as any other body
     (the carbody's sway modes are not hunting); else the least-damped oscillatory mode."""
-    from railhunt.solvers.dynamics.critical import _set_speed
-    from railhunt.solvers.dynamics.stability import modes
 
     q = _set_speed(model, p, speed)
     x = equilibrium(model, q, u)
@@ -288,6 +287,6 @@ def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInput
             if c["passed"] is not None:
                 c["passed"] = False
     notes.append("wheel loads Q exclude the quasi-static load transfer of the carbody's cant-deficiency force "
-                 "(modelgen/track.py)")
+                 "(modelgen/physics/track.py)")
     return TrackTestResult(model.name, V, f0, f0_src, out, sig, windows, sim, wall, float(track.fade_end),
                            P0, mb, notes)

@@ -11,6 +11,7 @@ manifest's source hash.  Without a C compiler the serialized CasADi functions ar
 from __future__ import annotations
 
 import ctypes
+import difflib
 import hashlib
 import json
 import math
@@ -169,7 +170,6 @@ class Model:
     def __init__(self, name: str, backend: str = "auto", library: Path | None = None):
         folder = find_model_folder(name)
         if folder is None:
-            import difflib
 
             known = available_models()
             close = difflib.get_close_matches(name, known, n=3)
@@ -348,7 +348,6 @@ class Model:
             if scoped and name not in self.params:
                 continue
             if name not in self.params:
-                import difflib
 
                 close = difflib.get_close_matches(name, self.param_names + self.input_names, n=3)
                 hint = f"; did you mean {', '.join(close)}?" if close else ""

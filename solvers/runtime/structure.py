@@ -1,6 +1,6 @@
 """A model's structure, read from its manifest: bodies, wheelsets and which state, input and output is what.
 
-The generator writes the ``structure`` block (``modelgen/structure.py``); analyses ask it for "the lateral
+The generator writes the ``structure`` block (``modelgen/assembly/structure.py``); analyses ask it for "the lateral
 displacement of wheelset 2" or "the carbody's lateral velocity" and never look a state up by its name, so a
 model with other names (another vehicle, another naming scheme) runs through every analysis unchanged.
 """
@@ -57,7 +57,7 @@ TRACK_RANGES = {"rail_left": (-MAX_IRREGULARITY_M, MAX_IRREGULARITY_M),
 
 @dataclass(frozen=True)
 class TrackInput:
-    """One track input of the model (``modelgen/track.py``): ``quantity`` ("rail_left", "rail_right" m;
+    """One track input of the model (``modelgen/physics/track.py``): ``quantity`` ("rail_left", "rail_right" m;
     "curvature" 1/m; "cant" rad; "lateral" m, "heading" rad of the track in the vehicle reference frame) at
     ``body``, whose position along the track is x = sum(coefficient * parameter) m ahead of the reference."""
 
@@ -69,7 +69,7 @@ class TrackInput:
 
 @dataclass(frozen=True)
 class Element:
-    """A spec's suspension element (``modelgen/elements.py``): ``kind`` ("spring_damper", "bump_stop",
+    """A spec's suspension element (``modelgen/physics/elements.py``): ``kind`` ("spring_damper", "bump_stop",
     "yaw_spring_damper", "centre_plate") between ``bodies`` (body names), attached at ``points_m`` (m, each in its
     body's frame), along ``axis``; ``parameters`` maps each of its parameters (k_e, c_e, ...) to its name in the
     model (k_e@<name>)."""

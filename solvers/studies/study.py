@@ -37,6 +37,7 @@ import json
 import os
 import re
 import sys
+import threading
 import traceback
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -45,8 +46,19 @@ from pathlib import Path
 
 import numpy as np
 
-from railhunt.solvers.control.laws import KINDS
+from railhunt.solvers import load_model
+from railhunt.solvers.control.laws import KINDS, SwitchingLaw
+from railhunt.solvers.control.semiactive import law_speeds
+from railhunt.solvers.dynamics.continuation import nonlinear_critical_speed
+from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.ontrack.run import GROUPS, run_track_test
 from railhunt.solvers.runtime.interrupt import ignore_in_worker, reraise_interrupt, stop_pool
+from railhunt.solvers.runtime.model import ModelError
+from railhunt.solvers.runtime.paths import available_models
+from railhunt.solvers.studies.tables import THESIS_STUDIES, THESIS_TABLES
+from railhunt.solvers.track.inputs import track_inputs
+from railhunt.solvers.track.irregularity import SPECTRA, synthesise
+from railhunt.solvers.track.route import tangent
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -58,7 +70,6 @@ BUILTIN: dict[str, dict] = {}
 
 
 def _register_builtins():
-    from railhunt.solvers.studies.tables import THESIS_STUDIES, THESIS_TABLES
 
     for key, tab in THESIS_TABLES.items():
         flat = [v for row in tab["thesis"] for v in row]
@@ -261,8 +272,6 @@ def study_from_data(data: dict, origin: str, default_name: str, method: str | No
 
 def _check_against_model(st: Study) -> None:
     """Every case's settings are names the model knows, with values inside their ranges (SI units)."""
-    from railhunt.solvers.runtime.model import ModelError, load_model
-    from railhunt.solvers.runtime.paths import available_models
 
     known = available_models()
     if st.model not in known:
@@ -293,7 +302,6 @@ def _check_against_model(st: Study) -> None:
 
 
 def _check_track_case(i: int, settings: dict) -> None:
-    from railhunt.solvers.track.irregularity import SPECTRA
 
     sp = settings.get("spectrum")
     if sp not in SPECTRA:
@@ -318,9 +326,6 @@ def case_key(model_hash: str, settings: dict, method: str, options: dict | None 
 
 def run_case(model_name: str, settings: dict, method: str, options: dict) -> dict:
     """One case, in any process: load the generated model by name and compute its critical speed (m/s)."""
-    from railhunt.solvers import load_model
-    from railhunt.solvers.dynamics.continuation import nonlinear_critical_speed
-    from railhunt.solvers.dynamics.critical import critical_speeds
 
     m = load_model(model_name)
     if method == "semi-active":
@@ -349,8 +354,6 @@ def run_case(model_name: str, settings: dict, method: str, options: dict) -> dic
 
 
 def _semi_active_case(m, settings: dict, options: dict) -> dict:
-    from railhunt.solvers.control.laws import SwitchingLaw
-    from railhunt.solvers.control.semiactive import law_speeds
 
     law_set = {k: settings[k] for k in LAW_KEYS if k in settings}
     u, p = m.split_settings({k: v for k, v in settings.items() if k not in LAW_KEYS})
@@ -372,11 +375,6 @@ def _track_case(m, settings: dict, options: dict) -> dict:
     """The lowest speed (m/s) of a sweep at which the simulated EN 14363 test fails its stability criterion
     (Sigma Y rms or bogie-frame acceleration, or the run leaves the flange region), beside the linear critical
     speed."""
-    from railhunt.solvers.dynamics.critical import critical_speeds
-    from railhunt.solvers.ontrack.run import GROUPS, run_track_test
-    from railhunt.solvers.track.inputs import track_inputs
-    from railhunt.solvers.track.irregularity import synthesise
-    from railhunt.solvers.track.route import tangent
 
     track = {k: settings[k] for k in TRACK_KEYS if k in settings}
     u, p = m.split_settings({k: v for k, v in settings.items() if k not in TRACK_KEYS})
@@ -498,7 +496,6 @@ class CaseStore:
 def _dask_client(scheduler: str, workers: int | None, timeout_s: float):
     """(client, cluster or None).  The connection runs in a watched thread: Dask's own timeout does not cover a
     server that accepts the connection and then never answers."""
-    import threading
 
     try:
         from dask.distributed import Client, LocalCluster  # optional dependency: pip install railhunt[dask]
@@ -555,7 +552,6 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
 
 
 def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
-    from railhunt.solvers import load_model
 
     method = study.method
     model = load_model(study.model)
@@ -656,7 +652,6 @@ def _with_unit(model, name: str) -> str:
 def plot_study(study: Study, rows: list[dict], path: str | Path) -> None:
     """Critical speed versus the study's first grid parameter, one curve per combination of the others (thesis
     Figures 2-27, 2-33, 2-43, 3-9, 3-13, 3-17, 3-20, 4-15); the thesis's printed values dotted."""
-    from railhunt.solvers import load_model
     from railhunt.tools.figures.dynamics import plt
 
     keys = list(study.grid)

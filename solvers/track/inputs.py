@@ -5,7 +5,7 @@ the body is (x ahead of the vehicle's reference, the carbody centre).  From a ro
 module builds one CasADi Function u_track(s) giving those inputs with the vehicle reference at s (m), so that
 the integrator sees a smooth input along the run instead of a piecewise-constant one:
 
-* rails: alignment +- gauge/2 at s + x (``modelgen/track.py`` conventions);
+* rails: alignment +- gauge/2 at s + x (``modelgen/physics/track.py`` conventions);
 * curvature 1/R at s + x; cant angle: the route's cant plus cross-level / rail spacing at s + x;
 * the track centreline's heading Theta(s + x) - Theta(s) and lateral offset
   Yc(s + x) - Yc(s) - x Theta(s) in the reference frame, with Theta = integral of the curvature and

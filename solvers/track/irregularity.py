@@ -33,6 +33,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from scipy.signal import welch
 
 QUANTITIES = ("alignment", "cross_level", "gauge")
 #: FRA class -> (A_v, A_a in cm^2 rad/m, Omega_s, Omega_c in rad/m); Garg and Dukkipati 1984, Table 10.2
@@ -133,7 +134,6 @@ def synthesise(spectrum: str, length_m: float, seed: int = 0, ds: float = 0.25,
 
 def periodogram(values: np.ndarray, ds: float) -> tuple[np.ndarray, np.ndarray]:
     """(Omega rad/m, one-sided PSD m^2/(rad/m)) of a sampled irregularity by Welch's method (scipy.signal)."""
-    from scipy.signal import welch
 
     f, pxx = welch(values, fs=1.0 / ds, nperseg=min(len(values), 4096), detrend="constant")
     return 2 * np.pi * f, pxx / (2 * np.pi)

@@ -10,7 +10,7 @@ Two file formats (docs/track.md):
 * CSV with a header naming each column and its unit: ``s_m``, ``curvature_1/m``, ``cant_mm`` (or ``cant_m``),
   and optionally ``speed_limit_kmh`` (or ``speed_limit_m/s``); values between rows are interpolated linearly.
 
-Sign conventions as in ``modelgen/track.py``: a curve to the left has positive curvature and the cant raises
+Sign conventions as in ``modelgen/physics/track.py``: a curve to the left has positive curvature and the cant raises
 its outer (right) rail, so cant angle and curvature have the same sign in a curve.  Every error is one line
 naming the file, the key or row, its unit and the allowed range.
 """

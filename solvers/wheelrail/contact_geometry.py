@@ -37,6 +37,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 from scipy.interpolate import CubicSpline
+from scipy.ndimage import minimum_filter1d
 from scipy.optimize import brentq
 
 from railhunt.solvers.wheelrail import hertz, kalker
@@ -345,7 +346,6 @@ def _minima(gap: np.ndarray, window: int) -> list[int]:
     """Indices of the separate minima of the gap: lowest within +-window points, then distinct."""
     g = np.where(np.isfinite(gap), gap, np.inf)
     n = len(g)
-    from scipy.ndimage import minimum_filter1d
 
     low = minimum_filter1d(g, size=2 * window + 1, mode="nearest")
     cand = np.flatnonzero((g <= low) & np.isfinite(g))

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -346,7 +347,6 @@ def describe(p: Profile) -> str:
 
 def resample(p: Profile, spacing_m: float) -> Profile:
     """The same profile through its points, at a uniform arc-length spacing (m); for resolution studies."""
-    from scipy.interpolate import CubicSpline
 
     s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(p.y), np.diff(p.z)))])
     n = max(int(math.ceil(s[-1] / spacing_m)), 2)

@@ -16,7 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from railhunt.solvers.wheelrail.profile_io import SHIPPED
+from railhunt.solvers.wheelrail import conicity as co
+from railhunt.solvers.wheelrail import contact_geometry as cg
+from railhunt.solvers.wheelrail.contact_geometry import Setup
+from railhunt.solvers.wheelrail.profile_io import SHIPPED, ProfileError, catalogue, load, parse_inclination, tomllib
 from railhunt.tools import validate as val
 from railhunt.tools.output import atomic_text
 from railhunt.tools.validate import InputError, number
@@ -26,7 +29,6 @@ CASES = SHIPPED / "cases"
 
 def inclination(text: str) -> float:
     """--inclination: '1:40', '1/40' or a tangent such as 0.025 (0 for upright rails)."""
-    from railhunt.solvers.wheelrail.profile_io import parse_inclination
 
     try:
         return parse_inclination(text)
@@ -105,7 +107,6 @@ def _case(args) -> dict:
             raise InputError(f"--case {args.case}: no such file and no shipped case of that name (shipped: "
                              f"{', '.join(sorted(f.stem for f in CASES.glob('*.toml')))})")
         path = shipped
-    from railhunt.solvers.wheelrail.profile_io import tomllib
 
     try:
         data = tomllib.loads(path.read_text())
@@ -139,7 +140,6 @@ def _case(args) -> dict:
 
 
 def _shipped_names() -> set[str]:
-    from railhunt.solvers.wheelrail.profile_io import catalogue
 
     return set(catalogue())
 
@@ -157,7 +157,6 @@ def resolve(args) -> dict:
 
 
 def _profiles(o: dict):
-    from railhunt.solvers.wheelrail.profile_io import ProfileError, load
 
     if not (o.get("wheel") or (o.get("wheel_left") and o.get("wheel_right"))):
         raise InputError("--wheel is required (a shipped wheel profile such as S1002, or a file)")
@@ -175,7 +174,6 @@ def _profiles(o: dict):
 
 
 def setup(o: dict):
-    from railhunt.solvers.wheelrail.contact_geometry import Setup
 
     r = o["radius"]
     return Setup(gauge_m=o["gauge"], gauge_depth_m=o["gauge_depth"], gauge_reference=o["gauge_point"],
@@ -199,7 +197,6 @@ def _displacements(o: dict) -> np.ndarray:
 
 
 def _pair(o: dict):
-    from railhunt.solvers.wheelrail import contact_geometry as cg
 
     prof = _profiles(o)
     s = setup(o)
@@ -226,7 +223,6 @@ def _progress(k: int, n: int) -> None:
 
 
 def cmd_contact_geometry(args) -> int:
-    from railhunt.solvers.wheelrail import contact_geometry as cg
 
     val.figure_file(args.plot)
     csv_path = val.output_file(args.csv, "--csv", (".csv",))
@@ -291,8 +287,6 @@ def _write_csv(path: Path, steps) -> None:
 
 
 def cmd_conicity(args) -> int:
-    from railhunt.solvers.wheelrail import conicity as co
-    from railhunt.solvers.wheelrail import contact_geometry as cg
 
     val.figure_file(args.plot)
     o = resolve(args)

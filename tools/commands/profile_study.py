@@ -20,8 +20,12 @@ import itertools
 import json
 import os
 import sys
+import tempfile
 from pathlib import Path
 
+from railhunt.solvers.studies.study import run_study, study_from_data
+from railhunt.solvers.wheelrail.profile_io import tomllib
+from railhunt.tools import validate as val
 from railhunt.tools.output import atomic_text
 from railhunt.tools.validate import InputError
 
@@ -30,7 +34,6 @@ def has_profile_grid(path: str) -> bool:
     p = Path(path)
     if p.suffix != ".toml" or not p.is_file():
         return False
-    from railhunt.solvers.wheelrail.profile_io import tomllib
 
     try:
         return "profile_grid" in tomllib.loads(p.read_text())
@@ -39,8 +42,8 @@ def has_profile_grid(path: str) -> bool:
 
 
 def _variants(data: dict, origin: str) -> tuple[str, list[dict]]:
-    from railhunt.modelgen.spec import shipped_specs
-    from railhunt.modelgen.tabulated import KEYS
+    from railhunt.modelgen.assembly.spec import shipped_specs
+    from railhunt.modelgen.tabulated.tables import KEYS
 
     grid = data.pop("profile_grid")
     model = data.get("model")
@@ -66,10 +69,8 @@ def _spec_text(model: str, name: str, settings: dict) -> str:
 
 def run_profile_study(args) -> int:
     """`railhunt study FILE` for a study file with a ``[profile_grid]``."""
-    from railhunt.modelgen import emit
-    from railhunt.modelgen.spec import SpecError, load_spec
-    from railhunt.solvers.wheelrail.profile_io import tomllib
-    from railhunt.tools import validate as val
+    from railhunt.modelgen.assembly.spec import SpecError, load_spec
+    from railhunt.modelgen.emit import writer as emit
 
     origin = args.study
     data = tomllib.loads(Path(origin).read_text())
@@ -77,7 +78,6 @@ def run_profile_study(args) -> int:
     name = data.get("name", Path(origin).stem)
     out = val.out_folder(args.out or f"out/{name}")
     models = out / "models"
-    import tempfile
 
     specs = []
     with tempfile.TemporaryDirectory() as td:  # every variant checked before anything is written
@@ -102,7 +102,6 @@ def run_profile_study(args) -> int:
             print(f"  generating profile variant {k + 1}/{len(specs)}: {vname} ({_s})", file=sys.stderr)
             emit.regenerate(str(f), None, target_root=models, log=lambda _: None)
     os.environ["RAILHUNT_MODELS"] = str(models)
-    from railhunt.solvers.studies.study import run_study, study_from_data
 
     merged, keys = [], list(variants[0])
     for vname, _f, s in specs:

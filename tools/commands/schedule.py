@@ -6,14 +6,91 @@ import json
 import sys
 import time
 
+import numpy as np
+
+from railhunt.solvers import load_model
+from railhunt.solvers.control.curving_schedule import OBJECTIVES, curving_schedule
+from railhunt.solvers.control.laws import SwitchingLaw
+from railhunt.solvers.control.schedule import (
+    DECAY_NORMS,
+    PROBLEMS,
+    STARTS,
+    TRANSCRIPTIONS,
+    VERIFY_RATIO,
+    compare_on_case,
+    speed_schedule,
+    stiff_decay_ratio,
+    verified_time_schedule,
+)
 from railhunt.tools import validate as val
-from railhunt.tools.validate import InputError
+from railhunt.tools.commands import shared
+from railhunt.tools.validate import InputError, number
+
+
+def add_parsers(sub) -> None:
+    sc = sub.add_parser("schedule-stiffness", help="optimal k_px schedules through nlpsol/IPOPT (time, speed or "
+                                                   "curving)")
+    sc.add_argument("problem", choices=PROBLEMS,
+                    help="time: k_px(t) per wheelset; speed: k_px(V_op); curving: k_px per wheelset for a curve "
+                         "under the stability constraint")
+    shared.add_model(sc)
+    shared.add_set(sc, "; every value not set is the model's own default")
+    sc.add_argument("--speed", type=shared.SPEED, default=30.0, help="time problem: forward speed in m/s (default 30)")
+    sc.add_argument("--horizon", type=number("s", 0.0, 60.0, lo_open=True), default=2.0,
+                    help="time problem: horizon in s, (0, 60] (default 2)")
+    sc.add_argument("--control-dt", type=shared.POSITIVE_S, default=0.1,
+                    help="time problem: control interval in s, (0, horizon] (default 0.1)")
+    sc.add_argument("--k-lo", type=shared.STIFFNESS, default=2.85e5, help="soft k_px in N/m (default 2.85e5)")
+    sc.add_argument("--k-hi", type=shared.STIFFNESS, default=2.85e6, help="stiff k_px in N/m (default 2.85e6)")
+    sc.add_argument("--max-iter", type=number("", 1, 10000, integer=True), default=500,
+                    help="IPOPT iteration limit, 1-10000 (default 500)")
+    sc.add_argument("--max-cpu", type=number("s", 1.0, 1e5), default=600.0,
+                    help="time problem: IPOPT CPU-time limit in s, [1, 1e5] (default 600)")
+    sc.add_argument("--method", choices=TRANSCRIPTIONS, default="collocation",
+                    help="time problem: Radau collocation of the smooth model (centre plate regularised; default) "
+                         "or multiple shooting with CVODES on the exact model")
+    sc.add_argument("--collocation-dt", type=number("s", 1e-3, 0.1), default=0.02,
+                    help="time problem, collocation: interval in s, [0.001, 0.1], dividing --control-dt "
+                         "(default 0.02)")
+    sc.add_argument("--start", choices=STARTS, default="stiff",
+                    help="time problem, collocation: IPOPT's initial guess, the passive run with every k_px at "
+                         "--k-hi (default) or halfway between --k-lo and --k-hi")
+    sc.add_argument("--decay-penalty", type=number("s/mm", 0.0, 1e6), default=0.0,
+                    help="time problem: 0 (default) keeps the decay bounds hard; > 0 makes them elastic at this cost "
+                         "in the objective (s of stiffness use) per mm (lateral) or mrad (yaw) of violation, "
+                         "[0, 1e6]; the status says any violation left (measured: it removes IPOPT's stall on "
+                         "dependent active bounds but converges no faster, benchmarks/RESULTS.md)")
+    sc.add_argument("--decay-fraction", type=number("", 0.0, 1.0, lo_open=True), default=0.1,
+                    help="time problem: the share of the initial amplitude (of each wheelset's lateral "
+                         "displacement in m and yaw in rad) the motion must decay to by the end of the horizon, "
+                         "(0, 1] (default 0.1)")
+    sc.add_argument("--verify-passes", type=number("", 0, 10, integer=True), default=3,
+                    help="time problem: while the exact model's re-simulation misses the decay condition by more "
+                         "than 10 %%, solve again from the answer with the optimiser's decay fraction divided by "
+                         "the miss, at most this many times, 0-10 (default 3)")
+    sc.add_argument("--decay-norm", choices=DECAY_NORMS, default="rms",
+                    help="time problem: the decay condition over the horizon's last 0.3 s, on every wheelset's "
+                         "lateral displacement (m) and yaw (rad): its root mean square within the decay fraction "
+                         "/ sqrt(2) of the initial amplitude (default; one row each), or every collocation node "
+                         "within the decay fraction (one row per node: IPOPT stalls on their dependent active "
+                         "bounds above 30 m/s on the vehicle, benchmarks/RESULTS.md)")
+    sc.add_argument("--speeds", type=shared.SPEED, nargs="+", default=[20.0, 30.0, 40.0, 50.0],
+                    help="speed problem: operating speeds in m/s")
+    sc.add_argument("--margin", type=number("", 1.0, 5.0), default=1.2,
+                    help="speed problem: onset >= margin x V_op, [1, 5] (default 1.2)")
+    sc.add_argument("--radius", type=number("m", 150.0, 1e5), default=1200.0,
+                    help="curving problem: curve radius in m, [150, 1e5] (default 1200)")
+    sc.add_argument("--cant-mm", type=number("mm", 0.0, 250.0), default=100.0,
+                    help="curving problem: cant in mm, [0, 250] (default 100)")
+    sc.add_argument("--objective", choices=OBJECTIVES, default="wear",
+                    help="curving problem: minimise the wear numbers (N) or the guiding forces |Sigma Y| (N)")
+    sc.add_argument("--json", action="store_true", help="print one JSON object")
+    sc.add_argument("--plot", metavar="FILE", help="write a figure (PNG, PDF, SVG)")
+    sc.set_defaults(func=cmd_schedule)
 
 
 def cmd_schedule(args) -> int:
-    import numpy as np
 
-    from railhunt.solvers import load_model
     from railhunt.tools.figures.dynamics import plt
 
     val.figure_file(args.plot)
@@ -43,7 +120,6 @@ def cmd_schedule(args) -> int:
     if args.problem == "curving":
         return _curving(args, m, p, u, plt)
     if args.problem == "speed":
-        from railhunt.solvers.control.schedule import speed_schedule
 
         t0 = time.perf_counter()
         pts = speed_schedule(m, p, u, args.speeds, margin=args.margin)
@@ -71,13 +147,6 @@ def cmd_schedule(args) -> int:
             fig.tight_layout()
             fig.savefig(args.plot, dpi=110)
         return 0 if all(q.k_px is not None for q in pts) else 1
-    from railhunt.solvers.control.laws import SwitchingLaw
-    from railhunt.solvers.control.schedule import (
-        VERIFY_RATIO,
-        compare_on_case,
-        stiff_decay_ratio,
-        verified_time_schedule,
-    )
 
     q = p.copy()
     q[m.params["V"].index] = args.speed
@@ -174,7 +243,6 @@ def cmd_schedule(args) -> int:
 
 
 def _curving(args, m, p, u, plt) -> int:
-    from railhunt.solvers.control.curving_schedule import curving_schedule
 
     print(f"curving schedule of {m.name} at {args.speed:g} m/s on R = {args.radius:g} m, {args.cant_mm:g} mm cant "
           f"(IPOPT) ...", file=sys.stderr)

@@ -2,17 +2,20 @@
 
 from __future__ import annotations
 
+import json as _json
+
+import numpy as np
+
+from railhunt.solvers import load_model
+from railhunt.solvers.control.laws import SwitchingLaw, controller
+from railhunt.solvers.control.semiactive import passive_tradeoff
+from railhunt.solvers.dynamics.simulate import simulate
+
 
 def report_semi_active(st, rows, out, wall_s: float) -> int:
     """thesis-5-2 style report: the threshold table, the passive yardstick and the 35 m/s case (Figs 5-1/5-2)."""
-    import json as _json
 
-    import numpy as np
 
-    from railhunt.solvers import load_model
-    from railhunt.solvers.control.laws import SwitchingLaw, controller
-    from railhunt.solvers.control.semiactive import passive_tradeoff
-    from railhunt.solvers.dynamics.simulate import simulate
     from railhunt.tools.figures.dynamics import semi_active_figure, simulation_figures
 
     m = load_model(st.model)

@@ -10,13 +10,19 @@ from pathlib import Path
 
 import numpy as np
 
+from railhunt.solvers.dynamics.simulate import MAX_RESULT_BYTES
+from railhunt.solvers.ontrack.run import DT_OUT_S, GROUPS, Limits, longest_route_m, run_track_test
+from railhunt.solvers.track import irregularity as ir
+from railhunt.solvers.track.inputs import track_inputs
+from railhunt.solvers.track.irregularity import SPECTRA
+from railhunt.solvers.track.route import load_route, tangent
 from railhunt.tools import validate as val
+from railhunt.tools.commands.shared import load as _load
 from railhunt.tools.output import atomic_text, bar
 from railhunt.tools.validate import InputError, number
 
 
 def add_parsers(sub) -> None:
-    from railhunt.solvers.track.irregularity import SPECTRA
 
     t = sub.add_parser("track-test", help="simulated EN 14363 on-track test over a route and/or irregular track")
     t.add_argument("--model", default=val.DEFAULT_MODEL, help=f"model name (default {val.DEFAULT_MODEL})")
@@ -46,8 +52,6 @@ def add_parsers(sub) -> None:
 
 def _track(args, m, p):
     """(route, irregularities) from the options, checked before any computation."""
-    from railhunt.solvers.track import irregularity as ir
-    from railhunt.solvers.track.route import load_route, tangent
 
     if args.spectrum and args.irregularities:
         raise InputError("--spectrum and --irregularities both give irregularities; choose one")
@@ -86,10 +90,6 @@ def _write_json(path: Path, obj) -> None:
 
 
 def cmd_track_test(args) -> int:
-    from railhunt.solvers.dynamics.simulate import MAX_RESULT_BYTES
-    from railhunt.solvers.ontrack.run import DT_OUT_S, GROUPS, Limits, longest_route_m, run_track_test
-    from railhunt.solvers.track.inputs import track_inputs
-    from railhunt.tools.cli import _load
     from railhunt.tools.figures.ontrack import criteria_figure, histories_figure
 
     out = val.out_folder(args.out)

@@ -5,6 +5,8 @@ from __future__ import annotations
 import matplotlib
 
 matplotlib.use("Agg")
+from pathlib import Path
+
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -53,7 +55,6 @@ def damping_vs_speed(result, path: str) -> None:
 def simulation_figures(res, outdir) -> list[str]:
     """Thesis-style figures of a simulation: lateral and yaw time histories, phase portraits, rail
     displacements and (for the vehicle) the carbody response.  Returns the files written."""
-    from pathlib import Path
 
     out = Path(outdir)
     out.mkdir(parents=True, exist_ok=True)

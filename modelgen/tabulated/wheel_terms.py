@@ -1,6 +1,6 @@
 """A tabulated wheelset contact evaluated wheel by wheel, with only the branches that carry load.
 
-A tabulated wheel has one patch per branch of its table (``modelgen/tabulated.py``), every one of them evaluated
+A tabulated wheel has one patch per branch of its table (``modelgen/tabulated/tables.py``), every one of them evaluated
 at every call when the contact is one expression (eight patches per wheelset on S1002/UIC60, against the closed
 form's two on the tread).  But a tabulated patch's balances are linear in its wheel's normal load, and its
 saturation limit does not depend on the normal-force solve (``contact.tabulated_wheel_terms``), so the two
@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import casadi as ca
 
-from railhunt.modelgen.contact import ROLL_SYMBOLS, WHEEL_TERMS, combine_wheel_terms
-from railhunt.modelgen.spline_jets import SplineCalls
+from railhunt.modelgen.physics.contact import ROLL_SYMBOLS, WHEEL_TERMS, combine_wheel_terms
+from railhunt.modelgen.tabulated.spline_jets import SplineCalls
 
 CSE = {"cse": True}
 

@@ -12,8 +12,10 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.bodies import wheelset_balances
-from railhunt.modelgen.contact import (
+from railhunt.modelgen.assembly.structure import AxleLayout
+from railhunt.modelgen.options import Options
+from railhunt.modelgen.physics.bodies import wheelset_balances
+from railhunt.modelgen.physics.contact import (
     REGIMES,
     SLOTS,
     WheelsetState,
@@ -22,12 +24,10 @@ from railhunt.modelgen.contact import (
     sliding_rates,
     tabulated_regime_outputs,
 )
-from railhunt.modelgen.options import Options
-from railhunt.modelgen.profiles import profile_object
-from railhunt.modelgen.structure import AxleLayout
-from railhunt.modelgen.suspension import GROUND, PlanarBody, primary_suspension
-from railhunt.modelgen.track import BodyTrack, body_track, manifest_block, unbalanced_force
-from railhunt.modelgen.track import signals as track_signals
+from railhunt.modelgen.physics.profiles import profile_object
+from railhunt.modelgen.physics.suspension import GROUND, PlanarBody, primary_suspension
+from railhunt.modelgen.physics.track import BodyTrack, body_track, manifest_block, unbalanced_force
+from railhunt.modelgen.physics.track import signals as track_signals
 
 
 @dataclass
@@ -88,7 +88,7 @@ def _select(conds, per_regime: dict, key: str):
 
 
 def on_track(st: WheelsetState, track: BodyTrack, p: dict) -> dict:
-    """The substitution that puts a wheelset's contact on the actual track (``modelgen/track.py``): the rails'
+    """The substitution that puts a wheelset's contact on the actual track (``modelgen/physics/track.py``): the rails'
     rest positions, and the absolute yaw rate psi_dot + V/R in the creepages (the rail states are the rails'
     positions)."""
     return {st.psid: st.psid + p["V"] * track.get("curvature"), st.rest_l: track.get("rail_left"),

@@ -27,7 +27,7 @@ import casadi as ca
 import numpy as np
 from scipy.interpolate import make_interp_spline
 
-from railhunt.modelgen.tabulated import INTERPOLANTS, SPLINE_DATA
+from railhunt.modelgen.tabulated.tables import INTERPOLANTS, SPLINE_DATA
 
 BACKENDS = ("casadi", "c")
 OUTPUTS = ("v", "d", "d2")

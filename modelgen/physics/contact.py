@@ -23,17 +23,17 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from railhunt.modelgen import creep
-from railhunt.modelgen.bodies import wheelset_gyroscopic
-from railhunt.modelgen.frames import cross, resal_frame, small_angle_trig, truncate, truncate_matrix
 from railhunt.modelgen.options import Options
+from railhunt.modelgen.physics import creep
+from railhunt.modelgen.physics.bodies import wheelset_gyroscopic
+from railhunt.modelgen.physics.frames import cross, resal_frame, small_angle_trig, truncate, truncate_matrix
 
 #: Order of the five contact regimes (eq 2.44, checked in this order as in `wheelset.m`).
 REGIMES = ("tread", "left_two_point", "left_flange", "right_two_point", "right_flange")
 #: Patch slots reported in the outputs.
 SLOTS = ("LT", "LF", "RT", "RF")
 #: The wheelset roll angle (rad) and rate (rad/s) as symbols, in which the patch balances are written before the
-#: profile's roll is substituted (``_PatchTerms``; a tabulated wheel's terms keep them, ``modelgen/wheel_terms.py``).
+#: profile's roll is substituted (``_PatchTerms``; a tabulated wheel's terms keep them, ``tabulated/wheel_terms.py``).
 ROLL_SYMBOLS = (sp.Symbol("phi_w"), sp.Symbol("phid_w"))
 
 
@@ -47,7 +47,7 @@ class WheelsetState:
     psid: sp.Symbol
     yr_l: sp.Symbol
     yr_r: sp.Symbol
-    #: the rails' rest positions (m, ``modelgen/track.py``); yr_l, yr_r are the rails' actual positions
+    #: the rails' rest positions (m, ``modelgen/physics/track.py``); yr_l, yr_r are the rails' actual positions
     rest_l: sp.Expr = sp.Integer(0)
     rest_r: sp.Expr = sp.Integer(0)
 
@@ -93,10 +93,8 @@ def _patch_kinematics(side: int, R, de, st: WheelsetState, phi, phid, p, opts: O
     xi_x = v_rel[0] / V
     if opts.lateral_creepage == "tangent":
         xi_y = v_rel[1] / (V * sp.cos(de))
-    elif opts.lateral_creepage == "projection":
+    else:  # "projection"
         xi_y = (v_rel.T * t)[0] / V
-    else:
-        raise ValueError(f"unknown lateral_creepage option {opts.lateral_creepage!r}")
     xi_sp = (omega_t.T * n)[0] / V
 
     if opts.roll_in_moment_arms:
@@ -216,8 +214,6 @@ class _PatchTerms:
         if self.opts.adhesion_limit == "normal_force" and all(pt.share is not None for _, pt, _ in self.patches):
             q_static = (p["N_axle"] + p["m_w"] * p["g"]) / 2
             return [p["mu"] * pt.share * q_static for _, pt, _ in self.patches]
-        if self.opts.adhesion_limit != "normal_force":
-            raise ValueError(f"unknown adhesion_limit {self.opts.adhesion_limit!r}")
         return None
 
 
@@ -246,9 +242,7 @@ def left_regime(wheel_regime: str, st: WheelsetState, p, profile, opts: Options,
     def slope(pt, u):
         if opts.roll_rate_slope == "contact_angle":
             return sp.tan(pt.angle)
-        if opts.roll_rate_slope == "radius_derivative":
-            return sp.diff(pt.radius, u)
-        raise ValueError(f"unknown roll_rate_slope {opts.roll_rate_slope!r}")
+        return sp.diff(pt.radius, u)  # "radius_derivative"
 
     if tabulated:
         phi_expr, phid_expr = tabulated_roll(st, p, profile)
@@ -497,10 +491,6 @@ def sliding_layers(st: WheelsetState, p, profile, opts: Options | None, tread: d
     eq 2.44, for profiles without two-point contact, or without the tread regime's expressions."""
     if opts is None:
         return []
-    if opts.two_point_entry not in ("sliding", "excursion"):
-        raise ValueError(f"option two_point_entry must be 'sliding' or 'excursion', not {opts.two_point_entry!r}")
-    if not 0 < opts.sliding_layer_m < 1e-4:
-        raise ValueError(f"option sliding_layer_m must be in (0, 1e-4) m, not {opts.sliding_layer_m!r}")
     if opts.two_point_entry != "sliding" or "two_point" not in profile.regimes or tread is None:
         return []
     u_l, u_r = st.y - st.yr_l, st.yr_r - st.y

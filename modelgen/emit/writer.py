@@ -25,17 +25,20 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.assembly import Topology, assemble, assemble_wagon, build_functions
-from railhunt.modelgen.elements import PARAMETERS as ELEMENT_PARAMETERS
+from railhunt.modelgen.assembly.spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
+from railhunt.modelgen.assembly.structure import structure_block
+from railhunt.modelgen.assembly.topology import ModelSpec, wheelset_model
+from railhunt.modelgen.assembly.vehicle import Topology, assemble, assemble_wagon, build_functions
 from railhunt.modelgen.options import Options, option_set
-from railhunt.modelgen.spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
-from railhunt.modelgen.spline_jets import SplineCalls
-from railhunt.modelgen.structure import structure_block
-from railhunt.modelgen.tabulated import INTERPOLANTS
-from railhunt.modelgen.topology import ModelSpec, wheelset_model
+from railhunt.modelgen.physics.elements import PARAMETERS as ELEMENT_PARAMETERS
+from railhunt.modelgen.tabulated.profile import Tabulated
+from railhunt.modelgen.tabulated.spline_jets import SplineCalls
+from railhunt.modelgen.tabulated.tables import INTERPOLANTS, build
 
 GENERATOR_VERSION = "0.1.0"
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
+#: the modelgen package, every module of which goes into a model's source hash
+MODELGEN = Path(__file__).resolve().parents[1]
 TEMPLATES = ROOT / "templates"
 GENERATED = ROOT / "generated"
 #: The files of a generated model folder (``{m}`` = model name).
@@ -64,7 +67,6 @@ def resolve(model: str | VehicleSpec) -> VehicleSpec:
 def options_of(spec: VehicleSpec, opts: Options | None = None) -> Options:
     """The derivation options: ``opts`` if given, else the spec's named option set; the spec's ``[derivation]``
     overrides on top of either."""
-    from dataclasses import replace
 
     base = opts if opts is not None else option_set(spec.options)
     return replace(base, **dict(spec.derivation)) if spec.derivation else base
@@ -104,15 +106,13 @@ def flange_of(profile) -> tuple:
 
 @functools.lru_cache(maxsize=8)
 def _tabulated(pair, folder: str, values: tuple):
-    from railhunt.modelgen.profiles import Tabulated
-    from railhunt.modelgen.tabulated import build
 
     p = {n: registry.default(n, dict(values)) for n in ("lambda_", "r0", "y_fc", "y_fctol", "a")}
     return Tabulated(build(pair, p, folder))
 
 
 def element_entry(e) -> dict:
-    """The manifest's description of one spec suspension element (``modelgen/elements.py``): its bodies, its two
+    """The manifest's description of one spec suspension element (``modelgen/physics/elements.py``): its bodies, its two
     attachment points (m, each in its body's frame), its axis and its parameters' names in the model."""
     return {"name": e.name, "kind": e.kind, "bodies": list(e.bodies), "points_m": [list(pt) for pt in e.points],
             "axis": e.axis, "parameters": {base: registry.scoped(base, e.name) for base in ELEMENT_PARAMETERS[e.kind]}}
@@ -189,7 +189,7 @@ class CasadiPrinter(PythonCodePrinter):
 
     def _print_Function(self, expr):
         name = expr.func.__name__
-        if name.startswith("tab_"):  # a component of a tabulated-contact spline (modelgen/tabulated.py) or of its
+        if name.startswith("tab_"):  # a component of a tabulated-contact spline (tabulated/tables.py) or of its
             key, _, j = name.rpartition("__")  # derivative; each call is made once per argument (``pending``)
             table = "tabd" if key.endswith("_d") else "tab"
             key = key[:-2] if key.endswith("_d") else key
@@ -370,8 +370,8 @@ def source_hash(spec: VehicleSpec, opts: Options) -> str:
     """sha256 of the model's symbolic source: every modelgen module and template, the spec (its resolved
     content, not its path) and the options."""
     h = hashlib.sha256()
-    for path in sorted(Path(__file__).parent.glob("*.py")) + sorted(TEMPLATES.glob("*.j2")):
-        h.update(path.name.encode())
+    for path in sorted(MODELGEN.rglob("*.py")) + sorted(TEMPLATES.glob("*.j2")):
+        h.update(path.relative_to(path.parents[1] if path.suffix == ".j2" else MODELGEN.parent).as_posix().encode())
         h.update(path.read_bytes())
     h.update(spec.name.encode())
     h.update(spec_hash_blob(spec))

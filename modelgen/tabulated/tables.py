@@ -1,7 +1,7 @@
 """Tabulated contact: a wheel/rail profile pair (or a closed-form profile sampled) as functions of the wheel's
 excursion u towards its flange, entering the generated model as CasADi B-spline interpolants.
 
-The table is the rigid-profile contact search of ``solvers/wheelrail/contact_geometry.py`` with each wheel lowered onto its
+The table is the rigid-profile contact search of ``wheelrail/contact_geometry.py`` with each wheel lowered onto its
 own rail (no roll), so that each wheel's contact depends on its own excursion u only, as the thesis's profile
 functions R(u), delta(u) do: u = y for the right wheel of the table, u = -y for the left one.
 
@@ -26,13 +26,22 @@ share one function.
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
 import sympy as sp
+from scipy.ndimage import gaussian_filter1d
+
+from railhunt.modelgen.physics.profiles import FLANGE_CURVATURE, FLANGE_RADIUS_SLOPE, FLANGE_SLOPE_RATE
+from railhunt.solvers.wheelrail import contact_geometry, hertz, kalker, profile_io
+from railhunt.solvers.wheelrail import contact_geometry as cg
+from railhunt.solvers.wheelrail import profile_io as pio
+from railhunt.solvers.wheelrail.profile_io import parse_inclination
 
 #: Registered interpolants: sympy function name -> (CasADi Function, its derivative Function).
 INTERPOLANTS: dict[str, tuple[ca.Function, ca.Function]] = {}
@@ -194,7 +203,6 @@ def track_branches(u: np.ndarray, points: list[list], creep: str) -> list[Branch
         active = nxt
     n = len(u)
     out = []
-    from scipy.ndimage import gaussian_filter1d
 
     def spread(a):
         return gaussian_filter1d(a, SHARE_SMOOTHING_STEPS, mode="nearest") if SHARE_SMOOTHING_STEPS else a
@@ -228,7 +236,6 @@ def track_branches(u: np.ndarray, points: list[list], creep: str) -> list[Branch
 def _cluster(points: list) -> list:
     """Merge the points of one step closer than CLUSTER_M on the wheel into one patch: load-weighted position,
     radius, angle and lateral position, summed load and creep coefficients (parallel patches)."""
-    import copy
 
     pts = sorted(points, key=lambda c: c.y_wheel_m)
     groups = [[pts[0]]]
@@ -267,7 +274,6 @@ def _annotate(step_points, y: float, side: str):
 
 
 def _wheel_tables(pair, u: np.ndarray, creep: str, creep_factor: float) -> dict[str, WheelTable]:
-    from railhunt.solvers.wheelrail import contact_geometry as cg
 
     ys = u.copy()
     steps = cg.table(pair, ys)
@@ -320,7 +326,6 @@ def _finish(u, rise, r0, branches) -> WheelTable:
 def closed_form_table(name: str, u: np.ndarray, p: dict) -> WheelTable:
     """The thesis's profile ``name`` sampled (thesis 2.1, `rolling_radius.m`): the new wheel's tread and flange as two
     branches sharing the load linearly across the two-point band y_FC .. y_FC + y_FCTOL; the cone as one."""
-    from railhunt.modelgen.profiles import FLANGE_CURVATURE, FLANGE_RADIUS_SLOPE, FLANGE_SLOPE_RATE
 
     lam, r0, yfc, tol, a = (float(p[k]) for k in ("lambda_", "r0", "y_fc", "y_fctol", "a"))
     n = len(u)
@@ -385,7 +390,6 @@ def check_pair(src: str, raw: dict, err) -> PairSpec:
     out = dict(raw)
     out["creep"] = creep
     if "inclination" in out:
-        from railhunt.solvers.wheelrail.profile_io import parse_inclination
 
         try:
             out["inclination"] = parse_inclination(str(out["inclination"]))
@@ -395,9 +399,7 @@ def check_pair(src: str, raw: dict, err) -> PairSpec:
 
 
 def _profile_path(pair: PairSpec, kind: str, side: str, base_dir):
-    from pathlib import Path
 
-    from railhunt.solvers.wheelrail import profile_io as pio
 
     src = pair.get(f"{kind}_{side}") or pair.get(kind)
     if src in pio.catalogue():
@@ -412,7 +414,6 @@ def check_files(pair: PairSpec, base_dir, err) -> None:
     """Read every profile the pair names (before anything is derived); a bad one is the spec error of its key."""
     if pair.get("closed_form"):
         return
-    from railhunt.solvers.wheelrail import profile_io as pio
 
     for kind in ("wheel", "rail"):
         for side in ("left", "right"):
@@ -426,9 +427,7 @@ def check_files(pair: PairSpec, base_dir, err) -> None:
 def source_digest(pair: PairSpec, base_dir) -> str:
     """sha256 of what a tabulated profile is computed from: the pair's values, the profile files' bytes and the
     contact-geometry code (so a changed file or search regenerates the model)."""
-    from pathlib import Path
 
-    from railhunt.solvers.wheelrail import contact_geometry, hertz, kalker, profile_io
 
     h = hashlib.sha256(repr(pair.values).encode())
     if not pair.get("closed_form"):
@@ -453,8 +452,6 @@ def build(pair: PairSpec, p: dict, base_dir=None) -> dict[str, WheelTable]:
     if closed:
         t = closed_form_table(closed, u, p)
         return {"left": t, "right": t}
-    from railhunt.solvers.wheelrail import contact_geometry as cg
-    from railhunt.solvers.wheelrail import profile_io as pio
 
     def prof(kind, side):
         return pio.load(_profile_path(pair, kind, side, base_dir), kind, unit=pair.get(f"{kind}_unit"))

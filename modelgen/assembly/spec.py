@@ -13,15 +13,19 @@ Every error names the file, the key and the reason, and is raised before anythin
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import json
 import re
 import sys
 from dataclasses import dataclass, replace
+from dataclasses import fields as _fields
 from pathlib import Path
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.options import OPTION_SETS
+from railhunt.modelgen.options import CHOICES, OPTION_SETS, Options
+from railhunt.modelgen.physics import elements
+from railhunt.modelgen.tabulated.tables import check_files, check_pair, source_digest
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -29,7 +33,7 @@ else:  # pragma: no cover
     import tomli as tomllib
 
 #: The specs shipped with railhunt (the thesis's models and the example vehicles).
-SPEC_DIR = Path(__file__).resolve().parent / "specs"
+SPEC_DIR = Path(__file__).resolve().parents[1] / "specs"
 LAYOUTS = ("single_wheelset", "trucks", "wagon")
 PROFILES = ("new_wheel", "conical", "conical_flange")
 #: Flexible rails (eq 2.36, the thesis's) or rigid ones; the new wheel's flange contact needs the moving rail.
@@ -71,13 +75,13 @@ class VehicleSpec:
     track: str = "flexible"
     bump_stops: bool = False
     bolster: bool = True
-    #: the profile pair of a tabulated profile (modelgen/tabulated.py PairSpec), else None
+    #: the profile pair of a tabulated profile (modelgen/tabulated/tables.py PairSpec), else None
     contact_pair: object = None
     #: derivation options overriding the named option set, as sorted (name, value) pairs
     derivation: tuple = ()
     #: folder of the spec file, for profile files named relative to it (not hashed: the content is)
     folder: str = ""
-    #: the spec's own suspension elements ([[elements]], modelgen/elements.py)
+    #: the spec's own suspension elements ([[elements]], modelgen/physics/elements.py)
     elements: tuple = ()
     #: the free carbody's degrees of freedom, a subset of CARBODY_DOFS in that order
     carbody_dofs: tuple = CARBODY_DOFS
@@ -165,7 +169,6 @@ def _read(path: Path, seen: tuple[Path, ...] = ()) -> tuple[dict, list[str]]:
 def _profile(src: str, key: str, value, folder: Path) -> tuple[str, object]:
     """(profile name, tabulated pair or None) of a spec's ``profile`` (or one wheelset's)."""
     if isinstance(value, dict):
-        from railhunt.modelgen.tabulated import check_files, check_pair
 
         def err(k, why):
             return _err(src, key + k[len("profile"):], why)
@@ -232,7 +235,6 @@ def load_spec(path: str | Path) -> VehicleSpec:
                                 "inherited name would replace the model it extends")
     for k, v in data.items():
         if k not in KEYS:
-            import difflib
 
             close = difflib.get_close_matches(k, list(KEYS), n=2)
             raise _err(src, k, "unknown key" + (f"; did you mean {', '.join(close)}?" if close else "")
@@ -250,9 +252,7 @@ def load_spec(path: str | Path) -> VehicleSpec:
         raise _err(src, "layout", f"{layout!r}: choose {' or '.join(LAYOUTS)}")
     profile, pair = _profile(src, "profile", data.get("profile", "new_wheel"), path.parent)
     derivation = data.get("derivation", {})
-    from dataclasses import fields as _fields
 
-    from railhunt.modelgen.options import CHOICES, Options
 
     valid = {f.name: f for f in _fields(Options)}
     for k, v in derivation.items():
@@ -416,7 +416,6 @@ MAX_ARM = 50.0
 
 def _check_elements(spec: VehicleSpec, raw: list, src: str) -> tuple[tuple, dict[str, float]]:
     """The ``[[elements]]`` list as ``elements.Element`` objects, and their parameter values (``k_e@<name>``)."""
-    from railhunt.modelgen.elements import AXES, KEYS, KINDS, PARAMETERS, Element
 
     if raw and spec.layout == "single_wheelset":
         raise _err(src, "elements", "the single_wheelset layout has one body on a fixed frame; elements connect "
@@ -439,8 +438,8 @@ def _check_elements(spec: VehicleSpec, raw: list, src: str) -> tuple[tuple, dict
             raise _err(src, f"{key}.name", f"{name!r} is already a body or element name")
         taken.add(name)
         kind = e.get("kind")
-        if kind not in KINDS:
-            raise _err(src, f"{key}.kind", f"{kind!r}: choose one of {', '.join(KINDS)}")
+        if kind not in elements.KINDS:
+            raise _err(src, f"{key}.kind", f"{kind!r}: choose one of {', '.join(elements.KINDS)}")
         pair = e.get("between")
         if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(b, str) for b in pair)):
             raise _err(src, f"{key}.between", f"must name two bodies, e.g. [\"f1\", \"c\"], got {pair!r}")
@@ -461,30 +460,32 @@ def _check_elements(spec: VehicleSpec, raw: list, src: str) -> tuple[tuple, dict
             raise _err(src, f"{key}.axis", f"a {kind} has no axis to choose" + (" (bump stops are lateral, axis "
                                                                                  "\"y\")" if kind == "bump_stop"
                                                                                  else ""))
-        if axis not in AXES:
+        if axis not in elements.AXES:
             raise _err(src, f"{key}.axis", f"{axis!r}: choose x (longitudinal), y (lateral) or z (vertical)")
         if axis == "z" and not (spec.layout == "trucks" and spec.carbody_free and "roll" in spec.carbody_dofs
                                 and "c" in pair):
             raise _err(src, f"{key}.axis", "a vertical element needs a body that rolls (only the free carbody "
                                            "of a trucks layout does)")
         given = {}
-        for base in PARAMETERS[kind]:
-            k = KEYS[base]
+        for base in elements.PARAMETERS[kind]:
+            k = elements.KEYS[base]
             if k in e:
                 try:
                     given[base] = registry.get(base).check(_number(src, f"{key}.{k}", e[k]))
                 except ValueError as err:
                     raise _err(src, f"{key}.{k}", str(err)) from None
-        for k in set(KEYS.values()):
-            if k in e and k not in {KEYS[b] for b in PARAMETERS[kind]}:
-                raise _err(src, f"{key}.{k}", f"a {kind} takes {', '.join(KEYS[b] for b in PARAMETERS[kind])}")
+        for k in set(elements.KEYS.values()):
+            if k in e and k not in {elements.KEYS[b] for b in elements.PARAMETERS[kind]}:
+                takes = ", ".join(elements.KEYS[b] for b in elements.PARAMETERS[kind])
+                raise _err(src, f"{key}.{k}", f"a {kind} takes {takes}")
         if kind == "centre_plate" and len(given) < 2:
             raise _err(src, key, "a centre_plate needs T_0 (N m) and C_0 (N m s/rad)")
-        if not any(given.get(b, 0.0) > 0 for b in PARAMETERS[kind] if b != "d_e"):
-            units = " / ".join(f"{KEYS[b]} ({registry.get(b).unit})" for b in PARAMETERS[kind] if b != "d_e")
+        if not any(given.get(b, 0.0) > 0 for b in elements.PARAMETERS[kind] if b != "d_e"):
+            units = " / ".join(f"{elements.KEYS[b]} ({registry.get(b).unit})" for b in elements.PARAMETERS[kind]
+                               if b != "d_e")
             raise _err(src, key, f"does nothing: give a positive {units}")
         values.update({registry.scoped(b, name): v for b, v in given.items()})
-        out.append(Element(name, kind, (pair[0], pair[1]), points, axis))
+        out.append(elements.Element(name, kind, (pair[0], pair[1]), points, axis))
     return tuple(out), values
 
 
@@ -535,7 +536,6 @@ def spec_hash_blob(spec: VehicleSpec) -> bytes:
     """What of a spec enters the model's source hash: its resolved content (and the content of the profile files
     and contact-geometry code a tabulated profile is built from), not where the files live."""
     blob = {"text": spec.text_sha256, "values": spec.values}
-    from railhunt.modelgen.tabulated import source_digest
 
     if spec.contact_pair is not None:
         blob["contact"] = source_digest(spec.contact_pair, spec.folder)

@@ -6,7 +6,7 @@ derivative of its point's displacement with respect to each coordinate), so that
 by construction.  The kinematics are those of the thesis's suspensions, to first order in the small
 coordinates (``suspension.PlanarBody``, eqs 3.1-3.4, 4.1-4.11): a body has lateral y, yaw psi and roll phi
 (each possibly absent), the track's lateral offset and heading at the body are added (curved suspension
-geometry, ``modelgen/track.py``), and a point at body coordinates (x, y, z) -- x forward, y to the left, z up,
+geometry, ``modelgen/physics/track.py``), and a point at body coordinates (x, y, z) -- x forward, y to the left, z up,
 metres from the body's centre of mass -- moves by
 
     longitudinal  dx = -psi y

@@ -52,7 +52,6 @@ def polach_factor(fx, fy, limit, k_a, k_s, floor_n=None):
 
 
 #: The saturation laws ``saturate`` knows (``Options.creep_law``, ``options.CHOICES``).
-CREEP_LAWS = ("vermeulen_johnson", "shen_hedrick_elkins", "polach")
 
 
 def saturate(law: str, fx, fy, mz, limit, k_a=None, k_s=None, floor_n=None):
@@ -68,10 +67,8 @@ def saturate(law: str, fx, fy, mz, limit, k_a=None, k_s=None, floor_n=None):
     """
     if law == "polach":
         eps = polach_factor(fx, fy, limit, k_a, k_s, floor_n=floor_n)
-    elif law in ("vermeulen_johnson", "shen_hedrick_elkins"):
+    else:  # "vermeulen_johnson", "shen_hedrick_elkins"
         eps = vermeulen_johnson_factor(fx, fy, limit, floor_n=floor_n)
-    else:
-        raise ValueError(f"unknown creep_law {law!r}; choose one of {', '.join(CREEP_LAWS)}")
     return eps * fx, eps * fy, (mz if law == "shen_hedrick_elkins" else eps * mz)
 
 

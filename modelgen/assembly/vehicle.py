@@ -18,7 +18,11 @@ import casadi as ca
 import sympy as sp
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.contact import (
+from railhunt.modelgen.assembly.structure import AxleLayout
+from railhunt.modelgen.assembly.topology import Signal, _select, parameter_symbols
+from railhunt.modelgen.options import Options
+from railhunt.modelgen.physics.bodies import gravity_force
+from railhunt.modelgen.physics.contact import (
     RATE_SYMBOLS,
     REGIMES,
     WheelsetState,
@@ -32,16 +36,13 @@ from railhunt.modelgen.contact import (
     tabulated_wheel_terms,
     tread_excursion_rates,
 )
-from railhunt.modelgen.elements import BodyMotion, generalised_forces
-from railhunt.modelgen.options import Options
-from railhunt.modelgen.profiles import profile_object
-from railhunt.modelgen.spline_jets import SplineCalls
-from railhunt.modelgen.structure import AxleLayout
-from railhunt.modelgen.suspension import PlanarBody, primary_suspension
-from railhunt.modelgen.topology import Signal, _select, parameter_symbols
-from railhunt.modelgen.track import BodyTrack, body_track, manifest_block, unbalanced_force
-from railhunt.modelgen.track import signals as track_signals
-from railhunt.modelgen.wheel_terms import split_contact_functions
+from railhunt.modelgen.physics.elements import BodyMotion, generalised_forces
+from railhunt.modelgen.physics.profiles import profile_object
+from railhunt.modelgen.physics.suspension import PlanarBody, primary_suspension
+from railhunt.modelgen.physics.track import BodyTrack, body_track, manifest_block, unbalanced_force
+from railhunt.modelgen.physics.track import signals as track_signals
+from railhunt.modelgen.tabulated.spline_jets import SplineCalls
+from railhunt.modelgen.tabulated.wheel_terms import split_contact_functions
 
 #: Contact outputs of one wheelset used by the body balances.
 CONTACT_OUTPUTS = ("Fy", "Mz", "F_rail_L", "F_rail_R", "phi")
@@ -68,7 +69,7 @@ class Topology:
     #: trucks with a bolster and the Coulomb centre plate of eq 3.8 (the thesis's); without, the secondary yaw
     #: spring-damper k_spsi, c_spsi acts between frame and carbody directly (a bolsterless bogie)
     bolster: bool = True
-    #: the spec's own suspension elements (``modelgen/elements.py``), on top of the layout's
+    #: the spec's own suspension elements (``modelgen/physics/elements.py``), on top of the layout's
     elements: tuple = ()
     #: the free carbody's degrees of freedom (a dropped one is held at zero)
     carbody_dofs: tuple = ("lateral", "yaw", "roll")
@@ -106,8 +107,7 @@ def centre_plate_torque(rel_rate, T0, C0, law: str = "coulomb"):
     the usual regularisation of a friction law (same slope at zero, same asymptote), smooth for optimisers."""
     if law == "tanh":
         return T0 * sp.tanh(C0 * rel_rate / T0)
-    if law != "coulomb":
-        raise ValueError(f"option centre_plate must be 'coulomb' or 'tanh', not {law!r}")
+    # "coulomb"
     return sp.Piecewise((T0, rel_rate >= T0 / C0), (-T0, rel_rate <= -T0 / C0), (C0 * rel_rate, True))
 
 
@@ -143,7 +143,7 @@ class AssemblySpec:
     #: the contact of each further profile when wheelsets differ (``ContactGroup``), and each axle's group (0: the
     #: contact above); empty: every axle has the contact above
     extra_groups: list = field(default_factory=list)
-    #: a tabulated contact wheel by wheel (``_wheel_cases``, ``modelgen/wheel_terms.py``); empty otherwise
+    #: a tabulated contact wheel by wheel (``_wheel_cases``, ``modelgen/tabulated/wheel_terms.py``); empty otherwise
     wheel_cases: dict = field(default_factory=dict)
     axle_group: list = field(default_factory=list)
 
@@ -188,10 +188,9 @@ def _stiffness_inputs(n: int):
 
 def _wheelset_balances(xdot: dict, q, w: dict, Fw, Mw, p: dict, opts: Options, track: BodyTrack) -> None:
     """Eqs 2.18-2.21 and 2.36 of one wheelset in an assembly: contact outputs ``w`` plus suspension ``Fw, Mw``,
-    and the cant deficiency of ``track`` (``modelgen/track.py``)."""
+    and the cant deficiency of ``track`` (``modelgen/physics/track.py``)."""
     y_track = (track.get("rail_left") + track.get("rail_right")) / 2
-    grav = -p["m_w"] * p["g"] * p["lambda_"] * (q[0] - y_track) / p["a"] if opts.gravity_term == "conicity" else (
-        -p["m_w"] * p["g"] * w["phi"] if opts.gravity_term == "roll" else 0)
+    grav = gravity_force(p, q[0] - y_track, w["phi"], opts)
     xdot[q[0]] = q[2]
     xdot[q[1]] = q[3]
     xdot[q[2]] = (w["Fy"] + Fw + grav + unbalanced_force(p["m_w"], track, p)) / p["m_w"]
@@ -220,7 +219,7 @@ def _shared_contact(p: dict, profile_name, opts: Options):
 
 
 def _wheel_cases(st: WheelsetState, p: dict, profile, opts: Options) -> dict:
-    """A tabulated contact wheel by wheel (``modelgen/wheel_terms.py``): per wheel its intervals of excursion
+    """A tabulated contact wheel by wheel (``modelgen/tabulated/wheel_terms.py``): per wheel its intervals of excursion
     with the terms of their loaded branches; empty for a closed form, or where the patches' adhesion limits need
     the normal-force solve (load-scaled creep coefficients)."""
     if profile.name != "tabulated" or opts.creep_load_scaling:
@@ -269,7 +268,7 @@ def _track_inputs(tracks: list[BodyTrack]) -> tuple[list[Signal], list[sp.Symbol
 
 def _moved(body: PlanarBody, track: BodyTrack) -> PlanarBody:
     """A body's motion in the vehicle reference frame: its track-following coordinates plus the track's own
-    offset and heading at the body (curved suspension geometry, ``modelgen/track.py``)."""
+    offset and heading at the body (curved suspension geometry, ``modelgen/physics/track.py``)."""
     return PlanarBody(body.y + track.get("lateral"), body.psi + track.get("heading"), body.yd, body.psid, body.x0)
 
 
@@ -581,7 +580,7 @@ def build_functions(spec: AssemblySpec, sx_from_sympy, split_wheels: bool = True
     """CasADi Functions of an assembly: nested contact Function per axle, chain-rule Jacobians.
 
     ``sx_from_sympy(exprs, inputs) -> list[SX]`` is the emitter's printer (sympy -> SX).  ``split_wheels``: a
-    tabulated contact is evaluated wheel by wheel with its loaded branches only (``modelgen/wheel_terms.py``);
+    tabulated contact is evaluated wheel by wheel with its loaded branches only (``modelgen/tabulated/wheel_terms.py``);
     False evaluates every branch (the reference the split is tested against).  ``splines``: how the tabulated
     splines are evaluated (``spline_jets.jet``): "casadi" for the serialized functions, "c" for the generated C.
     """

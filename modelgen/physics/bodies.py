@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from railhunt.modelgen.frames import resal_frame, truncate_matrix
 from railhunt.modelgen.options import Options
+from railhunt.modelgen.physics.frames import resal_frame, truncate_matrix
 
 
 def wheelset_gyroscopic(st, phi, phid, p, opts: Options):
@@ -28,24 +28,26 @@ def wheelset_gyroscopic(st, phi, phid, p, opts: Options):
     return gyro[0], gyro[2]
 
 
+def gravity_force(p, dy, phi, opts: Options):
+    """Lateral gravitational force on a wheelset (N), ``Options.gravity_term``: "conicity" = -m_w g lambda dy / a
+    with dy (m) its excursion from the track centreline, on top of what the normal forces carry (code); "roll" =
+    -m_w g phi with phi (rad) its roll (text eq 2.18); "none" = 0."""
+    return {"conicity": lambda: -p["m_w"] * p["g"] * p["lambda_"] * dy / p["a"],
+            "roll": lambda: -p["m_w"] * p["g"] * phi,
+            "none": lambda: 0}[opts.gravity_term]()
+
+
 def wheelset_balances(contact: dict, st, F_susp, M_susp, p, opts: Options, y_track=0, rest=(0, 0)):
     """(y_ddot, psi_ddot, y_rail_L_dot, y_rail_R_dot) of a wheelset from its contact forces and the
     suspension force (N) and moment (N m) acting on it (``F_susp`` includes any other applied lateral force);
     ``y_track`` (m) is the track centreline's lateral position, from which the conicity gravity term counts, and
-    ``rest`` the rails' rest positions (m), about which their springs act (``modelgen/track.py``).
+    ``rest`` the rails' rest positions (m), about which their springs act (``modelgen/physics/track.py``).
 
     Lateral (2.18/2.38): m_w y_ddot = F_contact + F_susp + gravity term.
     Yaw (2.19/2.39):     I_wz psi_ddot = M_contact + M_susp (contact moment includes the gyroscopic term).
     Massless rails (2.20, 2.21, 2.40, 2.41): C_rail y_rail_dot + K_rail y_rail = force on the rail.
     """
-    if opts.gravity_term == "conicity":
-        grav = -p["m_w"] * p["g"] * p["lambda_"] * (st.y - y_track) / p["a"]
-    elif opts.gravity_term == "roll":
-        grav = -p["m_w"] * p["g"] * contact["phi"]
-    elif opts.gravity_term == "none":
-        grav = 0
-    else:
-        raise ValueError(f"unknown gravity_term {opts.gravity_term!r}")
+    grav = gravity_force(p, st.y - y_track, contact["phi"], opts)
     ydd = (contact["Fy"] + F_susp + grav) / p["m_w"]
     psidd = (contact["Mz"] + M_susp) / p["I_wz"]
     yrl_d = (contact["F_rail_L"] - p["k_rail"] * (st.yr_l - rest[0])) / p["c_rail"]
