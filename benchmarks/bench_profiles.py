@@ -77,7 +77,8 @@ def main() -> None:
     if "--table" in sys.argv:
         import dataclasses
 
-        from railhunt.solvers.studies.study import load_study, run_study
+        from railhunt.solvers.studies.runner import run_study
+        from railhunt.solvers.studies.schema import load_study
 
         st = dataclasses.replace(load_study("thesis-4-3", method="thesis"), model="vehicle_s1002", thesis=None,
                                  name="thesis-4-3-s1002")

@@ -20,7 +20,8 @@ import numpy as np  # noqa: E402
 
 from railhunt.solvers import load_model  # noqa: E402
 from railhunt.solvers.dynamics.nonlinear import classify  # noqa: E402
-from railhunt.solvers.studies.study import load_study, run_study  # noqa: E402
+from railhunt.solvers.studies.runner import run_study  # noqa: E402
+from railhunt.solvers.studies.schema import load_study  # noqa: E402
 
 
 def one_run_ratio(model_name: str, V: float, t_end: float) -> tuple[float, float]:

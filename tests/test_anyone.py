@@ -24,7 +24,7 @@ from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.nonlinear import classify, lateral_motion, quarter_peaks, thesis_method
 from railhunt.solvers.dynamics.simulate import _excursions, simulate
 from railhunt.solvers.dynamics.stability import equilibrium, hunting_wheelset
-from railhunt.solvers.studies.study import CaseStore
+from railhunt.solvers.studies.store import CaseStore
 from railhunt.tools.cli import main
 
 RAILHUNT = [str(Path(sys.executable).with_name("railhunt"))]

@@ -17,7 +17,9 @@ import pytest
 
 from railhunt.solvers.runtime.model import Model, ModelError
 from railhunt.solvers.runtime.paths import PACKAGED_MODELS
-from railhunt.solvers.studies.study import CaseStore, load_study, run_study
+from railhunt.solvers.studies.runner import run_study
+from railhunt.solvers.studies.schema import load_study
+from railhunt.solvers.studies.store import CaseStore
 from railhunt.tools.cli import main
 
 RAILHUNT = [sys.executable, "-m", "railhunt.tools.cli"]

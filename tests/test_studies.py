@@ -4,8 +4,9 @@ import json
 
 import pytest
 
-from railhunt.solvers.studies import study as studies
-from railhunt.solvers.studies.study import load_study, run_study
+from railhunt.solvers.studies import methods as studies
+from railhunt.solvers.studies.runner import run_study
+from railhunt.solvers.studies.schema import load_study
 
 
 def test_builtin_table_study_linear_matches_thesis_within_5_percent(tmp_path):
@@ -45,7 +46,7 @@ def test_interrupted_study_resumes_computing_each_case_once(tmp_path, monkeypatc
 
 
 def test_failed_case_is_recorded_and_does_not_stop_the_others(tmp_path, monkeypatch):
-    import railhunt.solvers.studies.study as studies
+    import railhunt.solvers.studies.methods as studies
 
     real = studies.run_case
 

@@ -93,7 +93,8 @@ def test_s1002_wheel_loads_add_up_and_two_point_contact_has_two_patches():
 @pytest.mark.slow
 def test_new_wheel_table_keeps_the_thesis_method_speeds(tmp_path):
     """Table 2-4 cells by the thesis method on the closed-form model and on its table: within 2 %."""
-    from railhunt.solvers.studies.study import load_study, run_study
+    from railhunt.solvers.studies.runner import run_study
+    from railhunt.solvers.studies.schema import load_study
 
     base = load_study("thesis-2-4", method="thesis")
     cells = {"k_px": [2.85e5, 2.85e6], "k_py": [5.84e4, 1.84e6]}
@@ -151,7 +152,8 @@ def test_commands_run_on_a_tabulated_model(tmp_path, capsys):
 def test_new_wheel_table_keeps_the_vehicle_thesis_method_speeds(tmp_path, monkeypatch):
     """Table 4-3 cells by the thesis method on the thesis vehicle and on the same vehicle with its new wheel given
     as a table (generated here): within 2 %."""
-    from railhunt.solvers.studies.study import load_study, run_study
+    from railhunt.solvers.studies.runner import run_study
+    from railhunt.solvers.studies.schema import load_study
     from railhunt.tools.cli import main
 
     spec = tmp_path / "vehicle_new_table.toml"

@@ -7,7 +7,8 @@ measured deviation, so a change of the model that moves them shows up either way
 
 import pytest
 
-from railhunt.solvers.studies.study import load_study, run_study
+from railhunt.solvers.studies.runner import run_study
+from railhunt.solvers.studies.schema import load_study
 from railhunt.solvers.studies.tables import THESIS_TABLES
 
 #: every test here runs the nonlinear analyses (tens of seconds): CI runs them, the fast subset does not

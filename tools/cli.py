@@ -16,7 +16,7 @@ from railhunt.solvers.dynamics.stability import EquilibriumError
 from railhunt.solvers.runtime.interrupt import install_handlers
 from railhunt.solvers.runtime.model import ModelError
 from railhunt.solvers.runtime.paths import available_models
-from railhunt.solvers.studies.study import StudyInterrupted
+from railhunt.solvers.studies.store import StudyInterrupted
 from railhunt.tools.commands import bifurcation, critical, demo, models, profile, schedule, simulate, study, track
 from railhunt.tools.validate import InputError
 

@@ -23,7 +23,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from railhunt.solvers.studies.study import run_study, study_from_data
+from railhunt.solvers.studies.runner import run_study
+from railhunt.solvers.studies.schema import study_from_data
 from railhunt.solvers.wheelrail.profile_io import tomllib
 from railhunt.tools import validate as val
 from railhunt.tools.output import atomic_text

@@ -5,10 +5,12 @@ from __future__ import annotations
 import sys
 import time
 
-from railhunt.solvers.studies.study import BUILTIN, METHODS, load_study, plot_study, run_study
+from railhunt.solvers.studies.runner import run_study
+from railhunt.solvers.studies.schema import BUILTIN, METHODS, load_study
 from railhunt.tools import validate as val
 from railhunt.tools.commands.profile_study import has_profile_grid, run_profile_study
 from railhunt.tools.commands.semiactive_report import report_semi_active
+from railhunt.tools.figures.studies import plot_study
 from railhunt.tools.output import bar
 from railhunt.tools.validate import InputError, number
 

@@ -3,11 +3,9 @@ the time histories behind them."""
 
 from __future__ import annotations
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from railhunt.tools.figures.agg import plt
 
 _PANELS = (("sum_Y_rms", "Sigma Y rms, f0 +- 2 Hz, 100 m (kN)", 1e-3),
            ("bogie_accel_rms", "bogie-frame accel. rms, f0 +- 2 Hz, 100 m (m/s^2)", 1.0),

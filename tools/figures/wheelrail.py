@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from railhunt.solvers.wheelrail import contact_geometry as cg
-from railhunt.tools.figures.dynamics import plt
+from railhunt.tools.figures.agg import plt
 
 
 def _series(steps, side, attr):
