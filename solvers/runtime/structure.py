@@ -9,8 +9,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from railhunt.solvers.track.irregularity import MAX_IRREGULARITY_M
-from railhunt.solvers.track.route import MIN_RADIUS_M
+#: Largest irregularity accepted from a file (m): 50 mm is beyond any track in service (a file in mm read as m);
+#: the track wing checks its files against it and a model's rail inputs range over it
+MAX_IRREGULARITY_M = 0.05
+#: Smallest curve radius accepted (m): below it the small-angle track-following frame is not adequate
+MIN_RADIUS_M = 150.0
 
 
 @dataclass(frozen=True)

@@ -35,6 +35,8 @@ from pathlib import Path
 import numpy as np
 from scipy.signal import welch
 
+from railhunt.solvers.runtime.structure import MAX_IRREGULARITY_M
+
 QUANTITIES = ("alignment", "cross_level", "gauge")
 #: FRA class -> (A_v, A_a in cm^2 rad/m, Omega_s, Omega_c in rad/m); Garg and Dukkipati 1984, Table 10.2
 FRA = {1: (1.2107, 3.3634, 0.6046, 0.8245), 2: (1.0181, 1.2107, 0.9308, 0.8245),
@@ -47,8 +49,6 @@ ERRI_OMEGA = {"c": 0.8246, "r": 0.0206, "s": 0.4380}
 ERRI_B = 0.75
 SPECTRA = tuple(f"fra{k}" for k in FRA) + ("erri_low", "erri_high")
 RAIL_SPACING_M = 1.5
-#: Largest irregularity accepted from a file (m): 50 mm is beyond any track in service (a file in mm read as m)
-MAX_IRREGULARITY_M = 0.05
 #: Rows of a measured irregularity file: the track-test's longest route (``MAX_ROUTE_M``) at 0.25 m spacing
 MAX_IRREGULARITY_ROWS = 200_000
 

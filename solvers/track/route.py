@@ -24,13 +24,13 @@ from pathlib import Path
 
 import numpy as np
 
+from railhunt.solvers.runtime.structure import MIN_RADIUS_M
+
 try:
     import tomllib
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
-#: Smallest curve radius accepted (m): below it the small-angle track-following frame is not adequate.
-MIN_RADIUS_M = 150.0
 #: Largest cant accepted (mm); EN 13803 allows up to 180-200 mm on passenger lines.
 MAX_CANT_MM = 250.0
 SEGMENT_TYPES = ("tangent", "curve", "transition")

@@ -1,0 +1,1 @@
+"""Every matplotlib figure (Agg backend); the analyses return data and the commands ask for figures here."""
