@@ -90,7 +90,7 @@ def decide(m, p, u, speeds: list[float], t_end: float = 120.0, start_mm: float =
     def at(V):
         """Parameters at V, the equilibrium there and the scaled disturbance."""
         q = p.copy()
-        q[m.params["V"].index] = V
+        q[m.speed_index] = V
         xe = equilibrium(m, q, u)
         dx = m.initial_state() - xe
         return q, xe, xe + dx * (start_mm * 1e-3 / abs(dx[lead]))

@@ -22,7 +22,7 @@ from railhunt.solvers import load_model
 from railhunt.solvers.dynamics.continuation import Branch, OrbitPoint, nonlinear_speed
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.nonlinear import classify, lateral_motion, quarter_peaks, thesis_method
-from railhunt.solvers.dynamics.simulate import _excursions, simulate
+from railhunt.solvers.dynamics.simulate import simulate
 from railhunt.solvers.dynamics.stability import equilibrium, hunting_wheelset
 from railhunt.solvers.studies.store import CaseStore
 from railhunt.tools.cli import main
@@ -110,7 +110,7 @@ def test_a_wheel_sliding_along_the_two_point_boundary_is_in_flange_contact():
     q = m.parameters(V=31.0)
     sim = simulate(m, q, x0=m.initial_state(), t_end=10.0, control=controller(m, law, u0), dt_out=2e-3)
     n = len(sim.t) // 4
-    assert _excursions(m, sim.x[3 * n:]).max() <= m.flange_clearance(q)
+    assert m.rail_excursions(sim.x[3 * n:]).max() <= m.flange_clearance(q)
     regimes = np.rint(sim.y[3 * n:, [w.regime_output for w in m.structure.wheelsets]])
     assert np.isin(regimes, (1, 3)).any()
     assert run_law(m, m.p_default, u0, law, 31.0).flange

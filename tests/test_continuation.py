@@ -168,7 +168,7 @@ def test_an_unstable_orbit_is_a_saddle_that_a_simulation_follows_and_leaves_at_i
     mu = np.sort(np.abs(q.multipliers))[::-1]
     assert mu[0] > 1.002 and abs(mu[1] - 1) < 1e-4 and mu[2] < 1     # one unstable direction, the trivial one
     p = m.p_default.copy()
-    p[m.params["V"].index] = q.speed_mps
+    p[m.speed_index] = q.speed_mps
     lead = m.structure.wheelsets[0]
 
     def envelope(scale, periods):

@@ -74,7 +74,7 @@ def test_yaw_work_law_raises_the_onset_independently_of_the_disturbance(veh):
 def test_minimum_dwell_time_limits_the_switching_rate(veh):
     m, u0, p, _ = veh
     q = p.copy()
-    q[m.params["V"].index] = 30.0
+    q[m.speed_index] = 30.0
     rates = []
     for dwell in (0.0, 0.02):
         c = controller(m, SwitchingLaw("yaw_work", K_LO, K_HI, min_dwell_s=dwell), u0)

@@ -138,7 +138,7 @@ def test_a_fold_below_which_a_run_keeps_hunting_hands_over_to_the_ramp_from_that
     seen = {}
 
     def hunting(model, p, u, t_end=None, x0=None, **kw):
-        seen["classify"] = (float(p[model.params["V"].index]), x0[0], t_end)
+        seen["classify"] = (model.speed_of(p), x0[0], t_end)
         return SimpleNamespace(verdict="sustained", wheelset="wheelset 1", end_state=end)
 
     def ramp(model, p, u, v_start, rate_mps2, dwell_s=None, progress=None, x_start=None):

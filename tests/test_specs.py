@@ -325,10 +325,10 @@ def test_new_vehicle_through_the_nonlinear_analyses(name, tmp_path, capsys):
     assert b.points[0].amplitude_m == pytest.approx(2e-4, rel=0.05)
     assert b.amplitude_wheelset == ("w3" if name == "vehicle_mixed" else "w1")
     q = m.p_default.copy()
-    q[m.params["V"].index] = 0.7 * vc
+    q[m.speed_index] = 0.7 * vc
     low = classify(m, q, m.u_default, t_end=4.0)
     assert low.verdict == "decaying", low
-    q[m.params["V"].index] = 1.3 * vc   # above the onset the centred equilibrium is unstable
+    q[m.speed_index] = 1.3 * vc   # above the onset the centred equilibrium is unstable
     assert classify(m, q, m.u_default).verdict != "decaying"
     law = SwitchingLaw("relative_yaw", 2.85e5, 2.85e6, threshold=0.001)
     run = run_law(m, m.p_default, m.u_default, law, 0.9 * vc, t_end=2.0)
@@ -374,7 +374,7 @@ def test_a_vehicle_whose_rear_bogie_hunts_is_measured_on_the_rear_bogie():
     m = load_model("vehicle_mixed")
     vc = critical_speeds(m).critical_speed_mps
     q = m.p_default.copy()
-    q[m.params["V"].index] = 1.05 * vc
+    q[m.speed_index] = 1.05 * vc
     assert hunting_wheelset(m, q, m.u_default).body == "w3"
     assert classify(m, q, m.u_default).verdict == "sustained"
     # the branch's first orbit: test_new_vehicle_through_the_nonlinear_analyses

@@ -23,7 +23,6 @@ import casadi as ca
 import numpy as np
 
 from railhunt.solvers.dynamics.critical import critical_speeds
-from railhunt.solvers.dynamics.simulate import _excursions
 from railhunt.solvers.dynamics.stability import EquilibriumError, equilibrium
 from railhunt.solvers.runtime.model import Model
 from railhunt.solvers.track.inputs import body_positions
@@ -59,7 +58,7 @@ def curving_state(model: Model, p: np.ndarray, u: np.ndarray, radius_m: float, c
     for f in np.linspace(1.0 / CURVE_STEPS, 1.0, CURVE_STEPS):
         uc = steady_curve_inputs(model, p, u, radius_m / f, cant_rad * f)
         x = equilibrium(model, p, uc, x0=x)
-    exc = float(np.max(_excursions(model, x, uc)))
+    exc = float(np.max(model.rail_excursions(x, uc)))
     attack = max(abs(x[w.yaw]) for w in model.structure.wheelsets)
     if exc > model.derailment_excursion(p) or attack > MAX_ATTACK_RAD:
         raise EquilibriumError(f"no steady curving on R = {radius_m:g} m within the contact range (wheel excursion "
@@ -97,7 +96,7 @@ def _sigma(model, p, u0, idx, speeds):
     """The KS aggregate (1/rho) log sum exp(rho Re lambda) over every eigenvalue at every check speed: a smooth
     upper bound of the largest real part (by at most log(n)/rho), so that modes taking over from one another as
     k changes do not make the constraint kink (the plain maximum stalls IPOPT; measured)."""
-    iv = model.params["V"].index
+    iv = model.speed_index
 
     def g(z):
         u = np.asarray(u0, dtype=float).copy()
@@ -184,8 +183,7 @@ def curving_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speed_mps: flo
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
     t0 = time.perf_counter()
     idx = model.input_indices("k_px")
-    q = p.copy()
-    q[model.params["V"].index] = speed_mps
+    q = model.with_speed(p, speed_mps)
     req = margin * speed_mps
     f = _objective(model, q, u0, idx, radius_m, cant_rad, objective)
     g = _sigma(model, p, u0, idx, np.linspace(0.75 * req, req, n_check))

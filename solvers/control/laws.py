@@ -23,7 +23,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from railhunt.solvers.dynamics.simulate import _excursions
 from railhunt.solvers.runtime import batch
 from railhunt.solvers.runtime.model import Model
 
@@ -164,5 +163,5 @@ def metrics(model: Model, result, ctrl: Controller | None, xe: np.ndarray) -> La
     q = len(y) // 4
     final = float(y[3 * q:].max())
     decay = None if above.size == 0 or above[-1] >= len(y) - q else float(t[above[-1]])
-    exc = _excursions(model, result.x)
+    exc = model.rail_excursions(result.x)
     return LawMetrics(frac, sw, acc, decay, final, float(exc.max()) if exc.size else float("nan"))

@@ -399,7 +399,7 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     if slack > 1e-6:   # the elastic decay bounds were not met: say by how much (scaled state, 1 = 1 mm or 1 mrad)
         status += f" (decay bounds exceeded by up to {slack:.2g} mm or mrad)"
     return TimeSchedule(status, bool(st.get("success", False)),
-                        float(p[model.params["V"].index]), t_ctrl, k, float(control_dt_s * Wv.sum()),
+                        model.speed_of(p), t_ctrl, k, float(control_dt_s * Wv.sum()),
                         float(sol["f"]), time.perf_counter() - t0, pred, method, int(st.get("iter_count", 0)),
                         ratio)
 
@@ -458,7 +458,7 @@ def stiffness_use_s(model: Model, result, k_lo: float, k_hi: float) -> float:
 
 def _sigma_and_grad(model: Model, p: np.ndarray, u0: np.ndarray, idx: list[int], k: float, speeds: np.ndarray):
     """Largest real eigenvalue part (1/s) at each speed and its exact derivative with respect to k (N/m)."""
-    iv = model.params["V"].index
+    iv = model.speed_index
     sig, grad = [], []
     for V in speeds:
         q = p.copy()

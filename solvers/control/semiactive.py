@@ -47,7 +47,7 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
             t_end: float | None = None, dt_out: float = 2e-3) -> Run:
     """Simulate from ``scale`` times the thesis disturbance at ``V`` (m/s) under ``law`` (None = passive)."""
     q = np.asarray(p, dtype=float).copy()
-    q[model.params["V"].index] = V
+    q[model.speed_index] = V
     t_end = run_length_s(model) if t_end is None else t_end
     xe = equilibrium(model, q, u0 if law is None else controller(model, law, u0).u_base)
     x0 = xe + scale * (model.initial_state() - xe)

@@ -145,7 +145,7 @@ def _orbit_integrator(name: str, model: Model, rhs: ca.Function, u: np.ndarray, 
     ``steps_factor`` x SHOOTING_MAX_STEPS steps (read when called)."""
     x = ca.MX.sym("x", model.nx)
     par = ca.MX.sym("par", 2)  # T, V
-    iv = model.params["V"].index
+    iv = model.speed_index
     pm = ca.vertcat(*[par[1] if i == iv else p[i] for i in range(model.np)])
     ode = par[0] * rhs(x, ca.DM(u), pm)
     return ca.integrator(name, "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
@@ -215,8 +215,7 @@ def _orbit_measures(model: Model, p: np.ndarray, u: np.ndarray, z: np.ndarray, k
 
     n = model.nx
     T, V = z[n], z[n + 1]
-    q = p.copy()
-    q[model.params["V"].index] = V
+    q = model.with_speed(p, V)
     r = simulate(model, q, x0=z[:n], t_end=T, inputs=u, dt_out=T / points, stop_on_derailment=False)
     rows = [w.regime_output for w in model.structure.wheelsets]
     contact = None
@@ -316,7 +315,7 @@ def continue_orbits(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
         return Branch(model.name, float("nan"), "none", status=lin.status)
     Vh = lin.critical_speed_mps
     n = model.nx
-    iv = model.params["V"].index
+    iv = model.speed_index
     through = parametrisation == "amplitude" or start is not None
     if max_amplitude is None:  # through two-point contact: the band is 1 mm of rail deflection (146 kN) here
         y_fc = model.flange_clearance(p)
@@ -679,7 +678,7 @@ def _cycle_from_run(model: Model, p: np.ndarray, u: np.ndarray, x: np.ndarray, V
     the time run, ``settle_drift`` = (drift, s)."""
 
     q = np.asarray(p, dtype=float).copy()
-    q[model.params["V"].index] = V
+    q[model.speed_index] = V
     xs, t_done = np.asarray(x, dtype=float), 0.0
     while True:
         r = simulate(model, q, x0=xs, t_end=t_run, inputs=u, dt_out=1e-3, stop_on_derailment=False)
@@ -924,8 +923,7 @@ def _below_fold(model: Model, p, u, branch: Branch, v_linear: float, rate_mps2: 
     if low is None:
         return _checked(branch, v_linear, v_cont, "continuation", branch.status)
     below = (1 - FOLD_CHECK_REL) * low.speed_mps
-    q = p.copy()
-    q[model.params["V"].index] = below
+    q = model.with_speed(p, below)
     if progress is not None:
         progress(f"checking the fold: {FOLD_CHECK_S:g} s from the lowest stable cycle at {below:.3f} m/s")
     c = nonlinear.classify(model, q, u, t_end=FOLD_CHECK_S, x0=low.x0)

@@ -71,22 +71,16 @@ class CriticalSpeedResult:
         }
 
 
-def _set_speed(model: Model, p: np.ndarray, V: float) -> np.ndarray:
-    q = p.copy()
-    q[model.params["V"].index] = V
-    return q
-
-
 def growth_rate(model: Model, p, u, V, x_guess=None):
     """(largest real part of the eigenvalues (1/s), equilibrium) at speed V (m/s): the cheap scan quantity."""
-    q = _set_speed(model, p, V)
+    q = model.with_speed(p, V)
     x = equilibrium(model, q, u, x_guess)
     return float(np.max(np.linalg.eigvals(model.jac_x(x, u, q)).real)), x
 
 
 def least_damped(model: Model, p, u, V, x_guess=None):
     """(max real part, mode, equilibrium) at speed V."""
-    q = _set_speed(model, p, V)
+    q = model.with_speed(p, V)
     x = equilibrium(model, q, u, x_guess)
     md = modes(model, model.jac_x(x, u, q))
     top = md[0]
@@ -99,7 +93,7 @@ def _refuse_free_motion(model: Model, p, u, V: float, x: np.ndarray) -> None:
     round-off, whose sign flips at random along the scan: it was once reported as "hunting" at 0 Hz.  (An
     eigenvalue test cannot tell it from a slow, stiffly damped mode: at 1 m/s the thesis vehicle has one of 4e-5
     1/s beside 3e8.)"""
-    J = model.jac_x(x, u, _set_speed(model, p, V))
+    J = model.jac_x(x, u, model.with_speed(p, V))
     scale = np.abs(J).max()
     free = [model.state_names[k] for b in model.structure.bodies for c, k in b.coordinates.items()
             if c in b.rates and not np.abs(J[:, k]).max() > 1e-14 * scale]
@@ -120,7 +114,7 @@ def _hopf_system(model: Model, tol: float):
     if key not in _HOPF:
         vm = model._vm_functions()
         n = model.nx
-        iv = model.params["V"].index
+        iv = model.speed_index
         z = ca.MX.sym("z", 3 * n + 2)
         par = ca.MX.sym("par", model.nu + model.np + 2 * n)
         u, p0 = par[: model.nu], par[model.nu: model.nu + model.np]
@@ -249,7 +243,7 @@ def critical_speeds(model: Model, p: np.ndarray | None = None, u: np.ndarray | N
     grid_osc = []
     if keep_modes:
         for k, V in enumerate(speeds):
-            md = modes(model, model.jac_x(xs[k], u, _set_speed(model, p, V)))
+            md = modes(model, model.jac_x(xs[k], u, model.with_speed(p, V)))
             grid_modes.append(md[0])
             grid_osc.append(next((q for q in md if abs(q.eigenvalue.imag) > 1e-9), None))
     # instability intervals: [onset, end], None for an open end of the speed range

@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from railhunt.solvers.dynamics.critical import critical_speeds
-from railhunt.solvers.dynamics.simulate import _excursions, simulate
+from railhunt.solvers.dynamics.simulate import simulate
 from railhunt.solvers.dynamics.stability import equilibrium
 from railhunt.solvers.runtime.model import Model
 
@@ -71,7 +71,7 @@ def off_tread(model: Model, r, start: int = 0) -> np.ndarray:
     if rows and all(k is not None for k in rows):
         return np.any(np.rint(r.y[start:, rows]) != 0, axis=0)
     p = np.array([r.parameters[n] for n in model.param_names])
-    exc = _excursions(model, r.x[start:], r.u[start:] if r.u.size else None)
+    exc = model.rail_excursions(r.x[start:], r.u[start:] if r.u.size else None)
     if not exc.size:
         return np.zeros(len(ws), bool)
     return exc.max(axis=0).reshape(len(ws), 2).max(axis=1) >= model.flange_clearances(p)
@@ -136,7 +136,7 @@ def classify(model: Model, p: np.ndarray, u: np.ndarray | None = None, t_end: fl
     one state's |x - x*| alone, with the flange judged on every wheelset all the same."""
     t_end = run_length_s(model) if t_end is None else float(t_end)
     r = simulate(model, p, x0=x0, t_end=t_end, inputs=u)
-    V = float(p[model.params["V"].index])
+    V = model.speed_of(p)
     if r.status == "derailed":
         return Classification(V, "derailed", [], float("nan"), None)
     xe = equilibrium(model, p, u)
@@ -169,7 +169,7 @@ def thesis_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | Non
     the speed (or ``tol_mps`` m/s).  ``guess`` (m/s, e.g. the linear hunting onset) brackets the search from
     there, so that a separate low-speed instability interval is not mistaken for the hunting onset."""
     p = model.p_default if p is None else np.asarray(p, dtype=float)
-    iv = model.params["V"].index
+    iv = model.speed_index
     runs: list[Classification] = []
 
     def at(V):
@@ -237,7 +237,7 @@ def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None 
     wheelset's 50 s) 0.6-1.1 % below on all four.
     """
     p = model.p_default if p is None else np.asarray(p, dtype=float)
-    iv = model.params["V"].index
+    iv = model.speed_index
     dwell = run_length_s(model) if dwell_s is None else float(dwell_s)
     dv = rate_mps2 * dwell
     if not dv > 0:
@@ -340,5 +340,5 @@ def hunting_state(model: Model, p: np.ndarray, u: np.ndarray, t_s: float = 20.0)
     if vc is None:
         raise ValueError(f"{model.name} has no linear critical speed in the speed range, so no hunting motion")
     q = np.asarray(p, dtype=float).copy()
-    q[model.params["V"].index] = min(1.3 * vc, model.params["V"].upper)
+    q[model.speed_index] = min(1.3 * vc, model.params["V"].upper)
     return simulate(model, q, x0=model.initial_state(), t_end=t_s, inputs=u, stop_on_derailment=False).x[-1]

@@ -58,7 +58,7 @@ class PiecewiseFlow:
                  dt_detect: float = 2e-4, t_tol: float = 1e-11, sens_rtol: float = 1e-7, sens_atol: float = 1e-10):
         self.model, self.u, self.p = model, np.asarray(u, float), np.asarray(p, float).copy()
         self.dt_detect, self.t_tol = dt_detect, t_tol
-        self.iv = model.params["V"].index
+        self.iv = model.speed_index
         f = model._vm_functions()["rhs"]  # serialized: forward sensitivities need second derivatives
         n = model.nx
         x, dt, V = ca.MX.sym("x", n), ca.MX.sym("dt"), ca.MX.sym("V")

@@ -168,26 +168,6 @@ def _outputs_many(model: Model, Z: np.ndarray, U: np.ndarray, p: np.ndarray) -> 
     return batch.rows(model.functions["outputs"], Z, U, p)
 
 
-def _excursions(model: Model, x: np.ndarray, u: np.ndarray | None = None) -> np.ndarray:
-    """u_L, u_R of every wheelset (m): each wheel's excursion towards its flange, from its rail's position (the
-    rail state; rigid rails at their rest positions, the track inputs ``u``, default the design track)."""
-    out = []
-    st = model.structure
-    for w in st.wheelsets:
-        y = x[..., w.lateral]
-        rails = []
-        for side, state in (("rail_left", w.rail_left), ("rail_right", w.rail_right)):
-            i = st.track_input(w.body, side)
-            if state is not None:
-                r = x[..., state]
-            else:
-                r = u[..., i] if u is not None and i is not None else 0.0
-            rails.append(r)
-        out.append(y - rails[0])
-        out.append(rails[1] - y)
-    return np.stack(out, axis=-1)
-
-
 class _Cvodes:
     """CVODES integrators on the model's compiled rhs (differentiable through the generated ``jac_<model>_rhs``;
     on a track, the rhs with the track inputs compiled by ``track_ode``), cached by (number of output intervals,
@@ -316,7 +296,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
         if callable(inputs) or isinstance(inputs, tuple):
             raise ValueError("a track run takes fixed inputs (a vector) or a control law besides the track, not a "
                              "time series")
-        V = float(p[model.params["V"].index])
+        V = model.speed_of(p)
         s_run0 = track.s_start if s_start is None else float(s_start)
         if s_run0 + V * t_end > track.s_end + 1e-9:
             over = s_run0 + V * t_end - track.s_end
@@ -336,7 +316,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
     reg_idx = _regime_indices(model)
     yfc = model.flange_clearance(p)
     tol = model.two_point_band(p)
-    # each wheel against its own wheelset's limit (_excursions' columns: u_L, u_R of each wheelset in turn)
+    # each wheel against its own wheelset's limit (rail_excursions' columns: u_L, u_R of each wheelset in turn)
     derail = np.repeat(model.derailment_excursions(p), 2)
     cv = _cvodes(model, rtol, atol, max_steps, dt_out, track) if method == "cvodes" else None
     fns = model.functions
@@ -390,12 +370,12 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
 
     def regimes(Z, UZ=None):
         """Contact regime of every wheel (0 tread, 1 two-point, 2 flange) from its excursion (eq 2.44)."""
-        e = _excursions(model, Z, UZ)
+        e = model.rail_excursions(Z, UZ)
         return (e > yfc).astype(int) + (e > yfc + tol).astype(int)
 
     last = n_out
     k = 0
-    if stop_on_derailment and reg_idx and np.any(_excursions(model, X[:1], src(0.0, X[0])[None]) > derail):
+    if stop_on_derailment and reg_idx and np.any(model.rail_excursions(X[:1], src(0.0, X[0])[None]) > derail):
         n_out = 0
         last = 0
         status = "derailed"
@@ -413,7 +393,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
             # a wheel that climbs its flange leaves the model (and the integrator fails soon after): keep what
             # was integrated, approach the failure in shorter chunks and call it a derailment
             u_e = src(e.t, e.x)
-            beyond = stop_on_derailment and reg_idx and np.any(_excursions(model, e.x[None], u_e[None]) > derail)
+            beyond = stop_on_derailment and reg_idx and np.any(model.rail_excursions(e.x[None], u_e[None]) > derail)
             if not beyond:
                 raise
             if n > 1:
@@ -456,7 +436,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
             U[k] = u
             U[k + 1: k + m_ok] = UZ[:-1]
         if stop_on_derailment and reg_idx:
-            exc = _excursions(model, Z, UZ)
+            exc = model.rail_excursions(Z, UZ)
             hit = np.flatnonzero(np.any(exc > derail, axis=1))
             if hit.size:
                 kk = k + 1 + int(hit[0])

@@ -14,7 +14,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from railhunt.solvers.dynamics.critical import _set_speed
 from railhunt.solvers.dynamics.simulate import MAX_RESULT_BYTES, SimulationResult, result_bytes_per_sample, simulate
 from railhunt.solvers.dynamics.stability import equilibrium, modes
 from railhunt.solvers.ontrack import criteria as crit
@@ -133,7 +132,7 @@ def hunting_frequency(model: Model, p: np.ndarray, u: np.ndarray, speed: float) 
     oscillatory mode (above 0.5 Hz) in which the wheelsets move laterally at least as much as any other body
     (the carbody's sway modes are not hunting); else the least-damped oscillatory mode."""
 
-    q = _set_speed(model, p, speed)
+    q = model.with_speed(p, speed)
     x = equilibrium(model, q, u)
     st = model.structure
     names = model.state_names
@@ -187,7 +186,7 @@ def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInput
     semi-active law of ``solvers.control``) over ``track`` and evaluate the criteria."""
     limits = limits or Limits()
     st = model.structure
-    V = float(p[model.params["V"].index])
+    V = model.speed_of(p)
     t_end = (track.s_end - track.s_start) / V
     t_end = dt_out * np.floor(t_end / dt_out)
     if not track.s_end - track.fade_end > crit.STABILITY_WINDOW_M:

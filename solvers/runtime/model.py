@@ -288,6 +288,41 @@ class Model:
         clearance; 0 without one."""
         return self._flange_wheelsets(p)[0][1]
 
+    @property
+    def speed_index(self) -> int:
+        """Index of the forward speed V (m/s) in the parameter vector."""
+        return self.params["V"].index
+
+    def speed_of(self, p: np.ndarray) -> float:
+        """The forward speed V (m/s) of the parameter vector ``p``."""
+        return float(p[self.speed_index])
+
+    def with_speed(self, p: np.ndarray, V: float) -> np.ndarray:
+        """A copy of the parameter vector ``p`` at forward speed ``V`` (m/s)."""
+        q = np.array(p, dtype=float)
+        q[self.speed_index] = V
+        return q
+
+    def rail_excursions(self, x: np.ndarray, u: np.ndarray | None = None) -> np.ndarray:
+        """u_L, u_R of every wheelset (m), in axle order along the last axis: each wheel's excursion towards its
+        flange, from its rail's position (the rail state; rigid rails at their rest positions, the track inputs
+        ``u``, default the design track).  ``x`` (and ``u``) may be one state or rows of states."""
+        out = []
+        st = self.structure
+        for w in st.wheelsets:
+            y = x[..., w.lateral]
+            rails = []
+            for side, state in (("rail_left", w.rail_left), ("rail_right", w.rail_right)):
+                i = st.track_input(w.body, side)
+                if state is not None:
+                    r = x[..., state]
+                else:
+                    r = u[..., i] if u is not None and i is not None else 0.0
+                rails.append(r)
+            out.append(y - rails[0])
+            out.append(rails[1] - y)
+        return np.stack(out, axis=-1)
+
     def derailment_excursions(self, p: np.ndarray | None = None) -> np.ndarray:
         """``derailment_excursion`` of every wheelset, in axle order (m; inf where the flange is a spring or
         absent): each wheel is judged against its own profile's."""

@@ -89,7 +89,7 @@ def _track_case(m, settings: dict, options: dict) -> dict:
     lin = critical_speeds(m, p, u, v_max=options.get("v_max", 150.0), n_grid=options.get("n_grid", 120))
     v, v_max, dv = options.get("v_start", 20.0), options.get("v_max", 80.0), options.get("v_step", 5.0)
     runs, fail = [], None
-    i_v = m.params["V"].index
+    i_v = m.speed_index
     while v <= v_max + 1e-9:
         q = p.copy()
         q[i_v] = v

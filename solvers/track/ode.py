@@ -33,7 +33,7 @@ def _arguments(model: Model, track, t: ca.MX, up: ca.MX) -> tuple[ca.MX, ca.MX]:
     nt = len(track.indices)
     # a structural 0/1 selection: a dense one costs a full nu x nt product at every call
     sel = ca.DM(ca.Sparsity.triplet(nu, nt, [int(i) for i in track.indices], list(range(nt))), 1.0)
-    s = up[nu + npar] + p[model.params["V"].index] * t
+    s = up[nu + npar] + p[model.speed_index] * t
     return u + ca.mtimes(sel, track.fn(s)), p
 
 

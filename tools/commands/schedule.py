@@ -148,8 +148,7 @@ def cmd_schedule(args) -> int:
             fig.savefig(args.plot, dpi=110)
         return 0 if all(q.k_px is not None for q in pts) else 1
 
-    q = p.copy()
-    q[m.params["V"].index] = args.speed
+    q = m.with_speed(p, args.speed)
     x0 = m.initial_state()
     t0 = time.perf_counter()
     how = (f"Radau collocation every {args.collocation_dt:g} s of the smooth model" if args.method == "collocation"

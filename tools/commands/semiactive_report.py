@@ -25,8 +25,7 @@ def report_semi_active(st, rows, out, wall_s: float) -> int:
     (out / "passive_tradeoff.json").write_text(_json.dumps(trade, indent=1))
     semi_active_figure(rows, trade, str(out / "semi_active.png"))
     law = SwitchingLaw("relative_yaw", fixed["k_lo"], fixed["k_hi"], threshold=0.003)
-    q = p.copy()
-    q[m.params["V"].index] = 35.0
+    q = m.with_speed(p, 35.0)
     r = simulate(m, q, t_end=10.0, control=controller(m, law, u))
     figs = simulation_figures(r, out / "fig5-1_35mps_3mrad")
     failed = [r for r in rows if r["error"]]
