@@ -1,7 +1,7 @@
 """Tabulated contact: a wheel/rail profile pair (or a closed-form profile sampled) as functions of the wheel's
 excursion u towards its flange, entering the generated model as CasADi B-spline interpolants.
 
-The table is the rigid-profile contact search of ``wheelrail/contact_geometry.py`` with each wheel lowered onto its
+The table is the rigid-profile contact search of ``wheelrail/cg.py`` with each wheel lowered onto its
 own rail (no roll), so that each wheel's contact depends on its own excursion u only, as the thesis's profile
 functions R(u), delta(u) do: u = y for the right wheel of the table, u = -y for the left one.
 
@@ -38,8 +38,8 @@ import sympy as sp
 from scipy.ndimage import gaussian_filter1d
 
 from railhunt.modelgen.physics.profiles import FLANGE_CURVATURE, FLANGE_RADIUS_SLOPE, FLANGE_SLOPE_RATE
-from railhunt.solvers.wheelrail import contact_geometry, hertz, kalker, profile_io
 from railhunt.solvers.wheelrail import contact_geometry as cg
+from railhunt.solvers.wheelrail import hertz, kalker
 from railhunt.solvers.wheelrail import profile_io as pio
 from railhunt.solvers.wheelrail.profile_io import parse_inclination
 
@@ -55,6 +55,8 @@ KEYS = {"wheel": str, "rail": str, "wheel_left": str, "wheel_right": str, "rail_
         "creep": str, "creep_factor": (float, int), "u_max": (float, int), "u_step": (float, int),
         "closed_form": str}
 CREEP_MODES = ("kalker", "parameters")
+#: ranges of the tabulation's own keys (the set-up's are ``SETUP_KEYS``'): (lo, hi, unit)
+TABLE_RANGES = {"creep_factor": (0.0, 1.0, "-"), "u_max": (0.002, 0.03, "m"), "u_step": (1e-5, 5e-4, "m")}
 CLOSED_FORMS = ("new_wheel", "conical")
 #: eq 2.8's load exponents of f11, f12, f22, f33 (thesis naming)
 LOAD_EXPONENTS = (2.0 / 3.0, 1.0, 4.0 / 3.0, 1.0)
@@ -378,10 +380,10 @@ def check_pair(src: str, raw: dict, err) -> PairSpec:
     creep = raw.get("creep", "kalker" if closed is None else "parameters")
     if creep not in CREEP_MODES:
         raise err("profile.creep", f"{creep!r}: choose {' or '.join(CREEP_MODES)}")
-    ranges = {"gauge": (1.0, 1.7, "m"), "gauge_depth": (0.0, 0.03, "m"), "back_to_back": (0.8, 1.7, "m"),
-              "inner_face": (0.0, 0.15, "m"), "radius": (0.2, 0.8, "m"), "load": (1.0, 5e5, "N"),
-              "young": (1e9, 1e12, "Pa"), "poisson": (0.0, 0.5, "-"), "creep_factor": (0.0, 1.0, "-"),
-              "u_max": (0.002, 0.03, "m"), "u_step": (1e-5, 5e-4, "m")}
+    # (the inclination may be written 1:40; it is parsed below)
+    ranges = {k.key: (k.lo, k.hi, k.unit) for k in cg.SETUP_KEYS
+              if k.lo is not None and k.key in KEYS and k.key != "inclination"}
+    ranges.update(TABLE_RANGES)
     for k, (lo, hi, unit) in ranges.items():
         if k in raw and not lo <= float(raw[k]) <= hi:
             raise err(f"profile.{k}", f"{raw[k]} {unit} is outside [{lo:g}, {hi:g}] {unit}")
@@ -434,10 +436,10 @@ def source_digest(pair: PairSpec, base_dir) -> str:
         for kind in ("wheel", "rail"):
             for side in ("left", "right"):
                 src = _profile_path(pair, kind, side, base_dir)
-                entry = profile_io.catalogue().get(src)
-                path = profile_io.SHIPPED / entry["file"] if entry else Path(src)
+                entry = pio.catalogue().get(src)
+                path = pio.SHIPPED / entry["file"] if entry else Path(src)
                 h.update(path.read_bytes() if path.is_file() else b"missing")
-        for mod in (contact_geometry, hertz, kalker, profile_io):
+        for mod in (cg, hertz, kalker, pio):
             h.update(Path(mod.__file__).read_bytes())
     return h.hexdigest()
 
@@ -456,13 +458,8 @@ def build(pair: PairSpec, p: dict, base_dir=None) -> dict[str, WheelTable]:
     def prof(kind, side):
         return pio.load(_profile_path(pair, kind, side, base_dir), kind, unit=pair.get(f"{kind}_unit"))
 
-    r = float(pair.get("radius", p["r0"]))
-    setup = cg.Setup(gauge_m=float(pair.get("gauge", 1.435)), gauge_depth_m=float(pair.get("gauge_depth", 0.014)),
-                     gauge_reference=pair.get("gauge_point", "depth"),
-                     back_to_back_m=float(pair.get("back_to_back", 1.360)),
-                     inner_face_m=float(pair.get("inner_face", 0.070)), radius_left_m=r, radius_right_m=r,
-                     inclination=float(pair.get("inclination", 1.0 / 40.0)), roll=False,
-                     load_n=float(pair.get("load", 1e4)), young_pa=float(pair.get("young", 2.1e11)),
-                     poisson=float(pair.get("poisson", 0.28)))
+    # each wheel lowered onto its own rail (no roll) at the spec's rolling radius r0 unless the table names one
+    given = {k.key: pair.get(k.key) for k in cg.SETUP_KEYS}
+    setup = cg.Setup.from_keys(given | {"radius": pair.get("radius", p["r0"])}, roll=False)
     pr = cg.pair(prof("wheel", "left"), prof("wheel", "right"), prof("rail", "left"), prof("rail", "right"), setup)
     return _wheel_tables(pr, u, pair.get("creep", "kalker"), float(pair.get("creep_factor", 1.0)))

@@ -24,6 +24,7 @@ import numpy as np
 
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.stability import EquilibriumError, equilibrium
+from railhunt.solvers.runtime.callback import NumpyFunction
 from railhunt.solvers.runtime.model import Model
 from railhunt.solvers.track.inputs import body_positions
 
@@ -113,48 +114,6 @@ def _sigma(model, p, u0, idx, speeds):
     return g
 
 
-class _FD(ca.Callback):
-    """A numpy function of z (n) -> (m) with central finite-difference Jacobian (step 1e-4 in log10 k)."""
-
-    def __init__(self, name, fn, n, m, jac=False):
-        ca.Callback.__init__(self)
-        self.fn, self.n, self.m, self.jac = fn, n, m, jac
-        self._jac_cb = None
-        self.construct(name, {"enable_fd": False})
-
-    def get_n_in(self):
-        return 2 if self.jac else 1
-
-    def get_n_out(self):
-        return 1
-
-    def get_sparsity_in(self, i):
-        return ca.Sparsity.dense(self.n, 1) if i == 0 else ca.Sparsity.dense(self.m, 1)
-
-    def get_sparsity_out(self, i):
-        return ca.Sparsity.dense(self.m, self.n) if self.jac else ca.Sparsity.dense(self.m, 1)
-
-    def eval(self, args):
-        z = np.asarray(args[0]).ravel()
-        if not self.jac:
-            return [ca.DM(np.atleast_1d(self.fn(z)))]
-        J = np.zeros((self.m, self.n))
-        h = 1e-4
-        for i in range(self.n):
-            zp, zm = z.copy(), z.copy()
-            zp[i] += h
-            zm[i] -= h
-            J[:, i] = (np.atleast_1d(self.fn(zp)) - np.atleast_1d(self.fn(zm))) / (2 * h)
-        return [ca.DM(J)]
-
-    def has_jacobian(self):
-        return not self.jac
-
-    def get_jacobian(self, name, inames, onames, opts):
-        self._jac_cb = _FD(name, self.fn, self.n, self.m, jac=True)
-        return self._jac_cb
-
-
 @dataclass
 class CurvingSchedule:
     status: str
@@ -190,8 +149,8 @@ def curving_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speed_mps: flo
     n = len(idx)
     z0 = np.full(n, np.log10(np.sqrt(k_min * k_max)))
     scale = max(abs(f(z0)), 1e-9)
-    F = _FD("curving_f", lambda z: np.array([f(z) / scale]), n, 1)
-    G = _FD("curving_g", g, n, 1)
+    F = NumpyFunction("curving_f", lambda z: np.array([f(z) / scale]), n, 1)
+    G = NumpyFunction("curving_g", g, n, 1)
     z = ca.MX.sym("z", n)
     solver = ca.nlpsol("curving_schedule", "ipopt", {"x": z, "f": F(z), "g": G(z)},
                        {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",

@@ -42,6 +42,7 @@ from railhunt.solvers.control.laws import controller, metrics, relative_yaw
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.simulate import IntegrationError, simulate
 from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.runtime.callback import NumpyFunction
 from railhunt.solvers.runtime.choices import one_of
 from railhunt.solvers.runtime.interrupt import requested as interrupt_requested
 from railhunt.solvers.runtime.interrupt import reraise_interrupt
@@ -478,39 +479,17 @@ def _sigma_and_grad(model: Model, p: np.ndarray, u0: np.ndarray, idx: list[int],
     return np.array(sig), np.array(grad)
 
 
-class _Stability(ca.Callback):
-    """g(z) = sigma_max at each speed, z = log10(k / 1 N/m); with its exact Jacobian."""
+def _stability_function(model: Model, p: np.ndarray, u0: np.ndarray, idx, speeds) -> NumpyFunction:
+    """g(z) = sigma_max (1/s) at each speed, z = log10(k / 1 N/m); with its exact Jacobian."""
 
-    def __init__(self, name, model, p, u0, idx, speeds, jac=False):
-        ca.Callback.__init__(self)
-        self.model, self.p, self.u0, self.idx, self.speeds, self.jac = model, p, u0, idx, speeds, jac
-        self._jac_cb = None
-        self.construct(name, {"enable_fd": False})
+    def value(z):
+        return _sigma_and_grad(model, p, u0, idx, 10.0 ** float(z[0]), speeds)[0]
 
-    def get_n_in(self):
-        return 2 if self.jac else 1
+    def jacobian(z):
+        k = 10.0 ** float(z[0])
+        return _sigma_and_grad(model, p, u0, idx, k, speeds)[1] * k * np.log(10.0)
 
-    def get_n_out(self):
-        return 1
-
-    def get_sparsity_in(self, i):
-        # the Jacobian callback receives (z, nominal output)
-        return ca.Sparsity.dense(1, 1) if i == 0 else ca.Sparsity.dense(len(self.speeds), 1)
-
-    def get_sparsity_out(self, i):
-        return ca.Sparsity.dense(len(self.speeds), 1)
-
-    def eval(self, args):
-        k = 10.0 ** float(args[0])
-        s, g = _sigma_and_grad(self.model, self.p, self.u0, self.idx, k, self.speeds)
-        return [ca.DM(g * k * np.log(10.0))] if self.jac else [ca.DM(s)]
-
-    def has_jacobian(self):
-        return not self.jac
-
-    def get_jacobian(self, name, inames, onames, opts):
-        self._jac_cb = _Stability(name, self.model, self.p, self.u0, self.idx, self.speeds, jac=True)
-        return self._jac_cb
+    return NumpyFunction("stab", value, 1, len(speeds), jacobian=jacobian)
 
 
 @dataclass
@@ -536,7 +515,7 @@ def speed_schedule(model: Model, p: np.ndarray, u0: np.ndarray, speeds_mps, marg
         # speeds are left out on purpose: the soft vehicle's bounded low-speed interval (MODEL_NOTES.md; ~7 m/s
         # at k_px 2.85e5..6.5e5 N/m) is reported by critical_speeds but is not hunting and must not set k_px
         checks = np.linspace(0.75 * req, req, n_check)
-        g = _Stability("stab", model, np.asarray(p, float), np.asarray(u0, float), idx, checks)
+        g = _stability_function(model, np.asarray(p, float), np.asarray(u0, float), idx, checks)
         z = ca.MX.sym("z")
         nlp = {"x": z, "f": z, "g": g(z)}
         solver = ca.nlpsol("speed_schedule", "ipopt", nlp,

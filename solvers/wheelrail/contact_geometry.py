@@ -57,22 +57,69 @@ JUMP_M = 0.2e-3
 
 
 @dataclass(frozen=True)
-class Setup:
-    """Track and wheelset set-up; lengths in m, angles in rad, forces in N, moduli in Pa."""
+class SetupKey:
+    """One value of the track and wheelset set-up, as a spec's ``[profile]`` table and the profile commands name
+    it (``key``), the ``Setup`` field it fills, its SI unit, default and closed range [lo, hi] (or its choices)."""
 
-    gauge_m: float = 1.435
-    gauge_depth_m: float = 0.014
-    gauge_reference: str = "depth"
-    back_to_back_m: float = 1.360
-    inner_face_m: float = 0.070
-    radius_left_m: float = 0.46
-    radius_right_m: float = 0.46
-    inclination: float = 1.0 / 40.0
+    key: str
+    field: str
+    unit: str
+    default: float | str | bool
+    lo: float | None = None
+    hi: float | None = None
+    meaning: str = ""
+    choices: tuple[str, ...] | None = None
+
+
+#: The set-up's values, each once: ``Setup``'s defaults, the spec checks (``modelgen/tabulated``) and the
+#: command-line options (``railhunt profile-*``) all read this table.  ``radius`` fills both wheels' radii.
+SETUP_KEYS: tuple[SetupKey, ...] = (
+    SetupKey("gauge", "gauge_m", "m", 1.435, 1.0, 1.7, "track gauge"),
+    SetupKey("gauge_depth", "gauge_depth_m", "m", 0.014, 0.0, 0.03,
+             "depth below the rail top at which the gauge is measured"),
+    SetupKey("gauge_point", "gauge_reference", "-", "depth", meaning="gauge point: at the gauge depth or the rail "
+             "file's first point (EN 15302 Annex E)", choices=("depth", "first")),
+    SetupKey("back_to_back", "back_to_back_m", "m", 1.360, 0.8, 1.7, "back-to-back distance of the wheels"),
+    SetupKey("inner_face", "inner_face_m", "m", 0.070, 0.0, 0.15, "taping line to the wheel's inner face"),
+    SetupKey("radius", "radius_left_m", "m", 0.46, 0.2, 0.8, "rolling radius of both wheels at the taping line"),
+    SetupKey("inclination", "inclination", "-", 1.0 / 40.0, 0.0, 0.2, "rail inclination (a tangent; 1:40 = 0.025)"),
+    SetupKey("yaw_per_displacement", "yaw_per_m", "rad/m", 0.0, -20.0, 20.0,
+             "wheelset yaw per lateral displacement (2.4 = 2.4 mrad/mm, the Manchester benchmark's A-2.2)"),
+    SetupKey("load", "load_n", "N", 10e3, 1.0, 5e5, "vertical load per wheel"),
+    SetupKey("young", "young_pa", "Pa", 2.1e11, 1e9, 1e12, "Young's modulus of wheel and rail"),
+    SetupKey("poisson", "poisson", "-", 0.28, 0.0, 0.5, "Poisson's ratio"),
+)
+_SETUP = {k.field: k for k in SETUP_KEYS}
+
+
+@dataclass(frozen=True)
+class Setup:
+    """Track and wheelset set-up; lengths in m, angles in rad, forces in N, moduli in Pa (defaults and ranges:
+    ``SETUP_KEYS``)."""
+
+    gauge_m: float = _SETUP["gauge_m"].default
+    gauge_depth_m: float = _SETUP["gauge_depth_m"].default
+    gauge_reference: str = _SETUP["gauge_reference"].default
+    back_to_back_m: float = _SETUP["back_to_back_m"].default
+    inner_face_m: float = _SETUP["inner_face_m"].default
+    radius_left_m: float = _SETUP["radius_left_m"].default
+    radius_right_m: float = _SETUP["radius_left_m"].default
+    inclination: float = _SETUP["inclination"].default
     roll: bool = True
-    yaw_per_m: float = 0.0
-    load_n: float = 10e3
-    young_pa: float = 2.1e11
-    poisson: float = 0.28
+    yaw_per_m: float = _SETUP["yaw_per_m"].default
+    load_n: float = _SETUP["load_n"].default
+    young_pa: float = _SETUP["young_pa"].default
+    poisson: float = _SETUP["poisson"].default
+
+    @classmethod
+    def from_keys(cls, values: dict, roll: bool = True) -> Setup:
+        """A set-up from ``SETUP_KEYS``' keys (missing ones at their defaults); ``radius_left``/``radius_right``
+        (m) override ``radius`` per wheel."""
+        kw = {k.field: (values[k.key] if values.get(k.key) is not None else k.default) for k in SETUP_KEYS}
+        kw = {f: (v if isinstance(v, str) else float(v)) for f, v in kw.items()}
+        r = kw.pop("radius_left_m")
+        return cls(**kw, radius_left_m=float(values.get("radius_left") or r),
+                   radius_right_m=float(values.get("radius_right") or r), roll=roll)
 
 
 @dataclass

@@ -18,7 +18,7 @@ import numpy as np
 
 from railhunt.solvers.wheelrail import conicity as co
 from railhunt.solvers.wheelrail import contact_geometry as cg
-from railhunt.solvers.wheelrail.contact_geometry import Setup
+from railhunt.solvers.wheelrail.contact_geometry import SETUP_KEYS, Setup
 from railhunt.solvers.wheelrail.profile_io import SHIPPED, ProfileError, catalogue, load, parse_inclination, tomllib
 from railhunt.tools import validate as val
 from railhunt.tools.output import atomic_text
@@ -36,6 +36,21 @@ def inclination(text: str) -> float:
         raise argparse.ArgumentTypeError(str(e)) from None
 
 
+def _setup_options() -> list[tuple[str, dict]]:
+    """The set-up's options, from ``SETUP_KEYS`` (the table the spec checks read too)."""
+    out = []
+    for k in SETUP_KEYS:
+        if k.key == "inclination":
+            continue  # its own type: 1:40, 1/40 or a tangent
+        shown = f"{k.default:g}" if isinstance(k.default, float) else k.default
+        if k.choices:
+            out.append((k.key, dict(choices=list(k.choices), help=f"{k.meaning} (default {shown})")))
+        else:
+            out.append((k.key, dict(type=number("" if k.unit == "-" else k.unit, k.lo, k.hi),
+                                    help=f"{k.meaning}, {k.unit}, [{k.lo:g}, {k.hi:g}] (default {shown})")))
+    return out
+
+
 #: (dest, argparse kwargs): the options of both commands; a case file uses the dest names as keys.
 def _options() -> list[tuple[str, dict]]:
     return [
@@ -51,28 +66,12 @@ def _options() -> list[tuple[str, dict]]:
         ("rail_unit", dict(choices=["mm", "m"], help="length unit of a plain-text rail file without a unit header")),
         ("inclination", dict(type=inclination, help="rail inclination of the track, 1:40 (default), 1:20, or a "
                                                     "tangent; a file's own built-in inclination is taken off")),
-        ("gauge", dict(type=number("m", 1.0, 1.7), help="track gauge, m (default 1.435)")),
-        ("gauge_depth", dict(type=number("m", 0.0, 0.03), help="depth below the rail top at which the gauge is "
-                                                              "measured, m (default 0.014)")),
-        ("gauge_point", dict(choices=["depth", "first"], help="gauge point: at --gauge-depth (default) or the rail "
-                                                             "file's first point (EN 15302 Annex E)")),
-        ("back_to_back", dict(type=number("m", 0.8, 1.7), help="back-to-back distance of the wheels, m "
-                                                             "(default 1.360)")),
-        ("inner_face", dict(type=number("m", 0.0, 0.15), help="taping line to the wheel's inner face, m "
-                                                             "(default 0.070)")),
-        ("radius", dict(type=number("m", 0.2, 0.8), help="rolling radius of both wheels at the taping line, m "
-                                                         "(default 0.46)")),
+        *_setup_options(),
         ("radius_left", dict(type=number("m", 0.2, 0.8), help="left wheel's radius at its taping line, m")),
         ("radius_right", dict(type=number("m", 0.2, 0.8), help="right wheel's radius at its taping line, m")),
         ("no_roll", dict(action="store_true", default=None,
                          help="lower each wheel vertically onto its rail without wheelset roll (EN 15302 Annex E); "
                               "default: a rigid wheelset that rolls")),
-        ("yaw_per_displacement", dict(type=number("rad/m", -20.0, 20.0),
-                                      help="wheelset yaw per lateral displacement, rad/m (2.4 = 2.4 mrad/mm, the "
-                                           "Manchester benchmark's A-2.2; default 0)")),
-        ("load", dict(type=number("N", 1.0, 5e5), help="vertical load per wheel, N (default 10000)")),
-        ("young", dict(type=number("Pa", 1e9, 1e12), help="Young's modulus of wheel and rail, Pa (default 2.1e11)")),
-        ("poisson", dict(type=number("", 0.0, 0.5), help="Poisson's ratio, - (default 0.28)")),
         ("y_min", dict(type=number("m", -0.03, 0.03), help="smallest lateral displacement, m (default -y_max)")),
         ("y_max", dict(type=number("m", 0.0, 0.03, lo_open=True), help="largest lateral displacement, m "
                                                                        "(default 0.012)")),
@@ -80,9 +79,7 @@ def _options() -> list[tuple[str, dict]]:
     ]
 
 
-DEFAULTS = dict(inclination=1.0 / 40.0, gauge=1.435, gauge_depth=0.014, gauge_point="depth", back_to_back=1.360,
-                inner_face=0.070, radius=0.46, no_roll=False, yaw_per_displacement=0.0, load=1e4, young=2.1e11,
-                poisson=0.28, y_max=0.012)
+DEFAULTS = {k.key: k.default for k in SETUP_KEYS} | dict(no_roll=False, y_max=0.012)
 
 
 def add_options(p, y_step_default: float) -> None:
@@ -173,14 +170,8 @@ def _profiles(o: dict):
     return out
 
 
-def setup(o: dict):
-
-    r = o["radius"]
-    return Setup(gauge_m=o["gauge"], gauge_depth_m=o["gauge_depth"], gauge_reference=o["gauge_point"],
-                 back_to_back_m=o["back_to_back"], inner_face_m=o["inner_face"],
-                 radius_left_m=o.get("radius_left") or r, radius_right_m=o.get("radius_right") or r,
-                 inclination=o["inclination"], roll=not o["no_roll"], yaw_per_m=o["yaw_per_displacement"],
-                 load_n=o["load"], young_pa=o["young"], poisson=o["poisson"])
+def setup(o: dict) -> Setup:
+    return Setup.from_keys(o, roll=not o["no_roll"])
 
 
 def _displacements(o: dict) -> np.ndarray:
