@@ -18,7 +18,7 @@ function, ``jet(name, order, backend)``:
 
 Both are the not-a-knot interpolating cubic spline through the table (CasADi's interpolant and scipy's
 ``make_interp_spline`` agree to 2e-14 of the largest value), zero outside the table's range as CasADi's B-spline
-is; the compiled models are tested against the serialized ones (``tests/test_assembly.py``).
+is; the compiled models are tested against the serialized ones (``tests/modelgen/test_assembly.py``).
 """
 
 from __future__ import annotations

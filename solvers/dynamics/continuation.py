@@ -183,7 +183,7 @@ class _Shooting:
         FD_STEP_V in V of z = (x0, T, V)), the 2 (n + 2) flows mapped on two threads through the compiled rhs.
         The flow is continuous across contact switches, so the differences see the saltation without locating
         any switch; their error is about rtol / h (within 5e-3 of the largest entry of the saltation
-        sensitivities on the wheelset's flange orbit, ``tests/test_saltation.py``; the flows at ``FD_RTOL``)."""
+        sensitivities on the wheelset's flange orbit, ``tests/dynamics/test_saltation.py``; the flows at ``FD_RTOL``)."""
         n = self.n
         if self._fd is None:
             m = self._model

@@ -49,7 +49,7 @@ def test_hunting_amplitude_converges_in_flange_contact(ws, switch_handling):
     """In flange contact the *amplitude* of the hunting motion converges as the tolerances tighten (within 4 %).
 
     The bound was 3 % until the track inputs were added: the generated code then changed at rounding level
-    (equal to 1e-12, tests/test_track.py) and the restart run's amplitudes moved to 9.06 / 8.96 / 8.74 mm, 3.6 %
+    (equal to 1e-12, tests/track/test_track.py) and the restart run's amplitudes moved to 9.06 / 8.96 / 8.74 mm, 3.6 %
     apart; so 3 % was below what this non-smooth motion resolves at these tolerances.
 
     Pointwise convergence does not hold there: in two-point contact u - y_FC decays exponentially and never

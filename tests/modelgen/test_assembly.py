@@ -207,7 +207,7 @@ def test_generated_equals_hand_transcription_of_thesis_code(name):
     import sys
     from pathlib import Path
 
-    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
     from baseline import BASELINES
 
     m = load_model(name)

@@ -154,7 +154,7 @@ def test_solvers_does_not_import_sympy_or_modelgen():
             "s.load_model('wheelset_conical'); "
             "bad = [k for k in sys.modules if k.split('.')[0] == 'sympy' or k.startswith('railhunt.modelgen')]; "
             "assert not bad, bad")
-    subprocess.run([__import__("sys").executable, "-c", code], check=True, cwd=Path(__file__).parent.parent)
+    subprocess.run([__import__("sys").executable, "-c", code], check=True, cwd=Path(__file__).parents[2])
 
 
 def test_without_compiler_falls_back_to_the_vm_with_one_warning(tmp_path, monkeypatch):

@@ -16,7 +16,7 @@ from railhunt.solvers import load_model
 from railhunt.solvers.runtime.paths import PACKAGED_MODELS
 from railhunt.tools.cli import main
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 THESIS_NAME = re.compile(r"^(y|psi|phi|yd|psid|phid)_(w|f|b|c|rail_[LR])\d*$|^(regime|Y_L|Q_L|YQ_L|u_L)_w\d+$")
 
 
