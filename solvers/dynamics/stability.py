@@ -100,7 +100,8 @@ def modes(model: Model, J: np.ndarray) -> list[Mode]:
 #: the leading wheelset measures a motion (as in the thesis) unless the mode moves it less than this share of the
 #: wheelset that moves most: in the thesis's trucks and vehicles every wheelset moves at least 90 % as much as the
 #: largest (tested), so their measures stay the thesis's; vehicle_mixed's rear bogie hunts and its leading wheelset
-#: moves 1.3 % as much, and on a coach with stiffer leading axles (tests/contracts/test_anyone.py) the leading wheelset moves
+#: moves 1.3 % as much, and on a coach with stiffer leading axles (tests/contracts/test_anyone.py) the leading wheelset
+#: moves
 #: 0.3x the rear bogie's trailing one, which reaches its flange first
 REFERENCE_SHARE = 0.9
 

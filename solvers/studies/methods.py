@@ -11,8 +11,8 @@ import traceback
 from railhunt.solvers import load_model
 from railhunt.solvers.control.laws import SwitchingLaw
 from railhunt.solvers.control.semiactive import law_speeds
-from railhunt.solvers.dynamics.continuation import nonlinear_critical_speed
 from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.nonlinear_speed import nonlinear_critical_speed
 from railhunt.solvers.ontrack.run import GROUPS, run_track_test
 from railhunt.solvers.runtime.interrupt import reraise_interrupt
 from railhunt.solvers.studies.schema import LAW_KEYS, TRACK_KEYS

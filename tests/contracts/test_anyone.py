@@ -19,9 +19,11 @@ import numpy as np
 import pytest
 
 from railhunt.solvers import load_model
-from railhunt.solvers.dynamics.continuation import Branch, OrbitPoint, nonlinear_speed
+from railhunt.solvers.dynamics.continuation import Branch
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.nonlinear import classify, lateral_motion, quarter_peaks, thesis_method
+from railhunt.solvers.dynamics.nonlinear_speed import nonlinear_speed
+from railhunt.solvers.dynamics.shooting import OrbitPoint
 from railhunt.solvers.dynamics.simulate import simulate
 from railhunt.solvers.dynamics.stability import equilibrium, hunting_wheelset
 from railhunt.solvers.studies.store import CaseStore

@@ -5,6 +5,7 @@ import pytest
 
 from railhunt.solvers.dynamics.continuation import continue_orbits
 from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.cycles import cycle_from_run
 from railhunt.solvers.dynamics.simulate import simulate
 from railhunt.solvers.studies.tables import uniform_inputs
 
@@ -110,7 +111,8 @@ def test_new_wheel_branch_folds_where_the_ramp_says_and_continues_through_two_po
 
 
 def test_secondary_bifurcations_from_the_multipliers():
-    from railhunt.solvers.dynamics.continuation import MULTIPLIER_TOL, OrbitPoint, secondary_bifurcations
+    from railhunt.solvers.dynamics.continuation import secondary_bifurcations
+    from railhunt.solvers.dynamics.shooting import MULTIPLIER_TOL, OrbitPoint
 
     def orbit(mult, source="sensitivities"):
         return OrbitPoint(1.0, 1.0, 1e-3, False, np.array(mult), np.zeros(1), MULTIPLIER_TOL[source])
@@ -194,12 +196,11 @@ def test_a_run_is_continued_from_a_section_in_tread_contact():
     wheel is in tread contact (at the turning point the wheel slides on the two-point boundary, where the flow map
     is not differentiable), the phase condition holds there and its state crosses the section, not turns on it."""
     from railhunt.solvers import load_model
-    from railhunt.solvers.dynamics.continuation import _cycle_from_run
 
     m = load_model("wheelset")
     p, u = m.parameters(V=48.0), m.u_default
     w = m.structure.wheelsets[0]
-    z, (k, c) = _cycle_from_run(m, p, u, m.initial_state(), 48.0, w.lateral_rate)
+    z, (k, c) = cycle_from_run(m, p, u, m.initial_state(), 48.0, w.lateral_rate)
     x0, T = z[:m.nx], z[m.nx]
     assert z[m.nx + 1] == 48.0 and 0.1 < T < 1.0
     assert round(m.outputs(x0, u, p)[m.output_names[w.regime_output]]) == 0

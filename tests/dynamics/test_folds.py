@@ -6,7 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from railhunt.solvers.dynamics.continuation import FOLD_DV_MPS, OrbitPoint, folds_of
+from railhunt.solvers.dynamics.continuation import FOLD_DV_MPS, folds_of
+from railhunt.solvers.dynamics.cycles import mean_period, section_drift
+from railhunt.solvers.dynamics.shooting import OrbitPoint
 
 
 def _branch(a, v):
@@ -64,7 +66,8 @@ def test_a_subcritical_branch_that_stops_on_stable_tread_cycles_short_of_the_fla
 
     from railhunt.solvers import load_model
     from railhunt.solvers.dynamics import nonlinear as nl
-    from railhunt.solvers.dynamics.continuation import Branch, nonlinear_speed
+    from railhunt.solvers.dynamics.continuation import Branch
+    from railhunt.solvers.dynamics.nonlinear_speed import nonlinear_speed
 
     m = load_model("wheelset")
     p = m.p_default
@@ -102,7 +105,8 @@ def test_a_branch_from_a_simulated_cycle_that_folds_gives_its_fold_without_the_r
     not run (on the vehicle it would take minutes and answer for a different motion)."""
     from railhunt.solvers import load_model
     from railhunt.solvers.dynamics import nonlinear as nl
-    from railhunt.solvers.dynamics.continuation import Branch, nonlinear_speed
+    from railhunt.solvers.dynamics.continuation import Branch
+    from railhunt.solvers.dynamics.nonlinear_speed import nonlinear_speed
 
     def no_ramp(*args, **kwargs):
         raise AssertionError("the ramp ran")
@@ -110,7 +114,7 @@ def test_a_branch_from_a_simulated_cycle_that_folds_gives_its_fold_without_the_r
     monkeypatch.setattr(nl, "ramp_method", no_ramp)
     m = load_model("wheelset")
     yfc = m.flange_clearance(m.p_default)
-    b = Branch(m.name, 45.0, "from a simulated cycle", folds_mps=[41.2], left_range=False)
+    b = Branch(m.name, 45.0, "unknown", origin="run", folds_mps=[41.2], left_range=False)
     b.points = [OrbitPoint(v, 0.5, yfc + da, s, np.ones(2), np.zeros(m.nx))
                 for v, da, s in [(48.0, 2e-4, True), (44.0, 1e-4, True), (41.3, 0.0, True), (42.0, -5e-4, False)]]
     b.nonlinear_critical_speed_mps = 41.3
@@ -127,10 +131,11 @@ def test_a_fold_below_which_a_run_keeps_hunting_hands_over_to_the_ramp_from_that
 
     from railhunt.solvers import load_model
     from railhunt.solvers.dynamics import nonlinear as nl
-    from railhunt.solvers.dynamics.continuation import Branch, nonlinear_speed
+    from railhunt.solvers.dynamics.continuation import Branch
+    from railhunt.solvers.dynamics.nonlinear_speed import nonlinear_speed
 
     m = load_model("wheelset")
-    b = Branch(m.name, 45.0, "from a simulated cycle", folds_mps=[41.2], left_range=False)
+    b = Branch(m.name, 45.0, "unknown", origin="run", folds_mps=[41.2], left_range=False)
     b.points = [OrbitPoint(v, 0.5, 8e-3, s, np.ones(2), np.full(m.nx, k))
                 for k, (v, s) in enumerate([(44.0, True), (41.3, True), (42.0, False)])]
     b.nonlinear_critical_speed_mps = 41.3
@@ -205,11 +210,12 @@ def test_a_branch_from_a_run_that_ends_at_a_grazing_gives_the_grazing_speed(monk
     as the speed down to which the hunting lasts; the ramp does not run."""
     from railhunt.solvers import load_model
     from railhunt.solvers.dynamics import nonlinear as nl
-    from railhunt.solvers.dynamics.continuation import Branch, nonlinear_speed
+    from railhunt.solvers.dynamics.continuation import Branch
+    from railhunt.solvers.dynamics.nonlinear_speed import nonlinear_speed
 
     monkeypatch.setattr(nl, "ramp_method", lambda *a, **k: (_ for _ in ()).throw(AssertionError("the ramp ran")))
     m = load_model("wheelset")
-    b = Branch(m.name, 45.0, "from a simulated cycle", left_range=False, grazing_mps=42.5, ends_at_grazing=True)
+    b = Branch(m.name, 45.0, "unknown", origin="run", left_range=False, grazing_mps=42.5, ends_at_grazing=True)
     b.points = [OrbitPoint(v, 0.25, 8.1e-3, True, np.ones(2), np.zeros(m.nx)) for v in (45.0, 44.0, 43.1)]
     b.nonlinear_critical_speed_mps = 43.1
     assert nonlinear_speed(m, m.p_default, m.u_default, b, 45.0) == (42.5, "continuation", b.status)
@@ -239,7 +245,6 @@ def test_the_period_of_a_run_is_not_fooled_by_flange_bounces():
     period; the period (s) comes from the displacement's rising crossings through its mean, with hysteresis, so a
     bounce near each turning point (three falls of the rate through zero a period, as measured on Table 4-3's
     (2.85e6, 1.84e6) vehicle cell at 52 m/s) leaves it exact."""
-    from railhunt.solvers.dynamics.continuation import _mean_period
 
     T = 0.23
     t = np.arange(0.0, 10.0, 1e-4)
@@ -247,24 +252,23 @@ def test_the_period_of_a_run_is_not_fooled_by_flange_bounces():
     yd = np.gradient(y, t)
     falls = np.flatnonzero((yd[:-1] > 0) & (yd[1:] <= 0))
     assert np.mean(np.diff(t[falls])) < 0.5 * T          # the rate's zeros would give a third of the period or so
-    assert _mean_period(t, y) == pytest.approx(T, rel=1e-5)
-    assert _mean_period(t, np.zeros_like(t)) is None     # no oscillation
-    assert _mean_period(t[:4000], y[:4000]) is None       # fewer than five periods in the second half
+    assert mean_period(t, y) == pytest.approx(T, rel=1e-5)
+    assert mean_period(t, np.zeros_like(t)) is None     # no oscillation
+    assert mean_period(t[:4000], y[:4000]) is None       # fewer than five periods in the second half
 
 
 def test_the_section_drift_of_a_run_is_its_state_change_from_one_period_to_the_next():
     """A spiral x = (e^-at sin wt, e^-at cos wt) crosses the section x0 = 0 upwards once a period; between the
     last two crossings its state (0, e^-at) has changed by e^-at (1 - e^-aT) at the earlier one, and a circle's
     not at all."""
-    from railhunt.solvers.dynamics.continuation import _section_drift
 
     a, w = 0.2, 2 * np.pi / 0.25
     t = np.arange(0.0, 3.0, 1e-5)
     X = np.exp(-a * t)[:, None] * np.column_stack([np.sin(w * t), np.cos(w * t)])
     up = np.flatnonzero((X[:-1, 0] < 0) & (X[1:, 0] >= 0))
     t1 = t[up[-2]]
-    assert _section_drift(t, X, 0, 0.0, rising=True) == pytest.approx(np.exp(-a * t1) * (1 - np.exp(-a * 0.25)),
+    assert section_drift(t, X, 0, 0.0, rising=True) == pytest.approx(np.exp(-a * t1) * (1 - np.exp(-a * 0.25)),
                                                                       rel=1e-3)
     periodic = np.column_stack([np.sin(w * t), np.cos(w * t)])
-    assert _section_drift(t, periodic, 0, 0.0, rising=True) < 1e-8     # a settled cycle comes back to itself
-    assert _section_drift(t[:100], X[:100], 0, 0.0, rising=True) == np.inf
+    assert section_drift(t, periodic, 0, 0.0, rising=True) < 1e-8     # a settled cycle comes back to itself
+    assert section_drift(t[:100], X[:100], 0, 0.0, rising=True) == np.inf

@@ -72,10 +72,10 @@ def test_jacobian_by_differences_of_the_flow_matches_the_saltation_sensitivities
     """The shooting's Jacobian by central differences of the compiled flow (``monodromy="differences"``, the
     vehicle's default), against the saltation sensitivities on the same switching orbit: d x_end / d x0, the
     field at the end (d / dT) and d x_end / dV."""
-    from railhunt.solvers.dynamics.continuation import _Shooting
+    from railhunt.solvers.dynamics.shooting import Shooting
 
     m, pf, x0, s = flange_orbit
-    sh = _Shooting(m, m.u_default, m.parameters(V=V))
+    sh = Shooting(m, m.u_default, m.parameters(V=V))
     xf, J = sh.jac_differences(np.concatenate([x0, [T, V]]))
     assert np.abs(xf - s.x_end).max() < 1e-7 * np.abs(s.x_end).max()   # FD_RTOL 1e-11 against 1e-10
     scale = np.abs(s.monodromy).max()

@@ -390,9 +390,9 @@ def test_a_failed_shooting_integration_is_a_result_not_a_crash(capfd, monkeypatc
     dump of the failed call's inputs stays off the terminal."""
     import json
 
-    from railhunt.solvers.dynamics import continuation
+    from railhunt.solvers.dynamics import shooting
 
-    monkeypatch.setattr(continuation, "SHOOTING_MAX_STEPS", 200)
+    monkeypatch.setattr(shooting, "SHOOTING_MAX_STEPS", 200)
     assert main(["bifurcation", "--model", "vehicle_mixed", "--points", "1", "--json"]) == 0
     out, err = capfd.readouterr()
     assert "Input 0 (x0)" not in err

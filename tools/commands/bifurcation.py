@@ -5,8 +5,9 @@ from __future__ import annotations
 import json
 import sys
 
-from railhunt.solvers.dynamics.continuation import MONODROMY, PARAMETRISATIONS, continue_orbits, nonlinear_speed
+from railhunt.solvers.dynamics.continuation import MONODROMY, PARAMETRISATIONS, continue_orbits
 from railhunt.solvers.dynamics.nonlinear import hunting_state
+from railhunt.solvers.dynamics.nonlinear_speed import nonlinear_speed
 from railhunt.tools import validate as val
 from railhunt.tools.commands import shared
 from railhunt.tools.validate import InputError, number
@@ -113,6 +114,7 @@ def cmd_bifurcation(args) -> int:
         "nonlinear_method": how,
         "nonlinear_status": nl_status,
         "hopf": b.hopf,
+        "origin": b.origin,
         "folds_mps": b.folds_mps,
         "grazing_mps": b.grazing_mps,
         "ends_at_grazing": b.ends_at_grazing,
@@ -137,7 +139,8 @@ def cmd_bifurcation(args) -> int:
     if hopf_v is None:
         print(f"{m.name}: no Hopf point ({b.status}); nothing to continue")
         return 0
-    print(f"{m.name}: linear critical speed (Hopf) {hopf_v:.3f} m/s, {b.hopf}; nonlinear critical speed "
+    kind = b.hopf if b.origin == "hopf" else "the branch followed from a simulated cycle"
+    print(f"{m.name}: linear critical speed (Hopf) {hopf_v:.3f} m/s, {kind}; nonlinear critical speed "
           f"{'-' if nl is None else f'{nl:.3f} m/s'} by {how}; branch: {b.status}")
     if nl is None and nl_status != b.status:
         print(f"  {nl_status}")

@@ -5,8 +5,8 @@ from __future__ import annotations
 import json
 import sys
 
-from railhunt.solvers.dynamics.continuation import CRITICAL_METHODS, nonlinear_critical_speed
 from railhunt.solvers.dynamics.critical import critical_speeds
+from railhunt.solvers.dynamics.nonlinear_speed import CRITICAL_METHODS, nonlinear_critical_speed
 from railhunt.solvers.studies.tables import THESIS_TABLES, uniform_inputs
 from railhunt.tools import validate as val
 from railhunt.tools.commands import shared

@@ -151,7 +151,7 @@ def bifurcation_diagram(branch, path: str, answer: tuple[float | None, str] | No
     ax.plot([min(V.min(), branch.hopf_speed_mps) * 0.95, branch.hopf_speed_mps], [0, 0], "b-", lw=1.6)
     ax.plot([branch.hopf_speed_mps, max(V.max(), branch.hopf_speed_mps) * 1.02], [0, 0], "r--", lw=1.6)
     # a branch followed from a run does not start at the Hopf point, whose type it then does not know
-    kind = "linear critical speed" if branch.hopf == "from a simulated cycle" else branch.hopf
+    kind = "linear critical speed" if branch.origin == "run" else branch.hopf
     ax.plot(branch.hopf_speed_mps, 0, "ko", label=f"Hopf ({kind}) {branch.hopf_speed_mps:.2f} m/s")
     for f in branch.folds_mps:
         ax.axvline(f, color="g", ls=":", label=f"fold {f:.2f} m/s")
