@@ -237,144 +237,213 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     ``plate_band_factor`` widens the regularised centre plate's viscous band (C_0 divided by it in the smooth
     rhs; collocation only); ``switch_weight`` adds ``switch_weight`` dt sum (w_k+1 - w_k)^2 to the objective
     (w the stiffness share, 0..1).  Both default to off: neither helped convergence (benchmarks/RESULTS.md)."""
-
     one_of("method", method, TRANSCRIPTIONS)
     one_of("decay_norm", decay_norm, DECAY_NORMS)
     one_of("start", start, STARTS)
     t0 = time.perf_counter()
+    g = _grid(model, p, u0, x0, k_lo, k_hi, horizon_s, control_dt_s, method, collocation_dt_s, degree)
+    guess, w0 = _initial_guess(model, p, x0, g, start, start_schedule, warm_law)
+    ratio = stiff_decay_ratio(model, p, u0, x0, k_lo, k_hi, horizon_s, decay_fraction, decay_norm,
+                              run=guess if start_schedule is None and warm_law is None and start == "stiff" else None)
+    xg = np.array([np.interp(g.t_nodes, guess.t, guess.x[:, k]) for k in range(g.n)])
+    z_start = np.concatenate([((xg - g.xe[:, None]) / g.d[:, None]).ravel(order="F"), w0.ravel(order="F")])
+    settings = dict(ride_weight=ride_weight, decay_fraction=decay_fraction, max_iter=max_iter, max_cpu_s=max_cpu_s,
+                    ipopt_options=ipopt_options, threads=threads, plate_band_factor=plate_band_factor,
+                    switch_weight=switch_weight, decay_penalty=decay_penalty, decay_norm=decay_norm)
+    sol, st, tight, n_s = _solve(model, p, x0, g, z_start, settings)
+    xs = np.array(sol["x"]).ravel()
+    n, m, nc, n_nodes = g.n, g.m, g.nc, g.n_nodes
+    Zv = xs[: n * n_nodes].reshape((n, n_nodes), order="F")
+    Wv = xs[n * n_nodes: n * n_nodes + m * nc].reshape((m, nc), order="F")
+    slack = float(xs[n * n_nodes + m * nc:].max()) if n_s else 0.0
+    il = model.structure.wheelsets[0].lateral
+    pred = {"t": g.t_nodes, "lead_lateral_m": Zv[il] * g.d[il] + g.xe[il]}
+    status = st.get("return_status", "unknown") + (" (after a retry with 100x tighter integration)" if tight else "")
+    if slack > 1e-6:   # the elastic decay bounds were not met: say by how much (scaled state, 1 = 1 mm or 1 mrad)
+        status += f" (decay bounds exceeded by up to {slack:.2g} mm or mrad)"
+    return TimeSchedule(status, bool(st.get("success", False)), model.speed_of(p), control_dt_s * np.arange(nc),
+                        (k_lo + g.scale * Wv).T, float(control_dt_s * Wv.sum()), float(sol["f"]),
+                        time.perf_counter() - t0, pred, method, int(st.get("iter_count", 0)), ratio)
+
+
+@dataclass
+class _Grid:
+    """The time schedule's discretisation and scaling: states n, controlled wheelsets m (inputs ``idx``), control
+    intervals nc of ``control_dt_s`` (s); collocation intervals of ``collocation_dt_s`` (s), ``per`` to a
+    control interval, with the Radau scheme ``rad``; node times ``t_nodes`` (s); the soft inputs ``u_lo`` and
+    their equilibrium ``xe``, the state scale ``d`` and the start's offset ``dx0`` from it."""
+
+    n: int
+    m: int
+    nc: int
+    idx: list
+    u_lo: np.ndarray
+    xe: np.ndarray
+    k_lo: float
+    scale: float                  # k_hi - k_lo (N/m)
+    d: np.ndarray
+    dx0: np.ndarray
+    iac: int | None               # the carbody's lateral velocity (ride), if the model has a carbody
+    method: str
+    control_dt_s: float
+    horizon_s: float
+    t_nodes: np.ndarray
+    n_nodes: int
+    collocation_dt_s: float = 0.0
+    degree: int = 0
+    per: int = 0
+    n_int: int = 0
+    rad: object = None
+
+
+def _grid(model: Model, p, u0, x0, k_lo, k_hi, horizon_s, control_dt_s, method, collocation_dt_s, degree) -> _Grid:
     idx = model.input_indices("k_px")
-    n, m = model.nx, len(idx)
     nc = int(round(horizon_s / control_dt_s))
     u_lo = np.asarray(u0, dtype=float).copy()
     u_lo[idx] = k_lo
     xe = equilibrium(model, p, u_lo)
-    scale = k_hi - k_lo
-    d = _state_scale(model)
-    dx0 = np.asarray(x0, dtype=float) - xe
-    structure = model.structure
-    car = structure.carbody
-    iac = car.rates.get("y") if car is not None else None
+    car = model.structure.carbody
+    g = _Grid(model.nx, len(idx), nc, idx, u_lo, xe, k_lo, k_hi - k_lo, _state_scale(model),
+              np.asarray(x0, dtype=float) - xe, car.rates.get("y") if car is not None else None, method,
+              control_dt_s, horizon_s, control_dt_s * np.arange(nc + 1), nc + 1)
     if method == "collocation":
         per = int(round(control_dt_s / collocation_dt_s))
         if per < 1 or abs(per * collocation_dt_s - control_dt_s) > 1e-9 * control_dt_s:
             raise ValueError(f"the control interval {control_dt_s:g} s must be a whole number of collocation "
                              f"intervals of {collocation_dt_s:g} s")
-        rad = radau(degree)
-        n_int = nc * per
-        t_nodes = point_times(rad, collocation_dt_s, n_int)
+        g.rad, g.per, g.n_int, g.degree, g.collocation_dt_s = radau(degree), per, nc * per, degree, collocation_dt_s
+        g.t_nodes = point_times(g.rad, collocation_dt_s, g.n_int)
+        g.n_nodes = len(g.t_nodes)
+    return g
+
+
+def _collocation(model: Model, p, g: _Grid, Xn, W, plate_band_factor: float):
+    """The defects, their bounds, the ride term and IPOPT's options of Radau collocation of the smooth rhs."""
+    n, degree, n_int = g.n, g.degree, g.n_int
+    f = model.smooth_rhs()
+    # the input of every collocation point: its control interval's stiffness
+    Wp = ca.horzcat(*[W[:, (k // g.per)] for k in range(n_int) for _ in range(degree)])
+    U = ca.MX(ca.repmat(ca.DM(g.u_lo), 1, n_int * degree))
+    for j, i in enumerate(g.idx):
+        U[i, :] = g.k_lo + g.scale * Wp[j, :]
+    ps = np.asarray(p, dtype=float).copy()
+    for name, par in model.params.items():
+        if name.partition("@")[0] == "C_0":
+            ps[par.index] /= plate_band_factor
+    # serial: the evaluations are ~1 % of the solve (MUMPS dominates); threads only add overhead
+    F = f.map(n_int * degree, "serial")(Xn[:, 1:], U, ca.repmat(ca.DM(ps), 1, n_int * degree))
+    defect_rows = [ca.vec(ca.diag(ca.DM(1.0 / g.d)) @ r) for r in defects(g.rad, Xn, F, g.collocation_dt_s, n_int)]
+    zeros = [np.zeros(n * n_int)] * degree
+    ride = (g.collocation_dt_s * ca.sum2(ca.repmat(ca.DM(g.rad.b).T, 1, n_int) * F[g.iac, :] ** 2)
+            if g.iac is not None else ca.MX(0))
+    # exact Hessian (the smooth rhs is twice differentiable); the adaptive barrier update and AMD ordering cut
+    # IPOPT's iterations and MUMPS's factorisation time on this banded KKT system, and a pivot tolerance of 1e-4
+    # (MUMPS's default 1e-6) keeps its factorisation accurate enough for IPOPT's steps: with 1e-6 the vehicle at
+    # 25 m/s ended in Error_In_Step_Computation and at 30 m/s at the CPU limit, with 1e-4 both converge (measured,
+    # benchmarks/RESULTS.md)
+    opts = {"ipopt.mu_strategy": "adaptive", "ipopt.mumps_pivot_order": 0, "ipopt.mumps_pivtol": 1e-4}
+    return defect_rows, zeros, list(zeros), ride, opts
+
+
+def _shooting(model: Model, p, g: _Grid, Xn, W, tight: bool, threads: int):
+    """The interval defects, their bounds, the ride term and IPOPT's options of multiple shooting with CVODES
+    on the exact rhs; ``tight``: the retry's 100x tighter, staggered integration."""
+    n, m, nc = g.n, g.m, g.nc
+    f = model._vm_functions()["rhs"]  # twice differentiable: CVODES forward sensitivities need d(jac)/dx
+    x = ca.MX.sym("x", n)
+    w = ca.MX.sym("w", m)
+    u = ca.MX(ca.DM(g.u_lo))
+    for j, i in enumerate(g.idx):
+        u[i] = g.k_lo + g.scale * w[j]
+    xdot = f(x, u, ca.DM(p))
+    quad = xdot[g.iac] ** 2 if g.iac is not None else ca.MX(0)
+    # CVODES can fail its error test at the centre plate's friction band edge (T0/C0 ~ 0.3 mrad/s, a stick mode
+    # with a ~1e-5 s time constant) at some iterate; the retry integrates 100x tighter, staggered
+    o = {"abstol": 1e-8, "reltol": 1e-5, "max_num_steps": 100000, "disable_internal_warnings": True}
+    if tight:
+        o.update(abstol=1e-10, reltol=1e-7, sensitivity_method="staggered", fsens_err_con=False)
+    Fi = ca.integrator("interval", "cvodes", {"x": x, "p": w, "ode": xdot, "quad": quad}, 0.0, g.control_dt_s, o)
+    res = Fi.map(nc, "thread", threads)(x0=Xn[:, :nc], p=W)  # independent intervals, in parallel
+    rows = [ca.vec(ca.diag(ca.DM(1.0 / g.d)) @ (res["xf"] - Xn[:, 1:]))]
+    return rows, [np.zeros(n * nc)], [np.zeros(n * nc)], ca.sum2(res["qf"]), {
+        "ipopt.hessian_approximation": "limited-memory"}
+
+
+def _nlp(model: Model, p, g: _Grid, tight: bool, s: dict):
+    """(solver, lbg, ubg, number of slacks) of the time-schedule NLP in the transcription ``g.method``."""
+    n, m, nc, n_nodes = g.n, g.m, g.nc, g.n_nodes
+    Z = ca.MX.sym("Z", n, n_nodes)
+    W = ca.MX.sym("W", m, nc)
+    Xn = ca.repmat(ca.DM(g.xe), 1, n_nodes) + ca.diag(ca.DM(g.d)) @ Z
+    opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": s["max_iter"],
+            "ipopt.tol": 1e-6, "ipopt.acceptable_tol": 1e-4, "ipopt.max_cpu_time": s["max_cpu_s"]}
+    if g.method == "collocation":
+        gs, lbg, ubg, ride, extra = _collocation(model, p, g, Xn, W, s["plate_band_factor"])
     else:
-        t_nodes = control_dt_s * np.arange(nc + 1)
-    n_nodes = len(t_nodes)
-
-    def build(tight: bool):
-        Z = ca.MX.sym("Z", n, n_nodes)
-        W = ca.MX.sym("W", m, nc)
-        Xn = ca.repmat(ca.DM(xe), 1, n_nodes) + ca.diag(ca.DM(d)) @ Z
-        opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": max_iter,
-                "ipopt.tol": 1e-6, "ipopt.acceptable_tol": 1e-4, "ipopt.max_cpu_time": max_cpu_s}
-        if method == "collocation":
-            f = model.smooth_rhs()
-            # the input of every collocation point: its control interval's stiffness
-            Wp = ca.horzcat(*[W[:, (k // per)] for k in range(n_int) for _ in range(degree)])
-            U = ca.MX(ca.repmat(ca.DM(u_lo), 1, n_int * degree))
-            for j, i in enumerate(idx):
-                U[i, :] = k_lo + scale * Wp[j, :]
-            ps = np.asarray(p, dtype=float).copy()
-            for name, par in model.params.items():
-                if name.partition("@")[0] == "C_0":
-                    ps[par.index] /= plate_band_factor
-            # serial: the evaluations are ~1 % of the solve (MUMPS dominates); threads only add overhead
-            F = f.map(n_int * degree, "serial")(Xn[:, 1:], U, ca.repmat(ca.DM(ps), 1, n_int * degree))
-            g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ r) for r in defects(rad, Xn, F, collocation_dt_s, n_int)]
-            lbg = [np.zeros(n * n_int)] * degree
-            ubg = [np.zeros(n * n_int)] * degree
-            ride = (collocation_dt_s * ca.sum2(ca.repmat(ca.DM(rad.b).T, 1, n_int) * F[iac, :] ** 2)
-                    if iac is not None else ca.MX(0))
-            # exact Hessian (the smooth rhs is twice differentiable); the adaptive barrier update and AMD
-            # ordering cut IPOPT's iterations and MUMPS's factorisation time on this banded KKT system, and a
-            # pivot tolerance of 1e-4 (MUMPS's default 1e-6) keeps its factorisation accurate enough for IPOPT's
-            # steps: with 1e-6 the vehicle at 25 m/s ended in Error_In_Step_Computation and at 30 m/s at the CPU
-            # limit, with 1e-4 both converge (measured, benchmarks/RESULTS.md)
-            opts.update({"ipopt.mu_strategy": "adaptive", "ipopt.mumps_pivot_order": 0, "ipopt.mumps_pivtol": 1e-4})
-        else:
-            f = model._vm_functions()["rhs"]  # twice differentiable: CVODES forward sensitivities need d(jac)/dx
-            x = ca.MX.sym("x", n)
-            w = ca.MX.sym("w", m)
-            u = ca.MX(ca.DM(u_lo))
-            for j, i in enumerate(idx):
-                u[i] = k_lo + scale * w[j]
-            xdot = f(x, u, ca.DM(p))
-            quad = xdot[iac] ** 2 if iac is not None else ca.MX(0)
-            # CVODES can fail its error test at the centre plate's friction band edge (T0/C0 ~ 0.3 mrad/s, a stick
-            # mode with a ~1e-5 s time constant) at some iterate; the retry integrates 100x tighter, staggered
-            o = {"abstol": 1e-8, "reltol": 1e-5, "max_num_steps": 100000, "disable_internal_warnings": True}
-            if tight:
-                o.update(abstol=1e-10, reltol=1e-7, sensitivity_method="staggered", fsens_err_con=False)
-            Fi = ca.integrator("interval", "cvodes", {"x": x, "p": w, "ode": xdot, "quad": quad}, 0.0,
-                               control_dt_s, o)
-            res = Fi.map(nc, "thread", threads)(x0=Xn[:, :nc], p=W)  # independent intervals, in parallel
-            g = [ca.vec(ca.diag(ca.DM(1.0 / d)) @ (res["xf"] - Xn[:, 1:]))]
-            lbg, ubg = [np.zeros(n * nc)], [np.zeros(n * nc)]
-            ride = ca.sum2(res["qf"])
-            opts["ipopt.hessian_approximation"] = "limited-memory"
-        # collocation: the decay at one point per interval, the first Radau point; checked at the interval ends
-        # or at every point instead, IPOPT stalled on the vehicle at 30 m/s (500 iterations, measured)
-        decay_nodes = range(1, n_nodes, degree) if method == "collocation" else range(1, n_nodes)
-        rows = _node_constraints(model, p, u_lo, Xn, Z, t_nodes, dx0, d, horizon_s, decay_fraction, decay_nodes,
-                                 decay_norm)
-        elastic = decay_penalty > 0
-        hard = [r for r in rows if not (elastic and r[0])]   # in their order (see _node_constraints)
-        gn, lbn, ubn = ([r[k] for r in hard] for k in (1, 2, 3))
-        gd, lbd, ubd = ([r[k] for r in rows if r[0]] for k in (1, 2, 3))
-        obj = control_dt_s * ca.sum1(ca.sum2(W)) + ride_weight * ride
-        if nc > 1 and switch_weight > 0:
-            obj += switch_weight * control_dt_s * ca.sumsqr(W[:, 1:] - W[:, :-1])
-        gd_all, lbd_all, ubd_all = ca.vertcat(*gd), np.concatenate(lbd), np.concatenate(ubd)
-        S = ca.MX.sym("S", gd_all.numel() if elastic else 0)
-        if elastic:
-            # elastic decay bounds: lb - s <= g <= ub + s, s >= 0, at decay_penalty per unit of s (scaled state);
-            # the bounds' multipliers are then at most decay_penalty, where several active bounds with dependent
-            # gradients otherwise drive them (and IPOPT's regularisation) without limit
-            gn = gn + [gd_all - S, gd_all + S]
-            lbn = lbn + [np.full(S.numel(), -np.inf), lbd_all]
-            ubn = ubn + [ubd_all, np.full(S.numel(), np.inf)]
-            obj += decay_penalty * ca.sum1(S)
-        nlp = {"x": ca.vertcat(ca.vec(Z), ca.vec(W), S), "f": obj, "g": ca.vertcat(*(g + gn))}
-        opts.update({f"ipopt.{k}": v for k, v in (ipopt_options or {}).items()})
-        return ca.nlpsol("time_schedule", "ipopt", nlp, opts), lbg + lbn, ubg + ubn, S.numel()
+        gs, lbg, ubg, ride, extra = _shooting(model, p, g, Xn, W, tight, s["threads"])
+    opts.update(extra)
+    # collocation: the decay at one point per interval, the first Radau point; checked at the interval ends or at
+    # every point instead, IPOPT stalled on the vehicle at 30 m/s (500 iterations, measured)
+    decay_nodes = range(1, n_nodes, g.degree) if g.method == "collocation" else range(1, n_nodes)
+    rows = _node_constraints(model, p, g.u_lo, Xn, Z, g.t_nodes, g.dx0, g.d, g.horizon_s, s["decay_fraction"],
+                             decay_nodes, s["decay_norm"])
+    elastic = s["decay_penalty"] > 0
+    hard = [r for r in rows if not (elastic and r[0])]   # in their order (see _node_constraints)
+    gn, lbn, ubn = ([r[k] for r in hard] for k in (1, 2, 3))
+    gd, lbd, ubd = ([r[k] for r in rows if r[0]] for k in (1, 2, 3))
+    obj = g.control_dt_s * ca.sum1(ca.sum2(W)) + s["ride_weight"] * ride
+    if nc > 1 and s["switch_weight"] > 0:
+        obj += s["switch_weight"] * g.control_dt_s * ca.sumsqr(W[:, 1:] - W[:, :-1])
+    gd_all, lbd_all, ubd_all = ca.vertcat(*gd), np.concatenate(lbd), np.concatenate(ubd)
+    S = ca.MX.sym("S", gd_all.numel() if elastic else 0)
+    if elastic:
+        # elastic decay bounds: lb - s <= g <= ub + s, s >= 0, at decay_penalty per unit of s (scaled state); the
+        # bounds' multipliers are then at most decay_penalty, where several active bounds with dependent gradients
+        # otherwise drive them (and IPOPT's regularisation) without limit
+        gn = gn + [gd_all - S, gd_all + S]
+        lbn = lbn + [np.full(S.numel(), -np.inf), lbd_all]
+        ubn = ubn + [ubd_all, np.full(S.numel(), np.inf)]
+        obj += s["decay_penalty"] * ca.sum1(S)
+    nlp = {"x": ca.vertcat(ca.vec(Z), ca.vec(W), S), "f": obj, "g": ca.vertcat(*(gs + gn))}
+    opts.update({f"ipopt.{k}": v for k, v in (s["ipopt_options"] or {}).items()})
+    return ca.nlpsol("time_schedule", "ipopt", nlp, opts), lbg + lbn, ubg + ubn, S.numel()
 
 
+def _initial_guess(model: Model, p, x0, g: _Grid, start: str, start_schedule, warm_law):
+    """IPOPT's start: a simulated run and its stiffness shares (m x nc): under ``start_schedule``, under the
+    switching law ``warm_law``, or with every k_px at the ``start`` share ("stiff" 1, "half" 0.5)."""
+    m, nc, horizon_s, control_dt_s = g.m, g.nc, g.horizon_s, g.control_dt_s
     if start_schedule is not None:
         if start_schedule.k_px.shape != (nc, m):
             raise ValueError(f"start_schedule has {start_schedule.k_px.shape} controls, this problem {(nc, m)} "
                              f"(intervals x wheelsets); give one on the same {control_dt_s:g} s grid")
-        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=schedule_inputs(model, u_lo, start_schedule,
+        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=schedule_inputs(model, g.u_lo, start_schedule,
                                                                                   horizon_s),
                          dt_out=min(control_dt_s, 0.005), stop_on_derailment=False)
-        w0 = np.clip((start_schedule.k_px.T - k_lo) / scale, 0, 1)
-    elif warm_law is not None:
-
-        ctrl = controller(model, warm_law, u_lo)
+        return guess, np.clip((start_schedule.k_px.T - g.k_lo) / g.scale, 0, 1)
+    if warm_law is not None:
+        ctrl = controller(model, warm_law, g.u_lo)
         guess = simulate(model, p, x0=x0, t_end=horizon_s, control=ctrl, stop_on_derailment=False)
         per_out = int(round(control_dt_s / (guess.t[1] - guess.t[0])))
-        w0 = np.clip((guess.u[:-1, idx] - k_lo) / scale, 0, 1)[: nc * per_out].reshape(nc, per_out, m).mean(axis=1).T
-    else:
-        share = {"half": 0.5, "stiff": 1.0}[start]
-        const = u_lo.copy()
-        const[idx] += share * scale
-        guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=const, dt_out=min(control_dt_s, 0.005),
-                         stop_on_derailment=False)
-        w0 = share * np.ones((m, nc))
-    ratio = stiff_decay_ratio(model, p, u0, x0, k_lo, k_hi, horizon_s, decay_fraction, decay_norm,
-                              run=guess if start_schedule is None and warm_law is None and start == "stiff" else None)
-    xg = np.array([np.interp(t_nodes, guess.t, guess.x[:, k]) for k in range(n)])
-    z0 = (xg - xe[:, None]) / d[:, None]
+        w0 = np.clip((guess.u[:-1, g.idx] - g.k_lo) / g.scale, 0, 1)[: nc * per_out].reshape(nc, per_out, m)
+        return guess, w0.mean(axis=1).T
+    share = {"half": 0.5, "stiff": 1.0}[start]
+    const = g.u_lo.copy()
+    const[g.idx] += share * g.scale
+    guess = simulate(model, p, x0=x0, t_end=horizon_s, inputs=const, dt_out=min(control_dt_s, 0.005),
+                     stop_on_derailment=False)
+    return guess, share * np.ones((m, nc))
+
+
+def _solve(model: Model, p, x0, g: _Grid, z_start: np.ndarray, s: dict):
+    """IPOPT from ``z_start`` (scaled nodes, then shares), the start state fixed; shooting retries once with 100x
+    tighter integration where an evaluation failed.  (solution, stats, retried, number of slacks)."""
+    n, m, nc, n_nodes = g.n, g.m, g.nc, g.n_nodes
     lbx = np.concatenate([np.full(n * n_nodes, -np.inf), np.zeros(m * nc)])
     ubx = np.concatenate([np.full(n * n_nodes, np.inf), np.ones(m * nc)])
-    lbx[:n] = ubx[:n] = dx0 / d
-    z_start = np.concatenate([z0.ravel(order="F"), w0.ravel(order="F")])
-    for tight in (False, True) if method == "shooting" else (False,):
-        solver, lbg, ubg, n_s = build(tight)
+    lbx[:n] = ubx[:n] = g.dx0 / g.d
+    for tight in (False, True) if g.method == "shooting" else (False,):
+        solver, lbg, ubg, n_s = _nlp(model, p, g, tight, s)
         zs = np.concatenate([z_start[: n * n_nodes + m * nc], np.zeros(n_s)])
         lbs, ubs = np.concatenate([lbx, np.zeros(n_s)]), np.concatenate([ubx, np.full(n_s, np.inf)])
         try:
@@ -388,21 +457,7 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
         if st.get("success") or not st.get("return_status", "").startswith(("Invalid_Number", "Evaluation_Error")):
             break
         z_start = np.array(sol["x"]).ravel()   # the iterate where the integration failed
-    xs = np.array(sol["x"]).ravel()
-    Zv = xs[: n * n_nodes].reshape((n, n_nodes), order="F")
-    Wv = xs[n * n_nodes: n * n_nodes + m * nc].reshape((m, nc), order="F")
-    slack = float(xs[n * n_nodes + m * nc:].max()) if n_s else 0.0
-    k = (k_lo + scale * Wv).T
-    t_ctrl = control_dt_s * np.arange(nc)
-    il = structure.wheelsets[0].lateral
-    pred = {"t": t_nodes, "lead_lateral_m": Zv[il] * d[il] + xe[il]}
-    status = st.get("return_status", "unknown") + (" (after a retry with 100x tighter integration)" if tight else "")
-    if slack > 1e-6:   # the elastic decay bounds were not met: say by how much (scaled state, 1 = 1 mm or 1 mrad)
-        status += f" (decay bounds exceeded by up to {slack:.2g} mm or mrad)"
-    return TimeSchedule(status, bool(st.get("success", False)),
-                        model.speed_of(p), t_ctrl, k, float(control_dt_s * Wv.sum()),
-                        float(sol["f"]), time.perf_counter() - t0, pred, method, int(st.get("iter_count", 0)),
-                        ratio)
+    return sol, st, tight, n_s
 
 
 def verified_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.ndarray, k_lo: float = 2.85e5,
