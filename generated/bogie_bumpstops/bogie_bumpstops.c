@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: 816bbca07ebd1932e5bff0b8f892b91423bb60e674e3544e40648c7e6718736c
+ * source sha256: 7b54be6420b6451b997e842f10e8d9617b194b215735d1df63bc9c9856399bdd
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -13587,7 +13587,7 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "816bbca07ebd1932e5bff0b8f892b91423bb60e674e3544e40648c7e6718736c"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "7b54be6420b6451b997e842f10e8d9617b194b215735d1df63bc9c9856399bdd"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 816bbca07ebd1932e5bff0b8f892b91423bb60e674e3544e40648c7e6718736c */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 7b54be6420b6451b997e842f10e8d9617b194b215735d1df63bc9c9856399bdd */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

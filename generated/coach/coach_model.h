@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "coach" -- source sha256: 090f805bcbb68a167db0613fcf8d1e96bb8589c1d9ca2f746a66b4589fb5ff27 */
+/* Named indices of railhunt model "coach" -- source sha256: df5486a91c93611b0fb6860c662ef05599e56f3d48fbaf5fde740e5aa810512c */
 #ifndef RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: a195a0b670ed304881ca1dda014c9298fa9f53c479bb82e49de55ad10acc10d2 */
+/* Named indices of railhunt model "truck" -- source sha256: 5fdb36ece8a6c9ff97ebca5a41e03b8703fb8bc118464a2b4d1fa35715dcb18d */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 88312b7fe4d14d2d481b18a13c955526a6fba10d13ed04436c53a8c7755124ca */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: ee9af59ab687470dd6399523fc31ed7144366f50c7f0a32f5377e3e6ea87050d */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 5d9c688a13418e60ea77c670242d77f8ff85f5c65b8bd598188b6e871758c508 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 8bea5d106c8f53ddfe1834c6b89e4c11ea36ca516a57901de2f5550246b5fa10 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 3b14c34c5eee7763d353a7bfea9ed2b67711ae2a4a3edec7f83cd15d9cb28e4f */
+/* Named indices of railhunt model "vehicle" -- source sha256: ff49112db5e1360e6e68a3d2fc73815f6f053897bd267c530d86fc8b72cc939c */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

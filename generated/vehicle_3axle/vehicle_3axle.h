@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: bd86bc331c21b80c9c9056774bd4ffa2830a0ac83ed3c0c84a9902984a268bca */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 038b88b1270a9c9401d87eac52ee30ecb3281d02dcd701dd0f017ce3cd2f8211 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

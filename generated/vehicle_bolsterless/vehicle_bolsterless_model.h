@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 8fb31a49b4b55d0e75f0588c94e00af21c5c3b345c2809fbceb21e13f41b898c */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 5bb72438b6ab92aa1e52fc7ffaae37fc676c6d42859980357179a7aa2f487334 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

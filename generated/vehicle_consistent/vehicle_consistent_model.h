@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: e245a9e4bb3fe213888ef55e5e961324992013449fa7121649a43423fdc80d64 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 263ca9ce4ff31231649de4129fe73c8bb72a91a08d596a92d0f27eb1a9ab46e3 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 2ba3fb36ec9cc2dbe2d3635fe3c50d5b453c85cf8b56c261758dcd9f3db42cac */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 0529951b19acec00e62da83096f23bd00e3a2b47417c6632b05c7266dbc98ccb */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: db2784d57c91d7dbfae9bbe338d043ce42e0d265da8a01eebaeecaa1a348a30c */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 34ab9740874527de4c1e1328786b6d40cd7cd6f0e9ede8aed6a491f0c58c1d12 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

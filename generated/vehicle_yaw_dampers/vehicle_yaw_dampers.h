@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 6ac069f89e26b881f825d1fc711d2ad031edfe6bee35991d5a3ff7948e017206 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: f0859a5bf7a2a7f16d3b22f901bac90f5506b639af23d3fc78f2fc292b0979eb */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

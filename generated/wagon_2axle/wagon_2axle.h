@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 79722835a3efde5ba92148b68db086f5c59956cae58497f084421872782f0bad */
+/* railhunt generated model "wagon_2axle" -- source sha256: 06782d7069b21f68cf53a8d98c9927f50397ab74831393e9b0cdbe5d8f224d38 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: bf96afa7e61bfb252766edb2b89c0057de91a52f1a1d9108e22932538bd5f325 */
+/* Named indices of railhunt model "wheelset" -- source sha256: a265685e387fc32e76c5d5aa42486b04c974743262c332ad5a90ec860f645be9 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

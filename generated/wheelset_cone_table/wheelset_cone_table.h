@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: cc4cb9100d9e1e12feb60d0770be404be3e06a456eb917bb9dc9d8eff492e762 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: a51ee0e69c29802826a61ce39e68dc62f5af930d6b78669d5152514c5e7451f2 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

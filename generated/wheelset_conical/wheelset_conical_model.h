@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 8637a5119d26b28c9c47aefd81ecfe050ae465897de3a20117e37f82a8ce1e85 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 2d85dd461b4b597edd017465e9c2615b08c27808fc802c7bf6d0e7174681bc77 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

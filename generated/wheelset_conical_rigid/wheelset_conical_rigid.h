@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: d2b662e2a0a5687e2075f40de45d8533bd0ab2901e6a5403a1736e7e1fc1f33c */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 1c0dc64b1897c3e76fd95c476f191a9b59410bc222e67ff4b938a644622ca2f0 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: b73dbc6ab5b0bb0c0c85f29b4e5695f5f55d88a08749fe1ea3b1041877622c1c */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 5d465bd39d55d69583306cfc64714ed73a49c07f25e5f4e59979404fee74d963 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

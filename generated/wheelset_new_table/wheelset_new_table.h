@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 80cdf11422c286e8a71ee37752ebfb9e8912a071d583489ecb70c200180142ae */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 01609dffdc02323572736ed671bda0bda36058b0174eae224dceb62d91ec2b44 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

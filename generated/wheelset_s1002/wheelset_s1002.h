@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 817577101a2f3a9be11d131a6f9de5eb601e3a69d567d0aa57bfefab22154e67 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: b253d697f0bc8e1bae3f5f1e53cdb864d7673346dc2c4dfeff8424f71f3494d9 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"

@@ -22,28 +22,39 @@ from pathlib import Path
 import casadi as ca
 import jinja2
 import sympy as sp
-from sympy.printing.pycode import PythonCodePrinter
 
 from railhunt.modelgen import registry
+from railhunt.modelgen.assembly.layouts import Topology, assemble, assemble_single_wheelset, assemble_wagon
+from railhunt.modelgen.assembly.model import SymbolicModel
 from railhunt.modelgen.assembly.spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
 from railhunt.modelgen.assembly.structure import structure_block
-from railhunt.modelgen.assembly.topology import ModelSpec, wheelset_model
-from railhunt.modelgen.assembly.vehicle import Topology, assemble, assemble_wagon, build_functions
+from railhunt.modelgen.emit.functions import build_functions, derivative_function, uses_splines
+from railhunt.modelgen.emit.printer import sx_from_sympy
 from railhunt.modelgen.options import Options, option_set
 from railhunt.modelgen.physics.elements import PARAMETERS as ELEMENT_PARAMETERS
 from railhunt.modelgen.tabulated.profile import Tabulated
-from railhunt.modelgen.tabulated.spline_jets import SplineCalls
-from railhunt.modelgen.tabulated.tables import INTERPOLANTS, build
+from railhunt.modelgen.tabulated.tables import build
 
 GENERATOR_VERSION = "0.1.0"
+
 ROOT = Path(__file__).resolve().parents[2]
+
+
 #: the modelgen package, every module of which goes into a model's source hash
 MODELGEN = Path(__file__).resolve().parents[1]
+
+
 TEMPLATES = ROOT / "templates"
+
+
 GENERATED = ROOT / "generated"
+
+
 #: The files of a generated model folder (``{m}`` = model name).
 ARTIFACTS = ("manifest.json", "{m}.c", "{m}.h", "{m}_model.h", "rhs.casadi", "jac_x.casadi", "jac_u.casadi",
              "jac_p.casadi", "outputs.casadi", "rhs_smooth.casadi")
+
+
 FUNCTIONS = ("rhs", "jac_x", "jac_u", "jac_p", "outputs")
 
 
@@ -118,12 +129,12 @@ def element_entry(e) -> dict:
             "axis": e.axis, "parameters": {base: registry.scoped(base, e.name) for base in ELEMENT_PARAMETERS[e.kind]}}
 
 
-def derive(spec: VehicleSpec, opts: Options):
-    """The symbolic model of a spec: a ``ModelSpec`` (single wheelset) or an ``AssemblySpec`` (trucks)."""
+def derive(spec: VehicleSpec, opts: Options) -> SymbolicModel:
+    """The symbolic model of a spec, whatever its layout (single wheelset, trucks, wagon)."""
     rigid = spec.track == "rigid"
     profile = profiles_of(spec)
     if spec.layout == "single_wheelset":
-        return wheelset_model(spec.name, opts, profile, rigid)
+        return assemble_single_wheelset(spec.name, opts, profile, rigid)
     if spec.layout == "wagon":
         return assemble_wagon(spec.name, spec.description, spec.trucks[0][1], opts, profile, rigid, spec.elements)
     scoped = frozenset(k for k in spec.values if "@" in k and k.partition("@")[0] not in registry.INPUTS)
@@ -156,214 +167,6 @@ def smooth_rhs(vspec: VehicleSpec, opts: Options, funcs: dict[str, ca.Function])
             regularised["two_point_entry"] = "excursion (eq 2.44 as printed, without the sliding rule)"
     ins = [ca.MX.sym(n, rhs.sparsity_in(i)) for i, n in enumerate(("x", "u", "p"))]
     return ca.Function(f"{vspec.name}_rhs_smooth", ins, [rhs(*ins)], ["x", "u", "p"], ["xdot"]), regularised
-
-
-def uses_splines(spec) -> bool:
-    """Whether an assembly's contact calls tabulated splines (whose C jets then need a build of their own)."""
-    return any(str(f.func).startswith("tab_") for g in [spec, *spec.extra_groups] for r in g.contact.values()
-               for e in r.values() for f in sp.sympify(e).atoms(sp.Function))
-
-
-def derivative_function(model: str, funcs: dict[str, ca.Function]) -> ca.Function:
-    """``jac_<model>_rhs_all(x, u, p, xdot) -> (dxdot/dx, dxdot/du, dxdot/dp)``, whose signature, sparsity and
-    work sizes the template's ``jac_<model>_rhs`` reuses: that is CasADi's naming convention for the Jacobian of
-    an external function, so that ``casadi.external('<model>_rhs', lib)`` is differentiable (CVODES then runs on
-    compiled code with the exact Jacobian).  The template's version computes only the blocks its caller asks
-    for; this one, as CasADi generates it, computes all three whatever the caller needs."""
-    rhs = funcs["rhs"]
-    x, u, p = (ca.MX.sym(n, rhs.sparsity_in(i)) for i, n in enumerate(("x", "u", "p")))
-    out = ca.MX.sym("out_xdot", rhs.sparsity_out(0))
-    return ca.Function(f"jac_{model}_rhs_all", [x, u, p, out],
-                       [funcs["jac_x"](x, u, p), funcs["jac_u"](x, u, p), funcs["jac_p"](x, u, p)],
-                       ["x", "u", "p", "out_xdot"], ["jac_xdot_x", "jac_xdot_u", "jac_xdot_p"])
-
-
-class CasadiPrinter(PythonCodePrinter):
-    """Prints sympy expressions as Python source building CasADi SX expressions.
-
-    Functions map to ``ca.<name>`` (no ``math.`` prefix), Piecewise to nested ``ca.if_else``, boolean
-    connectives to ``ca.logic_*`` and rationals to float literals.
-    """
-
-    _ca_funcs = {"sin", "cos", "tan", "atan", "asin", "acos", "exp", "log", "sqrt", "tanh", "atan2", "fabs"}
-
-    def _print_Function(self, expr):
-        name = expr.func.__name__
-        if name.startswith("tab_"):  # a component of a tabulated-contact spline (tabulated/tables.py) or of its
-            key, _, j = name.rpartition("__")  # derivative; each call is made once per argument (``pending``)
-            table = "tabd" if key.endswith("_d") else "tab"
-            key = key[:-2] if key.endswith("_d") else key
-            if key not in INTERPOLANTS:
-                raise NotImplementedError(f"interpolant {key} is not registered")
-            arg = ", ".join(self._print(a) for a in expr.args)
-            calls = self.__dict__.setdefault("calls", {})
-            var = calls.get((table, key, arg))
-            if var is None:
-                var = calls[(table, key, arg)] = f"_tv{len(calls)}"
-                self.__dict__.setdefault("pending", []).append(f"    {var} = {table}[{key!r}]({arg})")
-            return f"{var}[{int(j)}]"
-        if name == "Abs":
-            name = "fabs"
-        if name not in self._ca_funcs:
-            raise NotImplementedError(f"no CasADi translation for {name}")
-        return f"ca.{name}({', '.join(self._print(a) for a in expr.args)})"
-
-    _print_sin = _print_cos = _print_tan = _print_atan = _print_exp = _print_log = _print_Function
-    _print_asin = _print_acos = _print_tanh = _print_atan2 = _print_Abs = _print_Function
-
-    def _print_Pi(self, expr):
-        return repr(float(expr))
-
-    def _print_Max(self, expr):
-        out = self._print(expr.args[0])
-        for a in expr.args[1:]:
-            out = f"ca.fmax({out}, {self._print(a)})"
-        return out
-
-    def _print_Min(self, expr):
-        out = self._print(expr.args[0])
-        for a in expr.args[1:]:
-            out = f"ca.fmin({out}, {self._print(a)})"
-        return out
-
-    def _print_Pow(self, expr, rational=False):
-        b, e = expr.args
-        if e == sp.S.Half:
-            return f"ca.sqrt({self._print(b)})"
-        if e == -sp.S.Half:
-            return f"(1/ca.sqrt({self._print(b)}))"
-        if e.is_Integer and e == -1:
-            return f"(1/({self._print(b)}))"
-        return f"(({self._print(b)})**({self._print(e)}))"
-
-    def _print_Rational(self, expr):
-        return repr(float(expr))
-
-    _print_Half = _print_Rational
-
-    def _print_Integer(self, expr):
-        return repr(float(expr))
-
-    _print_Zero = _print_One = _print_NegativeOne = _print_Integer
-
-    def _print_Float(self, expr):
-        return repr(float(expr))
-
-    def _print_Piecewise(self, expr):
-        out = None
-        for e, c in reversed(expr.args):
-            if c == sp.true:
-                out = self._print(e)
-            else:
-                if out is None:
-                    raise ValueError("Piecewise without a default branch")
-                out = f"ca.if_else({self._print(c)}, {self._print(e)}, {out})"
-        return out
-
-    def _print_Relational(self, expr):
-        op = {"<": "<", "<=": "<=", ">": ">", ">=": ">=", "==": "==", "!=": "!="}[expr.rel_op]
-        return f"(({self._print(expr.lhs)}) {op} ({self._print(expr.rhs)}))"
-
-    def _print_And(self, expr):
-        out = self._print(expr.args[0])
-        for a in expr.args[1:]:
-            out = f"ca.logic_and({out}, {self._print(a)})"
-        return out
-
-    def _print_Or(self, expr):
-        out = self._print(expr.args[0])
-        for a in expr.args[1:]:
-            out = f"ca.logic_or({out}, {self._print(a)})"
-        return out
-
-    def _print_Not(self, expr):
-        return f"ca.logic_not({self._print(expr.args[0])})"
-
-    def _print_BooleanTrue(self, expr):
-        return "1.0"
-
-    def _print_BooleanFalse(self, expr):
-        return "0.0"
-
-    def _print_Symbol(self, expr):
-        return expr.name
-
-
-def casadi_source(exprs: list, inputs: dict[str, list[sp.Symbol]], func_name: str = "build") -> str:
-    """Python source of ``build(ca, <inputs>) -> list of SX`` for ``exprs``, after common-subexpression
-    elimination (deterministic: canonical ordering and a fixed symbol stream)."""
-    names = [s.name for group in inputs.values() for s in group]
-    if len(set(names)) != len(names):
-        raise ValueError("input symbol names collide")
-    repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_c"), order="canonical")
-    pr = CasadiPrinter({"fully_qualified_modules": False, "strict": False})
-    lines = [f"def {func_name}(ca, {', '.join(inputs)}):"]
-    for vec, syms in inputs.items():
-        for i, s in enumerate(syms):
-            lines.append(f"    {s.name} = {vec}[{i}]")
-    def flush():  # spline calls met while printing a line are made just before it
-        lines.extend(pr.__dict__.get("pending", []))
-        pr.__dict__["pending"] = []
-
-    for s, e in repl:
-        text = pr.doprint(e)
-        flush()
-        lines.append(f"    {s.name} = {text}")
-    ret = [pr.doprint(e) for e in reduced]
-    flush()
-    lines.append("    return [" + ", ".join(ret) + "]")
-    return "\n".join(lines) + "\n"
-
-
-def sx_from_sympy(exprs: list, inputs: dict[str, list[sp.Symbol]], *vectors, splines: SplineCalls | None = None
-                  ) -> list:
-    """SX expressions of ``exprs`` with the symbol groups of ``inputs`` bound to the SX ``vectors``.
-
-    With ``splines`` every tabulated-contact spline's values and slopes are placeholders recorded there, for the
-    caller to differentiate with them held and put in the splines' jets (``SplineCalls.resolve``, as
-    ``assembly.build_functions`` does); without, the splines are CasADi's B-spline interpolants, called."""
-    src = casadi_source(list(exprs), inputs)
-    if splines is None:
-        ns: dict = {"tab": {k: f for k, (f, _) in INTERPOLANTS.items()},
-                    "tabd": {k: d for k, (_, d) in INTERPOLANTS.items()}}
-    else:
-        ns = {"tab": {k: functools.partial(splines.value, k) for k in INTERPOLANTS},
-              "tabd": {k: functools.partial(splines.slope, k) for k in INTERPOLANTS}}
-    exec(compile(src, "<casadi-build>", "exec"), ns)  # noqa: S102 - our own generated source
-    return ns["build"](ca, *vectors)
-
-
-def build_sx(spec: ModelSpec):
-    """SX symbols and expressions (x, u, p, xdot, outputs) of a model spec."""
-    pnames = spec.used_parameters()
-    psyms = [spec.param_symbols[n] for n in pnames]
-    inputs = {"x": spec.state_symbols, "u": spec.input_symbols, "p": psyms}
-    x = ca.SX.sym("x", len(spec.state_symbols))
-    u = ca.SX.sym("u", len(spec.input_symbols))
-    p = ca.SX.sym("p", len(psyms))
-    held = getattr(spec, "placeholders", [])
-    # one conversion (one CSE) for the placeholders' values and everything that uses them, then the values are
-    # substituted for the placeholders in SX (the values share their subexpressions with the rest)
-    r = ca.SX.sym("r", len(held))
-    vals = sx_from_sympy([e for _, e in held] + list(spec.rhs) + [e for _, e in spec.outputs],
-                         {**inputs, "r": [s for s, _ in held]}, x, u, p, r)
-    if held:
-        vals = ca.substitute(vals[len(held):], [r], [ca.vertcat(*vals[: len(held)])])
-    n = len(spec.rhs)
-    return x, u, p, ca.vertcat(*vals[:n]), ca.vertcat(*vals[n:]), pnames
-
-
-def make_functions(model: str, x, u, p, xdot, outs) -> dict[str, ca.Function]:
-    """The model's CasADi Functions, named ``<model>_<fn>`` so several models can share a process."""
-    io = ["x", "u", "p"]
-    exprs = {
-        "rhs": (xdot, "xdot"),
-        "jac_x": (ca.densify(ca.jacobian(xdot, x)), "J"),
-        "jac_u": (ca.densify(ca.jacobian(xdot, u)), "J"),
-        "jac_p": (ca.densify(ca.jacobian(xdot, p)), "J"),
-        "outputs": (outs, "y"),
-    }
-    return {k: ca.Function(f"{model}_{k}", [x, u, p], [e], io, [o]) for k, (e, o) in exprs.items()}
 
 
 def source_hash(spec: VehicleSpec, opts: Options) -> str:
@@ -408,16 +211,10 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
     t0 = time.perf_counter()
     profile = vspec.profile if not vspec.wheelset_profiles else ", ".join(
         f"w{i + 1} {vspec.profile_of_wheelset(i)[0]}" for i in range(vspec.n_wheelsets))
-    if vspec.layout != "single_wheelset":
-        funcs, pnames, out_signals = build_functions(spec, sx_from_sympy)
-        # the tabulated splines' C jets for the generated code (the serialized functions keep CasADi's B-splines,
-        # which the virtual machine runs and the optimisers differentiate)
-        cfuncs = build_functions(spec, sx_from_sympy, splines="c")[0] if uses_splines(spec) else funcs
-    else:
-        x, u, p, xdot, outs, pnames = build_sx(spec)
-        funcs = make_functions(model, x, u, p, xdot, outs)
-        cfuncs = funcs
-        out_signals = [s for s, _ in spec.outputs]
+    funcs, pnames, out_signals = build_functions(spec, sx_from_sympy)
+    # the tabulated splines' C jets for the generated code (the serialized functions keep CasADi's B-splines,
+    # which the virtual machine runs and the optimisers differentiate)
+    cfuncs = build_functions(spec, sx_from_sympy, splines="c")[0] if uses_splines(spec) else funcs
     smooth, regularised = smooth_rhs(vspec, opts, funcs)
     timing["casadi_s"] = time.perf_counter() - t0
     n_w = len(spec.axle_layout)

@@ -58,7 +58,7 @@ def test_regeneration_is_atomic_on_failure(tmp_path, monkeypatch):
     def boom(*a, **k):
         raise RuntimeError("interrupted")
 
-    monkeypatch.setattr(emit, "make_functions", boom)
+    monkeypatch.setattr(emit, "build_functions", boom)
     with pytest.raises(RuntimeError):
         emit.regenerate("wheelset_conical", THESIS, target_root=tmp_path, log=lambda s: None)
     after = {f.name: f.read_bytes() for f in (tmp_path / "wheelset_conical").iterdir()}
@@ -173,7 +173,7 @@ def test_thesis_code_bolster_bug_is_an_option():
     """The single-truck program's bolster yaw uses the frame moment; eq 3.11 (default) uses the bolster's."""
     import sympy as sp
 
-    from railhunt.modelgen.assembly.vehicle import TOPOLOGIES, assemble
+    from railhunt.modelgen.assembly.layouts import TOPOLOGIES, assemble
     from railhunt.modelgen.options import option_set
 
     fixed = assemble(TOPOLOGIES["truck"], option_set("thesis"))

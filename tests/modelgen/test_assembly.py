@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from railhunt.modelgen.assembly.vehicle import TOPOLOGIES, assemble, centre_plate_torque
+from railhunt.modelgen.assembly.layouts import TOPOLOGIES, assemble, centre_plate_torque
 from railhunt.modelgen.options import THESIS
 from railhunt.solvers import load_model
 from railhunt.solvers.dynamics import stability

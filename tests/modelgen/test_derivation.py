@@ -61,13 +61,13 @@ def test_compiled_vm_and_sympy_agree(ws, ws_vm):
 
     import sympy as sp
 
-    from railhunt.modelgen.assembly.topology import MODELS
+    from railhunt.modelgen.assembly.layouts import assemble_single_wheelset
     from railhunt.modelgen.options import THESIS
 
-    spec = MODELS["wheelset"](THESIS)
+    spec = assemble_single_wheelset("wheelset", THESIS, "new_wheel")
     pn = spec.used_parameters()
     syms = spec.state_symbols + spec.input_symbols + [spec.param_symbols[n] for n in pn]
-    f_sym = sp.lambdify(syms, [spec.bound(e) for e in spec.rhs], modules="math", cse=True)
+    f_sym = sp.lambdify(syms, spec.symbolic_rhs(), modules="math", cse=True)
     del spec
     gc.collect()
     rng = np.random.default_rng(3)

@@ -80,7 +80,7 @@ def test_a_pressed_wheel_slides_on_the_boundary_and_leaves_it_when_released(pres
 def test_the_excursion_rule_without_the_layer_is_the_printed_eq_2_44():
     import sympy as sp
 
-    from railhunt.modelgen.assembly.topology import parameter_symbols
+    from railhunt.modelgen.assembly.model import parameter_symbols
     from railhunt.modelgen.options import THESIS, option_set
     from railhunt.modelgen.physics.contact import WheelsetState, regime_conditions, sliding_layers, sliding_rates
     from railhunt.modelgen.physics.profiles import profile_object

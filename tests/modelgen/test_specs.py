@@ -10,9 +10,11 @@ import casadi as ca
 import numpy as np
 import pytest
 
+from railhunt.modelgen.assembly.layouts import TOPOLOGIES, assemble
 from railhunt.modelgen.assembly.spec import SPEC_DIR, SpecError, load_spec
-from railhunt.modelgen.assembly.vehicle import TOPOLOGIES, assemble, build_functions
-from railhunt.modelgen.emit.writer import _input_scope, derive, generate_into, resolve, sx_from_sympy
+from railhunt.modelgen.emit.functions import build_functions
+from railhunt.modelgen.emit.printer import sx_from_sympy
+from railhunt.modelgen.emit.writer import _input_scope, derive, generate_into, resolve
 from railhunt.modelgen.options import CONSISTENT, THESIS
 from railhunt.solvers import load_model
 from railhunt.solvers.dynamics.critical import critical_speeds

@@ -11,10 +11,11 @@ import numpy as np
 import pytest
 
 from railhunt.modelgen import registry
+from railhunt.modelgen.assembly.layouts import _shared_contact
+from railhunt.modelgen.assembly.model import CONTACT_OUTPUTS, parameter_symbols
 from railhunt.modelgen.assembly.spec import SPEC_DIR, load_spec
-from railhunt.modelgen.assembly.topology import parameter_symbols
-from railhunt.modelgen.assembly.vehicle import CONTACT_OUTPUTS, _shared_contact
-from railhunt.modelgen.emit.writer import options_of, profiles_of, sx_from_sympy
+from railhunt.modelgen.emit.printer import sx_from_sympy
+from railhunt.modelgen.emit.writer import options_of, profiles_of
 from railhunt.modelgen.tabulated.tables import BRANCH_CUT
 from railhunt.modelgen.tabulated.wheel_terms import split_contact_functions
 

@@ -76,13 +76,16 @@ def test_jacobians_against_finite_differences_with_track_inputs(name):
 @pytest.mark.slow
 def test_zero_track_inputs_equal_the_model_without_track():
     """The generated wheelset at zero track inputs against the same derivation without any track input."""
-    from railhunt.modelgen.assembly.topology import wheelset_model
-    from railhunt.modelgen.emit.writer import build_sx, make_functions, options_of, resolve
+    from railhunt.modelgen.assembly.layouts import assemble_single_wheelset
+    from railhunt.modelgen.emit.functions import build_functions
+    from railhunt.modelgen.emit.printer import sx_from_sympy
+    from railhunt.modelgen.emit.writer import options_of, resolve
 
     m = load_model("wheelset")
-    spec = wheelset_model("wheelset_notrack", options_of(resolve("wheelset")), "new_wheel", track_inputs=False)
-    x, u, p, xdot, outs, pnames = build_sx(spec)
-    f = make_functions("wheelset_notrack", x, u, p, xdot, outs)["rhs"]
+    spec = assemble_single_wheelset("wheelset_notrack", options_of(resolve("wheelset")), "new_wheel",
+                                    track_inputs=False)
+    funcs, pnames, _ = build_functions(spec, sx_from_sympy)
+    f = funcs["rhs"]
     pd = m.parameter_dict(m.parameters())
     pv = np.array([pd[n] for n in pnames])
     rng = np.random.default_rng(11)

@@ -1,4 +1,5 @@
-"""Trucks and vehicles assembled from components (thesis chapters 3 and 4).
+"""The layouts: a single wheelset, trucks under a fixed or free carbody, a wagon; each assembled from the same
+components into one ``SymbolicModel`` (thesis chapters 2, 3 and 4).
 
 A ``Topology`` lists trucks (longitudinal position in the carbody, m, as a multiple of l_s) and the axles of
 each truck (position in the frame, as a multiple of b), and whether the carbody is free.  `truck` and
@@ -12,18 +13,23 @@ balances and w_i are the contact outputs of axle i.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
-import casadi as ca
 import sympy as sp
 
 from railhunt.modelgen import registry
+from railhunt.modelgen.assembly.model import (
+    CONTACT_OUTPUTS,
+    WHEELSET_REPORT,
+    ContactGroup,
+    Signal,
+    SymbolicModel,
+    parameter_symbols,
+)
 from railhunt.modelgen.assembly.structure import AxleLayout
-from railhunt.modelgen.assembly.topology import Signal, _select, parameter_symbols
 from railhunt.modelgen.options import Options
 from railhunt.modelgen.physics.bodies import gravity_force
 from railhunt.modelgen.physics.contact import (
-    RATE_SYMBOLS,
     REGIMES,
     WheelsetState,
     regime_conditions,
@@ -34,21 +40,12 @@ from railhunt.modelgen.physics.contact import (
     tabulated_regime_outputs,
     tabulated_roll,
     tabulated_wheel_terms,
-    tread_excursion_rates,
 )
 from railhunt.modelgen.physics.elements import BodyMotion, generalised_forces
 from railhunt.modelgen.physics.profiles import profile_object
-from railhunt.modelgen.physics.suspension import PlanarBody, primary_suspension
-from railhunt.modelgen.physics.track import BodyTrack, body_track, manifest_block, unbalanced_force
+from railhunt.modelgen.physics.suspension import GROUND, PlanarBody, primary_suspension
+from railhunt.modelgen.physics.track import BodyTrack, body_track, unbalanced_force
 from railhunt.modelgen.physics.track import signals as track_signals
-from railhunt.modelgen.tabulated.spline_jets import SplineCalls
-from railhunt.modelgen.tabulated.wheel_terms import split_contact_functions
-
-#: Contact outputs of one wheelset used by the body balances.
-CONTACT_OUTPUTS = ("Fy", "Mz", "F_rail_L", "F_rail_R", "phi")
-#: Contact quantities reported per axle in the model outputs.
-AXLE_REPORT = ("regime", "FN_LT", "FN_LF", "FN_RT", "FN_RF", "Y_L", "Q_L", "Y_R", "Q_R", "YQ_L", "YQ_R", "TG_L",
-               "TG_R")
 
 
 @dataclass(frozen=True)
@@ -111,58 +108,6 @@ def centre_plate_torque(rel_rate, T0, C0, law: str = "coulomb"):
     return sp.Piecewise((T0, rel_rate >= T0 / C0), (-T0, rel_rate <= -T0 / C0), (C0 * rel_rate, True))
 
 
-@dataclass
-class AssemblySpec:
-    name: str
-    description: str
-    options: Options
-    states: list[Signal]
-    inputs: list[Signal]
-    state_symbols: list[sp.Symbol]
-    input_symbols: list[sp.Symbol]
-    param_symbols: dict
-    body_rhs: list[sp.Expr]                     # G(x, u, p, w)
-    w_symbols: list[list[sp.Symbol]]            # contact outputs per axle
-    axle_states: list[list[int]]                # indices of (y, psi, yd, psid[, yrL, yrR]) per axle
-    contact: dict                               # regime expressions of one wheelset (sympy)
-    contact_state: WheelsetState
-    contact_conditions: list
-    extra_outputs: list[tuple[Signal, sp.Expr]]
-    forces: dict = field(default_factory=dict)  # named suspension forces/moments for the tests
-    initial_states: dict = field(default_factory=dict)
-    mirror: dict = field(default_factory=dict)
-    axle_layout: list[AxleLayout] = field(default_factory=list)
-    kind: str = "truck"
-    tracks: list[BodyTrack] = field(default_factory=list)  # wheelsets first, in axle order
-    #: eq 2.44 by the excursions alone, and the layers below y_FC where the sliding-mode rule can change it
-    #: (``contact.sliding_layers``); empty when the conditions carry no such rule
-    excursion_conditions: list = field(default_factory=list)
-    sliding_layers: list = field(default_factory=list)
-    #: [(placeholder, value)] of the tread-contact excursion rates in the conditions (``contact.RATE_SYMBOLS``)
-    sliding_rates: list = field(default_factory=list)
-    #: the contact of each further profile when wheelsets differ (``ContactGroup``), and each axle's group (0: the
-    #: contact above); empty: every axle has the contact above
-    extra_groups: list = field(default_factory=list)
-    #: a tabulated contact wheel by wheel (``_wheel_cases``, ``modelgen/tabulated/wheel_terms.py``); empty otherwise
-    wheel_cases: dict = field(default_factory=dict)
-    axle_group: list = field(default_factory=list)
-
-    def track_block(self) -> list[dict]:
-        return manifest_block(self.tracks, [s.name for s in self.inputs], self.param_symbols)
-
-    def used_parameters(self) -> list[str]:
-        free = set()
-        for e in self.body_rhs + [e for _, e in self.extra_outputs]:
-            free |= sp.sympify(e).free_symbols
-        for g in [self, *self.extra_groups]:
-            for r in g.contact.values():
-                for k in CONTACT_OUTPUTS + AXLE_REPORT:
-                    free |= sp.sympify(r[k]).free_symbols
-        ins = {s.name for s in self.input_symbols}
-        names = {n for n, s in self.param_symbols.items() if s in free and n not in ins} | {"V"}
-        return registry.ordered(names)
-
-
 def _wheelset_states(add, i: int, rigid_track: bool = False) -> list[sp.Symbol]:
     """The states of wheelset ``i``: lateral, yaw, their rates, and the rails under it (eq 2.45) unless the track
     is rigid."""
@@ -200,15 +145,22 @@ def _wheelset_balances(xdot: dict, q, w: dict, Fw, Mw, p: dict, opts: Options, t
         xdot[q[5]] = (w["F_rail_R"] - p["k_rail"] * (q[5] - track.get("rail_right"))) / p["c_rail"]
 
 
+#: each wheel's regime (0 tread, 1 two-point, 2 flange) in each of eq 2.44's regimes of the pair: (left, right)
+WHEEL_REGIME_CODES = {"tread": (0, 0), "left_two_point": (1, 0), "left_flange": (2, 0), "right_two_point": (0, 1),
+                      "right_flange": (0, 2)}
+
+
 def _shared_contact(p: dict, profile_name, opts: Options):
     """One wheelset's contact (every regime), shared by all axles: (state symbols, expressions, conditions)."""
     st = WheelsetState(*sp.symbols("y_w psi_w yd_w psid_w y_rail_L y_rail_R y_rest_L y_rest_R", real=True))
     profile = profile_object(profile_name)
     contact = regime_expressions(st, p, profile, opts)
-    for r in contact.values():
-        r["regime"] = sp.Integer(REGIMES.index([k for k, v in contact.items() if v is r][0]))
+    for name, r in contact.items():
+        r["regime"] = sp.Integer(REGIMES.index(name))
+        r["regime_L"], r["regime_R"] = (sp.Integer(c) for c in WHEEL_REGIME_CODES[name])
         if profile.name == "tabulated":
-            r["regime"] = tabulated_regime_outputs(st, profile)["regime"]
+            r.update(tabulated_regime_outputs(st, profile))
+        r["u_L"], r["u_R"] = st.y - st.yr_l, st.yr_r - st.y
         r["YQ_L"] = r["Y_L"] / r["Q_L"]
         r["YQ_R"] = r["Y_R"] / r["Q_R"]
     layers = [layer for _, layer, _ in sliding_layers(st, p, profile, opts, contact["tread"])]
@@ -229,19 +181,6 @@ def _wheel_cases(st: WheelsetState, p: dict, profile, opts: Options) -> dict:
         out[side] = [(lo, hi, tabulated_wheel_terms(side, list(active), st, p, profile, opts))
                      for lo, hi, active in profile.branch_cases(side)]
     return out
-
-
-@dataclass
-class ContactGroup:
-    """The contact of one profile in an assembly whose wheelsets differ (the fields of ``AssemblySpec``)."""
-
-    contact: dict
-    contact_state: WheelsetState
-    contact_conditions: list
-    excursion_conditions: list
-    sliding_layers: list
-    sliding_rates: list
-    wheel_cases: dict
 
 
 def _contact_groups(p: dict, profiles, n_axles: int, opts: Options) -> tuple:
@@ -303,8 +242,53 @@ def _mirror(n_states: int, axle_states: list[list[int]]) -> dict:
     return {"perm": perm, "sign": sign}
 
 
+def assemble_single_wheelset(name: str, opts: Options, profile_name="new_wheel", rigid_track: bool = False,
+                             track_inputs: bool = True) -> SymbolicModel:
+    """A single wheelset on a fixed truck frame (thesis chapter 2), states of eq 2.45: the assembly of one axle
+    whose primary suspension (eqs 2.4, 2.5) acts against the frame, which follows the track.
+
+    ``rigid_track``: the rails do not move (their states and eq 2.36 are dropped; the contact sees the rails at
+    their rest positions); only for profiles without two-point contact, whose flange contact needs the moving
+    rail.  ``track_inputs`` False builds the model without the track inputs (for the equivalence test)."""
+    p = parameter_symbols()
+    states: list[Signal] = []
+    syms: list[sp.Symbol] = []
+
+    def add(sname, unit, desc):
+        s = sp.Symbol(sname, real=True)
+        states.append(Signal(sname, unit, desc))
+        syms.append(s)
+        return s
+
+    k_px, k_py, inputs = _stiffness_inputs(1)
+    track = body_track("w1", "wheelset 1", 0, "wheelset", moving=False) if track_inputs else \
+        BodyTrack("w1", "wheelset 1", sp.Integer(0), {})
+    t_sig, t_syms = _track_inputs([track])
+    q = _wheelset_states(add, 1, rigid_track)
+    w_syms = [sp.Symbol(f"w1_{k}", real=True) for k in CONTACT_OUTPUTS]
+    w = dict(zip(CONTACT_OUTPUTS, w_syms, strict=True))
+    Fw, Mw, _, _ = primary_suspension(PlanarBody(q[0], q[1], q[2], q[3]), GROUND, k_px[0], p["c_px"], k_py[0],
+                                      p["c_py"], p["d_p"], 0)
+    xdot: dict[sp.Symbol, sp.Expr] = {}
+    _wheelset_balances(xdot, q, w, Fw, Mw, p, opts, track)
+    (st, contact, conditions, rule), _ = _contact_groups(p, profile_name, 1, opts)
+    profile = profile_object(profile_name).name
+    # sections 2.3.2.1: y = 6.35 mm, y_dot = 0.01 m/s, psi = 1 mrad (the text's values, MODEL_NOTES.md)
+    x0 = [0.00635, 0.001, 0.010] + [0.0] * (len(syms) - 3)
+    description = ("single wheelset on a fixed frame, thesis chapter 2 ("
+                   + {"new_wheel": "new wheel with flange", "tabulated": "tabulated wheel/rail contact"}.get(
+                       profile, "constant conicity, no flange") + ")")
+    return SymbolicModel(
+        name=name, description=description, options=opts, states=states, inputs=inputs + t_sig, state_symbols=syms,
+        input_symbols=k_px + k_py + t_syms, param_symbols=p, tracks=[track], body_rhs=[xdot[s] for s in syms],
+        w_symbols=[w_syms], axle_states=[list(range(len(syms)))], contact=contact, contact_state=st,
+        contact_conditions=conditions, **rule, extra_outputs=[], initial_states={"thesis": x0},
+        mirror=_mirror(len(syms), [list(range(len(syms)))]), axle_layout=[AxleLayout("1", None, True)],
+        kind="wheelset", report=list(WHEELSET_REPORT), split_wheels=False)
+
+
 def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: Options,
-                   profile_name="new_wheel", rigid_track: bool = False, elements: tuple = ()) -> AssemblySpec:
+                   profile_name="new_wheel", rigid_track: bool = False, elements: tuple = ()) -> SymbolicModel:
     """Wheelsets suspended from the carbody itself (a two-axle wagon without bogies).
 
     The carbody has lateral and yaw motion; each wheelset's primary suspension (the spring-dampers of eqs
@@ -368,7 +352,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     for a, idx in enumerate(axle_states):  # the thesis's disturbance on the leading axle, 3 mm on the others
         x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if a == 0 else 0.003), 0.001, 0.01
     layout = [AxleLayout(str(a + 1), None, a == 0, on_carbody=True) for a in range(n)]
-    return AssemblySpec(
+    return SymbolicModel(
         name=name, description=description, options=opts, states=states, inputs=inputs + t_sig, state_symbols=syms,
         input_symbols=k_px + k_py + t_syms, param_symbols=p, tracks=tracks, body_rhs=[xdot[s] for s in syms],
         w_symbols=w_syms,
@@ -378,7 +362,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
         axle_layout=layout, kind="vehicle")
 
 
-def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> AssemblySpec:
+def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> SymbolicModel:
     p = parameter_symbols()
     states: list[Signal] = []
     syms: list[sp.Symbol] = []
@@ -563,7 +547,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
     for a, idx in enumerate(axle_states):
         lead = layout_lead[a]
         x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if lead else 0.003), 0.001, 0.01
-    return AssemblySpec(
+    return SymbolicModel(
         name=topo.name, description=topo.description, options=opts, states=states, inputs=inputs + t_sig,
         state_symbols=syms, input_symbols=k_px + k_py + t_syms, param_symbols=p, body_rhs=body_rhs, w_symbols=w_syms,
         tracks=tracks,
@@ -573,179 +557,3 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Assembl
         axle_layout=layout,
         kind="vehicle" if topo.carbody_free else "truck",
     )
-
-
-def build_functions(spec: AssemblySpec, sx_from_sympy, split_wheels: bool = True, splines: str = "casadi"
-                    ) -> tuple[dict[str, ca.Function], list[str], list[Signal]]:
-    """CasADi Functions of an assembly: nested contact Function per axle, chain-rule Jacobians.
-
-    ``sx_from_sympy(exprs, inputs) -> list[SX]`` is the emitter's printer (sympy -> SX).  ``split_wheels``: a
-    tabulated contact is evaluated wheel by wheel with its loaded branches only (``modelgen/tabulated/wheel_terms.py``);
-    False evaluates every branch (the reference the split is tested against).  ``splines``: how the tabulated
-    splines are evaluated (``spline_jets.jet``): "casadi" for the serialized functions, "c" for the generated C.
-    """
-    name = spec.name
-    pnames = spec.used_parameters()
-    psyms = [spec.param_symbols[n] for n in pnames]
-    def contact_functions(g, cname):
-        """(W, dW/dq, dW/dp, report) of one profile's contact (``g``: the assembly, or one of its
-        ``extra_groups``), its CasADi Functions named ``cname``..."""
-        st = g.contact_state
-        qsyms = [st.y, st.psi, st.yd, st.psid, st.yr_l, st.yr_r, st.rest_l, st.rest_r]
-        # One wheelset's contact, shared by every axle: one Function per contact regime, selected by a Switch on
-        # the regime index of eq 2.44, so that only the active regime is evaluated (an if_else over the five regimes
-        # would evaluate all of them, and their Jacobians, at every call).
-        q = ca.SX.sym("q", 8)
-        pc = ca.SX.sym("p", len(psyms))
-        order = [r for r, _ in g.contact_conditions]  # right flange, right two-point, left flange, ..., tread
-        split = split_wheels and bool(g.wheel_cases)
-
-        branches = {kind: [] for kind in ("w", "jq", "jp")}
-        for r in ([] if split else order):
-            calls = SplineCalls()
-            vals = ca.vertcat(*sx_from_sympy([g.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms},
-                                             q, pc, splines=calls))
-            w_r, _ = calls.resolve(vals, [], splines)
-            _, (jq, jp) = calls.resolve(vals, [q, pc], splines)
-            branches["w"].append(ca.Function(f"{cname}_{r}", [q, pc], [w_r]))
-            branches["jq"].append(ca.Function(f"{cname}_{r}_jq", [q, pc], [ca.densify(jq)]))
-            branches["jp"].append(ca.Function(f"{cname}_{r}_jp", [q, pc], [ca.densify(jp)]))
-        # the sliding rule's rates (tread contact), bound to the placeholders of the conditions: from the tread
-        # branch's rail forces (eq 2.36), not converted from sympy a second time
-        rsyms = [s for s, _ in g.sliding_rates]
-        rates = ca.SX(0, 1)
-        if rsyms:
-            w_tread = branches["w"][order.index("tread")](q, pc)
-            tread = [w_tread[CONTACT_OUTPUTS.index(k)] for k in ("F_rail_L", "F_rail_R")]
-            k_r, c_r = (pc[pnames.index(k)] for k in ("k_rail", "c_rail"))
-            qv = {s: q[i] for i, s in enumerate(qsyms)}
-            r_l, r_r = tread_excursion_rates(qv[st.yd], *tread, qv[st.yr_l], qv[st.yr_r], qv[st.rest_l], qv[st.rest_r],
-                                             k_r, c_r)
-            rate = {RATE_SYMBOLS["left_two_point"]: r_l, RATE_SYMBOLS["right_two_point"]: r_r}
-            rates = ca.vertcat(*[rate[s] for s in rsyms])
-
-        def with_rates(exprs):
-            return sx_from_sympy(exprs, {"q": qsyms, "p": psyms, "r": rsyms}, q, pc, rates)
-
-        def index_fn(fname, conds):
-            k = with_rates([sp.Piecewise(*[(sp.Integer(j), c) for j, (_, c) in enumerate(conds)])])[0]
-            return ca.Function(fname, [q, pc], [k], ["q", "p"], ["k"])
-
-        regime_fn = index_fn(f"{cname}_regime", g.contact_conditions)
-        if g.sliding_layers:
-            # the sliding-mode rule needs the tread contact's rail force, but only inside the thin layers about y_FC;
-            # elsewhere it is eq 2.44 by the excursions, so that a call outside them evaluates no contact twice
-            inside = sx_from_sympy([sp.Piecewise((sp.Integer(1), sp.Or(*g.sliding_layers)), (sp.Integer(0), True))],
-                                   {"q": qsyms, "p": psyms}, q, pc)[0]
-            pick = ca.Function.conditional(f"{cname}_regime_rule",
-                                           [index_fn(f"{cname}_regime_excursion", g.excursion_conditions)],
-                                           regime_fn)
-            qm, pm = ca.MX.sym("q", 8), ca.MX.sym("p", len(psyms))
-            in_layer = ca.Function(f"{cname}_in_layer", [q, pc], [inside])
-            regime_fn = ca.Function(f"{cname}_regime_sliding", [qm, pm], [pick(in_layer(qm, pm), qm, pm)],
-                                    ["q", "p"], ["k"])
-        if split:
-            switch = None
-        elif len(order) == 1:  # a profile with one regime (the cone): no switch to build
-            switch = {kind: (lambda k, q, p, f=fs[0]: f(q, p)) for kind, fs in branches.items()}
-        else:
-            switch = {kind: ca.Function.conditional(f"{cname}_{kind}", fs[:-1], fs[-1])
-                      for kind, fs in branches.items()}
-        r_exprs = [_select(g.contact_conditions, g.contact, k) for k in AXLE_REPORT]
-        Wr = ca.Function(f"{cname}_report", [q, pc], [ca.vertcat(*with_rates(r_exprs))], ["q", "p"], ["y"])
-        if split:
-            return (*split_contact_functions(g.wheel_cases, cname, qsyms, psyms, sx_from_sympy, splines), Wr)
-
-        def W(qi, pi):
-            return switch["w"](regime_fn(qi, pi), qi, pi)
-
-        def Wq(qi, pi):  # (contact values if the Jacobian gives them, else None; the Jacobian)
-            return None, switch["jq"](regime_fn(qi, pi), qi, pi)
-
-        def Wp(qi, pi):
-            return switch["jp"](regime_fn(qi, pi), qi, pi)
-        return W, Wq, Wp, Wr
-
-    groups = [contact_functions(g, f"{name}_contact" + (str(i + 1) if i else ""))
-              for i, g in enumerate([spec, *spec.extra_groups])]
-
-    # body balances G(x, u, p, w) in SX
-    n, nu, na = len(spec.state_symbols), len(spec.input_symbols), len(spec.axle_states)
-    xs, us, ps = ca.SX.sym("x", n), ca.SX.sym("u", nu), ca.SX.sym("p", len(psyms))
-    ws = ca.SX.sym("w", na * len(CONTACT_OUTPUTS))
-    wsyms = [s for group in spec.w_symbols for s in group]
-    gvals = sx_from_sympy(spec.body_rhs + [e for _, e in spec.extra_outputs],
-                          {"x": spec.state_symbols, "u": spec.input_symbols, "p": psyms, "w": wsyms}, xs, us, ps, ws)
-    g = ca.vertcat(*gvals[:n])
-    extra = ca.vertcat(*gvals[n:])
-    gargs = [xs, us, ps, ws]
-    G = ca.Function(f"{name}_bodies", gargs, [g, extra])
-    G_x = ca.Function(f"{name}_bodies_jx", gargs, [ca.jacobian(g, xs), ca.jacobian(g, ws)])
-    G_u = ca.Function(f"{name}_bodies_ju", gargs, [ca.jacobian(g, us)])
-    G_p = ca.Function(f"{name}_bodies_jp", gargs, [ca.jacobian(g, ps), ca.jacobian(g, ws)])
-
-    # MX assembly
-    x, u, p = ca.MX.sym("x", n), ca.MX.sym("u", nu), ca.MX.sym("p", len(psyms))
-    w_list, wq_list, dwq, dwp, reps, dqu, dqp = [], [], [], [], [], [], []
-    i_V = pnames.index("V")
-    for a, idx in enumerate(spec.axle_states):
-        # the contact takes (y, psi, yd, psid, y_rail_L, y_rail_R, rest_L, rest_R) on the actual track
-        # (``topology.on_track``): the absolute yaw rate psi_dot + V kappa, the rails' positions (rigid rails: at
-        # their rest positions) and rest positions
-        tr = spec.tracks[a]
-        iu = {qn: spec.input_symbols.index(tr.symbols[qn]) for qn in ("curvature", "rail_left", "rail_right")}
-        rigid = len(idx) == 4
-        rails = [u[iu["rail_left"]], u[iu["rail_right"]]] if rigid else [x[idx[4]], x[idx[5]]]
-        qi = ca.vertcat(*[x[k] for k in idx[:3]], x[idx[3]] + p[i_V] * u[iu["curvature"]], rails[0], rails[1],
-                        u[iu["rail_left"]], u[iu["rail_right"]])
-        # dq/du and dq/dp of that map (for jac_u, jac_p by the chain rule)
-        Du = ca.MX(8, nu)
-        Du[3, iu["curvature"]] = p[i_V]
-        Du[6, iu["rail_left"]] = Du[7, iu["rail_right"]] = 1.0
-        if rigid:
-            Du[4, iu["rail_left"]] = Du[5, iu["rail_right"]] = 1.0
-        Dp = ca.MX(8, len(psyms))
-        Dp[3, i_V] = u[iu["curvature"]]
-        dqu.append(Du)
-        dqp.append(Dp)
-        W, Wq, Wp, Wr = groups[spec.axle_group[a] if spec.axle_group else 0]
-        w_list.append(W(qi, p))
-        w_q, j_q = Wq(qi, p)
-        wq_list.append(w_list[-1] if w_q is None else w_q)
-        dwq.append(j_q)
-        dwp.append(Wp(qi, p))
-        reps.append(Wr(qi, p))
-    wv = ca.vertcat(*w_list)
-    # the Jacobians take the contact values from the Jacobian's own call where it gives them (a wheel-by-wheel
-    # contact, ``wheel_terms``), so that jac_x evaluates no contact twice
-    wv_q = ca.vertcat(*wq_list)
-    g_, ex = G(x, u, p, wv)
-    gx, gw = G_x(x, u, p, wv_q)
-    gp, gw_p = G_p(x, u, p, wv_q)
-    gu = G_u(x, u, p, wv_q)
-    nw = len(CONTACT_OUTPUTS)
-    # dw/dx is block-sparse: the contact outputs of axle i depend only on its own states
-    blocks = []
-    for i, idx in enumerate(spec.axle_states):
-        lo, width = idx[0], len(idx)
-        blocks.append(ca.horzcat(ca.MX(nw, lo), dwq[i][:, :width], ca.MX(nw, n - lo - width)))
-    jx = gx + ca.mtimes(gw, ca.vertcat(*blocks))
-    jp = gp + ca.mtimes(gw_p, ca.vertcat(*[dwp[i] + ca.mtimes(dwq[i], dqp[i]) for i in range(na)]))
-    ju = gu + ca.mtimes(gw, ca.vertcat(*[ca.mtimes(dwq[i], dqu[i]) for i in range(na)]))
-    io = ["x", "u", "p"]
-    funcs = {
-        "rhs": ca.Function(f"{name}_rhs", [x, u, p], [g_], io, ["xdot"]),
-        "jac_x": ca.Function(f"{name}_jac_x", [x, u, p], [ca.densify(jx)], io, ["J"]),
-        "jac_u": ca.Function(f"{name}_jac_u", [x, u, p], [ca.densify(ju)], io, ["J"]),
-        "jac_p": ca.Function(f"{name}_jac_p", [x, u, p], [ca.densify(jp)], io, ["J"]),
-        "outputs": ca.Function(f"{name}_outputs", [x, u, p], [ca.vertcat(*reps, ex)], io, ["y"]),
-    }
-    out_signals = []
-    for i in range(na):
-        for k in AXLE_REPORT:
-            unit = registry.DIMENSIONLESS if k in ("regime", "YQ_L", "YQ_R") else "N"
-            what = (f"wear number T gamma (creep force times creepage, N = J/m), wheel {k[-1]}" if k.startswith("TG")
-                    else k)
-            out_signals.append(Signal(f"{k}_w{i + 1}", unit, f"{what} of wheelset {i + 1}"))
-    out_signals += [s for s, _ in spec.extra_outputs]
-    return funcs, pnames, out_signals
