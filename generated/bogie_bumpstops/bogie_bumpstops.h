@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 7b54be6420b6451b997e842f10e8d9617b194b215735d1df63bc9c9856399bdd */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 2f57f7ac421057b105594c93ce0b51705c87e9a4b1e12bb77facd0ceae78f266 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "coach" -- source sha256: df5486a91c93611b0fb6860c662ef05599e56f3d48fbaf5fde740e5aa810512c */
+/* railhunt generated model "coach" -- source sha256: dc2d512d185d3fb79ea1e48ffe6a7d953ae2c87bddab7358596fed37a7245d16 */
 #ifndef RAILHUNT_COACH_H
 #define RAILHUNT_COACH_H
 #include "coach_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 5fdb36ece8a6c9ff97ebca5a41e03b8703fb8bc118464a2b4d1fa35715dcb18d */
+/* railhunt generated model "truck" -- source sha256: 19281cbeea6c05f24a1615bfc2342101ad7fa2a7c2c95b52df6beac637f2dfdf */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

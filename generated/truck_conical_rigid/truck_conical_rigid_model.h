@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: ee9af59ab687470dd6399523fc31ed7144366f50c7f0a32f5377e3e6ea87050d */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 9fb965112a29e84bf8df9e12244e7427dc16b27974ac28225359e57cef309173 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: 8bea5d106c8f53ddfe1834c6b89e4c11ea36ca516a57901de2f5550246b5fa10 */
+/* railhunt generated model "truck_s1002" -- source sha256: bbf9e2e8a98f29ffd063f0326d29f095d51747816706d86bf7677923216d3cfd */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: ff49112db5e1360e6e68a3d2fc73815f6f053897bd267c530d86fc8b72cc939c */
+/* railhunt generated model "vehicle" -- source sha256: 1b701950ba2854696e240b5d4c80b086c766083fe410ab1a8bed42f2cb9559af */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

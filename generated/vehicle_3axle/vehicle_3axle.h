@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 038b88b1270a9c9401d87eac52ee30ecb3281d02dcd701dd0f017ce3cd2f8211 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 3ab331825aa71c994eef5998e294a4bc5d10b90ebab28e866781ce6c9ff4c74b */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

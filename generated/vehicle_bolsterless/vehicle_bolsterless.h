@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: 5bb72438b6ab92aa1e52fc7ffaae37fc676c6d42859980357179a7aa2f487334 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 0b8b2b930ed438a34fb6a5af9fbf2c3c9a3fd93defcd9b3955a60ecc3a81d5fa */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

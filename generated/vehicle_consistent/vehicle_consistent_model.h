@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 263ca9ce4ff31231649de4129fe73c8bb72a91a08d596a92d0f27eb1a9ab46e3 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 7a3a7648ca6f13e15941f069e890c9ade0c7729f93f3384913938b3f60ca7df9 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

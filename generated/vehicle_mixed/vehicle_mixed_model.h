@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 0529951b19acec00e62da83096f23bd00e3a2b47417c6632b05c7266dbc98ccb */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: b0417041cad2f697baff813b4a60aadbaeaaf1ca1a36d94b7d7c9a4cf511254a */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 34ab9740874527de4c1e1328786b6d40cd7cd6f0e9ede8aed6a491f0c58c1d12 */
+/* Named indices of railhunt model "vehicle_s1002" -- source sha256: 260891c0d247f0b013cea3b9b1c9548a9abda433e8d2f057a95361704fb5e794 */
 #ifndef RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_MODEL_H
 #define RAILHUNT_VEHICLE_S1002_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: f0859a5bf7a2a7f16d3b22f901bac90f5506b639af23d3fc78f2fc292b0979eb */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 8e37fdcb5449d8b52ab7facbd4e8eb22a74f1997016163bfd4b1bac8b4137275 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 06782d7069b21f68cf53a8d98c9927f50397ab74831393e9b0cdbe5d8f224d38 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 3f6746c4e000a3bdd215bf994b1415e5f999adb7aba010190010671a69e5712b */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: a265685e387fc32e76c5d5aa42486b04c974743262c332ad5a90ec860f645be9 */
+/* Named indices of railhunt model "wheelset" -- source sha256: b59f7b0038530e2d4fefa568e5f5605d8dfe11d290278597057bea1edbba5006 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

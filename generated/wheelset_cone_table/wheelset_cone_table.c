@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: a51ee0e69c29802826a61ce39e68dc62f5af930d6b78669d5152514c5e7451f2
+ * source sha256: b00b6d90ced058d12dec763d1d7f89630974aabdb02b7ea76769f1ae1b3397e4
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -8435,7 +8435,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "a51ee0e69c29802826a61ce39e68dc62f5af930d6b78669d5152514c5e7451f2"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "b00b6d90ced058d12dec763d1d7f89630974aabdb02b7ea76769f1ae1b3397e4"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: a51ee0e69c29802826a61ce39e68dc62f5af930d6b78669d5152514c5e7451f2 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: b00b6d90ced058d12dec763d1d7f89630974aabdb02b7ea76769f1ae1b3397e4 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

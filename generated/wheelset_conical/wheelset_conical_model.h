@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 2d85dd461b4b597edd017465e9c2615b08c27808fc802c7bf6d0e7174681bc77 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 3366cf46dbe44bc3fa1c47664aec6a7f95a9031c007868ed8ad6f4c7eca2f234 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

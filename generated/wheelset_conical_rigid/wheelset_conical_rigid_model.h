@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 1c0dc64b1897c3e76fd95c476f191a9b59410bc222e67ff4b938a644622ca2f0 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 50bd24e67e6bf69c21eaed672e0d8e2d844475e4d561281f8a021aea6618827b */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: 5d465bd39d55d69583306cfc64714ed73a49c07f25e5f4e59979404fee74d963
+ * source sha256: 36696aa87ee98f07894c90c21d974fd9da9e2db9f70254e5817e38cdfc2dc615
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -33326,7 +33326,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "5d465bd39d55d69583306cfc64714ed73a49c07f25e5f4e59979404fee74d963"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "36696aa87ee98f07894c90c21d974fd9da9e2db9f70254e5817e38cdfc2dc615"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 5d465bd39d55d69583306cfc64714ed73a49c07f25e5f4e59979404fee74d963 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 36696aa87ee98f07894c90c21d974fd9da9e2db9f70254e5817e38cdfc2dc615 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 01609dffdc02323572736ed671bda0bda36058b0174eae224dceb62d91ec2b44 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 8b715bfc44f149cf864c4c78150d840109acf863c571f61fb8fff8dde124ec30 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: b253d697f0bc8e1bae3f5f1e53cdb864d7673346dc2c4dfeff8424f71f3494d9 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: c30a2c9362c3de95171a8758496cd36adae76bdea8d33d11422e6a4193fdf41e */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"

@@ -23,10 +23,11 @@ from railhunt.modelgen.assembly.model import (
     WHEELSET_REPORT,
     ContactGroup,
     Signal,
+    StateBook,
     SymbolicModel,
     parameter_symbols,
 )
-from railhunt.modelgen.assembly.structure import AxleLayout
+from railhunt.modelgen.assembly.structure import AxleLayout, Tag
 from railhunt.modelgen.options import Options
 from railhunt.modelgen.physics.bodies import gravity_force
 from railhunt.modelgen.physics.contact import (
@@ -41,9 +42,8 @@ from railhunt.modelgen.physics.contact import (
     tabulated_roll,
     tabulated_wheel_terms,
 )
-from railhunt.modelgen.physics.elements import BodyMotion, generalised_forces
+from railhunt.modelgen.physics.elements import FIXED, BodyMotion, generalised_forces, primary_suspension
 from railhunt.modelgen.physics.profiles import profile_object
-from railhunt.modelgen.physics.suspension import GROUND, PlanarBody, primary_suspension
 from railhunt.modelgen.physics.track import BodyTrack, body_track, unbalanced_force
 from railhunt.modelgen.physics.track import signals as track_signals
 
@@ -108,26 +108,30 @@ def centre_plate_torque(rel_rate, T0, C0, law: str = "coulomb"):
     return sp.Piecewise((T0, rel_rate >= T0 / C0), (-T0, rel_rate <= -T0 / C0), (C0 * rel_rate, True))
 
 
-def _wheelset_states(add, i: int, rigid_track: bool = False) -> list[sp.Symbol]:
+def _wheelset_states(book: StateBook, i: int, rigid_track: bool = False) -> list[sp.Symbol]:
     """The states of wheelset ``i``: lateral, yaw, their rates, and the rails under it (eq 2.45) unless the track
     is rigid."""
-    q = [add(f"y_w{i}", "m", f"wheelset {i} lateral displacement"),
-         add(f"psi_w{i}", "rad", f"wheelset {i} yaw angle"),
-         add(f"yd_w{i}", "m/s", f"wheelset {i} lateral velocity"),
-         add(f"psid_w{i}", "rad/s", f"wheelset {i} yaw rate")]
+    w = book.body(f"w{i}", "wheelset", f"wheelset {i}")
+    q = [book.add(f"y_w{i}", "m", f"wheelset {i} lateral displacement", w, "y"),
+         book.add(f"psi_w{i}", "rad", f"wheelset {i} yaw angle", w, "psi"),
+         book.add(f"yd_w{i}", "m/s", f"wheelset {i} lateral velocity", w, "y", rate=True),
+         book.add(f"psid_w{i}", "rad/s", f"wheelset {i} yaw rate", w, "psi", rate=True)]
     if rigid_track:
         return q
-    return q + [add(f"y_rail_L{i}", "m", f"left rail displacement under wheelset {i}"),
-                add(f"y_rail_R{i}", "m", f"right rail displacement under wheelset {i}")]
+    rails = []
+    for side, name in (("L", "left"), ("R", "right")):
+        r = book.body(f"rail_{side}{i}", "rail", f"{name} rail under wheelset {i}")
+        rails.append(book.add(f"y_rail_{side}{i}", "m", f"{name} rail displacement under wheelset {i}", r, "y"))
+    return q + rails
 
 
 def _stiffness_inputs(n: int):
     k_px = [sp.Symbol(f"k_px{i + 1}", real=True) for i in range(n)]
     k_py = [sp.Symbol(f"k_py{i + 1}", real=True) for i in range(n)]
-    inputs = ([Signal(f"k_px{i + 1}", "N/m", f"primary longitudinal stiffness per spring, wheelset {i + 1}")
-               for i in range(n)]
-              + [Signal(f"k_py{i + 1}", "N/m", f"primary lateral stiffness per spring, wheelset {i + 1}")
-                 for i in range(n)])
+    inputs = ([Signal(f"k_px{i + 1}", "N/m", f"primary longitudinal stiffness per spring, wheelset {i + 1}",
+                      Tag(f"w{i + 1}", "k_px")) for i in range(n)]
+              + [Signal(f"k_py{i + 1}", "N/m", f"primary lateral stiffness per spring, wheelset {i + 1}",
+                        Tag(f"w{i + 1}", "k_py")) for i in range(n)])
     return k_px, k_py, inputs
 
 
@@ -205,12 +209,6 @@ def _track_inputs(tracks: list[BodyTrack]) -> tuple[list[Signal], list[sp.Symbol
     return track_signals(tracks, Signal)
 
 
-def _moved(body: PlanarBody, track: BodyTrack) -> PlanarBody:
-    """A body's motion in the vehicle reference frame: its track-following coordinates plus the track's own
-    offset and heading at the body (curved suspension geometry, ``modelgen/physics/track.py``)."""
-    return PlanarBody(body.y + track.get("lateral"), body.psi + track.get("heading"), body.yd, body.psid, body.x0)
-
-
 def _wheelset_motions(wheelsets: list, tracks: list[BodyTrack]) -> dict[str, BodyMotion]:
     """The elements' view of each wheelset (``w1``, ...): lateral and yaw, no roll, on its track."""
     zero = sp.Integer(0)
@@ -251,24 +249,19 @@ def assemble_single_wheelset(name: str, opts: Options, profile_name="new_wheel",
     their rest positions); only for profiles without two-point contact, whose flange contact needs the moving
     rail.  ``track_inputs`` False builds the model without the track inputs (for the equivalence test)."""
     p = parameter_symbols()
-    states: list[Signal] = []
-    syms: list[sp.Symbol] = []
-
-    def add(sname, unit, desc):
-        s = sp.Symbol(sname, real=True)
-        states.append(Signal(sname, unit, desc))
-        syms.append(s)
-        return s
+    book = StateBook()
+    states, syms = book.states, book.symbols
 
     k_px, k_py, inputs = _stiffness_inputs(1)
     track = body_track("w1", "wheelset 1", 0, "wheelset", moving=False) if track_inputs else \
         BodyTrack("w1", "wheelset 1", sp.Integer(0), {})
     t_sig, t_syms = _track_inputs([track])
-    q = _wheelset_states(add, 1, rigid_track)
+    q = _wheelset_states(book, 1, rigid_track)
     w_syms = [sp.Symbol(f"w1_{k}", real=True) for k in CONTACT_OUTPUTS]
     w = dict(zip(CONTACT_OUTPUTS, w_syms, strict=True))
-    Fw, Mw, _, _ = primary_suspension(PlanarBody(q[0], q[1], q[2], q[3]), GROUND, k_px[0], p["c_px"], k_py[0],
-                                      p["c_py"], p["d_p"], 0)
+    ws = _wheelset_motions([q], [track])["w1"]
+    Qp = primary_suspension(ws, FIXED, k_px[0], p["c_px"], k_py[0], p["c_py"], p["d_p"], 0)
+    Fw, Mw = Qp.get(q[0], 0), Qp.get(q[1], 0)
     xdot: dict[sp.Symbol, sp.Expr] = {}
     _wheelset_balances(xdot, q, w, Fw, Mw, p, opts, track)
     (st, contact, conditions, rule), _ = _contact_groups(p, profile_name, 1, opts)
@@ -283,8 +276,8 @@ def assemble_single_wheelset(name: str, opts: Options, profile_name="new_wheel",
         input_symbols=k_px + k_py + t_syms, param_symbols=p, tracks=[track], body_rhs=[xdot[s] for s in syms],
         w_symbols=[w_syms], axle_states=[list(range(len(syms)))], contact=contact, contact_state=st,
         contact_conditions=conditions, **rule, extra_outputs=[], initial_states={"thesis": x0},
-        mirror=_mirror(len(syms), [list(range(len(syms)))]), axle_layout=[AxleLayout("1", None, True)],
-        kind="wheelset", report=list(WHEELSET_REPORT), split_wheels=False)
+        mirror=_mirror(len(syms), [list(range(len(syms)))]), axle_layout=[AxleLayout("w1", None, True)],
+        bodies=book.bodies(), kind="wheelset", report=list(WHEELSET_REPORT), split_wheels=False)
 
 
 def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: Options,
@@ -297,14 +290,8 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     rests on roll: -m_c g times their mean roll angle.  Carbody roll is not modelled (there is no secondary
     suspension to carry it)."""
     p = parameter_symbols()
-    states: list[Signal] = []
-    syms: list[sp.Symbol] = []
-
-    def add(sname, unit, desc):
-        s = sp.Symbol(sname, real=True)
-        states.append(Signal(sname, unit, desc))
-        syms.append(s)
-        return s
+    book = StateBook()
+    states, syms = book.states, book.symbols
 
     n = len(axles)
     k_px, k_py, inputs = _stiffness_inputs(n)
@@ -315,14 +302,14 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     for a in range(n):
         i = a + 1
         idx0 = len(syms)
-        wheelsets.append(_wheelset_states(add, i, rigid_track))
+        wheelsets.append(_wheelset_states(book, i, rigid_track))
         axle_states.append(list(range(idx0, len(syms))))
         w_syms.append([sp.Symbol(f"w{i}_{k}", real=True) for k in CONTACT_OUTPUTS])
-    yC = add("y_c", "m", "carbody lateral displacement")
-    psiC = add("psi_c", "rad", "carbody yaw angle")
-    ydC = add("yd_c", "m/s", "carbody lateral velocity")
-    psidC = add("psid_c", "rad/s", "carbody yaw rate")
-    car = PlanarBody(yC, psiC, ydC, psidC)
+    c = book.body("c", "carbody", "carbody")
+    yC = book.add("y_c", "m", "carbody lateral displacement", c, "y")
+    psiC = book.add("psi_c", "rad", "carbody yaw angle", c, "psi")
+    ydC = book.add("yd_c", "m/s", "carbody lateral velocity", c, "y", rate=True)
+    psidC = book.add("psid_c", "rad/s", "carbody yaw rate", c, "psi", rate=True)
     motions = _wheelset_motions(wheelsets, tracks)
     motions["c"] = BodyMotion(yC, psiC, sp.Integer(0), ydC, psidC, sp.Integer(0))
     Q = _element_forces(elements, motions, p, opts)
@@ -334,8 +321,9 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
         q = wheelsets[a]
         i = a + 1
         w = dict(zip(CONTACT_OUTPUTS, w_syms[a], strict=True))
-        Fw, Mw, Fc, Mc = primary_suspension(_moved(PlanarBody(q[0], q[1], q[2], q[3]), tracks[a]), car, k_px[a],
-                                            p["c_px"], k_py[a], p["c_py"], p["d_p"], xa * p["l_s"])
+        Qp = primary_suspension(motions[f"w{i}"], motions["c"], k_px[a], p["c_px"], k_py[a], p["c_py"], p["d_p"],
+                                xa * p["l_s"])
+        Fw, Mw, Fc, Mc = (Qp.get(s, 0) for s in (q[0], q[1], yC, psiC))
         forces[f"F_SUSPYW{i}"], forces[f"M_SUSPZW{i}"] = Fw, Mw
         F_c += Fc
         M_c += Mc
@@ -351,7 +339,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     x0 = [0.0] * len(syms)
     for a, idx in enumerate(axle_states):  # the thesis's disturbance on the leading axle, 3 mm on the others
         x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if a == 0 else 0.003), 0.001, 0.01
-    layout = [AxleLayout(str(a + 1), None, a == 0, on_carbody=True) for a in range(n)]
+    layout = [AxleLayout(f"w{a + 1}", "c", a == 0) for a in range(n)]
     return SymbolicModel(
         name=name, description=description, options=opts, states=states, inputs=inputs + t_sig, state_symbols=syms,
         input_symbols=k_px + k_py + t_syms, param_symbols=p, tracks=tracks, body_rhs=[xdot[s] for s in syms],
@@ -359,13 +347,13 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
         axle_states=axle_states, contact=contact, contact_state=st, contact_conditions=conditions, **rule,
         extra_groups=extra_groups, axle_group=axle_group,
         extra_outputs=[], forces=forces, initial_states={"thesis": x0}, mirror=_mirror(len(syms), axle_states),
-        axle_layout=layout, kind="vehicle")
+        axle_layout=layout, bodies=book.bodies(), kind="vehicle")
 
 
 def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> SymbolicModel:
     p = parameter_symbols()
-    states: list[Signal] = []
-    syms: list[sp.Symbol] = []
+    book = StateBook()
+    states, syms = book.states, book.symbols
 
     def pb(base: str, body: str) -> sp.Symbol:
         """Parameter ``base`` of ``body``: its own symbol where the spec gives one, else the model-wide one."""
@@ -376,11 +364,6 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
             p[name] = sp.Symbol(f"{base}__{body}", real=True)  # a Python identifier for the CasADi printer
         return p[name]
 
-    def add(name, unit, desc):
-        s = sp.Symbol(name, real=True)
-        states.append(Signal(name, unit, desc))
-        syms.append(s)
-        return s
 
     n_axles = sum(len(topo.axles_of(j)) for j in range(len(topo.trucks)))
     k_px, k_py, inputs = _stiffness_inputs(n_axles)
@@ -404,18 +387,20 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
         for _ in topo.axles_of(j):
             i = axle + 1
             idx0 = len(syms)
-            q = _wheelset_states(add, i, topo.rigid_track)
+            q = _wheelset_states(book, i, topo.rigid_track)
             wheelsets.append(q)
             axle_states.append(list(range(idx0, len(syms))))
             w_syms.append([sp.Symbol(f"w{i}_{k}", real=True) for k in CONTACT_OUTPUTS])
             axle += 1
-        yF = add(f"y_f{tag}", "m", f"truck frame {tag} lateral displacement (bolster moves with it)")
-        psiF = add(f"psi_f{tag}", "rad", f"truck frame {tag} yaw angle")
-        ydF = add(f"yd_f{tag}", "m/s", f"truck frame {tag} lateral velocity")
-        psidF = add(f"psid_f{tag}", "rad/s", f"truck frame {tag} yaw rate")
+        f = book.body(f"f{j + 1}", "truck_frame", f"truck frame {j + 1}")
+        yF = book.add(f"y_f{tag}", "m", f"truck frame {tag} lateral displacement (bolster moves with it)", f, "y")
+        psiF = book.add(f"psi_f{tag}", "rad", f"truck frame {tag} yaw angle", f, "psi")
+        ydF = book.add(f"yd_f{tag}", "m/s", f"truck frame {tag} lateral velocity", f, "y", rate=True)
+        psidF = book.add(f"psid_f{tag}", "rad/s", f"truck frame {tag} yaw rate", f, "psi", rate=True)
         if topo.bolster:
-            psiB = add(f"psi_b{tag}", "rad", f"bolster {tag} yaw angle")
-            psidB = add(f"psid_b{tag}", "rad/s", f"bolster {tag} yaw rate")
+            b = book.body(f"b{j + 1}", "bolster", f"bolster {j + 1}")
+            psiB = book.add(f"psi_b{tag}", "rad", f"bolster {tag} yaw angle", b, "psi")
+            psidB = book.add(f"psid_b{tag}", "rad/s", f"bolster {tag} yaw rate", b, "psi", rate=True)
         else:  # the secondary yaw connection sees the frame itself
             psiB, psidB = psiF, psidF
         frames.append(RigidBody(yF, psiF, ydF, psidF))
@@ -423,12 +408,13 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
     if topo.carbody_free:
         has = topo.carbody_dofs
         zero = sp.Integer(0)
-        yC = add("y_c", "m", "carbody lateral displacement") if "lateral" in has else zero
-        psiC = add("psi_c", "rad", "carbody yaw angle") if "yaw" in has else zero
-        phiC = add("phi_c", "rad", "carbody roll angle") if "roll" in has else zero
-        ydC = add("yd_c", "m/s", "carbody lateral velocity") if "lateral" in has else zero
-        psidC = add("psid_c", "rad/s", "carbody yaw rate") if "yaw" in has else zero
-        phidC = add("phid_c", "rad/s", "carbody roll rate") if "roll" in has else zero
+        c = book.body("c", "carbody", "carbody")
+        yC = book.add("y_c", "m", "carbody lateral displacement", c, "y") if "lateral" in has else zero
+        psiC = book.add("psi_c", "rad", "carbody yaw angle", c, "psi") if "yaw" in has else zero
+        phiC = book.add("phi_c", "rad", "carbody roll angle", c, "phi") if "roll" in has else zero
+        ydC = book.add("yd_c", "m/s", "carbody lateral velocity", c, "y", rate=True) if "lateral" in has else zero
+        psidC = book.add("psid_c", "rad/s", "carbody yaw rate", c, "psi", rate=True) if "yaw" in has else zero
+        phidC = book.add("phid_c", "rad/s", "carbody roll rate", c, "phi", rate=True) if "roll" in has else zero
         car = RigidBody(yC, psiC, ydC, psidC, phiC, phidC)
     else:
         car = RigidBody(*(sp.Integer(0),) * 6)
@@ -451,7 +437,6 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
         fr = frames[j]
         psiB, psidB = bolsters[j]
         ft = frame_track[j]
-        frame_body = _moved(PlanarBody(fr.y, fr.psi, fr.yd, fr.psid), ft)
         F_f = M_f = 0
         phis = []
         fb = f"f{j + 1}"
@@ -460,9 +445,9 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
             i = axle + 1
             wb = f"w{i}"
             w = dict(zip(CONTACT_OUTPUTS, w_syms[axle], strict=True))
-            ws_body = _moved(PlanarBody(q[0], q[1], q[2], q[3]), tracks[axle])
-            Fw, Mw, Ff, Mf = primary_suspension(ws_body, frame_body, k_px[axle], pb("c_px", wb), k_py[axle],
-                                                pb("c_py", wb), pb("d_p", wb), xa * pb("b", fb))
+            Qp = primary_suspension(motions[wb], motions[fb], k_px[axle], pb("c_px", wb), k_py[axle], pb("c_py", wb),
+                                    pb("d_p", wb), xa * pb("b", fb))
+            Fw, Mw, Ff, Mf = (Qp.get(s, 0) for s in (q[0], q[1], fr.y, fr.psi))
             forces[f"F_SUSPYW{i}"], forces[f"M_SUSPZW{i}"] = Fw, Mw
             F_f += Ff
             M_f += Mf
@@ -538,9 +523,8 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
 
     layout = []
     for j, _xt in enumerate(topo.trucks):
-        truck_tag = str(j + 1) if len(topo.trucks) > 1 else ""
         for k, _xa in enumerate(topo.axles_of(j)):
-            layout.append(AxleLayout(str(len(layout) + 1), truck_tag, k == 0))
+            layout.append(AxleLayout(f"w{len(layout) + 1}", f"f{j + 1}", k == 0))
     layout_lead = [ax.leading for ax in layout]
     x0 = [0.0] * len(syms)
     # sections 3.3.1 / 4.3.1: leading wheelset of each truck 6.35 mm, 0.01 m/s, 1 mrad; trailing 3 mm, 0.01, 1 mrad
@@ -554,6 +538,6 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
         axle_states=axle_states, contact=contact, contact_state=st, contact_conditions=conditions, **rule,
         extra_groups=extra_groups, axle_group=axle_group, extra_outputs=extra, forces=forces,
         initial_states={"thesis": x0}, mirror=_mirror(len(syms), axle_states),
-        axle_layout=layout,
+        axle_layout=layout, bodies=book.bodies(),
         kind="vehicle" if topo.carbody_free else "truck",
     )

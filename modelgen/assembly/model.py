@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.assembly.structure import AxleLayout
+from railhunt.modelgen.assembly.structure import AxleLayout, Body, Tag
 from railhunt.modelgen.options import Options
 from railhunt.modelgen.physics.contact import (
     SLOTS,
@@ -24,9 +24,47 @@ from railhunt.modelgen.physics.track import BodyTrack, manifest_block
 
 @dataclass
 class Signal:
+    """A state, input or output: its name, SI unit and description, and what it is (``Tag``: its body and
+    coordinate or role), given where the layout creates it."""
+
     name: str
     unit: str
     description: str
+    tag: Tag | None = None
+
+    def entry(self) -> dict:
+        """The manifest's entry of the signal (its index is added by the template)."""
+        return {"name": self.name, "unit": self.unit, "description": self.description}
+
+
+class StateBook:
+    """The states of a model as its layout creates them, each tagged with its body and coordinate, and the bodies
+    they belong to."""
+
+    #: the structure block lists the wheelsets with their rails, then the trucks' frames and bolsters, then the
+    #: carbody, each group in the order the layout created it
+    ORDER = {"wheelset": 0, "rail": 0, "truck_frame": 1, "bolster": 1, "carbody": 2}
+
+    def __init__(self):
+        self.states: list[Signal] = []
+        self.symbols: list[sp.Symbol] = []
+        self._bodies: list[Body] = []
+
+    def body(self, name: str, kind: str, label: str) -> str:
+        """Register a body (once) and return its name."""
+        if all(b.name != name for b in self._bodies):
+            self._bodies.append(Body(name, kind, label))
+        return name
+
+    def add(self, name: str, unit: str, description: str, body: str, what: str, rate: bool = False) -> sp.Symbol:
+        """A new state of ``body``: its coordinate ``what`` (``y``, ``psi``, ``phi``), or that coordinate's rate."""
+        sym = sp.Symbol(name, real=True)
+        self.states.append(Signal(name, unit, description, Tag(body, what, rate)))
+        self.symbols.append(sym)
+        return sym
+
+    def bodies(self) -> list[Body]:
+        return sorted(self._bodies, key=lambda b: self.ORDER[b.kind])
 
 
 #: Contact outputs of one wheelset used by the body balances.
@@ -100,6 +138,9 @@ class SymbolicModel:
     initial_states: dict = field(default_factory=dict)
     mirror: dict = field(default_factory=dict)
     axle_layout: list[AxleLayout] = field(default_factory=list)
+    #: the bodies in the structure block's order (each wheelset and its rails, then frames and bolsters, then the
+    #: carbody); every state's tag names one of them
+    bodies: list[Body] = field(default_factory=list)
     kind: str = "truck"
     tracks: list[BodyTrack] = field(default_factory=list)  # wheelsets first, in axle order
     #: eq 2.44 by the excursions alone, and the layers below y_FC where the sliding-mode rule can change it

@@ -9,6 +9,7 @@ import casadi as ca
 import sympy as sp
 
 from railhunt.modelgen.assembly.model import CONTACT_OUTPUTS, Signal, SymbolicModel, select
+from railhunt.modelgen.assembly.structure import Tag
 from railhunt.modelgen.physics.contact import (
     RATE_SYMBOLS,
     tread_excursion_rates,
@@ -188,8 +189,8 @@ def build_functions(spec: SymbolicModel, sx_from_sympy, split_wheels: bool = Tru
         "jac_p": ca.Function(f"{name}_jac_p", [x, u, p], [ca.densify(jp)], io, ["J"]),
         "outputs": ca.Function(f"{name}_outputs", [x, u, p], [ca.vertcat(*reps, ex)], io, ["y"]),
     }
-    out_signals = [Signal(f"{k}_w{i + 1}", unit, what.format(i=i + 1)) for i in range(na)
-                   for k, unit, what in spec.report]
+    out_signals = [Signal(f"{k}_w{i + 1}", unit, what.format(i=i + 1), Tag(spec.axle_layout[i].body, k))
+                   for i in range(na) for k, unit, what in spec.report]
     out_signals += [s for s, _ in spec.extra_outputs]
     return funcs, pnames, out_signals
 

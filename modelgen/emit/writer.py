@@ -220,8 +220,8 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
     n_w = len(spec.axle_layout)
     profiles = profiles_of(vspec)
     flanges = [flange_of(prof) for prof in (profiles if isinstance(profiles, list) else [profiles] * n_w)]
-    structure = structure_block([s.name for s in spec.states], [s.name for s in spec.inputs],
-                                [s.name for s in out_signals], list(pnames), spec.axle_layout, spec.kind, flanges)
+    structure = structure_block(spec.bodies, [s.tag for s in spec.states], [s.tag for s in spec.inputs],
+                                [s.tag for s in out_signals], spec.axle_layout, spec.kind, flanges)
     structure["track"] = spec.track_block()
     structure["elements"] = [element_entry(e) for e in vspec.elements]
     track_inputs = {s.name for t in spec.tracks for s in t.symbols.values()}
@@ -245,9 +245,9 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
         "casadi_version": ca.__version__,
         "sympy_version": sp.__version__,
         "functions": FUNCTIONS,
-        "states": [s.__dict__ for s in spec.states],
-        "inputs": [s.__dict__ for s in spec.inputs],
-        "outputs": [s.__dict__ for s in out_signals],
+        "states": [s.entry() for s in spec.states],
+        "inputs": [s.entry() for s in spec.inputs],
+        "outputs": [s.entry() for s in out_signals],
         "parameters": [dict(registry.get(n).as_dict(), default=registry.default(n, vspec.values))
                        for n in pnames],
         # the track inputs default to perfect tangent track

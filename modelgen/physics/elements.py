@@ -4,7 +4,7 @@ Each element connects a point of body A to a point of body B; its force follows 
 the two points, and its generalised forces on the bodies' coordinates from virtual work (the force times the
 derivative of its point's displacement with respect to each coordinate), so that every element is reciprocal
 by construction.  The kinematics are those of the thesis's suspensions, to first order in the small
-coordinates (``suspension.PlanarBody``, eqs 3.1-3.4, 4.1-4.11): a body has lateral y, yaw psi and roll phi
+coordinates (eqs 3.1-3.4, 4.1-4.11): a body has lateral y, yaw psi and roll phi
 (each possibly absent), the track's lateral offset and heading at the body are added (curved suspension
 geometry, ``modelgen/physics/track.py``), and a point at body coordinates (x, y, z) -- x forward, y to the left, z up,
 metres from the body's centre of mass -- moves by
@@ -67,7 +67,7 @@ class BodyMotion:
 
     def point(self, axis: str, r) -> tuple[sp.Expr, sp.Expr]:
         """Displacement (m) and velocity (m/s) along ``axis`` of the body point ``r`` = (x, y, z)."""
-        rx, ry, rz = (sp.nsimplify(v) for v in r)
+        rx, ry, rz = (sp.nsimplify(v) if isinstance(v, (int, float)) else sp.sympify(v) for v in r)
         psi = self.psi + self.heading
         if axis == "x":
             return -psi * ry, -self.psid * ry
@@ -81,6 +81,34 @@ FIXED = BodyMotion(*(sp.Integer(0),) * 6)
 
 def _coordinates(m: BodyMotion) -> set:
     return {s for e in (m.y, m.psi, m.phi) for s in sp.sympify(e).free_symbols}
+
+
+def spring_damper_forces(a: BodyMotion, ra, b: BodyMotion, rb, axis: str, k, c) -> dict:
+    """{coordinate: generalised force} of a linear spring-damper along ``axis`` between point ``ra`` of body a and
+    ``rb`` of body b (body coordinates (x, y, z), m; symbols allowed): F = -k s - c s' on the stretch
+    s = d_a - d_b, and on each coordinate q of either body F times the derivative of its point's displacement
+    with respect to q (virtual work)."""
+    da, va = a.point(axis, ra)
+    db, vb = b.point(axis, rb)
+    force = -k * (da - db) - c * (va - vb)
+    q: dict = {}
+    for body, d, sign in ((a, da, 1), (b, db, -1)):
+        for s in _coordinates(body):
+            q[s] = q.get(s, 0) + sp.expand(sign * force * sp.diff(d, s))
+    return q
+
+
+def primary_suspension(wheelset: BodyMotion, frame: BodyMotion, k_px, c_px, k_py, c_py, d_p, x_frame) -> dict:
+    """{coordinate: generalised force} of a primary suspension (thesis eqs 2.4, 2.5, 3.1-3.4): a longitudinal
+    (k_px, c_px) and a lateral (k_py, c_py) spring-damper at each end of the axle, +-d_p (m) from its centre,
+    between the wheelset's centre line and the frame (or carbody) at ``x_frame`` (m) ahead of its centre."""
+    q: dict = {}
+    for side in (1, -1):
+        for axis, k, c in (("x", k_px, c_px), ("y", k_py, c_py)):
+            for s, f in spring_damper_forces(wheelset, (0, side * d_p, 0), frame, (x_frame, side * d_p, 0),
+                                             axis, k, c).items():
+                q[s] = q.get(s, 0) + f
+    return {s: sp.expand(f) for s, f in q.items()}
 
 
 def generalised_forces(elements, bodies: dict[str, BodyMotion], param, centre_plate_torque, law: str) -> dict:
