@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 2f57f7ac421057b105594c93ce0b51705c87e9a4b1e12bb77facd0ceae78f266 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: c2302ac64c2a127c68f33dccfd73e75f90ece75c7782b763621fa519966554cd */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

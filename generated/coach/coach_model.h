@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "coach" -- source sha256: dc2d512d185d3fb79ea1e48ffe6a7d953ae2c87bddab7358596fed37a7245d16 */
+/* Named indices of railhunt model "coach" -- source sha256: 9941bf9161ecdadc12c27169e24c189763509b12d4ad3cb8eef40a9fd39472a2 */
 #ifndef RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_NX 42

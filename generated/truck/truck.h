@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 19281cbeea6c05f24a1615bfc2342101ad7fa2a7c2c95b52df6beac637f2dfdf */
+/* railhunt generated model "truck" -- source sha256: a1a5121cd655efb2e1a5cc040965ccfc432092e9241bb0f190f5dd81c0b31da8 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 9fb965112a29e84bf8df9e12244e7427dc16b27974ac28225359e57cef309173 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: cdaa77bc0999ea70997e956c9f990d2cacfa6410665241750beca861d40fadbb */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: bbf9e2e8a98f29ffd063f0326d29f095d51747816706d86bf7677923216d3cfd */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: a4a8a182afa7c7c589905ac78d24e9102531008cee5250e40bb433e563d2c383 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 1b701950ba2854696e240b5d4c80b086c766083fe410ab1a8bed42f2cb9559af */
+/* railhunt generated model "vehicle" -- source sha256: f1308ff05f6cb9d993e74cc07bd75cc8be0f4b26021ccf31e2cfde4f33dc1266 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 3ab331825aa71c994eef5998e294a4bc5d10b90ebab28e866781ce6c9ff4c74b */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 1203c2eb4233f28b92ba3cf9e63d394d77cebc67c2681b550cf91dd22c31358f */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

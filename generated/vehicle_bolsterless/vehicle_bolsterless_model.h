@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 0b8b2b930ed438a34fb6a5af9fbf2c3c9a3fd93defcd9b3955a60ecc3a81d5fa */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: bbfe46d2e787d60242feaaf763e081ca76bea4b9ed2ccc457a4a55fb2baa8969 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

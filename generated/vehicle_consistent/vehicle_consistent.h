@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 7a3a7648ca6f13e15941f069e890c9ade0c7729f93f3384913938b3f60ca7df9 */
+/* railhunt generated model "vehicle_consistent" -- source sha256: b449eed4478ce660e6882551c86d3a58d0df9a5cbfe7e5dfeef8d8ca577d745b */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: b0417041cad2f697baff813b4a60aadbaeaaf1ca1a36d94b7d7c9a4cf511254a */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 03ed21d04808d4f338b2601d5708d2681cd0ad4c1915a26f584dbe0764cb0c08 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

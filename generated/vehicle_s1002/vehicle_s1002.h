@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 260891c0d247f0b013cea3b9b1c9548a9abda433e8d2f057a95361704fb5e794 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 281873ee45949797c12e3d73a1f959e81b5c7fccb1899278abed1e4ea130c69a */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 8e37fdcb5449d8b52ab7facbd4e8eb22a74f1997016163bfd4b1bac8b4137275 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 64005a22fa883b6d7535732ba4cd2d01a3432773c885cd2b5ec9c8047b9f9afc */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

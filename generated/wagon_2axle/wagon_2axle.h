@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 3f6746c4e000a3bdd215bf994b1415e5f999adb7aba010190010671a69e5712b */
+/* railhunt generated model "wagon_2axle" -- source sha256: 107354edda142a53102998e7b2e37efa7a9be44f253ffbd3a71c35a381a890a6 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

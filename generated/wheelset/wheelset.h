@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: b59f7b0038530e2d4fefa568e5f5605d8dfe11d290278597057bea1edbba5006 */
+/* railhunt generated model "wheelset" -- source sha256: bf74ad2adcf80bc4f9ea51e3f30a65ebc00b026111e1683209265559d85d65f2 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

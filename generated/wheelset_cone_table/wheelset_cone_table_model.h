@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: b00b6d90ced058d12dec763d1d7f89630974aabdb02b7ea76769f1ae1b3397e4 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: e86692ceda50e7aaca0be9a6fc5c8b13396d0583d5448deb155e4939e28672a3 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: 3366cf46dbe44bc3fa1c47664aec6a7f95a9031c007868ed8ad6f4c7eca2f234
+ * source sha256: 87eaee4c3adb44ded9ce12c04cca126923e0672649668fd989699e8a693a0058
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4883,7 +4883,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_work_bytes(casadi_int *sz_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "3366cf46dbe44bc3fa1c47664aec6a7f95a9031c007868ed8ad6f4c7eca2f234"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "87eaee4c3adb44ded9ce12c04cca126923e0672649668fd989699e8a693a0058"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 3366cf46dbe44bc3fa1c47664aec6a7f95a9031c007868ed8ad6f4c7eca2f234 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 87eaee4c3adb44ded9ce12c04cca126923e0672649668fd989699e8a693a0058 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 50bd24e67e6bf69c21eaed672e0d8e2d844475e4d561281f8a021aea6618827b */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 78d15844d29abfdd38ad0a6cce95cdf8d94cb45965578ca4bbcd8b814c61ac00 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

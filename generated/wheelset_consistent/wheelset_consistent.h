@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 36696aa87ee98f07894c90c21d974fd9da9e2db9f70254e5817e38cdfc2dc615 */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 2ba565739dabfe57e1f877ca4437c777f42d16c77b15299fd9dc3cd9efd56fb4 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 8b715bfc44f149cf864c4c78150d840109acf863c571f61fb8fff8dde124ec30 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: bfeac3d9e55cec76b6fc79e6ef219db1af468c0bd6b3d0e60751cd4c740419e0 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: c30a2c9362c3de95171a8758496cd36adae76bdea8d33d11422e6a4193fdf41e */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 9879d4b16d4f8398dc0d6962f9673d6a7016f1184cbd4cbb4c7baf8019f888b5 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"
