@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: c2302ac64c2a127c68f33dccfd73e75f90ece75c7782b763621fa519966554cd */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 61f5762d688d0f01983f9c5e3fd69c6dae943c63e19206417d73d300f06fe756 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "coach" -- source sha256: 9941bf9161ecdadc12c27169e24c189763509b12d4ad3cb8eef40a9fd39472a2 */
+/* Named indices of railhunt model "coach" -- source sha256: b7deeecb518f0d471f3fe9b42bf78bdda4a92d8d61855427cd33ea5d51d893a5 */
 #ifndef RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_NX 42

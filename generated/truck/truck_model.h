@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: a1a5121cd655efb2e1a5cc040965ccfc432092e9241bb0f190f5dd81c0b31da8 */
+/* Named indices of railhunt model "truck" -- source sha256: cd580a535458a114d2b0b2221f011c3f4fbff1534a32dbab179a509c382550c1 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: cdaa77bc0999ea70997e956c9f990d2cacfa6410665241750beca861d40fadbb */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 2d77015304b8924cd51734085fb1cdd3b4e1eab63474768daf5463bbb39609c7 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

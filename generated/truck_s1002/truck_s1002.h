@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: a4a8a182afa7c7c589905ac78d24e9102531008cee5250e40bb433e563d2c383 */
+/* railhunt generated model "truck_s1002" -- source sha256: 8d0adb184088691f662528ccf3ddf1549277d98b31fefcf93869323daad97c6a */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: f1308ff05f6cb9d993e74cc07bd75cc8be0f4b26021ccf31e2cfde4f33dc1266 */
+/* railhunt generated model "vehicle" -- source sha256: bd73d59a38a8f5433dd925ee72c20ae2cb10ffc8afac46baca2667e5cf650565 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

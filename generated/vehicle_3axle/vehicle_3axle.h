@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 1203c2eb4233f28b92ba3cf9e63d394d77cebc67c2681b550cf91dd22c31358f */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 65b358eb846cc042463ed90fdfe43909c85cee9c642f0f10376f9f857b03ae05 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

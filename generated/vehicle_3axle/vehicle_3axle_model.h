@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 1203c2eb4233f28b92ba3cf9e63d394d77cebc67c2681b550cf91dd22c31358f */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 65b358eb846cc042463ed90fdfe43909c85cee9c642f0f10376f9f857b03ae05 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

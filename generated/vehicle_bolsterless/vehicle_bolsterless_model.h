@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: bbfe46d2e787d60242feaaf763e081ca76bea4b9ed2ccc457a4a55fb2baa8969 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 69511c79400e95495a9a0b2afe59241ef1d5a16634ccaa4aa47e7011ac388839 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

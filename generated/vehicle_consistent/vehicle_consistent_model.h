@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: b449eed4478ce660e6882551c86d3a58d0df9a5cbfe7e5dfeef8d8ca577d745b */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 85096affce8daca09002bdc0da60c742ca22d724e3662a6044754da2dc543c3d */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

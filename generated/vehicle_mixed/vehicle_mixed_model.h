@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 03ed21d04808d4f338b2601d5708d2681cd0ad4c1915a26f584dbe0764cb0c08 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: de978bf218a9bb1f908d05e62b008bcb170179827eb08c0e12afeb079f68b0b2 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

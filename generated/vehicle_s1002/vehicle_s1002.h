@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 281873ee45949797c12e3d73a1f959e81b5c7fccb1899278abed1e4ea130c69a */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 8cf44bc37963294a60331b46f4f250ebce5691de6aafa0f041e1e2e291ea8d14 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 64005a22fa883b6d7535732ba4cd2d01a3432773c885cd2b5ec9c8047b9f9afc */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 8880ca45fe52c736b0dfd1eb28f6b3406de17c5776ea32816f7419060fbf47bd */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

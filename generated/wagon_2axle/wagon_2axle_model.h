@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 107354edda142a53102998e7b2e37efa7a9be44f253ffbd3a71c35a381a890a6 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 57d9b3ed6584922187acb99cc0d7820ea9318d44eecf0d7a57adcbbe7536b7d8 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: bf74ad2adcf80bc4f9ea51e3f30a65ebc00b026111e1683209265559d85d65f2 */
+/* railhunt generated model "wheelset" -- source sha256: f6aa39ab799776aeb9e0619e843449117dd8ef434e7bc004c273a970bd30f244 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

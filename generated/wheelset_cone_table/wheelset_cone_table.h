@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: e86692ceda50e7aaca0be9a6fc5c8b13396d0583d5448deb155e4939e28672a3 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: a5f02345e4d7b801da6233dfe117a99cd074f6cc5632a6373253a3f12a74ff8e */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

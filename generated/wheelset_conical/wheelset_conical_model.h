@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 87eaee4c3adb44ded9ce12c04cca126923e0672649668fd989699e8a693a0058 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 7e7b918d52d91f2faf13142248112cd2780c622faf74b6981c326fa790191f92 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: 78d15844d29abfdd38ad0a6cce95cdf8d94cb45965578ca4bbcd8b814c61ac00 */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: eff89de1e1de3d697fa442f2f39915076df4ffdc348c6b417e8456b9f44422c0 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 2ba565739dabfe57e1f877ca4437c777f42d16c77b15299fd9dc3cd9efd56fb4 */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 68eae6e475d5f655c90485fece01fb13056ca3f0b4c7761b9ab2ec72ba83c88e */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

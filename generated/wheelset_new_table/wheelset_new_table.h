@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: bfeac3d9e55cec76b6fc79e6ef219db1af468c0bd6b3d0e60751cd4c740419e0 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 32928c9f4552639c65e05f12f64dd7a64762eef65c633191a6c5b89333d9ee41 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 9879d4b16d4f8398dc0d6962f9673d6a7016f1184cbd4cbb4c7baf8019f888b5 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: ec3e777b9e79f9a87bfc45650dd461b7f79453f1159b0d7314ff704284034c0f */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6

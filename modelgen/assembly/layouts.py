@@ -85,18 +85,6 @@ TOPOLOGIES = {
 }
 
 
-@dataclass
-class RigidBody:
-    """Lateral/yaw(/roll) coordinates of a body as sympy symbols (x0 = centre position in its parent)."""
-
-    y: sp.Expr
-    psi: sp.Expr
-    yd: sp.Expr
-    psid: sp.Expr
-    phi: sp.Expr = sp.Integer(0)
-    phid: sp.Expr = sp.Integer(0)
-
-
 def centre_plate_torque(rel_rate, T0, C0, law: str = "coulomb"):
     """Centre-plate torque on the bolster (N m) at the relative yaw rate ``rel_rate`` (rad/s).
 
@@ -403,7 +391,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
             psidB = book.add(f"psid_b{tag}", "rad/s", f"bolster {tag} yaw rate", b, "psi", rate=True)
         else:  # the secondary yaw connection sees the frame itself
             psiB, psidB = psiF, psidF
-        frames.append(RigidBody(yF, psiF, ydF, psidF))
+        frames.append(BodyMotion(yF, psiF, sp.Integer(0), ydF, psidF, sp.Integer(0)))
         bolsters.append((psiB, psidB))
     if topo.carbody_free:
         has = topo.carbody_dofs
@@ -415,11 +403,11 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
         ydC = book.add("yd_c", "m/s", "carbody lateral velocity", c, "y", rate=True) if "lateral" in has else zero
         psidC = book.add("psid_c", "rad/s", "carbody yaw rate", c, "psi", rate=True) if "yaw" in has else zero
         phidC = book.add("phid_c", "rad/s", "carbody roll rate", c, "phi", rate=True) if "roll" in has else zero
-        car = RigidBody(yC, psiC, ydC, psidC, phiC, phidC)
+        car = BodyMotion(yC, psiC, phiC, ydC, psidC, phidC)
     else:
-        car = RigidBody(*(sp.Integer(0),) * 6)
+        car = FIXED
     motions = _wheelset_motions(wheelsets, tracks)
-    motions["c"] = BodyMotion(car.y, car.psi, car.phi, car.yd, car.psid, car.phid)
+    motions["c"] = car
     for j, fr in enumerate(frames):
         ft = frame_track[j]
         motions[f"f{j + 1}"] = BodyMotion(fr.y, fr.psi, sp.Integer(0), fr.yd, fr.psid, sp.Integer(0),

@@ -2,7 +2,7 @@
 
 Every generated model takes, besides the primary stiffnesses, the track it runs on as time-varying inputs
 evaluated at each body's position along the track (the runtime computes them from a route and irregularities,
-``solvers/track.py``).  Coordinates stay track-following (thesis section 2.1: y and psi of a body are measured
+``solvers/track/``).  Coordinates stay track-following (thesis section 2.1: y and psi of a body are measured
 from the design track centreline and its tangent at the body), and the track enters in four ways:
 
 * **Rails** (per wheelset): the rest position of each rail, the design position plus alignment and half the

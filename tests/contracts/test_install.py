@@ -31,8 +31,15 @@ def test_wheel_installs_into_a_fresh_venv_and_runs_from_anywhere(tmp_path):
     # one namespace, the models (manifest, C, serialized functions) and templates as package data
     assert {n.split("/")[0] for n in names} == {"railhunt", f"{whl.name.split('-py3')[0]}.dist-info"}
     for f in ("railhunt/generated/vehicle/manifest.json", "railhunt/generated/vehicle/vehicle.c",
-              "railhunt/generated/vehicle/rhs.casadi", "railhunt/templates/model.c.j2", "railhunt/solvers/model.py"):
+              "railhunt/generated/vehicle/rhs.casadi", "railhunt/templates/model.c.j2"):
         assert f in names
+    # every module of every wing, the shipped specs and the profile files with their licences
+    shipped = [f for top in ("solvers", "modelgen", "tools") for f in (ROOT / top).rglob("*.py")]
+    shipped += list((ROOT / "modelgen" / "specs").glob("*.toml"))
+    shipped += [f for f in (ROOT / "solvers" / "wheelrail" / "profiles").rglob("*") if f.is_file()]
+    missing = [str(f.relative_to(ROOT)) for f in shipped if "__pycache__" not in f.parts
+               and f"railhunt/{f.relative_to(ROOT).as_posix()}" not in names]
+    assert not missing, f"not in the wheel: {missing}"
     venv = tmp_path / "venv"
     _run([sys.executable, "-m", "venv", str(venv)])
     py = venv / "bin" / "python"
