@@ -45,3 +45,19 @@ def ref_params(model):
     d["k_px"] = model.u_default[model.input_indices("k_px")[0]]
     d["k_py"] = model.u_default[model.input_indices("k_py")[0]]
     return d
+
+
+@pytest.fixture
+def track_cli():
+    """``railhunt track-test ARGS --out TMP/o`` in-process: (exit status, stdout, stderr)."""
+    import contextlib
+    import io
+
+    from railhunt.tools.cli import main
+
+    def run(tmp_path, args):
+        out, err = io.StringIO(), io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            rc = main(["track-test", "--out", str(tmp_path / "o")] + args)
+        return rc, out.getvalue(), err.getvalue()
+    return run
