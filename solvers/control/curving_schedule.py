@@ -75,7 +75,6 @@ def curving_state(model: Model, p: np.ndarray, u: np.ndarray, radius_m: float, c
 
 
 def _objective(model, p, u0, idx, radius, cant, kind):
-
     def f(z):
         u = np.asarray(u0, dtype=float).copy()
         u[idx] = 10.0 ** np.asarray(z, dtype=float)

@@ -25,7 +25,7 @@ def _dask_client(scheduler: str, workers: int | None, timeout_s: float):
     server that accepts the connection and then never answers."""
 
     try:
-        from dask.distributed import Client, LocalCluster  # optional dependency: pip install railhunt[dask]
+        from dask.distributed import Client, LocalCluster  # deferred: Dask is optional (pip install railhunt[dask])
     except ImportError:
         raise StudyError("--scheduler needs Dask: pip install 'railhunt[dask]'") from None
     if scheduler == "local":
@@ -79,7 +79,6 @@ def run_study(study: Study, outdir: str | Path, workers: int | None = None, sche
 
 
 def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
-
     method = study.method
     model = load_model(study.model)
     model_hash = model.source_hash
@@ -115,6 +114,7 @@ def _run(study: Study, out: Path, store: CaseStore, workers, dask, progress):
             try:
                 futs = {client.submit(run_case_safely, study.model, s, method, study.options, pure=False): (k, c)
                         for k, c, s in todo}
+                # deferred: Dask is optional (pip install railhunt[dask])
                 from dask.distributed import as_completed as dask_completed
 
                 for f in dask_completed(futs):

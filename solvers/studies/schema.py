@@ -52,7 +52,6 @@ BUILTIN: dict[str, dict] = {}
 
 
 def _register_builtins():
-
     for key, tab in THESIS_TABLES.items():
         flat = [v for row in tab["thesis"] for v in row]
         BUILTIN[f"thesis-{key}"] = {

@@ -20,7 +20,6 @@ class StudyInterrupted(KeyboardInterrupt):
 
 class CaseStore:
     """``DIR/cases.jsonl`` under an exclusive lock: read finished cases, append one record per line."""
-
     #: lock files this process holds: a POSIX record lock does not keep out a second store in the same process
     _held: set[str] = set()
 

@@ -103,6 +103,7 @@ def cmd_bifurcation(args) -> int:
         if nl is None and nl_status.startswith("contradiction"):
             how = "none: the methods contradict each other"
     if plot and b.points:
+        # deferred: matplotlib (0.4 s) only when a figure is asked for
         from railhunt.tools.figures.dynamics import bifurcation_diagram
 
         bifurcation_diagram(b, str(plot), (nl, "ramp method" if how.startswith("ramp") else "continuation"))

@@ -59,6 +59,7 @@ def cmd_critical_speed(args) -> int:
         if args.grid > 400:
             print(file=sys.stderr)
     if plot:
+        # deferred: matplotlib (0.4 s) only when a figure is asked for
         from railhunt.tools.figures.dynamics import damping_vs_speed
 
         damping_vs_speed(r, str(plot))

@@ -52,7 +52,7 @@ def _regenerate_one(model: str, option_name: str | None, check: bool, full: bool
                     ) -> tuple[str, list[str], list[str], float]:
     """Check or regenerate one model, a shipped spec's name or a spec file (in a worker process); returns
     (model name, stale files, log lines, seconds)."""
-
+    # deferred: the generator (sympy) only when a model is derived or checked
     from railhunt.modelgen.emit import writer as emit
     from railhunt.modelgen.options import option_set
 
@@ -70,6 +70,7 @@ def _regenerate_one(model: str, option_name: str | None, check: bool, full: bool
 
 def cmd_regenerate(args) -> int:
 
+    # deferred: the generator (sympy) only when a model is derived or checked
     from railhunt.modelgen.assembly.spec import SpecError, load_spec, shipped_specs
     from railhunt.modelgen.emit.writer import model_names
     from railhunt.modelgen.options import OPTION_SETS

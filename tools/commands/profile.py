@@ -154,7 +154,6 @@ def resolve(args) -> dict:
 
 
 def _profiles(o: dict):
-
     if not (o.get("wheel") or (o.get("wheel_left") and o.get("wheel_right"))):
         raise InputError("--wheel is required (a shipped wheel profile such as S1002, or a file)")
     if not (o.get("rail") or (o.get("rail_left") and o.get("rail_right"))):
@@ -188,7 +187,6 @@ def _displacements(o: dict) -> np.ndarray:
 
 
 def _pair(o: dict):
-
     prof = _profiles(o)
     s = setup(o)
     try:
@@ -227,6 +225,7 @@ def cmd_contact_geometry(args) -> int:
     ev = cg.events(p, steps)
     title = _title(prof, p.setup)
     if args.plot:
+        # deferred: matplotlib (0.4 s) only when a figure is asked for
         from railhunt.tools.figures.wheelrail import contact_geometry_figure
 
         contact_geometry_figure(p, steps, ev, title, args.plot)
@@ -304,6 +303,7 @@ def cmd_conicity(args) -> int:
     at3r = co.at_amplitude(res, 0.003, "tan_gamma_e_regression")
     title = _title(prof, p.setup)
     if args.plot:
+        # deferred: matplotlib (0.4 s) only when a figure is asked for
         from railhunt.tools.figures.wheelrail import conicity_figure
 
         conicity_figure(ys, dr, res, at3, title, args.plot)

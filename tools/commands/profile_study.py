@@ -43,6 +43,7 @@ def has_profile_grid(path: str) -> bool:
 
 
 def _variants(data: dict, origin: str) -> tuple[str, list[dict]]:
+    # deferred: the generator (sympy) only when a model is derived or checked
     from railhunt.modelgen.assembly.spec import shipped_specs
     from railhunt.modelgen.tabulated.tables import KEYS
 
@@ -70,6 +71,7 @@ def _spec_text(model: str, name: str, settings: dict) -> str:
 
 def run_profile_study(args) -> int:
     """`railhunt study FILE` for a study file with a ``[profile_grid]``."""
+    # deferred: the generator (sympy) only when a model is derived or checked
     from railhunt.modelgen.assembly.spec import SpecError, load_spec
     from railhunt.modelgen.emit import writer as emit
 

@@ -91,7 +91,7 @@ def add_parsers(sub) -> None:
 
 def cmd_schedule(args) -> int:
 
-    from railhunt.tools.figures.agg import plt
+    from railhunt.tools.figures.agg import plt  # deferred: matplotlib (0.4 s) only when a figure is asked for
 
     val.figure_file(args.plot)
     m = load_model(args.model)

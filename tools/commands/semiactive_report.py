@@ -14,8 +14,7 @@ from railhunt.solvers.dynamics.simulate import simulate
 
 def report_semi_active(st, rows, out, wall_s: float) -> int:
     """thesis-5-2 style report: the threshold table, the passive yardstick and the 35 m/s case (Figs 5-1/5-2)."""
-
-
+    # deferred: matplotlib (0.4 s) only when a figure is asked for
     from railhunt.tools.figures.dynamics import semi_active_figure, simulation_figures
 
     m = load_model(st.model)

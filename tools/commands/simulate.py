@@ -36,6 +36,7 @@ def add_parsers(sub) -> None:
 
 
 def cmd_simulate(args) -> int:
+    # deferred: matplotlib (0.4 s) only when a figure is asked for
     from railhunt.tools.figures.dynamics import simulation_figures
 
     out = val.out_folder(args.out)

@@ -90,6 +90,7 @@ def _write_json(path: Path, obj) -> None:
 
 
 def cmd_track_test(args) -> int:
+    # deferred: matplotlib (0.4 s) only when a figure is asked for
     from railhunt.tools.figures.ontrack import criteria_figure, histories_figure
 
     out = val.out_folder(args.out)
