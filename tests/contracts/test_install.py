@@ -33,10 +33,11 @@ def test_wheel_installs_into_a_fresh_venv_and_runs_from_anywhere(tmp_path):
     for f in ("railhunt/generated/vehicle/manifest.json", "railhunt/generated/vehicle/vehicle.c",
               "railhunt/generated/vehicle/rhs.casadi", "railhunt/templates/model.c.j2"):
         assert f in names
-    # every module of every wing, the shipped specs and the profile files with their licences
+    # every module of every wing, the shipped specs, and the profile files and contact tables with their licences
     shipped = [f for top in ("solvers", "modelgen", "tools") for f in (ROOT / top).rglob("*.py")]
     shipped += list((ROOT / "modelgen" / "specs").glob("*.toml"))
-    shipped += [f for f in (ROOT / "solvers" / "wheelrail" / "profiles").rglob("*") if f.is_file()]
+    shipped += [f for d in ("profiles", "tables") for f in (ROOT / "solvers" / "wheelrail" / d).rglob("*")
+                if f.is_file()]
     missing = [str(f.relative_to(ROOT)) for f in shipped if "__pycache__" not in f.parts
                and f"railhunt/{f.relative_to(ROOT).as_posix()}" not in names]
     assert not missing, f"not in the wheel: {missing}"
