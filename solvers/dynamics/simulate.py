@@ -40,6 +40,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from railhunt.solvers.runtime import batch
+from railhunt.solvers.runtime.choices import one_of
 from railhunt.solvers.runtime.interrupt import check as check_interrupt
 from railhunt.solvers.runtime.interrupt import reraise_interrupt
 from railhunt.solvers.runtime.model import Model, shown_unit
@@ -48,6 +49,8 @@ from railhunt.solvers.track import ode as track_ode
 
 #: The integrators ``simulate`` offers (module docstring).
 METHODS = ("cvodes", "radau", "bdf")
+#: how contact-regime switches are crossed (``simulate``)
+SWITCH_HANDLING = ("error_control", "restart")
 
 
 class IntegrationError(RuntimeError):
@@ -285,18 +288,17 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
         raise ValueError(f"t_end must be positive (s), got {t_end}")
     if not 0 < dt_out <= t_end:
         raise ValueError(f"dt_out must be in (0, t_end] s, got {dt_out}")
-    if switch_handling not in ("error_control", "restart"):
-        raise ValueError(f"unknown switch_handling {switch_handling!r}; choose error_control or restart")
-    if method not in METHODS:
-        raise ValueError(f"unknown method {method!r}; choose cvodes, radau or bdf")
+    one_of("switch_handling", switch_handling, SWITCH_HANDLING)
+    one_of("method", method, METHODS)
     p = model.parameters(params) if (params is None or isinstance(params, dict)) else np.asarray(params, float)
     x = model.initial_state() if x0 is None else model.check_state(x0, "initial state").copy()
     src = _input_source(model, inputs, control)
+    V = model.speed_of(p)
+    s_run0 = 0.0
     if track is not None:
         if callable(inputs) or isinstance(inputs, tuple):
             raise ValueError("a track run takes fixed inputs (a vector) or a control law besides the track, not a "
                              "time series")
-        V = model.speed_of(p)
         s_run0 = track.s_start if s_start is None else float(s_start)
         if s_run0 + V * t_end > track.s_end + 1e-9:
             over = s_run0 + V * t_end - track.s_end
@@ -314,65 +316,13 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
     U = np.empty((n_out + 1, model.nu))
     X[0] = x
     reg_idx = _regime_indices(model)
-    yfc = model.flange_clearance(p)
-    tol = model.two_point_band(p)
     # each wheel against its own wheelset's limit (rail_excursions' columns: u_L, u_R of each wheelset in turn)
     derail = np.repeat(model.derailment_excursions(p), 2)
-    cv = _cvodes(model, rtol, atol, max_steps, dt_out, track) if method == "cvodes" else None
-    fns = model.functions
+    runner = _Runner(model, p, method, rtol, atol, max_steps, dt_out, switch_step, track, s_run0, V)
     t_wall = time.perf_counter()
     status, message = "completed", "reached t_end"
-    stats = {"switch_restarts": 0, "fallbacks": 0, "chunks": 0}
     held = control is None and (inputs is None or not (callable(inputs) or isinstance(inputs, tuple)))
-
-    def u_rows(t0, n, u):
-        """Inputs at the n output instants after t0: ``u`` with the track's (None without a track)."""
-        if track is None:
-            return None
-        return track.inputs(u, s_run0 + V * (t0 + dt_out * np.arange(1, n + 1)))
     chunk_n = max(1, int(round(chunk_s / dt_out))) if held else 1
-
-    def scipy_run(x0, u, t0, n, max_step=np.inf):
-        def u_at(t):
-            return u if track is None else track.inputs(u, s_run0 + V * t)[0]
-
-        sol = solve_ivp(lambda t, z: np.array(fns["rhs"](z, u_at(t), p)).ravel(), (t0, t0 + n * dt_out), x0,
-                        method="BDF" if method == "bdf" else "Radau", t_eval=t0 + dt_out * np.arange(1, n + 1),
-                        jac=lambda t, z: np.array(fns["jac_x"](z, u_at(t), p)), rtol=rtol, atol=atol,
-                        max_step=max_step)
-        if not sol.success:
-            # with t_eval and a failure before its first point, solve_ivp returns plain empty lists
-            ts, ys = np.asarray(sol.t), np.asarray(sol.y)
-            raise IntegrationError(f"scipy {'BDF' if method == 'bdf' else 'Radau'} failed: {sol.message}",
-                                   ts[-1] if ts.size else t0, ys[:, -1] if ys.size else x0, model.state_names)
-        return sol.y.T
-
-    def run(x0, u, t0, n, max_step=None):
-        if cv is None:
-            return scipy_run(x0, u, t0, n, np.inf if max_step is None else max_step)
-        s_c = 0.0
-        if track is not None:  # the integrator adds the track's inputs along the chunk itself
-            s_c = s_run0 + V * t0
-            u = np.array(u, dtype=float)
-            u[track.indices] = 0.0
-        try:
-            return cv(x0, u, p, n, max_step, s_c)
-        except RuntimeError as e:
-            reraise_interrupt(e)
-            stats["fallbacks"] += 1
-            if track is not None and n > 8:
-                raise _Shorter() from None
-            try:  # CVODES can fail to converge in flange contact at tight tolerances: bound the step
-                return cv(x0, u, p, n, switch_step, s_c)
-            except RuntimeError as e2:
-                reraise_interrupt(e2)
-                return scipy_run(x0, u, t0, n, switch_step)
-
-    def regimes(Z, UZ=None):
-        """Contact regime of every wheel (0 tread, 1 two-point, 2 flange) from its excursion (eq 2.44)."""
-        e = model.rail_excursions(Z, UZ)
-        return (e > yfc).astype(int) + (e > yfc + tol).astype(int)
-
     last = n_out
     k = 0
     if stop_on_derailment and reg_idx and np.any(model.rail_excursions(X[:1], src(0.0, X[0])[None]) > derail):
@@ -385,7 +335,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
         u = src(ts[k], X[k])
         n = min(n_cur, n_out - k)
         try:
-            Z = run(X[k], u, ts[k], n)
+            Z = runner.run(X[k], u, ts[k], n)
         except _Shorter:
             n_cur = max(1, n // 8)
             continue
@@ -398,54 +348,35 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
                 raise
             if n > 1:
                 n_cur = max(1, n // 16)
-                stats["fallbacks"] += 1
+                runner.stats["fallbacks"] += 1
                 continue
             status = "derailed"
             message = (f"flange climbed beyond the flange region (u > {1e3 * derail.min():.2f} mm) at t = {e.t:.4f} s, "
                        f"where the integrator stopped")
             last = k
             break
-        stats["chunks"] += 1
+        runner.stats["chunks"] += 1
         if not np.all(np.isfinite(Z)):
             bad = int(np.argmax(~np.all(np.isfinite(Z), axis=1)))
             raise IntegrationError("integration produced non-finite values", ts[k + bad + 1], Z[bad],
                                    model.state_names)
         if reg_idx and switch_handling == "restart":
-            UZ = u_rows(ts[k] - dt_out, n + 1, u)
-            R = regimes(np.vstack([X[k][None], Z]), UZ)
-            changed = np.flatnonzero(np.any(R[1:] != R[:-1], axis=1))
-            if changed.size:
-                # restart at the switch: keep the solution up to the interval where the regime changed and
-                # re-integrate that interval with a bounded step so the switch is resolved, not stepped over
-                j = int(changed[0])
-                Z = Z[:j]
-                zj = run(X[k + j] if j == 0 else Z[j - 1], u, ts[k + j], 1, switch_step)
-                Z = np.vstack([Z, zj]) if j else zj
-                stats["switch_restarts"] += 1
-                n_cur = max(1, n_cur // 8)
-            else:
-                n_cur = min(chunk_n, 2 * n_cur)
-        m_ok = len(Z)
-        if switch_handling != "restart":
+            Z, n_cur = runner.restart_at_switch(X[k], Z, u, ts, k, n, n_cur, chunk_n)
+        elif switch_handling != "restart":
             n_cur = min(chunk_n, 2 * n_cur)
+        m_ok = len(Z)
         X[k + 1: k + 1 + m_ok] = Z
-        UZ = u_rows(ts[k], m_ok, u)
+        UZ = runner.u_rows(ts[k], m_ok, u)
         if UZ is None:
             U[k: k + m_ok] = u
         else:
             U[k] = u
             U[k + 1: k + m_ok] = UZ[:-1]
         if stop_on_derailment and reg_idx:
-            exc = model.rail_excursions(Z, UZ)
-            hit = np.flatnonzero(np.any(exc > derail, axis=1))
-            if hit.size:
-                kk = k + 1 + int(hit[0])
+            hit = _derailed(model, model.rail_excursions(Z, UZ), derail, ts, k)
+            if hit is not None:
+                last, message = hit
                 status = "derailed"
-                j = int(np.argmax(exc[hit[0]] - derail))
-                who = model.structure.wheelsets[j // 2].label + (" left" if j % 2 == 0 else " right")
-                message = (f"flange climbed beyond the flange region ({who} wheel: u = {1e3 * exc[hit[0], j]:.2f} "
-                           f"mm > {1e3 * derail[j]:.2f} mm) at t = {ts[kk]:.4f} s")
-                last = kk
                 break
         k += m_ok
         if time.perf_counter() - t_wall > max_wall_s:
@@ -455,5 +386,100 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
     U[last] = src(ts[last], X[last])
     ts, X, U = ts[: last + 1], X[: last + 1], U[: last + 1]
     return SimulationResult(model.name, ts, X, U, model.state_names, model.input_names, model.output_names,
-                            status, message, method, time.perf_counter() - t_wall, model.parameter_dict(p), stats,
-                            outputs_fn=lambda X, U: _outputs_many(model, X, U, p), structure=model.structure)
+                            status, message, method, time.perf_counter() - t_wall, model.parameter_dict(p),
+                            runner.stats, outputs_fn=lambda X, U: _outputs_many(model, X, U, p),
+                            structure=model.structure)
+
+
+def _derailed(model: Model, exc: np.ndarray, derail: np.ndarray, ts: np.ndarray, k: int
+              ) -> tuple[int, str] | None:
+    """(output index, message) of the first output after ``k`` at which a wheel's excursion ``exc`` (m, rows of
+    u_L, u_R per wheelset) passes its wheelset's derailment excursion ``derail``; None if none does."""
+    hit = np.flatnonzero(np.any(exc > derail, axis=1))
+    if not hit.size:
+        return None
+    kk = k + 1 + int(hit[0])
+    j = int(np.argmax(exc[hit[0]] - derail))
+    who = model.structure.wheelsets[j // 2].label + (" left" if j % 2 == 0 else " right")
+    return kk, (f"flange climbed beyond the flange region ({who} wheel: u = {1e3 * exc[hit[0], j]:.2f} mm > "
+                f"{1e3 * derail[j]:.2f} mm) at t = {ts[kk]:.4f} s")
+
+
+class _Runner:
+    """One chunk of integration with fixed inputs: CVODES on the compiled model (with the track's inputs along
+    the chunk on a track run), falling back to a bounded step and then to scipy where it fails, or scipy's
+    Radau/BDF; with its statistics (chunks, fallbacks, switch restarts)."""
+
+    def __init__(self, model: Model, p: np.ndarray, method: str, rtol: float, atol: float, max_steps: int,
+                 dt_out: float, switch_step: float, track, s_run0: float, V: float):
+        self.model, self.p, self.method, self.rtol, self.atol = model, p, method, rtol, atol
+        self.dt_out, self.switch_step, self.track, self.s_run0, self.V = dt_out, switch_step, track, s_run0, V
+        self.cv = _cvodes(model, rtol, atol, max_steps, dt_out, track) if method == "cvodes" else None
+        self.fns = model.functions
+        self.yfc, self.band = model.flange_clearance(p), model.two_point_band(p)
+        self.stats = {"switch_restarts": 0, "fallbacks": 0, "chunks": 0}
+
+    def u_rows(self, t0: float, n: int, u: np.ndarray) -> np.ndarray | None:
+        """Inputs at the n output instants after t0: ``u`` with the track's (None without a track)."""
+        if self.track is None:
+            return None
+        return self.track.inputs(u, self.s_run0 + self.V * (t0 + self.dt_out * np.arange(1, n + 1)))
+
+    def scipy_run(self, x0, u, t0, n, max_step=np.inf):
+        track, p, fns, dt_out = self.track, self.p, self.fns, self.dt_out
+
+        def u_at(t):
+            return u if track is None else track.inputs(u, self.s_run0 + self.V * t)[0]
+
+        name = "BDF" if self.method == "bdf" else "Radau"
+        sol = solve_ivp(lambda t, z: np.array(fns["rhs"](z, u_at(t), p)).ravel(), (t0, t0 + n * dt_out), x0,
+                        method=name, t_eval=t0 + dt_out * np.arange(1, n + 1),
+                        jac=lambda t, z: np.array(fns["jac_x"](z, u_at(t), p)), rtol=self.rtol, atol=self.atol,
+                        max_step=max_step)
+        if not sol.success:
+            # with t_eval and a failure before its first point, solve_ivp returns plain empty lists
+            tt, ys = np.asarray(sol.t), np.asarray(sol.y)
+            raise IntegrationError(f"scipy {name} failed: {sol.message}", tt[-1] if tt.size else t0,
+                                   ys[:, -1] if ys.size else x0, self.model.state_names)
+        return sol.y.T
+
+    def run(self, x0, u, t0, n, max_step=None):
+        if self.cv is None:
+            return self.scipy_run(x0, u, t0, n, np.inf if max_step is None else max_step)
+        s_c = 0.0
+        if self.track is not None:  # the integrator adds the track's inputs along the chunk itself
+            s_c = self.s_run0 + self.V * t0
+            u = np.array(u, dtype=float)
+            u[self.track.indices] = 0.0
+        try:
+            return self.cv(x0, u, self.p, n, max_step, s_c)
+        except RuntimeError as e:
+            reraise_interrupt(e)
+            self.stats["fallbacks"] += 1
+            if self.track is not None and n > 8:
+                raise _Shorter() from None
+            try:  # CVODES can fail to converge in flange contact at tight tolerances: bound the step
+                return self.cv(x0, u, self.p, n, self.switch_step, s_c)
+            except RuntimeError as e2:
+                reraise_interrupt(e2)
+                return self.scipy_run(x0, u, t0, n, self.switch_step)
+
+    def regimes(self, Z, UZ=None) -> np.ndarray:
+        """Contact regime of every wheel (0 tread, 1 two-point, 2 flange) from its excursion (eq 2.44)."""
+        e = self.model.rail_excursions(Z, UZ)
+        return (e > self.yfc).astype(int) + (e > self.yfc + self.band).astype(int)
+
+    def restart_at_switch(self, x_k, Z, u, ts, k, n, n_cur, chunk_n):
+        """``switch_handling`` "restart": keep the chunk ``Z`` up to the interval where a wheel's regime changed
+        and re-integrate that interval with a bounded step so the switch is resolved, not stepped over; the
+        (kept rows, next chunk length)."""
+        UZ = self.u_rows(ts[k] - self.dt_out, n + 1, u)
+        R = self.regimes(np.vstack([x_k[None], Z]), UZ)
+        changed = np.flatnonzero(np.any(R[1:] != R[:-1], axis=1))
+        if not changed.size:
+            return Z, min(chunk_n, 2 * n_cur)
+        j = int(changed[0])
+        Z = Z[:j]
+        zj = self.run(x_k if j == 0 else Z[j - 1], u, ts[k + j], 1, self.switch_step)
+        self.stats["switch_restarts"] += 1
+        return (np.vstack([Z, zj]) if j else zj), max(1, n_cur // 8)
