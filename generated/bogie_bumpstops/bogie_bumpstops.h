@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 61f5762d688d0f01983f9c5e3fd69c6dae943c63e19206417d73d300f06fe756 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 6b2a67edf0f7f5f629ce49bfc5bc30acbf79db39c688bf20372e700b7eb54672 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

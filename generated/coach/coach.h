@@ -1,4 +1,4 @@
-/* railhunt generated model "coach" -- source sha256: b7deeecb518f0d471f3fe9b42bf78bdda4a92d8d61855427cd33ea5d51d893a5 */
+/* railhunt generated model "coach" -- source sha256: 28f20c4ab2758c71aa41b4b5f6a846166616ea838f9e7f4bae16ccb36dcc3de8 */
 #ifndef RAILHUNT_COACH_H
 #define RAILHUNT_COACH_H
 #include "coach_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: cd580a535458a114d2b0b2221f011c3f4fbff1534a32dbab179a509c382550c1 */
+/* Named indices of railhunt model "truck" -- source sha256: 5e3e85a7b5261f77ea7869d62268668bd7f3808c717611f9348ea256a14b9a4f */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 2d77015304b8924cd51734085fb1cdd3b4e1eab63474768daf5463bbb39609c7 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: f5497deb151d5a5aba0d5b4960be111b3d04fa9c84d2bc83ad5624d919778db1 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 8d0adb184088691f662528ccf3ddf1549277d98b31fefcf93869323daad97c6a */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: f782d2125e5fce9623d228968d114e12302e055bfe6416b04af73afcc9f97b41 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: bd73d59a38a8f5433dd925ee72c20ae2cb10ffc8afac46baca2667e5cf650565 */
+/* railhunt generated model "vehicle" -- source sha256: b223a8096c013b6d1203a367360249267b4d290c5cf8a0c40baac23c114290b9 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 65b358eb846cc042463ed90fdfe43909c85cee9c642f0f10376f9f857b03ae05 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: b69c68991207c754b22f77d5911c2acd68e37b784ef4e26b80b70584043254cc */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

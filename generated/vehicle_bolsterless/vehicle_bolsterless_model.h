@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 69511c79400e95495a9a0b2afe59241ef1d5a16634ccaa4aa47e7011ac388839 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 76fd41ddfc956a29f9db3218ee19ef5c5cd8dd82fa9f87efbd0941f2a81886a2 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 85096affce8daca09002bdc0da60c742ca22d724e3662a6044754da2dc543c3d */
+/* railhunt generated model "vehicle_consistent" -- source sha256: c4bb34ecb906d102c278ed9945a1fdf84d5054442e24feb253d1523a7f5881c3 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

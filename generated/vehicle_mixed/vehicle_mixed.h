@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: de978bf218a9bb1f908d05e62b008bcb170179827eb08c0e12afeb079f68b0b2 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: d291e9b9a5df859790f3f92526d67215c4ea2d610434227353b7fd273bbce1f4 */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 8cf44bc37963294a60331b46f4f250ebce5691de6aafa0f041e1e2e291ea8d14 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 688636a4e6581590baab4e166cf158295b36c8fe86603cd687b8314202c797e4 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 8880ca45fe52c736b0dfd1eb28f6b3406de17c5776ea32816f7419060fbf47bd */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 54306c26f0b527aaa9bd0a79d306f566de63fb1248af1c88b07f2fd3d766edb8 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 57d9b3ed6584922187acb99cc0d7820ea9318d44eecf0d7a57adcbbe7536b7d8 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: a70b24f1cb1a3d087ebfdf0e391e999df2915c87da1abf46fc3c8762cd121507 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

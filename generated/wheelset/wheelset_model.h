@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: f6aa39ab799776aeb9e0619e843449117dd8ef434e7bc004c273a970bd30f244 */
+/* Named indices of railhunt model "wheelset" -- source sha256: 36086c6847c335034769b294936e42bc1aea8af931e54f651cb4adeba0bb94c8 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

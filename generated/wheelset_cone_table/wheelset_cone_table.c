@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: a5f02345e4d7b801da6233dfe117a99cd074f6cc5632a6373253a3f12a74ff8e
+ * source sha256: ea17b2f03b37e356ff8ea4c8c12ed453d5788d739e57d2025bddae8915c64e5b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -8435,7 +8435,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "a5f02345e4d7b801da6233dfe117a99cd074f6cc5632a6373253a3f12a74ff8e"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "ea17b2f03b37e356ff8ea4c8c12ed453d5788d739e57d2025bddae8915c64e5b"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

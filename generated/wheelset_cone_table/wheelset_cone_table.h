@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: a5f02345e4d7b801da6233dfe117a99cd074f6cc5632a6373253a3f12a74ff8e */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: ea17b2f03b37e356ff8ea4c8c12ed453d5788d739e57d2025bddae8915c64e5b */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

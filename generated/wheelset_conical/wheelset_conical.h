@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 7e7b918d52d91f2faf13142248112cd2780c622faf74b6981c326fa790191f92 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 4666e309b692ca37298312badce14d7669d0b3ee96ec214f67c4035f47667802 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: eff89de1e1de3d697fa442f2f39915076df4ffdc348c6b417e8456b9f44422c0 */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: f17ecb0a5c7789b4d6e038d90d3355c6f94807fb7fec797f375f273e6c9fabde */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

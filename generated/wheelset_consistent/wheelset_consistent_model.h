@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 68eae6e475d5f655c90485fece01fb13056ca3f0b4c7761b9ab2ec72ba83c88e */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 3c9cd9f8ae56f8f6901c54e8bd47f3f8ebf4540e1eda4ae6468a1e7ede9974ea */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

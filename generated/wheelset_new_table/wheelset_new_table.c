@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: 32928c9f4552639c65e05f12f64dd7a64762eef65c633191a6c5b89333d9ee41
+ * source sha256: 4e4c69b53a758a640f6321042848155f3cc9da55e9ef66cfc845e51668509b1f
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -11977,7 +11977,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "32928c9f4552639c65e05f12f64dd7a64762eef65c633191a6c5b89333d9ee41"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "4e4c69b53a758a640f6321042848155f3cc9da55e9ef66cfc845e51668509b1f"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

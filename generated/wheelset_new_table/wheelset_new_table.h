@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 32928c9f4552639c65e05f12f64dd7a64762eef65c633191a6c5b89333d9ee41 */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 4e4c69b53a758a640f6321042848155f3cc9da55e9ef66cfc845e51668509b1f */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: ec3e777b9e79f9a87bfc45650dd461b7f79453f1159b0d7314ff704284034c0f */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 13b28215dfafa2c7760b8adc5084259f5ca3358773ab822628738ae46701fd09 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"

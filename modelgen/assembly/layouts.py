@@ -338,23 +338,24 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
         axle_layout=layout, bodies=book.bodies(), kind="vehicle")
 
 
-def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> SymbolicModel:
-    p = parameter_symbols()
-    book = StateBook()
-    states, syms = book.states, book.symbols
+class _ScopedParameters:
+    """Parameter ``base`` of ``body``: its own symbol where the spec gives one (``topo.scoped``), else the
+    model-wide one; a body's own symbol is added to ``p`` the first time it is asked for."""
 
-    def pb(base: str, body: str) -> sp.Symbol:
-        """Parameter ``base`` of ``body``: its own symbol where the spec gives one, else the model-wide one."""
+    def __init__(self, p: dict, scoped: frozenset):
+        self.p, self.scoped = p, scoped
+
+    def __call__(self, base: str, body: str) -> sp.Symbol:
         name = registry.scoped(base, body)
-        if name not in topo.scoped:
-            return p[base]
-        if name not in p:
-            p[name] = sp.Symbol(f"{base}__{body}", real=True)  # a Python identifier for the CasADi printer
-        return p[name]
+        if name not in self.scoped:
+            return self.p[base]
+        if name not in self.p:
+            self.p[name] = sp.Symbol(f"{base}__{body}", real=True)  # a Python identifier for the CasADi printer
+        return self.p[name]
 
 
-    n_axles = sum(len(topo.axles_of(j)) for j in range(len(topo.trucks)))
-    k_px, k_py, inputs = _stiffness_inputs(n_axles)
+def _truck_tracks(topo: Topology, p: dict, pb: _ScopedParameters) -> list[BodyTrack]:
+    """The track inputs of every wheelset (in axle order), every truck frame and the free carbody."""
     tracks = []
     for j, xt in enumerate(topo.trucks):
         for xa in topo.axles_of(j):
@@ -365,9 +366,14 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
         tracks.append(body_track(f"f{j + 1}", f"truck frame {j + 1}", xt * p["l_s"], "truck_frame", moving=xt != 0))
     if topo.carbody_free:
         tracks.append(body_track("c", "the carbody", 0, "carbody", moving=False))
-    t_sig, t_syms = _track_inputs(tracks)
-    frame_track = tracks[n_axles: n_axles + len(topo.trucks)]
+    return tracks
 
+
+def _truck_states(book: StateBook, topo: Topology):
+    """The states of ``topo`` in the thesis's order (each truck's wheelsets, its frame and bolster; then the free
+    carbody): (wheelsets' coordinates, frames, bolsters' (yaw, rate), each axle's state indices, each axle's contact
+    output symbols, the carbody's motion)."""
+    syms = book.symbols
     wheelsets, frames, bolsters, axle_states, w_syms = [], [], [], [], []
     axle = 0
     for j, _xt in enumerate(topo.trucks):
@@ -375,8 +381,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
         for _ in topo.axles_of(j):
             i = axle + 1
             idx0 = len(syms)
-            q = _wheelset_states(book, i, topo.rigid_track)
-            wheelsets.append(q)
+            wheelsets.append(_wheelset_states(book, i, topo.rigid_track))
             axle_states.append(list(range(idx0, len(syms))))
             w_syms.append([sp.Symbol(f"w{i}_{k}", real=True) for k in CONTACT_OUTPUTS])
             axle += 1
@@ -393,6 +398,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
             psiB, psidB = psiF, psidF
         frames.append(BodyMotion(yF, psiF, sp.Integer(0), ydF, psidF, sp.Integer(0)))
         bolsters.append((psiB, psidB))
+    car = FIXED
     if topo.carbody_free:
         has = topo.carbody_dofs
         zero = sp.Integer(0)
@@ -404,8 +410,23 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
         psidC = book.add("psid_c", "rad/s", "carbody yaw rate", c, "psi", rate=True) if "yaw" in has else zero
         phidC = book.add("phid_c", "rad/s", "carbody roll rate", c, "phi", rate=True) if "roll" in has else zero
         car = BodyMotion(yC, psiC, phiC, ydC, psidC, phidC)
-    else:
-        car = FIXED
+    return wheelsets, frames, bolsters, axle_states, w_syms, car
+
+
+def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> SymbolicModel:
+    """Trucks under a fixed or free carbody (thesis chapters 3 and 4): the states and track of ``topo``, the
+    primary suspension by virtual work, the secondary suspension with the thesis's non-reciprocal terms unless
+    ``opts.reciprocal_suspension``, the centre plates (eq 3.8), bump stops and the spec's elements."""
+    p = parameter_symbols()
+    pb = _ScopedParameters(p, topo.scoped)
+    book = StateBook()
+    states, syms = book.states, book.symbols
+    n_axles = sum(len(topo.axles_of(j)) for j in range(len(topo.trucks)))
+    k_px, k_py, inputs = _stiffness_inputs(n_axles)
+    tracks = _truck_tracks(topo, p, pb)
+    t_sig, t_syms = _track_inputs(tracks)
+    frame_track = tracks[n_axles: n_axles + len(topo.trucks)]
+    wheelsets, frames, bolsters, axle_states, w_syms, car = _truck_states(book, topo)
     motions = _wheelset_motions(wheelsets, tracks)
     motions["c"] = car
     for j, fr in enumerate(frames):
