@@ -86,7 +86,9 @@ class TimeSchedule:
     stiffness_use_s: float            # int sum_i (k_i - k_lo)/(k_hi - k_lo) dt (s), optimiser's model
     objective: float
     wall_time_s: float
-    predicted: dict = field(default_factory=dict)   # node trajectory (t s, leading wheelset lateral m)
+    #: the optimiser's node trajectory: t (s), every wheelset's lateral displacement (m, by label) and the leading
+    #: one's (``lead_lateral_m``)
+    predicted: dict = field(default_factory=dict)
     method: str = "collocation"       # "collocation" (smooth rhs) or "shooting" (exact rhs)
     iterations: int = 0
     # the always-stiff run's decay measure over its bound (``stiff_decay_ratio``): above 1 even k_hi on every
@@ -256,8 +258,8 @@ def optimal_time_schedule(model: Model, p: np.ndarray, u0: np.ndarray, x0: np.nd
     Zv = xs[: n * n_nodes].reshape((n, n_nodes), order="F")
     Wv = xs[n * n_nodes: n * n_nodes + m * nc].reshape((m, nc), order="F")
     slack = float(xs[n * n_nodes + m * nc:].max()) if n_s else 0.0
-    il = model.structure.wheelsets[0].lateral
-    pred = {"t": g.t_nodes, "lead_lateral_m": Zv[il] * g.d[il] + g.xe[il]}
+    lateral = {w.label: Zv[w.lateral] * g.d[w.lateral] + g.xe[w.lateral] for w in model.structure.wheelsets}
+    pred = {"t": g.t_nodes, "lateral_m": lateral, "lead_lateral_m": lateral[model.structure.wheelsets[0].label]}
     status = st.get("return_status", "unknown") + (" (after a retry with 100x tighter integration)" if tight else "")
     if slack > 1e-6:   # the elastic decay bounds were not met: say by how much (scaled state, 1 = 1 mm or 1 mrad)
         status += f" (decay bounds exceeded by up to {slack:.2g} mm or mrad)"

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import sys
 
+from railhunt.solvers import load_model
 from railhunt.solvers.dynamics.continuation import MONODROMY, PARAMETRISATIONS, continue_orbits
 from railhunt.solvers.dynamics.nonlinear import hunting_state
 from railhunt.solvers.dynamics.nonlinear_speed import nonlinear_speed
@@ -63,7 +64,7 @@ def add_parsers(sub) -> None:
 def cmd_bifurcation(args) -> int:
 
     plot = val.figure_file(args.plot)
-    m = shared.load(args.model)
+    m = load_model(args.model)
     u, p = val.settings_without_speed(m, args.set, "the branch is followed in speed; the Hopf point is its start")
     def progress(pt, step, n):
         print(f"\r  step {step}/{n}: V = {pt.speed_mps:.3f} m/s, amplitude {1e3 * pt.amplitude_m:.3f} mm, "

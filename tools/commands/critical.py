@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import sys
 
+from railhunt.solvers import load_model
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.nonlinear_speed import CRITICAL_METHODS, nonlinear_critical_speed
 from railhunt.solvers.studies.tables import THESIS_TABLES, uniform_inputs
@@ -42,7 +43,7 @@ def add_parsers(sub) -> None:
 def cmd_critical_speed(args) -> int:
 
     plot = val.figure_file(args.plot)
-    m = shared.load(args.model)
+    m = load_model(args.model)
     u, p = val.settings_without_speed(m, args.set, "critical-speed scans the speed; give the range with "
                                                    "--v-min/--v-max (m/s)")
     v_min, v_max = val.speed(m, args.v_min, "--v-min"), val.speed(m, args.v_max, "--v-max")
@@ -103,7 +104,7 @@ def cmd_critical_speed(args) -> int:
 def cmd_table(args) -> int:
 
     tab = THESIS_TABLES[args.table]
-    m = shared.load(tab["model"])
+    m = load_model(tab["model"])
     v_max = val.speed(m, args.v_max, "--v-max")
     print(f"Table {args.table}: linear critical speed (m/s) [thesis nonlinear value] -- {tab['title']}")
     print("k_px \\ k_py " + "".join(f"{k:>16.3g}" for k in tab["k_py"]))

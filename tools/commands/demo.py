@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from railhunt.solvers import load_model
 from railhunt.solvers.dynamics import stability
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.runtime.model import Model
@@ -23,7 +24,7 @@ def add_parsers(sub) -> None:
 
 def cmd_demo(args) -> int:
 
-    m = shared.load(args.model)
+    m = load_model(args.model)
     u, p, speed = val.speed_and_settings(m, args.speed, args.set, default=30.0)
     print(f"model {m.name}: {m.manifest['description']}  [{m.backend} backend]")
     x = stability.equilibrium(m, p, u)

@@ -11,6 +11,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
+from railhunt.solvers import load_model
 from railhunt.solvers.runtime.interrupt import ignore_in_worker, stop_pool
 from railhunt.solvers.runtime.paths import PACKAGED_MODELS, available_models, model_sources, writable_models_folder
 from railhunt.tools import validate as val
@@ -170,7 +171,7 @@ def cmd_models(args) -> int:
 
 
 def cmd_parameters(args) -> int:
-    m = shared.load(args.model)
+    m = load_model(args.model)
     if args.json:
         print(json.dumps({"model": m.name, "parameters": m.manifest["parameters"], "inputs": m.manifest["inputs"]},
                          indent=1))

@@ -90,13 +90,22 @@ def add_parsers(sub) -> None:
 
 
 def cmd_schedule(args) -> int:
-
     from railhunt.tools.figures.agg import plt  # deferred: matplotlib (0.4 s) only when a figure is asked for
 
     val.figure_file(args.plot)
     m = load_model(args.model)
     u, p = val.settings_without_speed(m, args.set, "give the speed with --speed (time problem) or --speeds "
                                                    "(speed problem), m/s")
+    _check(args, m)
+    if args.problem == "curving":
+        return _curving(args, m, p, u, plt)
+    if args.problem == "speed":
+        return _speed(args, m, p, u, plt)
+    return _time(args, m, p, u, plt)
+
+
+def _check(args, m) -> None:
+    """Every option of the problem asked for, against the model, before anything is solved."""
     if not m.input_indices("k_px"):
         raise InputError(f"--model {m.name} has no primary stiffness input k_px to schedule")
     if not args.k_lo < args.k_hi:
@@ -117,37 +126,41 @@ def cmd_schedule(args) -> int:
         for v in args.speeds:
             val.speed(m, v, "--speeds")
             val.speed(m, v * args.margin, "--speeds x --margin")
-    if args.problem == "curving":
-        return _curving(args, m, p, u, plt)
-    if args.problem == "speed":
 
-        t0 = time.perf_counter()
-        pts = speed_schedule(m, p, u, args.speeds, margin=args.margin)
-        wall = time.perf_counter() - t0
-        data = {"problem": "speed", "model": m.name, "margin": args.margin, "wall_time_s": wall,
-                "points": [pt.__dict__ for pt in pts]}
-        if args.json:
-            print(json.dumps(data, indent=1))
-        else:
-            print(f"speed schedule of {m.name}: smallest uniform k_px with linear onset >= {args.margin:g} x V_op "
-                  f"({wall:.1f} s)")
-            for pt in pts:
-                k = "-" if pt.k_px is None else f"{pt.k_px:.4g} N/m"
-                on = "-" if pt.linear_onset_mps is None else f"{pt.linear_onset_mps:.2f}"
-                print(f"  V_op {pt.operating_speed_mps:6.1f} m/s: k_px {k:>14s}  onset {on:>7s} m/s "
-                      f"(required {pt.required_mps:.1f})  IPOPT: {pt.status}")
-        if args.plot:
-            fig, ax = plt.subplots(figsize=(6.5, 4))
-            ax.semilogy([q.operating_speed_mps for q in pts], [np.nan if q.k_px is None else q.k_px for q in pts],
-                        "o-")
-            ax.set_xlabel("operating speed V_op (m/s)")
-            ax.set_ylabel("smallest k_px (N/m)")
-            ax.set_title(f"{m.name}: linear onset >= {args.margin:g} V_op")
-            ax.grid(True, which="both")
-            fig.tight_layout()
-            fig.savefig(args.plot, dpi=110)
-        return 0 if all(q.k_px is not None for q in pts) else 1
 
+def _speed(args, m, p, u, plt) -> int:
+    """The speed problem: the smallest uniform k_px whose linear onset is ``--margin`` x each operating speed."""
+    t0 = time.perf_counter()
+    pts = speed_schedule(m, p, u, args.speeds, margin=args.margin)
+    wall = time.perf_counter() - t0
+    data = {"problem": "speed", "model": m.name, "margin": args.margin, "wall_time_s": wall,
+            "points": [pt.__dict__ for pt in pts]}
+    if args.json:
+        print(json.dumps(data, indent=1))
+    else:
+        print(f"speed schedule of {m.name}: smallest uniform k_px with linear onset >= {args.margin:g} x V_op "
+              f"({wall:.1f} s)")
+        for pt in pts:
+            k = "-" if pt.k_px is None else f"{pt.k_px:.4g} N/m"
+            on = "-" if pt.linear_onset_mps is None else f"{pt.linear_onset_mps:.2f}"
+            print(f"  V_op {pt.operating_speed_mps:6.1f} m/s: k_px {k:>14s}  onset {on:>7s} m/s "
+                  f"(required {pt.required_mps:.1f})  IPOPT: {pt.status}")
+    if args.plot:
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        ax.semilogy([q.operating_speed_mps for q in pts], [np.nan if q.k_px is None else q.k_px for q in pts],
+                    "o-")
+        ax.set_xlabel("operating speed V_op (m/s)")
+        ax.set_ylabel("smallest k_px (N/m)")
+        ax.set_title(f"{m.name}: linear onset >= {args.margin:g} V_op")
+        ax.grid(True, which="both")
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=110)
+    return 0 if all(q.k_px is not None for q in pts) else 1
+
+
+def _time(args, m, p, u, plt) -> int:
+    """The time problem: k_px(t) per wheelset from IPOPT, verified on the exact model and compared with the
+    switching laws on the same case."""
     q = m.with_speed(p, args.speed)
     x0 = m.initial_state()
     t0 = time.perf_counter()
@@ -202,31 +215,7 @@ def cmd_schedule(args) -> int:
         print("  (decay cond.: each wheelset's lateral displacement and yaw over the horizon's last 0.3 s against "
               "the decay bound, <= 1 meets it)")
     if args.plot:
-        fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-        t_steps = np.append(sched.t_control_s, args.horizon)    # the last interval drawn to the horizon
-        for j in range(sched.k_px.shape[1]):
-            axs[0].step(t_steps, np.append(sched.k_px[:, j], sched.k_px[-1, j]), where="post",
-                        label=f"wheelset {j + 1}")
-        ratio_opt = rows[0]["decay_ratio"]
-        axs[0].set_title(f"{m.name} at {args.speed:g} m/s: schedule uses {rows[0]['stiffness_use_s']:.2f} wheelset-s "
-                         f"of {args.horizon * sched.k_px.shape[1]:g}; decay condition at {ratio_opt:.2f} of its bound "
-                         f"({'verified' if ratio_opt <= VERIFY_RATIO else 'NOT verified'})", fontsize=9)
-        axs[0].set_ylabel("k_px (N/m)")
-        axs[0].legend(fontsize=7)
-        # the wheelset that moves most under the schedule, whichever it is
-        lat = [w.lateral for w in m.structure.wheelsets]
-        big = m.structure.wheelsets[int(np.argmax(np.abs(rows[0]["_result"].x[:, lat]).max(axis=0)))]
-        for r in rows:
-            res = r["_result"]
-            axs[1].plot(res.t, 1e3 * res.x[:, big.lateral], lw=0.8, label=r["name"])
-        axs[1].axvspan(args.horizon - 0.3, args.horizon, color="0.9", zorder=0, label="decay window (last 0.3 s)")
-        axs[1].set_xlabel("time (s)")
-        axs[1].set_ylabel(f"{big.label} lateral displacement (mm)")
-        axs[1].legend(fontsize=7)
-        for a in axs:
-            a.grid(True)
-        fig.tight_layout()
-        fig.savefig(args.plot, dpi=110)
+        _time_figure(args, m, sched, rows, plt)
     # the answer counts only once the exact model confirms it: an open-loop schedule above the soft vehicle's onset
     # amplifies the optimiser's model error (smooth centre plate, collocation), at 60 m/s into flange hunting
     verified = rows[0]["decay_ratio"] <= VERIFY_RATIO
@@ -239,6 +228,35 @@ def cmd_schedule(args) -> int:
         print("IPOPT did not converge; its last iterate decays on the exact model: feasible, not optimal",
               file=sys.stderr)
     return 0 if verified else 1
+
+
+def _time_figure(args, m, sched, rows, plt) -> None:
+    """The schedule per wheelset, and the lateral motion of the wheelset that moves most under each run."""
+    fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    t_steps = np.append(sched.t_control_s, args.horizon)    # the last interval drawn to the horizon
+    for j in range(sched.k_px.shape[1]):
+        axs[0].step(t_steps, np.append(sched.k_px[:, j], sched.k_px[-1, j]), where="post",
+                    label=f"wheelset {j + 1}")
+    ratio_opt = rows[0]["decay_ratio"]
+    axs[0].set_title(f"{m.name} at {args.speed:g} m/s: schedule uses {rows[0]['stiffness_use_s']:.2f} wheelset-s "
+                     f"of {args.horizon * sched.k_px.shape[1]:g}; decay condition at {ratio_opt:.2f} of its bound "
+                     f"({'verified' if ratio_opt <= VERIFY_RATIO else 'NOT verified'})", fontsize=9)
+    axs[0].set_ylabel("k_px (N/m)")
+    axs[0].legend(fontsize=7)
+    # the wheelset that moves most under the schedule, whichever it is
+    lat = [w.lateral for w in m.structure.wheelsets]
+    big = m.structure.wheelsets[int(np.argmax(np.abs(rows[0]["_result"].x[:, lat]).max(axis=0)))]
+    for r in rows:
+        res = r["_result"]
+        axs[1].plot(res.t, 1e3 * res.x[:, big.lateral], lw=0.8, label=r["name"])
+    axs[1].axvspan(args.horizon - 0.3, args.horizon, color="0.9", zorder=0, label="decay window (last 0.3 s)")
+    axs[1].set_xlabel("time (s)")
+    axs[1].set_ylabel(f"{big.label} lateral displacement (mm)")
+    axs[1].legend(fontsize=7)
+    for a in axs:
+        a.grid(True)
+    fig.tight_layout()
+    fig.savefig(args.plot, dpi=110)
 
 
 def _curving(args, m, p, u, plt) -> int:

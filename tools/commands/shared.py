@@ -1,8 +1,7 @@
-"""What several commands share: the model and --set options, the speed types, and loading a model."""
+"""What several commands share: the model and --set options and the speed, time and stiffness types."""
 
 from __future__ import annotations
 
-from railhunt.solvers import Model, load_model
 from railhunt.solvers.runtime.paths import available_models
 from railhunt.tools import validate as val
 from railhunt.tools.validate import number
@@ -26,8 +25,3 @@ def add_set(p, extra: str = "") -> None:
     """``--set NAME=VALUE`` (repeatable): a parameter or input in SI units."""
     p.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help=f"override a parameter or input, SI units (see `railhunt parameters`){extra}")
-
-
-def load(name: str) -> Model:
-    """The model ``name`` (the user's folder first, then the shipped models)."""
-    return load_model(name)

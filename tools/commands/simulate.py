@@ -6,6 +6,7 @@ import sys
 
 import numpy as np
 
+from railhunt.solvers import load_model
 from railhunt.solvers.dynamics.simulate import METHODS, simulate
 from railhunt.solvers.dynamics.stability import equilibrium
 from railhunt.tools import validate as val
@@ -40,7 +41,7 @@ def cmd_simulate(args) -> int:
     from railhunt.tools.figures.dynamics import simulation_figures
 
     out = val.out_folder(args.out)
-    m = shared.load(args.model)
+    m = load_model(args.model)
     u, p, speed = val.speed_and_settings(m, args.speed, args.set)
 
     def progress(f):

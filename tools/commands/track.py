@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from railhunt.solvers import load_model
 from railhunt.solvers.dynamics.simulate import MAX_RESULT_BYTES
 from railhunt.solvers.ontrack.run import DT_OUT_S, GROUPS, Limits, longest_route_m, run_track_test
 from railhunt.solvers.track import irregularity as ir
@@ -17,7 +18,6 @@ from railhunt.solvers.track.inputs import track_inputs
 from railhunt.solvers.track.irregularity import SPECTRA
 from railhunt.solvers.track.route import load_route, tangent
 from railhunt.tools import validate as val
-from railhunt.tools.commands.shared import load as _load
 from railhunt.tools.output import atomic_text, bar
 from railhunt.tools.validate import InputError, number
 
@@ -95,7 +95,7 @@ def cmd_track_test(args) -> int:
 
     out = val.out_folder(args.out)
     plot = val.figure_file(args.plot)
-    m = _load(args.model)
+    m = load_model(args.model)
     if not m.structure.track:
         raise InputError(f"--model {m.name} has no track inputs; regenerate it (railhunt regenerate-model "
                          f"{m.name})")
