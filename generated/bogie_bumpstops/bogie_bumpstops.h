@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 6b2a67edf0f7f5f629ce49bfc5bc30acbf79db39c688bf20372e700b7eb54672 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: c60ee0dad93e5c62054a08e6cafd4a244b8a344b89c2410b4a2aa3a1b66e1a57 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

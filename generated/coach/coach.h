@@ -1,4 +1,4 @@
-/* railhunt generated model "coach" -- source sha256: 28f20c4ab2758c71aa41b4b5f6a846166616ea838f9e7f4bae16ccb36dcc3de8 */
+/* railhunt generated model "coach" -- source sha256: 0384e4c4d0b4c056f0ba92743924f5c75450d86e128428b270c7d5b356667c43 */
 #ifndef RAILHUNT_COACH_H
 #define RAILHUNT_COACH_H
 #include "coach_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: 5e3e85a7b5261f77ea7869d62268668bd7f3808c717611f9348ea256a14b9a4f */
+/* Named indices of railhunt model "truck" -- source sha256: ac129a219b4bd0329ecce4250f7267866f6001808dbb0a430d2eeca59a236fbb */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

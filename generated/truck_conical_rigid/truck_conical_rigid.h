@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: f5497deb151d5a5aba0d5b4960be111b3d04fa9c84d2bc83ad5624d919778db1 */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 8b078117093218347c4fbef9d35126c6a9ecb1e974f0e60e4744609391c798b8 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: f782d2125e5fce9623d228968d114e12302e055bfe6416b04af73afcc9f97b41 */
+/* railhunt generated model "truck_s1002" -- source sha256: f89314c7fca1c3d9f9893e4ea6bea3b1b6e85eaa7e6a4f9aff434e2804d4f2b3 */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

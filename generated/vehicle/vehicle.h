@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: b223a8096c013b6d1203a367360249267b4d290c5cf8a0c40baac23c114290b9 */
+/* railhunt generated model "vehicle" -- source sha256: c53f11d8f87e3b4b46064c3a4b972f9ecb567e0d85dc83aac2e1db216eb5a259 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: b69c68991207c754b22f77d5911c2acd68e37b784ef4e26b80b70584043254cc */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 81f04603d53bc67e6342cd525fd6c30ef6800393e1454622e61faa7eb176a03e */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

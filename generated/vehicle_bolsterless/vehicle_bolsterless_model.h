@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 76fd41ddfc956a29f9db3218ee19ef5c5cd8dd82fa9f87efbd0941f2a81886a2 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: fc91ee6ffb9d8266ee79f090dc5dbcd7568a25a938f65f21260a08c808881566 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: c4bb34ecb906d102c278ed9945a1fdf84d5054442e24feb253d1523a7f5881c3 */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 7263bd06f267fa173f09f5164721cabcda696efb8eb77b3eebd97587464a868f */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

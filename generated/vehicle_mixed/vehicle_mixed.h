@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: d291e9b9a5df859790f3f92526d67215c4ea2d610434227353b7fd273bbce1f4 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 83bea05c6880711373f2a18a2d74c5053fa9ff403ce35ef35bc4c96848c91eea */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

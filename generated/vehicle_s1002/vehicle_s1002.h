@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 688636a4e6581590baab4e166cf158295b36c8fe86603cd687b8314202c797e4 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 3fce3916dff28aebbae45024bd857be89fc7f885c79b253c13c52ae344ec78f6 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 54306c26f0b527aaa9bd0a79d306f566de63fb1248af1c88b07f2fd3d766edb8 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: b51ec027aede5823f41c50c6f06be6004c0991e4d289623d867afddb17a3be3e */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

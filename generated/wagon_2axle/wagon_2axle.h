@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: a70b24f1cb1a3d087ebfdf0e391e999df2915c87da1abf46fc3c8762cd121507 */
+/* railhunt generated model "wagon_2axle" -- source sha256: 311d62a95a7f71ca96b166fc92ed60e551febe28072cf695c552288b1098427e */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

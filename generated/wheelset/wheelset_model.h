@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 36086c6847c335034769b294936e42bc1aea8af931e54f651cb4adeba0bb94c8 */
+/* Named indices of railhunt model "wheelset" -- source sha256: c91e23931a8d266d355231b662eedd6e7fc439fd1a4a8b0ddfbe1191a5fc2037 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

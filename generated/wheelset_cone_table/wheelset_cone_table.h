@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: ea17b2f03b37e356ff8ea4c8c12ed453d5788d739e57d2025bddae8915c64e5b */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 75f243cb794d194f002b1e8256be5ce07e55cb01b75b509ded2cf324584efd03 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 4666e309b692ca37298312badce14d7669d0b3ee96ec214f67c4035f47667802 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 3c47dc1b7c63c8aea37698c1ee483bd56539e061fd704673a70d90afe2ed7739 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

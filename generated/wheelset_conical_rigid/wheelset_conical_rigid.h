@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: f17ecb0a5c7789b4d6e038d90d3355c6f94807fb7fec797f375f273e6c9fabde */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: d565fc1b874724a45ae1f76e172cfb773c00d234952663dff6e4eb18ead4533d */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

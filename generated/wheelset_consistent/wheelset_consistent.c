@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: 3c9cd9f8ae56f8f6901c54e8bd47f3f8ebf4540e1eda4ae6468a1e7ede9974ea
+ * source sha256: 25402a7a44d7afde08d9b313e62ea4410998c308e28d242b1330e08c43360d5c
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -33326,7 +33326,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "3c9cd9f8ae56f8f6901c54e8bd47f3f8ebf4540e1eda4ae6468a1e7ede9974ea"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "25402a7a44d7afde08d9b313e62ea4410998c308e28d242b1330e08c43360d5c"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 3c9cd9f8ae56f8f6901c54e8bd47f3f8ebf4540e1eda4ae6468a1e7ede9974ea */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 25402a7a44d7afde08d9b313e62ea4410998c308e28d242b1330e08c43360d5c */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

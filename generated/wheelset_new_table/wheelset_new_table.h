@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: 4e4c69b53a758a640f6321042848155f3cc9da55e9ef66cfc845e51668509b1f */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 628c64f8b75f929e2876f9dfc7ed72e8fa4d7da7ce1387b8bf8f07fc3852410c */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: 13b28215dfafa2c7760b8adc5084259f5ca3358773ab822628738ae46701fd09
+ * source sha256: 185f7ced6ec5984aa3af8008a27580eb4ae900a0de5c6dc79ec91f7dd6cbae83
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -21032,7 +21032,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "13b28215dfafa2c7760b8adc5084259f5ca3358773ab822628738ae46701fd09"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "185f7ced6ec5984aa3af8008a27580eb4ae900a0de5c6dc79ec91f7dd6cbae83"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

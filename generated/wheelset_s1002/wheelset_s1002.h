@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: 13b28215dfafa2c7760b8adc5084259f5ca3358773ab822628738ae46701fd09 */
+/* railhunt generated model "wheelset_s1002" -- source sha256: 185f7ced6ec5984aa3af8008a27580eb4ae900a0de5c6dc79ec91f7dd6cbae83 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"

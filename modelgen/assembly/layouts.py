@@ -108,7 +108,7 @@ def _wheelset_states(book: StateBook, i: int, rigid_track: bool = False) -> list
         return q
     rails = []
     for side, name in (("L", "left"), ("R", "right")):
-        r = book.body(f"rail_{side}{i}", "rail", f"{name} rail under wheelset {i}")
+        r = book.body(f"rail_{side}{i}", "rail", f"{name} rail under wheelset {i}", wheelset=w, side=name)
         rails.append(book.add(f"y_rail_{side}{i}", "m", f"{name} rail displacement under wheelset {i}", r, "y"))
     return q + rails
 

@@ -50,10 +50,10 @@ class StateBook:
         self.symbols: list[sp.Symbol] = []
         self._bodies: list[Body] = []
 
-    def body(self, name: str, kind: str, label: str) -> str:
-        """Register a body (once) and return its name."""
+    def body(self, name: str, kind: str, label: str, wheelset: str | None = None, side: str | None = None) -> str:
+        """Register a body (once) and return its name; a rail names the wheelset it lies under and its side."""
         if all(b.name != name for b in self._bodies):
-            self._bodies.append(Body(name, kind, label))
+            self._bodies.append(Body(name, kind, label, wheelset, side))
         return name
 
     def add(self, name: str, unit: str, description: str, body: str, what: str, rate: bool = False) -> sp.Symbol:

@@ -23,6 +23,8 @@ class Body:
     name: str
     kind: str                 # "wheelset", "rail", "truck_frame", "bolster", "carbody"
     label: str                # for figure legends, e.g. "wheelset 1"
+    wheelset: str | None = None   # a rail: the wheelset it lies under
+    side: str | None = None       # a rail: "left" or "right"
 
 
 @dataclass(frozen=True)
@@ -65,10 +67,10 @@ def structure_block(bodies: list[Body], states: list[Tag], inputs: list[Tag | No
     if missing:
         raise ValueError(f"states {missing} belong to no body of the structure block")
     labels = {b.name: b.label for b in bodies}
+    rails = {(b.wheelset, b.side): b.name for b in bodies if b.kind == "rail"}
     wheelsets = []
     for k, ax in enumerate(axles):
         w = ax.body
-        n = w[1:]
 
         def out(role, w=w):
             return _find(outputs, w, role)
@@ -77,7 +79,8 @@ def structure_block(bodies: list[Body], states: list[Tag], inputs: list[Tag | No
             "index": k, "body": w, "label": labels[w], "truck": ax.parent, "leading": ax.leading,
             "lateral": _find(states, w, "y"), "yaw": _find(states, w, "psi"),
             "lateral_rate": _find(states, w, "y", True), "yaw_rate": _find(states, w, "psi", True),
-            "rail_left": _find(states, f"rail_L{n}", "y"), "rail_right": _find(states, f"rail_R{n}", "y"),
+            "rail_left": _find(states, rails.get((w, "left")), "y"),
+            "rail_right": _find(states, rails.get((w, "right")), "y"),
             "truck_yaw": None if ax.parent is None else _find(states, ax.parent, "psi"),
             "truck_yaw_rate": None if ax.parent is None else _find(states, ax.parent, "psi", True),
             "regime_output": out("regime"),
