@@ -31,6 +31,7 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "truck_bolster_moment": ("bolster", "frame"),
     "centre_plate": ("coulomb", "tanh"),
     "two_point_entry": ("sliding", "excursion"),
+    "preload_geometry": ("second_order", "first_order"),
 }
 #: (m) the open interval sliding_layer_m may take
 SLIDING_LAYER_RANGE_M = (0.0, 1e-4)
@@ -100,6 +101,11 @@ class Options:
     #: Half-width of the sliding layer about y_FC (m): larger than an integrator's error in u, small against the
     #: profile (1e-7 m is 0.1 um; the flange force it can shift is k_rail times that).
     sliding_layer_m: float = 1e-7
+    #: A three-dimensional vehicle's preloaded vertical springs (layout "spatial"): "second_order" keeps the
+    #: second-order rise of their attachment points as a body rolls or pitches (``BodyMotion.rise``), the
+    #: geometric stiffness of the weight they carry (a body on springs below its centre of mass is an inverted
+    #: pendulum); "first_order" drops it, the preload then only balances the weight.
+    preload_geometry: str = "second_order"
 
     def __post_init__(self) -> None:
         # options are checked once, here; the derivation's use sites rely on it and restate no allowed values

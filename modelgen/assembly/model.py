@@ -161,6 +161,12 @@ class SymbolicModel:
     #: evaluate a tabulated contact wheel by wheel with its loaded branches only (``split_contact_functions``);
     #: the single wheelset keeps every branch (its functions as derived since the thesis tables were checked)
     split_wheels: bool = True
+    #: the contact outputs of each axle the balances use (``w_symbols``): the planar wheelset's, or a
+    #: three-dimensional one's (``tabulated/table_contact.SPATIAL_OUTPUTS``)
+    contact_outputs: tuple = CONTACT_OUTPUTS
+    #: each wheelset's (flange clearance, two-point band, derailment excursion) for the structure block when the
+    #: layout knows them (a contact table's, m); empty: from the profiles
+    flanges: list = field(default_factory=list)
 
     def group_of(self, axle: int):
         """The contact (this model, or one of its ``extra_groups``) of axle ``axle`` (0-based)."""
@@ -175,8 +181,14 @@ class SymbolicModel:
         x, V = self.state_symbols, self.param_symbols["V"]
         subs = {}
         for a, idx in enumerate(self.axle_states):
-            g, tr = self.group_of(a), self.tracks[a]
+            g = self.group_of(a)
             st = g.contact_state
+            if not self.tracks:  # a three-dimensional wheelset: its contact takes its own states
+                on_axle = dict(zip(st.coordinates(), [x[i] for i in idx], strict=True))
+                for k, w in zip(self.contact_outputs, self.w_symbols[a], strict=True):
+                    subs[w] = sp.sympify(select(g.contact_conditions, g.contact, k)).xreplace(on_axle)
+                continue
+            tr = self.tracks[a]
             rails = (tr.get("rail_left"), tr.get("rail_right")) if len(idx) == 4 else (x[idx[4]], x[idx[5]])
             on_track = {st.y: x[idx[0]], st.psi: x[idx[1]], st.yd: x[idx[2]],
                         st.psid: x[idx[3]] + V * tr.get("curvature"), st.yr_l: rails[0], st.yr_r: rails[1],
@@ -196,7 +208,7 @@ class SymbolicModel:
             free |= sp.sympify(e).free_symbols
         for g in [self, *self.extra_groups]:
             for r in g.contact.values():
-                for k in CONTACT_OUTPUTS + tuple(key for key, _, _ in self.report):
+                for k in tuple(self.contact_outputs) + tuple(key for key, _, _ in self.report):
                     free |= sp.sympify(r[k]).free_symbols
         ins = {s.name for s in self.input_symbols}
         names = {n for n, s in self.param_symbols.items() if s in free and n not in ins} | {"V"}

@@ -24,6 +24,7 @@ from pathlib import Path
 
 from railhunt.modelgen import registry
 from railhunt.modelgen.options import CHOICES, OPTION_SETS, Options
+from railhunt.modelgen.assembly.spatial_spec import SpatialSpecError, load_spatial
 from railhunt.modelgen.physics import elements
 from railhunt.modelgen.tabulated.tables import check_files, check_pair, source_digest
 
@@ -34,14 +35,14 @@ else:  # pragma: no cover
 
 #: The specs shipped with railhunt (the thesis's models and the example vehicles).
 SPEC_DIR = Path(__file__).resolve().parents[1] / "specs"
-LAYOUTS = ("single_wheelset", "trucks", "wagon")
+LAYOUTS = ("single_wheelset", "trucks", "wagon", "spatial")
 PROFILES = ("new_wheel", "conical", "conical_flange")
 #: Flexible rails (eq 2.36, the thesis's) or rigid ones; the new wheel's flange contact needs the moving rail.
 TRACKS = ("flexible", "rigid")
 KEYS = {"name": str, "description": str, "extends": str, "layout": str, "profile": (str, dict), "options": str,
         "carbody": dict, "trucks": list, "axles": list, "track": str, "bump_stops": bool, "bolster": bool,
         "values": dict, "derivation": dict, "elements": list,
-        "wheelset_profiles": dict}
+        "wheelset_profiles": dict, "bodies": list, "contact_table": str}
 TRUCK_KEYS = {"x": (int, float), "axles": list}
 CARBODY_KEYS = {"free": bool, "dofs": list}
 #: a free carbody's degrees of freedom (the thesis's, chapter 4: all three)
@@ -87,6 +88,8 @@ class VehicleSpec:
     carbody_dofs: tuple = CARBODY_DOFS
     #: wheelsets with another profile than ``profile``: (wheelset, profile name, tabulated pair or None), sorted
     wheelset_profiles: tuple = ()
+    #: a three-dimensional vehicle's bodies, elements and contact table (``spatial_spec.SpatialSpec``), else None
+    spatial: object = None
 
     def profile_of_wheelset(self, i: int) -> tuple[str, object]:
         """(profile name, tabulated pair or None) of wheelset ``i`` (0-based, from the front)."""
@@ -97,6 +100,8 @@ class VehicleSpec:
 
     @property
     def n_wheelsets(self) -> int:
+        if self.spatial is not None:
+            return len(self.spatial.wheelsets())
         return 1 if self.layout == "single_wheelset" else sum(len(a) for _, a in self.trucks)
 
     def bodies(self) -> dict[str, str]:
@@ -250,19 +255,11 @@ def load_spec(path: str | Path) -> VehicleSpec:
     layout = data.get("layout", "trucks")
     if layout not in LAYOUTS:
         raise _err(src, "layout", f"{layout!r}: choose {' or '.join(LAYOUTS)}")
+    if layout == "spatial":
+        return _load_spatial(src, data, texts, path.parent)
     profile, pair = _profile(src, "profile", data.get("profile", "new_wheel"), path.parent)
     derivation = data.get("derivation", {})
-
-
-    valid = {f.name: f for f in _fields(Options)}
-    for k, v in derivation.items():
-        if k not in valid:
-            raise _err(src, f"derivation.{k}", f"unknown derivation option (known: {', '.join(sorted(valid))})")
-        default = getattr(Options(), k)
-        if type(v) is not type(default):
-            raise _err(src, f"derivation.{k}", f"must be a {type(default).__name__} like the default {default!r}")
-        if k in CHOICES and v not in CHOICES[k]:
-            raise _err(src, f"derivation.{k}", f"{v!r}: choose one of {', '.join(CHOICES[k])}")
+    _check_derivation(src, derivation)
     per_wheelset = []
     for w, v in sorted(data.get("wheelset_profiles", {}).items()):
         if layout == "single_wheelset":
@@ -376,6 +373,45 @@ def load_spec(path: str | Path) -> VehicleSpec:
     _check_restoring(spec, src)
     _check_axle_spacing(spec, src)
     return spec
+
+
+def _check_derivation(src: str, derivation: dict) -> None:
+    valid = {f.name: f for f in _fields(Options)}
+    for k, v in derivation.items():
+        if k not in valid:
+            raise _err(src, f"derivation.{k}", f"unknown derivation option (known: {', '.join(sorted(valid))})")
+        default = getattr(Options(), k)
+        if type(v) is not type(default):
+            raise _err(src, f"derivation.{k}", f"must be a {type(default).__name__} like the default {default!r}")
+        if k in CHOICES and v not in CHOICES[k]:
+            raise _err(src, f"derivation.{k}", f"{v!r}: choose one of {', '.join(CHOICES[k])}")
+
+
+def _load_spatial(src: str, data: dict, texts: list[str], folder: Path) -> VehicleSpec:
+    """A three-dimensional vehicle (``spatial_spec.py``): model-wide [values], the bodies, elements and table."""
+    derivation = data.get("derivation", {})
+    _check_derivation(src, derivation)
+    options = data.get("options", "thesis")
+    if options not in OPTION_SETS:
+        raise _err(src, "options", f"{options!r}: choose one of {', '.join(sorted(OPTION_SETS))}")
+    values = {}
+    for k, v in data.get("values", {}).items():
+        key = f"values.{k}"
+        if "@" in k:
+            raise _err(src, key, "a spatial spec takes model-wide values; give an element its own k or c in "
+                                 "[[elements]]")
+        try:
+            values[k] = registry.get(k).check(_number(src, key, v))
+        except (KeyError, ValueError) as e:
+            raise _err(src, key, str(e).strip('"')) from None
+    try:
+        spatial = load_spatial(src, data, folder, values)
+    except SpatialSpecError as e:
+        raise SpecError(str(e)) from None
+    return VehicleSpec(data["name"], data.get("description", data["name"]), "spatial", "table", options, True, (),
+                       values, src, hashlib.sha256("\n".join(texts).encode()).hexdigest(),
+                       derivation=tuple(sorted(derivation.items())), folder=str(folder),
+                       elements=spatial.elements, spatial=spatial)
 
 
 def _check_values(spec: VehicleSpec, raw: dict, src: str) -> dict[str, float]:
@@ -539,6 +575,8 @@ def spec_hash_blob(spec: VehicleSpec) -> bytes:
 
     if spec.contact_pair is not None:
         blob["contact"] = source_digest(spec.contact_pair, spec.folder)
+    if spec.spatial is not None:
+        blob["contact_table"] = spec.spatial.table_sha256
     for w, _, pair in spec.wheelset_profiles:
         if pair is not None:
             blob[f"contact@{w}"] = source_digest(pair, spec.folder)

@@ -58,7 +58,7 @@ def build_functions(spec: SymbolicModel, sx_from_sympy, split_wheels: bool = Tru
     gx, gw = G_x(x, u, p, wv_q)
     gp, gw_p = G_p(x, u, p, wv_q)
     gu = G_u(x, u, p, wv_q)
-    nw = len(CONTACT_OUTPUTS)
+    nw = len(spec.contact_outputs)
     # dw/dx is block-sparse: the contact outputs of axle i depend only on its own states
     blocks = []
     for i, idx in enumerate(spec.axle_states):
@@ -86,11 +86,11 @@ def _contact_functions(spec: SymbolicModel, g, cname: str, pnames: list[str], ps
     """(W, dW/dq, dW/dp, report) of one profile's contact (``g``: the model, or one of its
     ``extra_groups``), its CasADi Functions named ``cname``..."""
     st = g.contact_state
-    qsyms = [st.y, st.psi, st.yd, st.psid, st.yr_l, st.yr_r, st.rest_l, st.rest_r]
+    qsyms = st.coordinates()
     # One wheelset's contact, shared by every axle: one Function per contact regime, selected by a Switch on
     # the regime index of eq 2.44, so that only the active regime is evaluated (an if_else over the five regimes
     # would evaluate all of them, and their Jacobians, at every call).
-    q = ca.SX.sym("q", 8)
+    q = ca.SX.sym("q", len(qsyms))
     pc = ca.SX.sym("p", len(psyms))
     order = [r for r, _ in g.contact_conditions]  # right flange, right two-point, left flange, ..., tread
     split = split_wheels and spec.split_wheels and bool(g.wheel_cases)
@@ -98,7 +98,7 @@ def _contact_functions(spec: SymbolicModel, g, cname: str, pnames: list[str], ps
     branches = {kind: [] for kind in ("w", "jq", "jp")}
     for r in ([] if split else order):
         calls = SplineCalls()
-        vals = ca.vertcat(*sx_from_sympy([g.contact[r][k] for k in CONTACT_OUTPUTS], {"q": qsyms, "p": psyms},
+        vals = ca.vertcat(*sx_from_sympy([g.contact[r][k] for k in spec.contact_outputs], {"q": qsyms, "p": psyms},
                                          q, pc, splines=calls))
         w_r, _ = calls.resolve(vals, [], splines)
         _, (jq, jp) = calls.resolve(vals, [q, pc], splines)
@@ -135,7 +135,7 @@ def _contact_functions(spec: SymbolicModel, g, cname: str, pnames: list[str], ps
         pick = ca.Function.conditional(f"{cname}_regime_rule",
                                        [index_fn(f"{cname}_regime_excursion", g.excursion_conditions)],
                                        regime_fn)
-        qm, pm = ca.MX.sym("q", 8), ca.MX.sym("p", len(psyms))
+        qm, pm = ca.MX.sym("q", len(qsyms)), ca.MX.sym("p", len(psyms))
         in_layer = ca.Function(f"{cname}_in_layer", [q, pc], [inside])
         regime_fn = ca.Function(f"{cname}_regime_sliding", [qm, pm], [pick(in_layer(qm, pm), qm, pm)],
                                 ["q", "p"], ["k"])
@@ -168,7 +168,7 @@ def _body_functions(spec: SymbolicModel, psyms: list, sx_from_sympy):
     name = spec.name
     n, nu, na = len(spec.state_symbols), len(spec.input_symbols), len(spec.axle_states)
     xs, us, ps = ca.SX.sym("x", n), ca.SX.sym("u", nu), ca.SX.sym("p", len(psyms))
-    ws = ca.SX.sym("w", na * len(CONTACT_OUTPUTS))
+    ws = ca.SX.sym("w", na * len(spec.contact_outputs))
     wsyms = [s for group in spec.w_symbols for s in group]
     gvals = sx_from_sympy(spec.body_rhs + [e for _, e in spec.extra_outputs],
                           {"x": spec.state_symbols, "u": spec.input_symbols, "p": psyms, "w": wsyms}, xs, us, ps, ws)
@@ -186,8 +186,11 @@ def _axle_coordinates(spec: SymbolicModel, a: int, x, u, p, i_V: int, n_p: int):
     """(q, dq/du, dq/dp) of axle ``a``: its contact's coordinates (y, psi, yd, psid, y_rail_L, y_rail_R, rest_L,
     rest_R) on the actual track, the absolute yaw rate psi_dot + V kappa, the rails' positions (rigid rails: at
     their rest positions) and rest positions, and the map's derivatives for jac_u and jac_p by the chain rule."""
-    idx, tr = spec.axle_states[a], spec.tracks[a]
+    idx = spec.axle_states[a]
     nu = u.numel()
+    if not spec.tracks:  # a three-dimensional wheelset on the design track: its contact takes its own states
+        return ca.vertcat(*[x[k] for k in idx]), ca.MX(len(idx), nu), ca.MX(len(idx), n_p)
+    tr = spec.tracks[a]
     # (a model built without track inputs sees the design track: zero curvature, rails at rest)
     iu = {qn: spec.input_symbols.index(tr.symbols[qn]) for qn in ("curvature", "rail_left", "rail_right")
           if qn in tr.symbols}

@@ -25,6 +25,7 @@ import sympy as sp
 
 from railhunt.modelgen import registry
 from railhunt.modelgen.assembly.layouts import Topology, assemble, assemble_single_wheelset, assemble_wagon
+from railhunt.modelgen.assembly.spatial import assemble_spatial
 from railhunt.modelgen.assembly.model import SymbolicModel
 from railhunt.modelgen.assembly.spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
 from railhunt.modelgen.assembly.structure import structure_block
@@ -126,11 +127,14 @@ def element_entry(e) -> dict:
     """The manifest's description of one spec suspension element (``modelgen/physics/elements.py``): its bodies, its two
     attachment points (m, each in its body's frame), its axis and its parameters' names in the model."""
     return {"name": e.name, "kind": e.kind, "bodies": list(e.bodies), "points_m": [list(pt) for pt in e.points],
-            "axis": e.axis, "parameters": {base: registry.scoped(base, e.name) for base in ELEMENT_PARAMETERS[e.kind]}}
+            "axis": e.axis, "parameters": {base: e.parameter(base) for base in ELEMENT_PARAMETERS[e.kind]
+                                            if not e.parameters or base in dict(e.parameters)}}
 
 
 def derive(spec: VehicleSpec, opts: Options) -> SymbolicModel:
     """The symbolic model of a spec, whatever its layout (single wheelset, trucks, wagon)."""
+    if spec.layout == "spatial":
+        return assemble_spatial(spec.name, spec.description, spec.spatial, opts)
     rigid = spec.track == "rigid"
     profile = profiles_of(spec)
     if spec.layout == "single_wheelset":
@@ -218,8 +222,10 @@ def generate_into(model: str | VehicleSpec, opts: Options | None, outdir: Path,
     smooth, regularised = smooth_rhs(vspec, opts, funcs)
     timing["casadi_s"] = time.perf_counter() - t0
     n_w = len(spec.axle_layout)
-    profiles = profiles_of(vspec)
-    flanges = [flange_of(prof) for prof in (profiles if isinstance(profiles, list) else [profiles] * n_w)]
+    flanges = spec.flanges
+    if not flanges:
+        profiles = profiles_of(vspec)
+        flanges = [flange_of(prof) for prof in (profiles if isinstance(profiles, list) else [profiles] * n_w)]
     structure = structure_block(spec.bodies, [s.tag for s in spec.states], [s.tag for s in spec.inputs],
                                 [s.tag for s in out_signals], spec.axle_layout, spec.kind, flanges)
     structure["track"] = spec.track_block()

@@ -51,6 +51,10 @@ class WheelsetState:
     rest_l: sp.Expr = sp.Integer(0)
     rest_r: sp.Expr = sp.Integer(0)
 
+    def coordinates(self) -> list:
+        """The coordinates the wheelset's contact Function takes, in its order."""
+        return [self.y, self.psi, self.yd, self.psid, self.yr_l, self.yr_r, self.rest_l, self.rest_r]
+
     def mirror_map(self) -> dict:
         """S: lateral motion and yaw negated, rails exchanged (y_rail,L <-> -y_rail,R)."""
         m = {self.y: -self.y, self.psi: -self.psi, self.yd: -self.yd, self.psid: -self.psid,

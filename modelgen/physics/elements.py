@@ -9,9 +9,16 @@ coordinates (eqs 3.1-3.4, 4.1-4.11): a body has lateral y, yaw psi and roll phi
 geometry, ``modelgen/physics/track.py``), and a point at body coordinates (x, y, z) -- x forward, y to the left, z up,
 metres from the body's centre of mass -- moves by
 
-    longitudinal  dx = -psi y
+    longitudinal  dx = chi z - psi y
     lateral       dy = y_body + psi x - phi z
-    vertical      dz = phi y          (bounce and pitch are not modelled)
+    vertical      dz = z_body + phi y - chi x
+
+with the bounce z_body and pitch chi of a three-dimensional body (layout "spatial"; a planar body has neither,
+and its terms are the thesis's).  A preloaded element (a vertical spring carrying its share of the weight,
+``modelgen/assembly/spatial.py``) also needs the second-order vertical displacement of its points, the
+-(phi^2 + chi^2) z / 2 of the z row of the yaw-pitch-roll rotation Rz(psi) Ry(chi) Rx(phi): a constant force
+at a point that rises or falls as the body rolls or pitches has the geometric stiffness of that potential (a
+carbody standing on springs below its centre of mass is an inverted pendulum; ``BodyMotion.rise``).
 
 The thesis's secondary lateral attachment h_cs below the carbody's centre of mass is the point z = -h_cs, and
 its secondary vertical springs at +-d_s are two z elements at y = +-d_s (-2 k_sz d_s^2 phi, eq 4.11).
@@ -50,6 +57,12 @@ class Element:
     bodies: tuple[str, str]
     points: tuple[tuple[float, float, float], tuple[float, float, float]]  # m, in each body's frame
     axis: str = "y"
+    #: (registry base, parameter name) of each parameter named in the spec (a spatial spec's ``k = "k_sy"``);
+    #: an absent one is the element's own, ``k_e@<name>``
+    parameters: tuple = ()
+
+    def parameter(self, base: str) -> str:
+        return dict(self.parameters).get(base, f"{base}@{self.name}")
 
 
 @dataclass(frozen=True)
@@ -64,23 +77,38 @@ class BodyMotion:
     phid: sp.Expr
     lateral: sp.Expr = sp.Integer(0)
     heading: sp.Expr = sp.Integer(0)
+    #: bounce and pitch of a three-dimensional body, and their rates (0 for a planar one)
+    z: sp.Expr = sp.Integer(0)
+    chi: sp.Expr = sp.Integer(0)
+    zd: sp.Expr = sp.Integer(0)
+    chid: sp.Expr = sp.Integer(0)
 
     def point(self, axis: str, r) -> tuple[sp.Expr, sp.Expr]:
-        """Displacement (m) and velocity (m/s) along ``axis`` of the body point ``r`` = (x, y, z)."""
-        rx, ry, rz = (sp.nsimplify(v) if isinstance(v, (int, float)) else sp.sympify(v) for v in r)
+        """Displacement (m) and velocity (m/s) along ``axis`` of the body point ``r`` = (x, y, z), to first order."""
+        rx, ry, rz = _coords(r)
         psi = self.psi + self.heading
         if axis == "x":
-            return -psi * ry, -self.psid * ry
+            return self.chi * rz - psi * ry, self.chid * rz - self.psid * ry
         if axis == "y":
             return self.y + self.lateral + psi * rx - self.phi * rz, self.yd + self.psid * rx - self.phid * rz
-        return self.phi * ry, self.phid * ry
+        return self.z + self.phi * ry - self.chi * rx, self.zd + self.phid * ry - self.chid * rx
+
+    def rise(self, r) -> sp.Expr:
+        """The second-order part of the vertical displacement (m) of the body point ``r``: -(phi^2 + chi^2) z / 2
+        (the z row of Rz(psi) Ry(chi) Rx(phi) to second order; yaw does not enter it)."""
+        rz = _coords(r)[2]
+        return -(self.phi ** 2 + self.chi ** 2) * rz / 2
+
+
+def _coords(r) -> tuple:
+    return tuple(sp.nsimplify(v) if isinstance(v, (int, float)) else sp.sympify(v) for v in r)
 
 
 FIXED = BodyMotion(*(sp.Integer(0),) * 6)
 
 
 def _coordinates(m: BodyMotion) -> set:
-    return {s for e in (m.y, m.psi, m.phi) for s in sp.sympify(e).free_symbols}
+    return {s for e in (m.y, m.psi, m.phi, m.z, m.chi) for s in sp.sympify(e).free_symbols}
 
 
 def spring_damper_forces(a: BodyMotion, ra, b: BodyMotion, rb, axis: str, k, c) -> dict:
@@ -111,11 +139,15 @@ def primary_suspension(wheelset: BodyMotion, frame: BodyMotion, k_px, c_px, k_py
     return {s: sp.expand(f) for s, f in q.items()}
 
 
-def generalised_forces(elements, bodies: dict[str, BodyMotion], param, centre_plate_torque, law: str) -> dict:
+def generalised_forces(elements, bodies: dict[str, BodyMotion], param, centre_plate_torque, law: str,
+                       preload=None, rise: bool = False) -> dict:
     """{coordinate symbol: generalised force} of ``elements`` (N on a lateral coordinate, N m on an angle).
 
     ``param(base, element)`` gives an element's parameter symbol; ``centre_plate_torque(rate, T_0, C_0, law)``
-    is eq 3.8's law (``assembly.centre_plate_torque``)."""
+    is eq 3.8's law (``assembly.centre_plate_torque``).  ``preload(element)``: the constant force (N) a spring
+    carries at the loaded equilibrium, on its first body along its axis (a three-dimensional vehicle's vertical
+    springs, ``modelgen/assembly/spatial.py``), or None; with ``rise`` it also acts through the second-order rise
+    of the two points (``BodyMotion.rise``), its geometric stiffness."""
     q: dict = {}
 
     def add(sym, f):
@@ -135,12 +167,17 @@ def generalised_forces(elements, bodies: dict[str, BodyMotion], param, centre_pl
                 for s in sp.sympify(psi).free_symbols:
                     add(s, sign * moment * sp.diff(psi, s))
             continue
-        axis = "y" if el.kind == "bump_stop" else el.axis
+        axis = el.axis
         da, va = a.point(axis, el.points[0])
         db, vb = b.point(axis, el.points[1])
         stretch, rate = da - db, va - vb
+        f0 = preload(el) if preload is not None else None
+        if f0 is not None and rise and axis == "z":
+            lift = a.rise(el.points[0]) - b.rise(el.points[1])
+            for s in _coordinates(a) | _coordinates(b):
+                add(s, sp.expand(f0 * sp.diff(lift, s)))
         if el.kind == "spring_damper":
-            force = -param("k_e", el) * stretch - param("c_e", el) * rate
+            force = -param("k_e", el) * stretch - param("c_e", el) * rate + (f0 if f0 is not None else 0)
         else:
             k, d = param("k_e", el), param("d_e", el)
             force = -sp.Piecewise((k * (stretch - d), stretch > d), (k * (stretch + d), stretch < -d), (0, True))

@@ -47,8 +47,10 @@ def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=Non
                                    f"Jacobian is singular: nothing restores it; give it a stiffness)") from None
         x = x + dx
         scale = max(1.0, np.max(np.abs(J)) * 1e-6)
-        # at the round-off floor the residual stops falling while the step is already negligible: converged
-        if np.max(np.abs(dx)) <= 1e-14 * max(1.0, np.max(np.abs(x))) and res < 1e-9 * scale:
+        # at the round-off floor the residual stops falling while the step is already negligible: converged (a
+        # three-dimensional vehicle's floor is about 1e-11: its vertical balances cancel forces of 1e5 N, and its
+        # nearly free whole-vehicle motion turns that noise into steps of 1e-14)
+        if np.max(np.abs(dx)) <= 1e-12 * max(1.0, np.max(np.abs(x))) and res < 1e-9 * scale:
             return x
     raise EquilibriumError(f"Newton did not converge in {max_iter} iterations (residual {res:.3e})")
 

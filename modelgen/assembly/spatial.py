@@ -1,0 +1,239 @@
+"""The three-dimensional layout (``layout = "spatial"``): rigid bodies with any subset of lateral y, vertical z,
+roll phi, pitch chi and yaw psi (wheelsets: y, z, phi, psi and the spin perturbation beta), suspension elements
+between attachment points (``physics/elements.py``), the static preloads of the vertical springs, and wheelsets
+on a contact table (``tabulated/table_contact.py``).  docs/model.md, "Three-dimensional vehicles".
+
+Balances (small angles, track-following frame, coordinates measured from the loaded equilibrium): for every
+body and freedom, m q'' = Q (y, z) or I q'' = Q (phi, chi, psi) with Q the elements' generalised forces by virtual
+work, gravity -m g on z, and on a wheelset its contact.  The spinning wheelset's angular momentum
+H = I_wx phi' e_x + I_wz psi' e_z + I_wy Omega (-psi, 1, phi) (spin Omega = V/r_c + beta about the yawed and
+rolled axle) gives, with dH/dt = M to first order,
+
+    I_wx phi'' = M_x + I_wy Omega psi',    I_wz psi'' = M_z - I_wy Omega phi',    I_wy beta' = M . axle.
+
+Preloads: each vertical spring carries a constant force F0 at zero deflection such that the vehicle at rest with
+every coordinate zero is in equilibrium.  The F0 and the wheels' vertical loads are the least-squares
+(minimum-norm) solution of the bodies' vertical, roll and pitch balances at rest, linear in the masses times g:
+unique for a statically determinate vehicle (the Cooperrider car: each secondary spring m_c g / 4, each
+primary (m_c + 2 m_f) g / 8); for an indeterminate one the minimum-norm share.  A body the balances cannot hold
+(no element carries it in some vertical freedom) is named.  The wheelsets' heights follow from their contact
+(the table's load N0 at the centre; the runtime's equilibrium absorbs the difference, micrometres).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import sympy as sp
+
+from railhunt.modelgen import registry
+from railhunt.modelgen.assembly.model import Signal, StateBook, SymbolicModel, parameter_symbols
+from railhunt.modelgen.assembly.spatial_spec import MASS_PARAMETERS, SpatialSpec, SpatialSpecError
+from railhunt.modelgen.assembly.structure import AxleLayout, Tag
+from railhunt.modelgen.options import Options
+from railhunt.modelgen.physics.elements import FIXED, BodyMotion, generalised_forces
+from railhunt.modelgen.tabulated import table_contact
+from railhunt.modelgen.tabulated.table_contact import SPATIAL_OUTPUTS, SPATIAL_REPORT, SpatialWheelset
+from railhunt.solvers.wheelrail import contact_table
+
+#: freedom -> (unit, rate unit, what, what its rate is, which inertia: index into MASS_PARAMETERS' (m, I_x, I_y,
+#: I_z))
+FREEDOM_INFO = {"y": ("m", "m/s", "lateral displacement", "lateral velocity", 0),
+                "z": ("m", "m/s", "vertical displacement", "vertical velocity", 0),
+                "phi": ("rad", "rad/s", "roll angle", "roll rate", 1),
+                "chi": ("rad", "rad/s", "pitch angle", "pitch rate", 2),
+                "psi": ("rad", "rad/s", "yaw angle", "yaw rate", 3)}
+#: the freedoms whose balances the preloads and wheel loads must satisfy at rest
+VERTICAL = ("z", "phi", "chi")
+#: the state order of a wheelset: its contact Function's coordinates (``SpatialWheelset``)
+WHEELSET_ORDER = ("y", "z", "phi", "psi")
+#: a static imbalance above this share of the vehicle's weight means the balances cannot hold a body
+STATIC_TOL = 1e-9
+#: sections 3.3.1 / 4.3.1's disturbance of a hunting run: leading wheelset of each truck 6.35 mm, trailing
+#: 3 mm; 1 mrad of yaw and 0.01 m/s lateral velocity on each
+THESIS_DISTURBANCE = {"lead": 0.00635, "trail": 0.003, "psi": 0.001, "yd": 0.01}
+
+
+def _states(spec: SpatialSpec, book: StateBook) -> tuple[dict, dict]:
+    """Create the states (each wheelset contiguous in its contact's order, then the other bodies) and return
+    each body's ``BodyMotion`` and, per wheelset, its ``SpatialWheelset`` of state symbols."""
+    motions, wheelsets = {"ground": FIXED}, {}
+    label = {"wheelset": "wheelset", "truck_frame": "truck frame", "carbody": "carbody"}
+    ordered = spec.wheelsets() + [b for b in spec.bodies if b.kind == "truck_frame"] + [
+        b for b in spec.bodies if b.kind == "carbody"]
+    for b in ordered:
+        book.body(b.name, b.kind, f"{label[b.kind]} {b.name}")
+        free = [f for f in (WHEELSET_ORDER if b.kind == "wheelset" else b.freedoms) if f in b.freedoms]
+        coords, rates = {}, {}
+        for f in free:
+            unit, _, what, _, _ = FREEDOM_INFO[f]
+            coords[f] = book.add(f"{f}_{b.name}", unit, f"{label[b.kind]} {b.name} {what}", b.name, f)
+        for f in free:
+            _, unit, _, what, _ = FREEDOM_INFO[f]
+            rates[f] = book.add(f"{f}d_{b.name}", unit, f"{label[b.kind]} {b.name} {what}", b.name, f, rate=True)
+        beta = sp.Integer(0)
+        if "beta" in b.freedoms:
+            beta = book.add(f"beta_{b.name}", "rad/s", f"{label[b.kind]} {b.name} spin perturbation (spin V/r_c + "
+                                                        f"beta)", b.name, "beta", rate=True)
+        zero = sp.Integer(0)
+        motions[b.name] = BodyMotion(coords.get("y", zero), coords.get("psi", zero), coords.get("phi", zero),
+                                     rates.get("y", zero), rates.get("psi", zero), rates.get("phi", zero),
+                                     z=coords.get("z", zero), chi=coords.get("chi", zero), zd=rates.get("z", zero),
+                                     chid=rates.get("chi", zero))
+        if b.kind == "wheelset":
+            wheelsets[b.name] = SpatialWheelset(coords["y"], coords["z"], coords["phi"], coords["psi"], rates["y"],
+                                                rates["z"], rates["phi"], rates["psi"], beta)
+    return motions, wheelsets
+
+
+class _Parameters:
+    """The symbols of a spatial model's parameters: the registry's, each element's own (``k_e@<name>``) and the
+    primary stiffnesses k_px, k_py of each wheelset as its inputs (the semi-active laws' handle)."""
+
+    def __init__(self, spec: SpatialSpec):
+        self.p = parameter_symbols()
+        self.inputs: dict[str, sp.Symbol] = {}
+        self.signals: list[Signal] = []
+        index = {w.name: i + 1 for i, w in enumerate(spec.wheelsets())}
+        for base in registry.INPUTS:
+            for w in spec.wheelsets():
+                name = f"{base}{index[w.name]}"
+                if any(e.parameter("k_e") == base and w.name in e.bodies for e in spec.elements):
+                    self.inputs[(base, w.name)] = sp.Symbol(name, real=True)
+                    self.signals.append(Signal(name, "N/m", f"{registry.get(base).meaning}, wheelset "
+                                                            f"{index[w.name]}", Tag(w.name, base)))
+
+    def __call__(self, base: str, el):
+        # a spatial element names every parameter it has (its own ones as k_e@<name>, spatial_spec.py)
+        if not _given(el, base):
+            return sp.Integer(0)
+        name = el.parameter(base)
+        for w in el.bodies:
+            if (name, w) in self.inputs:
+                return self.inputs[(name, w)]
+        return self.p.setdefault(name, sp.Symbol(name, real=True))
+
+
+def _given(el, base: str) -> bool:
+    return base in dict(el.parameters)
+
+
+def _static_loads(spec: SpatialSpec, table: contact_table.ContactTable, p: dict) -> tuple[dict, dict]:
+    """({element name: preload F0 (sympy, N)}, {(wheelset, side): static vertical wheel load (sympy, N)}) from
+    the balances at rest (module docstring)."""
+    preloaded = [e for e in spec.elements if e.kind == "spring_damper" and e.axis == "z" and _given(e, "k_e")]
+    a0 = float(np.interp(0.0, table.y_m, table.a_w_m))
+    rows = [(b, f) for b in spec.bodies for f in VERTICAL if f in b.freedoms]
+    wheels = [(w.name, s) for w in spec.wheelsets() for s in ("left", "right")]
+    masses = sorted({MASS_PARAMETERS[b.kind][0] for b in spec.bodies})
+    A = np.zeros((len(rows), len(preloaded) + len(wheels)))
+    B = np.zeros((len(rows), len(masses)))
+    for r, (b, f) in enumerate(rows):
+        for j, e in enumerate(preloaded):
+            for end, sign in ((0, 1.0), (1, -1.0)):
+                if e.bodies[end] == b.name:
+                    x, y, _ = e.points[end]
+                    A[r, j] += sign * {"z": 1.0, "phi": y, "chi": -x}[f]
+        for k, (w, s) in enumerate(wheels):
+            if w == b.name:
+                A[r, len(preloaded) + k] = {"z": 1.0, "phi": a0 if s == "left" else -a0, "chi": 0.0}[f]
+        if f == "z":
+            B[r, masses.index(MASS_PARAMETERS[b.kind][0])] = 1.0
+    P = np.linalg.lstsq(A, B, rcond=None)[0] if A.size else np.zeros((0, len(masses)))
+    weight = {m: registry.default(m, {}) for m in masses}
+    res = (A @ P - B) @ np.array([weight[m] for m in masses])
+    total = sum(weight[MASS_PARAMETERS[b.kind][0]] for b in spec.bodies)
+    if res.size and np.max(np.abs(res)) > STATIC_TOL * total:
+        b, f = rows[int(np.argmax(np.abs(res)))]
+        raise SpatialSpecError(f"{b.name}: the vehicle has no static equilibrium: body {b.name} sinks in {f} (no "
+                               f"vertical spring carries it there; give it a z element to another body or drop "
+                               f"the freedom)")
+    g = p["g"]
+
+    def share(c: float):
+        # the least-squares shares of a determinate vehicle are simple fractions (1/4, 1/8): exact where they are
+        f = Fraction(c).limit_denominator(10_000)
+        return sp.Rational(f.numerator, f.denominator) if abs(float(f) - c) < 1e-12 else sp.Float(c, 17)
+
+    def load(row):
+        return g * sum(share(c) * p[m] for c, m in zip(row, masses, strict=True) if abs(c) > 1e-15)
+
+    preload = {e.name: load(P[j]) for j, e in enumerate(preloaded)}
+    wheel = {wk: load(P[len(preloaded) + k]) for k, wk in enumerate(wheels)}
+    return preload, wheel
+
+
+def _balances(spec: SpatialSpec, motions: dict, wheelsets: dict, Q: dict, w: dict, p: dict, r_c: float) -> dict:
+    """{state: its rate} of every body (module docstring); ``w[wheelset]``: its contact output symbols."""
+    xdot = {}
+    for b in spec.bodies:
+        m = motions[b.name]
+        inertia = [p[n] for n in MASS_PARAMETERS[b.kind]]
+        coord = {"y": (m.y, m.yd), "z": (m.z, m.zd), "phi": (m.phi, m.phid), "chi": (m.chi, m.chid),
+                 "psi": (m.psi, m.psid)}
+        force = {f: Q.get(coord[f][0], 0) for f in coord}
+        force["z"] = force["z"] - inertia[0] * p["g"]
+        if b.kind == "wheelset":
+            st, c = wheelsets[b.name], w[b.name]
+            omega = p["V"] / sp.Float(r_c) + st.beta
+            force["y"] += c["Fy"]
+            force["z"] += c["Fz"]
+            force["phi"] += c["Mx"] + p["I_wy"] * omega * st.psid
+            force["psi"] += c["Mz"] - p["I_wy"] * omega * st.phid
+            if isinstance(st.beta, sp.Symbol):
+                xdot[st.beta] = c["M_axle"] / p["I_wy"]
+        for f in b.freedoms:
+            if f == "beta":
+                continue
+            q, qd = coord[f]
+            xdot[q] = qd
+            xdot[qd] = force[f] / inertia[FREEDOM_INFO[f][4]]
+    return xdot
+
+
+def assemble_spatial(name: str, description: str, spec: SpatialSpec, opts: Options) -> SymbolicModel:
+    """The symbolic model of a three-dimensional vehicle."""
+    table = contact_table.read(spec.table)
+    geo = table_contact.geometry(table)
+    book = StateBook()
+    motions, wheelsets = _states(spec, book)
+    params = _Parameters(spec)
+    p = params.p
+    preload, wheel_loads = _static_loads(spec, table, p)
+    Q = generalised_forces(spec.elements, motions, params, None, "", preload=lambda e: preload.get(e.name),
+                           rise=opts.preload_geometry == "second_order")
+    st = SpatialWheelset.symbols()
+    contact = table_contact.spatial_contact(st, p, table, opts)
+    w_syms = {wn: {k: sp.Symbol(f"w{i + 1}_{k}", real=True) for k in SPATIAL_OUTPUTS}
+              for i, wn in enumerate(wheelsets)}
+    xdot = _balances(spec, motions, wheelsets, Q, w_syms, p, geo.r_c)
+    syms = book.symbols
+    index = {s: i for i, s in enumerate(syms)}
+    axle_states = [[index[s] for s in ws.coordinates()] for ws in wheelsets.values()]
+    layout = []
+    for wn in wheelsets:
+        body = spec.body(wn)
+        mates = [b for b in spec.wheelsets() if b.truck == body.truck]
+        layout.append(AxleLayout(wn, body.truck, body.at[0] == max(b.at[0] for b in mates)))
+    x0 = [0.0] * len(syms)
+    for ax, idx in zip(layout, axle_states, strict=True):
+        x0[idx[0]] = THESIS_DISTURBANCE["lead" if ax.leading else "trail"]
+        x0[idx[3]], x0[idx[4]] = THESIS_DISTURBANCE["psi"], THESIS_DISTURBANCE["yd"]
+    even = {"z", "chi", "beta"}
+    sign = [1 if s.tag.what in even else -1 for s in book.states]
+    statics = [(Signal(f"Q0_{wn}_{side[0].upper()}", "N", f"static vertical load of the {side} wheel of "
+                       f"{wn} at rest (the balances' share of the weight)"), load)
+               for (wn, side), load in wheel_loads.items()]
+    statics += [(Signal(f"F0_{en}", "N", f"preload of vertical spring {en} at rest (on its first body, up)"), f0)
+                for en, f0 in preload.items()]
+    return SymbolicModel(
+        name=name, description=description, options=opts, states=book.states, inputs=params.signals,
+        state_symbols=syms, input_symbols=list(params.inputs.values()), param_symbols=p,
+        body_rhs=[xdot[s] for s in syms], w_symbols=[list(w_syms[wn].values()) for wn in wheelsets],
+        axle_states=axle_states, contact={"tread": contact}, contact_state=st,
+        contact_conditions=[("tread", sp.true)], extra_outputs=statics, forces={},
+        initial_states={"thesis": x0}, mirror={"perm": list(range(len(syms))), "sign": sign},
+        axle_layout=layout, bodies=book.bodies(), kind="vehicle", tracks=[],
+        report=list(SPATIAL_REPORT), split_wheels=False, contact_outputs=SPATIAL_OUTPUTS,
+        flanges=[(geo.flange_clearance, None, geo.end)] * len(wheelsets))
