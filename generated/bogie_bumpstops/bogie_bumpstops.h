@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: c60ee0dad93e5c62054a08e6cafd4a244b8a344b89c2410b4a2aa3a1b66e1a57 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: a3f0297ee87464e622c502053235826208691bbe30ed92d4512646e700ee6cd4 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "coach" -- source sha256: 0384e4c4d0b4c056f0ba92743924f5c75450d86e128428b270c7d5b356667c43 */
+/* Named indices of railhunt model "coach" -- source sha256: 0645e2c7843496b655a76f18b5ea531979c7100a35fd3ad237cba142675c8a11 */
 #ifndef RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "cooperrider_car" -- source sha256: 756b7ebecb8d8ccdea144689d1e4b4f284c8df0634f2704f4d7adc03baa0e2fc */
+/* railhunt generated model "cooperrider_car" -- source sha256: db9ae0a90215bbf99dacc6b1ed19325b337b9cc0e444bed1bfc8c1c0c46355d9 */
 #ifndef RAILHUNT_COOPERRIDER_CAR_H
 #define RAILHUNT_COOPERRIDER_CAR_H
 #include "cooperrider_car_model.h"
@@ -12,23 +12,23 @@ extern "C" {
 #define casadi_int long long int
 #endif
 
-/* rhs(x[66], u[8], p[24]) */
+/* rhs(x[66], u[42], p[24]) */
 int cooperrider_car_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int cooperrider_car_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
-/* jac_x(x[66], u[8], p[24]) */
+/* jac_x(x[66], u[42], p[24]) */
 int cooperrider_car_jac_x(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int cooperrider_car_jac_x_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
-/* jac_u(x[66], u[8], p[24]) */
+/* jac_u(x[66], u[42], p[24]) */
 int cooperrider_car_jac_u(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int cooperrider_car_jac_u_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
-/* jac_p(x[66], u[8], p[24]) */
+/* jac_p(x[66], u[42], p[24]) */
 int cooperrider_car_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int cooperrider_car_jac_p_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
-/* outputs(x[66], u[8], p[24]) */
+/* outputs(x[66], u[42], p[24]) */
 int cooperrider_car_outputs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int cooperrider_car_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 

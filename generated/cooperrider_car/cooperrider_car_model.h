@@ -1,8 +1,8 @@
-/* Named indices of railhunt model "cooperrider_car" -- source sha256: 756b7ebecb8d8ccdea144689d1e4b4f284c8df0634f2704f4d7adc03baa0e2fc */
+/* Named indices of railhunt model "cooperrider_car" -- source sha256: db9ae0a90215bbf99dacc6b1ed19325b337b9cc0e444bed1bfc8c1c0c46355d9 */
 #ifndef RAILHUNT_COOPERRIDER_CAR_MODEL_H
 #define RAILHUNT_COOPERRIDER_CAR_MODEL_H
 #define RAILHUNT_COOPERRIDER_CAR_NX 66
-#define RAILHUNT_COOPERRIDER_CAR_NU 8
+#define RAILHUNT_COOPERRIDER_CAR_NU 42
 #define RAILHUNT_COOPERRIDER_CAR_NP 24
 /* states */
 #define RAILHUNT_COOPERRIDER_CAR_X_Y_W1 0  /* wheelset w1 lateral displacement [m] */
@@ -80,6 +80,40 @@
 #define RAILHUNT_COOPERRIDER_CAR_U_K_PY2 5  /* primary lateral stiffness (per spring), wheelset 2 [N/m] */
 #define RAILHUNT_COOPERRIDER_CAR_U_K_PY3 6  /* primary lateral stiffness (per spring), wheelset 3 [N/m] */
 #define RAILHUNT_COOPERRIDER_CAR_U_K_PY4 7  /* primary lateral stiffness (per spring), wheelset 4 [N/m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_YL_W1 8  /* rest position of the left rail at wheelset w1 (alignment plus half the gauge deviation), positive to the left [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_YR_W1 9  /* rest position of the right rail at wheelset w1 (alignment minus half the gauge deviation), positive to the left [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_KAPPA_W1 10  /* track curvature 1/R at wheelset w1, positive for a curve to the left [1/m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_CANT_W1 11  /* cant plus cross-level angle at wheelset w1, positive with the right rail higher [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_Y_W1 12  /* lateral offset of the track centreline at wheelset w1 in the vehicle reference frame [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_PSI_W1 13  /* heading of the track centreline at wheelset w1 in the vehicle reference frame [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_YL_W2 14  /* rest position of the left rail at wheelset w2 (alignment plus half the gauge deviation), positive to the left [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_YR_W2 15  /* rest position of the right rail at wheelset w2 (alignment minus half the gauge deviation), positive to the left [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_KAPPA_W2 16  /* track curvature 1/R at wheelset w2, positive for a curve to the left [1/m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_CANT_W2 17  /* cant plus cross-level angle at wheelset w2, positive with the right rail higher [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_Y_W2 18  /* lateral offset of the track centreline at wheelset w2 in the vehicle reference frame [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_PSI_W2 19  /* heading of the track centreline at wheelset w2 in the vehicle reference frame [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_YL_W3 20  /* rest position of the left rail at wheelset w3 (alignment plus half the gauge deviation), positive to the left [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_YR_W3 21  /* rest position of the right rail at wheelset w3 (alignment minus half the gauge deviation), positive to the left [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_KAPPA_W3 22  /* track curvature 1/R at wheelset w3, positive for a curve to the left [1/m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_CANT_W3 23  /* cant plus cross-level angle at wheelset w3, positive with the right rail higher [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_Y_W3 24  /* lateral offset of the track centreline at wheelset w3 in the vehicle reference frame [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_PSI_W3 25  /* heading of the track centreline at wheelset w3 in the vehicle reference frame [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_YL_W4 26  /* rest position of the left rail at wheelset w4 (alignment plus half the gauge deviation), positive to the left [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_YR_W4 27  /* rest position of the right rail at wheelset w4 (alignment minus half the gauge deviation), positive to the left [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_KAPPA_W4 28  /* track curvature 1/R at wheelset w4, positive for a curve to the left [1/m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_CANT_W4 29  /* cant plus cross-level angle at wheelset w4, positive with the right rail higher [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_Y_W4 30  /* lateral offset of the track centreline at wheelset w4 in the vehicle reference frame [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_PSI_W4 31  /* heading of the track centreline at wheelset w4 in the vehicle reference frame [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_KAPPA_C 32  /* track curvature 1/R at carbody c, positive for a curve to the left [1/m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_CANT_C 33  /* cant plus cross-level angle at carbody c, positive with the right rail higher [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_KAPPA_F1 34  /* track curvature 1/R at truck frame f1, positive for a curve to the left [1/m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_CANT_F1 35  /* cant plus cross-level angle at truck frame f1, positive with the right rail higher [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_Y_F1 36  /* lateral offset of the track centreline at truck frame f1 in the vehicle reference frame [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_PSI_F1 37  /* heading of the track centreline at truck frame f1 in the vehicle reference frame [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_KAPPA_F2 38  /* track curvature 1/R at truck frame f2, positive for a curve to the left [1/m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_CANT_F2 39  /* cant plus cross-level angle at truck frame f2, positive with the right rail higher [rad] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_Y_F2 40  /* lateral offset of the track centreline at truck frame f2 in the vehicle reference frame [m] */
+#define RAILHUNT_COOPERRIDER_CAR_U_TRK_PSI_F2 41  /* heading of the track centreline at truck frame f2 in the vehicle reference frame [rad] */
 /* parameters */
 #define RAILHUNT_COOPERRIDER_CAR_P_V 0  /* forward speed [m/s], default 20.0 */
 #define RAILHUNT_COOPERRIDER_CAR_P_G 1  /* acceleration due to gravity [m/s^2], default 9.81 */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: ac129a219b4bd0329ecce4250f7267866f6001808dbb0a430d2eeca59a236fbb */
+/* Named indices of railhunt model "truck" -- source sha256: 940dda76e37e70a88d6d4969b4bfa22e6d8c3942d6e8a6dff22eacbc978830ee */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

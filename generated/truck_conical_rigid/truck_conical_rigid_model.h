@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 8b078117093218347c4fbef9d35126c6a9ecb1e974f0e60e4744609391c798b8 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: b488985d111d2289d6ef3fcd66fbfe0b1cbb38a548b137c50931f439fc9f6496 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

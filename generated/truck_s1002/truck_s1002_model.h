@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: f89314c7fca1c3d9f9893e4ea6bea3b1b6e85eaa7e6a4f9aff434e2804d4f2b3 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 92b8e62d34bf7c28ceefc308d4d215305f5e28bca0074b7dbefb8add0610f6d7 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: c53f11d8f87e3b4b46064c3a4b972f9ecb567e0d85dc83aac2e1db216eb5a259 */
+/* railhunt generated model "vehicle" -- source sha256: a597995441a3e0207d2fb2c3e76d6f576a94fc129aaac78096f450f0654d32d9 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

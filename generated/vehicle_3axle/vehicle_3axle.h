@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 81f04603d53bc67e6342cd525fd6c30ef6800393e1454622e61faa7eb176a03e */
+/* railhunt generated model "vehicle_3axle" -- source sha256: f275b79f07a9c225dba805f97727d3371537d70a5f7c7e9d2f3eab81a94bec87 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: fc91ee6ffb9d8266ee79f090dc5dbcd7568a25a938f65f21260a08c808881566 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 5ad75f6fc98696f8263c193f1b1a182fd24bbf10f307681c184cacb475ed70f1 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 7263bd06f267fa173f09f5164721cabcda696efb8eb77b3eebd97587464a868f */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: ac255fe051ab5f5985a4f73b8024f2c4f0d443018dad7f00173b060fe393670b */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 83bea05c6880711373f2a18a2d74c5053fa9ff403ce35ef35bc4c96848c91eea */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: ba8e5cbf30815e6adf8f96716a352a6bd40bfed3039686952cab222e152ebb8f */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

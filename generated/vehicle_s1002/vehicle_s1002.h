@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 3fce3916dff28aebbae45024bd857be89fc7f885c79b253c13c52ae344ec78f6 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 7414de1b67a521f33f72acebfb06dc875337d5a77b068e119fbe4e59e82cf3f9 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

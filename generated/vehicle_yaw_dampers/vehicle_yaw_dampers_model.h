@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: b51ec027aede5823f41c50c6f06be6004c0991e4d289623d867afddb17a3be3e */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 7318c1a006d797aa4c12aa157474d7c7119fe72faad2db0720078a033a81fe84 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 311d62a95a7f71ca96b166fc92ed60e551febe28072cf695c552288b1098427e */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 22640e96dc01c13b704e586c1f3caa63ad6c376810bfe3379e6e7db89ca7783d */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: c91e23931a8d266d355231b662eedd6e7fc439fd1a4a8b0ddfbe1191a5fc2037 */
+/* Named indices of railhunt model "wheelset" -- source sha256: f1f882eba3b9f7c71cebb6fc1b8af339d327560155311e0dd67f9c2d601d58fc */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 75f243cb794d194f002b1e8256be5ce07e55cb01b75b509ded2cf324584efd03 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 0c73bc22f8d87423fd2dffcaac288d3b46619e4d668c8c7ac78075d985677d13 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 3c47dc1b7c63c8aea37698c1ee483bd56539e061fd704673a70d90afe2ed7739 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 825005ff058f37f47b35f1233c37c9a0cc071e6bb3688eb3b7a7b7462dea25ce */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

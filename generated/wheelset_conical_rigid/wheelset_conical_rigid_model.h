@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: d565fc1b874724a45ae1f76e172cfb773c00d234952663dff6e4eb18ead4533d */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: a94c5eed2d40cbaf0f83ee63e7156b3af6549b7d7524430e379e280242ba3153 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

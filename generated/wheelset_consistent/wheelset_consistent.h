@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 25402a7a44d7afde08d9b313e62ea4410998c308e28d242b1330e08c43360d5c */
+/* railhunt generated model "wheelset_consistent" -- source sha256: 9af84dd432b4dcc42e67a3e86b1c400d5125e35ab82001e7adf222f44e755ef3 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 628c64f8b75f929e2876f9dfc7ed72e8fa4d7da7ce1387b8bf8f07fc3852410c */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 2c898fd6bbd3e2bc1e7f4e9801874134ec4878b8c5609d6de35d7d0bc569b188 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

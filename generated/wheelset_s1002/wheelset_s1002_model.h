@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 185f7ced6ec5984aa3af8008a27580eb4ae900a0de5c6dc79ec91f7dd6cbae83 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 17a61716bbf39a176a46940e93822bf9e99b651d09929a91691e3d877c63c351 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6

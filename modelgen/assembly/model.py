@@ -42,8 +42,9 @@ class StateBook:
     they belong to."""
 
     #: the structure block lists the wheelsets with their rails, then the trucks' frames and bolsters, then the
-    #: carbody, each group in the order the layout created it
-    ORDER = {"wheelset": 0, "rail": 0, "truck_frame": 1, "bolster": 1, "carbody": 2}
+    #: carbody, then the elements with a state of their own (a series spring-damper), each group in the order the
+    #: layout created it
+    ORDER = {"wheelset": 0, "rail": 0, "truck_frame": 1, "bolster": 1, "carbody": 2, "element": 3}
 
     def __init__(self):
         self.states: list[Signal] = []
@@ -167,6 +168,8 @@ class SymbolicModel:
     #: each wheelset's (flange clearance, two-point band, derailment excursion) for the structure block when the
     #: layout knows them (a contact table's, m); empty: from the profiles
     flanges: list = field(default_factory=list)
+    #: a three-dimensional vehicle (``spatial.py``): each axle's contact takes its states, then its rails
+    spatial: bool = False
 
     def group_of(self, axle: int):
         """The contact (this model, or one of its ``extra_groups``) of axle ``axle`` (0-based)."""
@@ -183,12 +186,15 @@ class SymbolicModel:
         for a, idx in enumerate(self.axle_states):
             g = self.group_of(a)
             st = g.contact_state
-            if not self.tracks:  # a three-dimensional wheelset: its contact takes its own states
-                on_axle = dict(zip(st.coordinates(), [x[i] for i in idx], strict=True))
+            tr = self.tracks[a]
+            if self.spatial:  # a three-dimensional wheelset: its states (absolute yaw rate), then its rails
+                vals = [x[i] for i in idx]
+                vals[7] = vals[7] + V * tr.get("curvature")
+                on_axle = dict(zip(st.coordinates(), vals + [tr.get("rail_left"), tr.get("rail_right")],
+                                   strict=True))
                 for k, w in zip(self.contact_outputs, self.w_symbols[a], strict=True):
                     subs[w] = sp.sympify(select(g.contact_conditions, g.contact, k)).xreplace(on_axle)
                 continue
-            tr = self.tracks[a]
             rails = (tr.get("rail_left"), tr.get("rail_right")) if len(idx) == 4 else (x[idx[4]], x[idx[5]])
             on_track = {st.y: x[idx[0]], st.psi: x[idx[1]], st.yd: x[idx[2]],
                         st.psid: x[idx[3]] + V * tr.get("curvature"), st.yr_l: rails[0], st.yr_r: rails[1],

@@ -13,7 +13,8 @@ rolled axle) gives, with dH/dt = M to first order,
 
 Preloads: each vertical spring carries a constant force F0 at zero deflection such that the vehicle at rest with
 every coordinate zero is in equilibrium.  The F0 and the wheels' vertical loads are the least-squares
-(minimum-norm) solution of the bodies' vertical, roll and pitch balances at rest, linear in the masses times g:
+(minimum-norm) solution of the bodies' vertical, roll and pitch balances at rest (of every body, whether or not the
+model gives it those freedoms: a body held vertically still hands its weight on), linear in the masses times g:
 unique for a statically determinate vehicle (the Cooperrider car: each secondary spring m_c g / 4, each
 primary (m_c + 2 m_f) g / 8); for an indeterminate one the minimum-norm share.  A body the balances cannot hold
 (no element carries it in some vertical freedom) is named.  The wheelsets' heights follow from their contact
@@ -32,7 +33,9 @@ from railhunt.modelgen.assembly.model import Signal, StateBook, SymbolicModel, p
 from railhunt.modelgen.assembly.spatial_spec import MASS_PARAMETERS, SpatialSpec, SpatialSpecError
 from railhunt.modelgen.assembly.structure import AxleLayout, Tag
 from railhunt.modelgen.options import Options
-from railhunt.modelgen.physics.elements import FIXED, BodyMotion, generalised_forces
+from railhunt.modelgen.physics.elements import FIXED, SERIES, BodyMotion, element_stretch, generalised_forces
+from railhunt.modelgen.physics.track import body_track, unbalanced_force
+from railhunt.modelgen.physics.track import signals as track_signals
 from railhunt.modelgen.tabulated import table_contact
 from railhunt.modelgen.tabulated.table_contact import SPATIAL_OUTPUTS, SPATIAL_REPORT, SpatialWheelset
 from railhunt.solvers.wheelrail import contact_table
@@ -55,10 +58,13 @@ STATIC_TOL = 1e-9
 THESIS_DISTURBANCE = {"lead": 0.00635, "trail": 0.003, "psi": 0.001, "yd": 0.01}
 
 
-def _states(spec: SpatialSpec, book: StateBook) -> tuple[dict, dict]:
+def _states(spec: SpatialSpec, book: StateBook) -> tuple[dict, dict, dict]:
     """Create the states (each wheelset contiguous in its contact's order, then the other bodies) and return
-    each body's ``BodyMotion`` and, per wheelset, its ``SpatialWheelset`` of state symbols."""
-    motions, wheelsets = {"ground": FIXED}, {}
+    each body's ``BodyMotion`` (on its track: the track's lateral offset and heading at it), per wheelset its
+    ``SpatialWheelset`` of state symbols and rails, and each body's track inputs (``physics/track.py``; the
+    carbody, or else the ground, is the reference frame)."""
+    motions, wheelsets, tracks = {"ground": FIXED}, {}, {}
+    reference = next((b.name for b in spec.bodies if b.kind == "carbody"), None)
     label = {"wheelset": "wheelset", "truck_frame": "truck frame", "carbody": "carbody"}
     ordered = spec.wheelsets() + [b for b in spec.bodies if b.kind == "truck_frame"] + [
         b for b in spec.bodies if b.kind == "carbody"]
@@ -77,14 +83,17 @@ def _states(spec: SpatialSpec, book: StateBook) -> tuple[dict, dict]:
             beta = book.add(f"beta_{b.name}", "rad/s", f"{label[b.kind]} {b.name} spin perturbation (spin V/r_c + "
                                                         f"beta)", b.name, "beta", rate=True)
         zero = sp.Integer(0)
+        tr = tracks[b.name] = body_track(b.name, f"{label[b.kind]} {b.name}", sp.Float(b.at[0], 15), b.kind,
+                                         moving=b.name != reference)
         motions[b.name] = BodyMotion(coords.get("y", zero), coords.get("psi", zero), coords.get("phi", zero),
                                      rates.get("y", zero), rates.get("psi", zero), rates.get("phi", zero),
-                                     z=coords.get("z", zero), chi=coords.get("chi", zero), zd=rates.get("z", zero),
-                                     chid=rates.get("chi", zero))
+                                     tr.get("lateral"), tr.get("heading"), z=coords.get("z", zero),
+                                     chi=coords.get("chi", zero), zd=rates.get("z", zero), chid=rates.get("chi", zero))
         if b.kind == "wheelset":
             wheelsets[b.name] = SpatialWheelset(coords["y"], coords["z"], coords["phi"], coords["psi"], rates["y"],
-                                                rates["z"], rates["phi"], rates["psi"], beta)
-    return motions, wheelsets
+                                                rates["z"], rates["phi"], rates["psi"], beta,
+                                                tr.get("rail_left"), tr.get("rail_right"))
+    return motions, wheelsets, tracks
 
 
 class _Parameters:
@@ -112,7 +121,8 @@ class _Parameters:
         for w in el.bodies:
             if (name, w) in self.inputs:
                 return self.inputs[(name, w)]
-        return self.p.setdefault(name, sp.Symbol(name, real=True))
+        # (a Python identifier for the CasADi printer, as the planar layouts' scoped parameters)
+        return self.p.setdefault(name, sp.Symbol(name.replace("@", "__"), real=True))
 
 
 def _given(el, base: str) -> bool:
@@ -124,7 +134,9 @@ def _static_loads(spec: SpatialSpec, table: contact_table.ContactTable, p: dict)
     the balances at rest (module docstring)."""
     preloaded = [e for e in spec.elements if e.kind == "spring_damper" and e.axis == "z" and _given(e, "k_e")]
     a0 = float(np.interp(0.0, table.y_m, table.a_w_m))
-    rows = [(b, f) for b in spec.bodies for f in VERTICAL if f in b.freedoms]
+    # every body's balances, whether or not it has the freedom: a body held vertically still hands its weight on
+    # (the preloads are those of the vehicle with every vertical freedom; the planar limit keeps them)
+    rows = [(b, f) for b in spec.bodies for f in VERTICAL if not (b.kind == "wheelset" and f == "chi")]
     wheels = [(w.name, s) for w in spec.wheelsets() for s in ("left", "right")]
     masses = sorted({MASS_PARAMETERS[b.kind][0] for b in spec.bodies})
     A = np.zeros((len(rows), len(preloaded) + len(wheels)))
@@ -164,8 +176,11 @@ def _static_loads(spec: SpatialSpec, table: contact_table.ContactTable, p: dict)
     return preload, wheel
 
 
-def _balances(spec: SpatialSpec, motions: dict, wheelsets: dict, Q: dict, w: dict, p: dict, r_c: float) -> dict:
-    """{state: its rate} of every body (module docstring); ``w[wheelset]``: its contact output symbols."""
+def _balances(spec: SpatialSpec, motions: dict, wheelsets: dict, tracks: dict, Q: dict, w: dict, p: dict,
+              r_c: float) -> dict:
+    """{state: its rate} of every body (module docstring); ``w[wheelset]``: its contact output symbols.  The cant
+    deficiency -m (V^2 / R - g phi_t) acts laterally on every body (``physics/track.py``); a wheelset's
+    gyroscopic roll moment takes its absolute yaw rate psi' + V / R."""
     xdot = {}
     for b in spec.bodies:
         m = motions[b.name]
@@ -174,12 +189,13 @@ def _balances(spec: SpatialSpec, motions: dict, wheelsets: dict, Q: dict, w: dic
                  "psi": (m.psi, m.psid)}
         force = {f: Q.get(coord[f][0], 0) for f in coord}
         force["z"] = force["z"] - inertia[0] * p["g"]
+        force["y"] = force["y"] + unbalanced_force(inertia[0], tracks[b.name], p)
         if b.kind == "wheelset":
             st, c = wheelsets[b.name], w[b.name]
             omega = p["V"] / sp.Float(r_c) + st.beta
             force["y"] += c["Fy"]
             force["z"] += c["Fz"]
-            force["phi"] += c["Mx"] + p["I_wy"] * omega * st.psid
+            force["phi"] += c["Mx"] + p["I_wy"] * omega * (st.psid + p["V"] * tracks[b.name].get("curvature"))
             force["psi"] += c["Mz"] - p["I_wy"] * omega * st.phid
             if isinstance(st.beta, sp.Symbol):
                 xdot[st.beta] = c["M_axle"] / p["I_wy"]
@@ -192,48 +208,89 @@ def _balances(spec: SpatialSpec, motions: dict, wheelsets: dict, Q: dict, w: dic
     return xdot
 
 
+def _series_states(spec: SpatialSpec, book: StateBook) -> dict:
+    """The damper extension state (m) of each series spring-damper, on a body of kind "element" of its own."""
+    out = {}
+    for el in spec.elements:
+        if el.kind == SERIES:
+            book.body(el.name, "element", f"series spring-damper {el.name}")
+            out[el.name] = book.add(f"e_{el.name}", "m", f"extension of the damper of series spring-damper "
+                                                         f"{el.name} (along {el.axis})", el.name, "e")
+    return out
+
+
+def _mirror(spec: SpatialSpec, book: StateBook, series: dict) -> dict:
+    """S: lateral, roll and yaw coordinates and their rates negated (bounce, pitch and spin kept); a series
+    spring-damper's extension goes to its mirror twin's (points at -y), negated along y."""
+    states = book.states
+    index = {s.name: i for i, s in enumerate(states)}
+    perm = list(range(len(states)))
+    sign = [1 if s.tag.what in ("z", "chi", "beta") else -1 for s in states]
+    for el in spec.elements:
+        if el.kind != SERIES:
+            continue
+        twin = next((o for o in spec.elements if o.kind == SERIES and o.bodies == el.bodies and o.axis == el.axis
+                     and all(np.allclose(a, (b[0], -b[1], b[2])) for a, b in zip(o.points, el.points, strict=True))),
+                    el)
+        i = index[series[el.name].name]
+        perm[i] = index[series[twin.name].name]
+        sign[i] = -1 if el.axis == "y" else 1
+    return {"perm": perm, "sign": sign}
+
+
 def assemble_spatial(name: str, description: str, spec: SpatialSpec, opts: Options) -> SymbolicModel:
     """The symbolic model of a three-dimensional vehicle."""
     table = contact_table.read(spec.table)
     geo = table_contact.geometry(table)
     book = StateBook()
-    motions, wheelsets = _states(spec, book)
+    motions, wheelsets, tracks = _states(spec, book)
     params = _Parameters(spec)
     p = params.p
     preload, wheel_loads = _static_loads(spec, table, p)
+    series = _series_states(spec, book)
     Q = generalised_forces(spec.elements, motions, params, None, "", preload=lambda e: preload.get(e.name),
-                           rise=opts.preload_geometry == "second_order")
-    st = SpatialWheelset.symbols()
+                           rise=opts.preload_geometry == "second_order", internal=lambda e: series[e.name])
+    spins = {isinstance(ws.beta, sp.Symbol) for ws in wheelsets.values()}
+    if len(spins) > 1:
+        raise SpatialSpecError(f"{name}: give every wheelset the spin freedom beta, or none (they share one "
+                               f"contact)")
+    st = SpatialWheelset.symbols(spin=spins.pop())
     contact = table_contact.spatial_contact(st, p, table, opts)
     w_syms = {wn: {k: sp.Symbol(f"w{i + 1}_{k}", real=True) for k in SPATIAL_OUTPUTS}
               for i, wn in enumerate(wheelsets)}
-    xdot = _balances(spec, motions, wheelsets, Q, w_syms, p, geo.r_c)
+    xdot = _balances(spec, motions, wheelsets, tracks, Q, w_syms, p, geo.r_c)
+    for el in spec.elements:
+        if el.kind == SERIES:  # the damper carries the spring's force: c e' = k (s - e)
+            xdot[series[el.name]] = params("k_e", el) * (element_stretch(el, motions)[0] - series[el.name]) / params(
+                "c_e", el)
     syms = book.symbols
     index = {s: i for i, s in enumerate(syms)}
-    axle_states = [[index[s] for s in ws.coordinates()] for ws in wheelsets.values()]
+    axle_states = [[index[s] for s in ws.states()] for ws in wheelsets.values()]
+    track_list = [tracks[wn] for wn in wheelsets] + [tracks[b.name] for b in spec.bodies if b.kind != "wheelset"]
+    t_sig, t_syms = track_signals(track_list, Signal)
     layout = []
     for wn in wheelsets:
         body = spec.body(wn)
         mates = [b for b in spec.wheelsets() if b.truck == body.truck]
-        layout.append(AxleLayout(wn, body.truck, body.at[0] == max(b.at[0] for b in mates)))
+        layout.append(AxleLayout(wn, None if body.truck == "ground" else body.truck,
+                                 body.at[0] == max(b.at[0] for b in mates)))
     x0 = [0.0] * len(syms)
     for ax, idx in zip(layout, axle_states, strict=True):
         x0[idx[0]] = THESIS_DISTURBANCE["lead" if ax.leading else "trail"]
         x0[idx[3]], x0[idx[4]] = THESIS_DISTURBANCE["psi"], THESIS_DISTURBANCE["yd"]
-    even = {"z", "chi", "beta"}
-    sign = [1 if s.tag.what in even else -1 for s in book.states]
+    mirror = _mirror(spec, book, series)
     statics = [(Signal(f"Q0_{wn}_{side[0].upper()}", "N", f"static vertical load of the {side} wheel of "
                        f"{wn} at rest (the balances' share of the weight)"), load)
                for (wn, side), load in wheel_loads.items()]
     statics += [(Signal(f"F0_{en}", "N", f"preload of vertical spring {en} at rest (on its first body, up)"), f0)
                 for en, f0 in preload.items()]
     return SymbolicModel(
-        name=name, description=description, options=opts, states=book.states, inputs=params.signals,
-        state_symbols=syms, input_symbols=list(params.inputs.values()), param_symbols=p,
+        name=name, description=description, options=opts, states=book.states, inputs=params.signals + t_sig,
+        state_symbols=syms, input_symbols=list(params.inputs.values()) + t_syms, param_symbols=p,
         body_rhs=[xdot[s] for s in syms], w_symbols=[list(w_syms[wn].values()) for wn in wheelsets],
         axle_states=axle_states, contact={"tread": contact}, contact_state=st,
         contact_conditions=[("tread", sp.true)], extra_outputs=statics, forces={},
-        initial_states={"thesis": x0}, mirror={"perm": list(range(len(syms))), "sign": sign},
-        axle_layout=layout, bodies=book.bodies(), kind="vehicle", tracks=[],
+        initial_states={"thesis": x0}, mirror=mirror,
+        axle_layout=layout, bodies=book.bodies(), kind="vehicle", tracks=track_list, spatial=True,
         report=list(SPATIAL_REPORT), split_wheels=False, contact_outputs=SPATIAL_OUTPUTS,
         flanges=[(geo.flange_clearance, None, geo.end)] * len(wheelsets))

@@ -27,7 +27,7 @@ BODY_KEYS = ("name", "kind", "freedoms", "at", "truck")
 KEYS = ("name", "description", "extends", "layout", "options", "derivation", "values", "bodies", "elements",
         "contact_table")
 ELEMENT_KEYS = ("name", "kind", "between", "at", "axis", "k", "c", "clearance", "mirror")
-SPATIAL_KINDS = ("spring_damper", "bump_stop")
+SPATIAL_KINDS = ("spring_damper", "bump_stop", elements.SERIES)
 MAX_BODIES = 40
 
 
@@ -113,15 +113,16 @@ def _bodies(src: str, raw) -> tuple[SpatialBody, ...]:
         truck = b.get("truck")
         if kind == "wheelset":
             if not isinstance(truck, str):
-                raise _err(src, f"{key}.truck", "missing: the truck frame (or carbody) the wheelset is suspended "
-                                                "from")
+                raise _err(src, f"{key}.truck", "missing: the truck frame (or carbody, or \"ground\") the "
+                                                "wheelset is suspended from")
         elif truck is not None:
             raise _err(src, f"{key}.truck", "only a wheelset names the body it is suspended from")
         out.append(SpatialBody(name, kind, tuple(f for f in FREEDOMS[kind] if f in free), at, truck))
-    names = {b.name for b in out}
+    names = {b.name for b in out if b.kind != "wheelset"} | {"ground"}
     for b in out:
-        if b.truck is not None and (b.truck not in names or b.truck == b.name):
-            raise _err(src, f"bodies.{b.name}.truck", f"unknown body {b.truck!r} (bodies: {', '.join(names)})")
+        if b.truck is not None and b.truck not in names:
+            raise _err(src, f"bodies.{b.name}.truck", f"{b.truck!r} is not a truck frame or carbody of this vehicle "
+                                                      f"(nor \"ground\"): {', '.join(sorted(names))}")
     if not any(b.kind == "wheelset" for b in out):
         raise _err(src, "bodies", "no wheelset: a vehicle runs on at least one")
     return tuple(out)
@@ -186,7 +187,7 @@ def _elements(src: str, raw, bodies: tuple[SpatialBody, ...], values: dict) -> t
             raise _err(src, f"{key}.axis", f"an element along {axis} between {pair[0]} and {pair[1]} moves no freedom "
                                            f"of theirs (along {axis} a body needs one of {', '.join(moves)})")
         params = {}
-        takes = {"spring_damper": ("k", "c"), "bump_stop": ("k", "clearance")}[kind]
+        takes = {"spring_damper": ("k", "c"), "bump_stop": ("k", "clearance"), elements.SERIES: ("k", "c")}[kind]
         for k in ("k", "c", "clearance"):
             if k in e and k not in takes:
                 raise _err(src, f"{key}.{k}", f"a {kind} takes {', '.join(takes)}")
@@ -196,6 +197,10 @@ def _elements(src: str, raw, bodies: tuple[SpatialBody, ...], values: dict) -> t
                 params[base] = _parameter(src, f"{key}.{k}", base, e[k], name, values)
         if not any(b in params for b in ("k_e", "c_e")):
             raise _err(src, key, "does nothing: give k (N/m) or c (N s/m), a number or a parameter name")
+        if kind == elements.SERIES and len(params) < 2:
+            raise _err(src, key, "a series spring-damper needs both k (N/m, its end stiffness) and c (N s/m)")
+        if kind == "bump_stop" and "d_e" not in params:
+            raise _err(src, key, "a bump stop needs its clearance (m) besides k (N/m)")
         mirror = e.get("mirror", False)
         if not isinstance(mirror, bool):
             raise _err(src, f"{key}.mirror", f"must be true or false, got {mirror!r}")

@@ -186,17 +186,26 @@ def _axle_coordinates(spec: SymbolicModel, a: int, x, u, p, i_V: int, n_p: int):
     """(q, dq/du, dq/dp) of axle ``a``: its contact's coordinates (y, psi, yd, psid, y_rail_L, y_rail_R, rest_L,
     rest_R) on the actual track, the absolute yaw rate psi_dot + V kappa, the rails' positions (rigid rails: at
     their rest positions) and rest positions, and the map's derivatives for jac_u and jac_p by the chain rule."""
-    idx = spec.axle_states[a]
+    idx, tr = spec.axle_states[a], spec.tracks[a]
     nu = u.numel()
-    if not spec.tracks:  # a three-dimensional wheelset on the design track: its contact takes its own states
-        return ca.vertcat(*[x[k] for k in idx]), ca.MX(len(idx), nu), ca.MX(len(idx), n_p)
-    tr = spec.tracks[a]
     # (a model built without track inputs sees the design track: zero curvature, rails at rest)
     iu = {qn: spec.input_symbols.index(tr.symbols[qn]) for qn in ("curvature", "rail_left", "rail_right")
           if qn in tr.symbols}
 
     def track_u(qn):
         return u[iu[qn]] if qn in iu else ca.MX(0)
+
+    if spec.spatial:  # a three-dimensional wheelset: its states (absolute yaw rate), then its rigid rails
+        n = len(idx)
+        q = [x[k] for k in idx]
+        q[7] = q[7] + p[i_V] * track_u("curvature")
+        qi = ca.vertcat(*q, track_u("rail_left"), track_u("rail_right"))
+        Du, Dp = ca.MX(n + 2, nu), ca.MX(n + 2, n_p)
+        for row, qn in ((7, "curvature"), (n, "rail_left"), (n + 1, "rail_right")):
+            if qn in iu:
+                Du[row, iu[qn]] = p[i_V] if qn == "curvature" else 1.0
+        Dp[7, i_V] = track_u("curvature")
+        return qi, Du, Dp
 
     rigid = len(idx) == 4
     rails = [track_u("rail_left"), track_u("rail_right")] if rigid else [x[idx[4]], x[idx[5]]]

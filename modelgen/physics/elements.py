@@ -38,9 +38,14 @@ from dataclasses import dataclass
 import sympy as sp
 
 KINDS = ("spring_damper", "bump_stop", "yaw_spring_damper", "centre_plate")
+#: a spring k_e and a damper c_e in series along an axis (a yaw damper with its end stiffness): the damper's
+#: extension e is a state of the model, c_e e' = k_e (s - e), and the force on the bodies -k_e (s - e)
+#: (three-dimensional specs, ``modelgen/assembly/spatial.py``)
+SERIES = "series_spring_damper"
 AXES = ("x", "y", "z")
 #: the parameters of each kind (registry bases; each element has its own, ``k_e@<name>``)
 PARAMETERS = {
+    SERIES: ("k_e", "c_e"),
     "spring_damper": ("k_e", "c_e"),
     "bump_stop": ("k_e", "d_e"),
     "yaw_spring_damper": ("k_e_yaw", "c_e_yaw"),
@@ -139,15 +144,23 @@ def primary_suspension(wheelset: BodyMotion, frame: BodyMotion, k_px, c_px, k_py
     return {s: sp.expand(f) for s, f in q.items()}
 
 
+def element_stretch(el: Element, bodies: dict[str, BodyMotion]) -> tuple[sp.Expr, sp.Expr]:
+    """The stretch s = d_A - d_B (m) of element ``el`` along its axis, and its rate (m/s)."""
+    da, va = bodies[el.bodies[0]].point(el.axis, el.points[0])
+    db, vb = bodies[el.bodies[1]].point(el.axis, el.points[1])
+    return da - db, va - vb
+
+
 def generalised_forces(elements, bodies: dict[str, BodyMotion], param, centre_plate_torque, law: str,
-                       preload=None, rise: bool = False) -> dict:
+                       preload=None, rise: bool = False, internal=None) -> dict:
     """{coordinate symbol: generalised force} of ``elements`` (N on a lateral coordinate, N m on an angle).
 
     ``param(base, element)`` gives an element's parameter symbol; ``centre_plate_torque(rate, T_0, C_0, law)``
     is eq 3.8's law (``assembly.centre_plate_torque``).  ``preload(element)``: the constant force (N) a spring
     carries at the loaded equilibrium, on its first body along its axis (a three-dimensional vehicle's vertical
     springs, ``modelgen/assembly/spatial.py``), or None; with ``rise`` it also acts through the second-order rise
-    of the two points (``BodyMotion.rise``), its geometric stiffness."""
+    of the two points (``BodyMotion.rise``), its geometric stiffness.  ``internal(element)``: the damper
+    extension state of a series spring-damper (``SERIES``)."""
     q: dict = {}
 
     def add(sym, f):
@@ -178,6 +191,8 @@ def generalised_forces(elements, bodies: dict[str, BodyMotion], param, centre_pl
                 add(s, sp.expand(f0 * sp.diff(lift, s)))
         if el.kind == "spring_damper":
             force = -param("k_e", el) * stretch - param("c_e", el) * rate + (f0 if f0 is not None else 0)
+        elif el.kind == SERIES:
+            force = -param("k_e", el) * (stretch - internal(el))
         else:
             k, d = param("k_e", el), param("d_e", el)
             force = -sp.Piecewise((k * (stretch - d), stretch > d), (k * (stretch + d), stretch < -d), (0, True))

@@ -98,7 +98,8 @@ def unbalanced_force(mass, track: BodyTrack, p: dict):
 
 def manifest_block(tracks: list[BodyTrack], inputs: list[str], param_symbols: dict) -> list[dict]:
     """The structure block's ``track`` list: which input is which track quantity at which body, and the body's
-    position x (m) as {parameter name: coefficient} (evaluated with the model's parameter values)."""
+    position x (m) as {parameter name: coefficient} (evaluated with the model's parameter values; the name ""
+    is a constant in metres)."""
     names = {s: n for n, s in param_symbols.items()}
     out = []
     for t in tracks:
@@ -107,6 +108,9 @@ def manifest_block(tracks: list[BodyTrack], inputs: list[str], param_symbols: di
             if term == 0:
                 continue
             coeff, rest = term.as_coeff_Mul()
+            if rest == 1:  # a position given in metres (a three-dimensional spec's body): the key ""
+                terms[""] = terms.get("", 0.0) + float(coeff)
+                continue
             if rest not in names:
                 raise ValueError(f"position of {t.body} is not linear in parameters: {t.x}")
             terms[names[rest]] = terms.get(names[rest], 0.0) + float(coeff)

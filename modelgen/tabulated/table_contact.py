@@ -4,12 +4,14 @@ Kalker's creep forces saturated at mu N with the dynamic N (docs/model.md, "Thre
 
 The wheelset has lateral y, bounce z, roll phi, yaw psi and the perturbation beta of its spin Omega = V/r_c +
 beta (r_c the table's centred rolling radius, so that beta = 0 rolls freely).  Each wheel reads the table at its
-own excursion towards its flange, u = y (left) and u = -y (right; symmetric profiles), for the rolling radius
+own excursion towards its flange from its rail, u = y - y_rail,L (left) and u = y_rail,R - y (right; symmetric
+profiles; the rails are rigid, at the track's rest positions), for the rolling radius
 r(u), contact angle delta(u) in the track frame, the contact point's lateral distance a_w(u) from the wheelset
 centre, the rail contact point's height z_rail(u), the Hertz ellipse a0, b0 and the penetration q0 at the
 tabulated load N0, and Kalker's C11, C22, C23.
 
-Kinematics (small angles, first order in y, z, phi, psi and their rates; the table's functions of u exact):
+Kinematics (small angles, first order in y, z, phi, psi and their rates; the table's functions of u exact; psi'
+is the absolute yaw rate, psi' + V / R in a curve, as in the planar contact):
 
 * the wheel's contact point sits at rho = (-s a_w psi, s a_w, s a_w phi - r) from the wheelset centre (s = +1
   left, -1 right): the lowest point of the yawed and rolled wheel circle;
@@ -68,14 +70,25 @@ class SpatialWheelset:
     zd: sp.Symbol
     phid: sp.Symbol
     psid: sp.Symbol
-    beta: sp.Symbol
+    beta: sp.Expr                  # 0 for a wheelset without the spin freedom
+    #: the rails' lateral positions under the wheelset (m; rigid rails: their rest positions, track inputs)
+    yr_l: sp.Expr = sp.Integer(0)
+    yr_r: sp.Expr = sp.Integer(0)
 
     @classmethod
-    def symbols(cls) -> SpatialWheelset:
-        return cls(*(sp.Symbol(f"{f.name}_w", real=True) for f in fields(cls)))
+    def symbols(cls, spin: bool = True) -> SpatialWheelset:
+        syms = {f.name: sp.Symbol(f"{f.name}_w", real=True) for f in fields(cls)}
+        if not spin:
+            syms["beta"] = sp.Integer(0)
+        return cls(**syms)
+
+    def states(self) -> list[sp.Symbol]:
+        """The wheelset's own states, in the order of its contact Function's first arguments."""
+        return [getattr(self, f.name) for f in fields(self)[:9] if isinstance(getattr(self, f.name), sp.Symbol)]
 
     def coordinates(self) -> list[sp.Symbol]:
-        return [getattr(self, f.name) for f in fields(self)]
+        """What its contact Function takes: its states, then the rails' positions."""
+        return self.states() + [r for r in (self.yr_l, self.yr_r) if isinstance(r, sp.Symbol)]
 
 
 @dataclass(frozen=True)
@@ -102,7 +115,8 @@ def _wheel(side: int, st: SpatialWheelset, col, geo: TableGeometry, p: dict, opt
     """Forces (track frame, N), moments about the wheelset centre (N m) and the reported quantities of one
     wheel (``side`` +1 left, -1 right), ``col[k](u)`` the table's splines."""
     s = sp.Integer(side)
-    t = {k: col[k](s * st.y) for k in COLUMNS}
+    # the wheel's excursion towards its flange from its own rail: u_L = y - y_rail,L, u_R = y_rail,R - y
+    t = {k: col[k](s * (st.y - (st.yr_l if side == 1 else st.yr_r))) for k in COLUMNS}
     cd, sd = sp.cos(t["delta"]), sp.sin(t["delta"])
     V = p["V"]
     omega = V / sp.Float(geo.r_c) + st.beta

@@ -50,7 +50,7 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
     q[model.speed_index] = V
     t_end = run_length_s(model) if t_end is None else t_end
     xe = equilibrium(model, q, u0 if law is None else controller(model, law, u0).u_base)
-    x0 = xe + scale * (model.initial_state() - xe)
+    x0 = xe + scale * (model.initial_state(p=q) - xe)
     ctrl = None if law is None else controller(model, law, u0)
     r = simulate(model, q, x0=x0, t_end=t_end, inputs=u0 if ctrl is None else None, control=ctrl, dt_out=dt_out)
     if r.status == "derailed":  # climbed beyond the flange region: flange hunting, whatever else

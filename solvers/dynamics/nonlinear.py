@@ -261,13 +261,33 @@ def ramp_method(model: Model, p: np.ndarray | None = None, u: np.ndarray | None 
         return c, c.end_state
 
     speeds, amps = [], []
-    try:
-        res = _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps, x_start)
-        res.wheelset = deciding[-1] if deciding else ""
-        return res
-    except _Derailed as e:
-        return RampResult(model.name, None, f"derailed at {e.args[0]:g} m/s", np.array(speeds), np.array(amps),
-                          rate_mps2)
+    derailed_at = []
+    for _ in range(START_RETREATS + 1):
+        try:
+            res = _ramp(model, dwell_at, v_start, v_stop, dv, tol_rel, rate_mps2, speeds, amps, x_start)
+            res.wheelset = deciding[-1] if deciding else ""
+            if derailed_at:
+                res.status += f" (started at {v_start:.4g} m/s: derailed at {', '.join(derailed_at)} m/s)"
+            return res
+        except _Derailed as e:
+            v_derailed = e.args[0]
+            if x_start is not None:  # a ramp from a given state: its derailment is the answer
+                break
+            # the hunting climbs off the rails (beyond a contact table's end, the Cooperrider car above 1.15 V_c):
+            # start again below the speed where it did
+            derailed_at.append(f"{v_derailed:.4g}")
+            v_start = min(v_start, v_derailed) * START_RETREAT
+            speeds.clear()
+            amps.clear()
+            deciding.clear()
+    return RampResult(model.name, None, f"derailed at {v_derailed:g} m/s", np.array(speeds), np.array(amps),
+                      rate_mps2)
+
+
+#: where the hunting derails the vehicle on the ramp (the Cooperrider car at 1.3 V_c climbs its flange beyond the
+#: contact table), the ramp starts again this much below the speed where it did, up to START_RETREATS times
+START_RETREAT = 0.9
+START_RETREATS = 4
 
 
 #: consecutive "settling" dwells after which the ramp takes the motion for a slow decay (``_slow_decay``):
@@ -340,5 +360,13 @@ def hunting_state(model: Model, p: np.ndarray, u: np.ndarray, t_s: float = 20.0)
     if vc is None:
         raise ValueError(f"{model.name} has no linear critical speed in the speed range, so no hunting motion")
     q = np.asarray(p, dtype=float).copy()
-    q[model.speed_index] = min(1.3 * vc, model.params["V"].upper)
-    return simulate(model, q, x0=model.initial_state(), t_end=t_s, inputs=u, stop_on_derailment=False).x[-1]
+    V = min(1.3 * vc, model.params["V"].upper)
+    derail = np.repeat(model.derailment_excursions(p), 2)
+    for _ in range(START_RETREATS + 1):
+        q[model.speed_index] = V
+        x = simulate(model, q, x0=model.initial_state(p=q), t_end=t_s, inputs=u, stop_on_derailment=False).x[-1]
+        if not np.any(model.rail_excursions(x, u) > derail):
+            return x
+        V *= START_RETREAT  # climbed off its rails (beyond a contact table's end): start lower, as the ramp does
+    raise ValueError(f"{model.name}: the thesis disturbance derails the vehicle from {min(1.3 * vc, 1e9):.4g} m/s "
+                     f"down to {V / START_RETREAT:.4g} m/s: no hunting motion to start from")

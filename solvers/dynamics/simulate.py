@@ -291,7 +291,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
     one_of("switch_handling", switch_handling, SWITCH_HANDLING)
     one_of("method", method, METHODS)
     p = model.parameters(params) if (params is None or isinstance(params, dict)) else np.asarray(params, float)
-    x = model.initial_state() if x0 is None else model.check_state(x0, "initial state").copy()
+    x = model.initial_state(p=p) if x0 is None else model.check_state(x0, "initial state").copy()
     src = _input_source(model, inputs, control)
     V = model.speed_of(p)
     s_run0 = 0.0

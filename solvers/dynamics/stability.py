@@ -30,9 +30,29 @@ def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=Non
                 max_iter: int = 50) -> np.ndarray:
     """Centred equilibrium x* with rhs(x*) = 0, by Newton from x0 (default 0) with the exact Jacobian.
 
+    A three-dimensional vehicle (``Model.vertical_states``) without ``x0`` starts with its wheels on the rails:
+    each wheelset on its rails' centre line, its vertical coordinates settled; and its track inputs are reached
+    in ``INPUT_STAGES`` steps from the design track, each solved from the last (one Newton step from the centred
+    state into a curve would leave a wheel lifted, where its contact has no stiffness to guide the next).
     Raises EquilibriumError naming the residual if Newton does not converge.
     """
+    if x0 is None and model.vertical_states()[0]:
+        u_end = model.u_default if u is None else np.asarray(u, dtype=float)
+        x = model.settled(np.zeros(model.nx), None, p)
+        stages = INPUT_STAGES if np.any(u_end != model.u_default) else 1
+        for k in range(1, stages + 1):
+            us = model.u_default + (u_end - model.u_default) * k / stages
+            x = _newton(model, p, us, model.settled(_on_rails(model, x, us), us, p) if k == 1 else x, tol, max_iter)
+        return x
     x = np.zeros(model.nx) if x0 is None else model.check_state(x0, "initial guess").copy()
+    return _newton(model, p, u, x, tol, max_iter)
+
+
+#: the steps in which a three-dimensional vehicle's equilibrium is carried from the design track to its inputs
+INPUT_STAGES = 10
+
+
+def _newton(model: Model, p: np.ndarray, u, x: np.ndarray, tol: float, max_iter: int) -> np.ndarray:
     scale = 1.0
     for _ in range(max_iter):
         f = model.rhs(x, u, p)
@@ -50,9 +70,19 @@ def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=Non
         # at the round-off floor the residual stops falling while the step is already negligible: converged (a
         # three-dimensional vehicle's floor is about 1e-11: its vertical balances cancel forces of 1e5 N, and its
         # nearly free whole-vehicle motion turns that noise into steps of 1e-14)
-        if np.max(np.abs(dx)) <= 1e-12 * max(1.0, np.max(np.abs(x))) and res < 1e-9 * scale:
+        if np.max(np.abs(dx)) <= 1e-12 * max(1.0, np.max(np.abs(x))) and res < 1e-9 * scale and np.all(
+                np.abs(x) < 10.0):  # (not on a diverging iterate: equilibrium states are metres and radians)
             return x
     raise EquilibriumError(f"Newton did not converge in {max_iter} iterations (residual {res:.3e})")
+
+
+def _on_rails(model: Model, x: np.ndarray, u: np.ndarray | None) -> np.ndarray:
+    """``x`` with each wheelset's lateral coordinate on the centre line of its rails (the track inputs ``u``)."""
+    x = x.copy()
+    exc = model.rail_excursions(x, u)
+    for k, w in enumerate(model.structure.wheelsets):
+        x[w.lateral] -= 0.5 * (exc[2 * k] - exc[2 * k + 1])
+    return x
 
 
 @dataclass

@@ -109,7 +109,14 @@ def _param(pd: dict, name: str, body: str) -> float:
 
 
 def static_axle_load(model: Model, p: np.ndarray) -> float:
-    """P0 (N): the load the wheelset puts on the rails, N_axle + m_w g (eqs 2.14-2.15)."""
+    """P0 (N): the load a wheelset puts on the rails, N_axle + m_w g (eqs 2.14-2.15); on a three-dimensional
+    vehicle, whose wheel loads come from its dynamics, Q_L + Q_R at its loaded equilibrium, the least over its
+    wheelsets (the strictest Prud'homme limit)."""
+    if model.vertical_states()[0]:
+        out = model.outputs(equilibrium(model, p), None, p)
+        names = model.output_names
+        return float(min(out[names[w.outputs["Q_L"]]] + out[names[w.outputs["Q_R"]]]
+                         for w in model.structure.wheelsets))
     pd = model.parameter_dict(p)
     return float(pd.get("N_axle", 0.0) + pd.get("m_w", 0.0) * pd.get("g", 9.81))
 

@@ -62,7 +62,7 @@ def body_positions(model, p: np.ndarray) -> dict[str, float]:
     pd = model.parameter_dict(p)
     out = {}
     for t in model.structure.track:
-        out[t.body] = sum(c * pd[n] for n, c in t.x.items())
+        out[t.body] = sum(c * (1.0 if n == "" else pd[n]) for n, c in t.x.items())  # "": metres
     return out
 
 

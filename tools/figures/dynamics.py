@@ -78,7 +78,8 @@ def simulation_figures(res, outdir) -> list[str]:
         if "y" in b.coordinates:  # each frame its own dash, so the legend tells them apart
             axs[0].plot(res.t, 1e3 * res.x[:, b.coordinates["y"]], color="k", ls=ls, lw=0.8, label=b.label)
     clearances = {w.flange_clearance for w in wheelsets if w.flange_clearance}
-    y_fc = res.parameters.get(clearances.pop()) if len(clearances) == 1 else None
+    y_fc = clearances.pop() if len(clearances) == 1 else None
+    y_fc = res.parameters.get(y_fc) if isinstance(y_fc, str) else y_fc  # a parameter's name, or metres
     if y_fc:
         for s in (1, -1):
             axs[0].axhline(s * 1e3 * y_fc, color="r", lw=0.6, ls=":",
@@ -135,7 +136,31 @@ def simulation_figures(res, outdir) -> list[str]:
         for a in axs:
             a.grid(True)
         save(fig, "carbody.png")
+    if any("z" in b.coordinates for b in structure.bodies):
+        _vertical_figure(res, save, title)
     return files
+
+
+def _vertical_figure(res, save, title: str) -> None:
+    """A three-dimensional vehicle's vertical response: every wheel's load Q (kN) and the bodies' bounce (mm)."""
+    structure = res.structure
+    fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    for w in structure.wheelsets:
+        for side, ls in (("L", "-"), ("R", "--")):
+            k = w.outputs.get(f"Q_{side}")
+            if k is not None:
+                axs[0].plot(res.t, 1e-3 * res.y[:, k], ls=ls, lw=0.7, label=f"{w.label} {side}")
+    for b in structure.bodies:
+        if "z" in b.coordinates and b.kind != "wheelset":
+            axs[1].plot(res.t, 1e3 * res.x[:, b.coordinates["z"]], lw=0.8, label=b.label)
+    axs[0].set_ylabel("wheel load Q (kN)")
+    axs[1].set_ylabel("bounce from the loaded equilibrium (mm)")
+    axs[1].set_xlabel("time (s)")
+    axs[0].set_title(title)
+    for a in axs:
+        a.grid(True)
+        a.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    save(fig, "vertical.png")
 
 
 def bifurcation_diagram(branch, path: str, answer: tuple[float | None, str] | None = None) -> None:
