@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: a3f0297ee87464e622c502053235826208691bbe30ed92d4512646e700ee6cd4 */
+/* Named indices of railhunt model "bogie_bumpstops" -- source sha256: 411a4c7e26a32929e32404ae198ec4770f0c42ce7e9965a183e9a2638efc7554 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_MODEL_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_NX 14

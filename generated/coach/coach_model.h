@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "coach" -- source sha256: 0645e2c7843496b655a76f18b5ea531979c7100a35fd3ad237cba142675c8a11 */
+/* Named indices of railhunt model "coach" -- source sha256: 910635f7e50dbe80b98c91ad05765d7b0918bcfa0d6aedcbfe550c0d9a6e65b4 */
 #ifndef RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "cooperrider_car" -- source sha256: db9ae0a90215bbf99dacc6b1ed19325b337b9cc0e444bed1bfc8c1c0c46355d9 */
+/* railhunt generated model "cooperrider_car" -- source sha256: 2a08ca98bff98f669e05a76224cfe07ef4c8430f42eddef6468e20ec8119d65f */
 #ifndef RAILHUNT_COOPERRIDER_CAR_H
 #define RAILHUNT_COOPERRIDER_CAR_H
 #include "cooperrider_car_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 940dda76e37e70a88d6d4969b4bfa22e6d8c3942d6e8a6dff22eacbc978830ee */
+/* railhunt generated model "truck" -- source sha256: 57ae9b119a0024a167b20f8014c6c38af4444441b51978acfb45b778a0490a19 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

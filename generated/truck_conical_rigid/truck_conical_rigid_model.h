@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: b488985d111d2289d6ef3fcd66fbfe0b1cbb38a548b137c50931f439fc9f6496 */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: 7243fd80fe0b4de396589215a26add62db0ed218368dfa751628f67423c005ae */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

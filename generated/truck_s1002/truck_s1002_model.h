@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 92b8e62d34bf7c28ceefc308d4d215305f5e28bca0074b7dbefb8add0610f6d7 */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: d8835eed41719790cd294228bcb1d5a9cd19cfa8db6491c29c325f08edc2c4f6 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: a597995441a3e0207d2fb2c3e76d6f576a94fc129aaac78096f450f0654d32d9 */
+/* railhunt generated model "vehicle" -- source sha256: 75e3a792748828b75b8f6719a1ee54cd29e546ce5f34926d6cbf308c224c49da */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

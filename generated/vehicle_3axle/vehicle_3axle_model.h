@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: f275b79f07a9c225dba805f97727d3371537d70a5f7c7e9d2f3eab81a94bec87 */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 9695c76ee4203be91b256831b8af484c161a76cf13bf65d0649d049e2e45b79a */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 5ad75f6fc98696f8263c193f1b1a182fd24bbf10f307681c184cacb475ed70f1 */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: eb80ec4175a851e49055619d51b7e2366b6a512958039331da739a554ce582a3 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: ac255fe051ab5f5985a4f73b8024f2c4f0d443018dad7f00173b060fe393670b */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: 72b903fe3854b893a073ae1df69f97744d76c8bad200cf429ae625cfd779f492 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

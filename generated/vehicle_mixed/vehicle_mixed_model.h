@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: ba8e5cbf30815e6adf8f96716a352a6bd40bfed3039686952cab222e152ebb8f */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: a3386b05f9620026c3df2ae144dc31e1c4669630dad169b55182c8c6edfdca22 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

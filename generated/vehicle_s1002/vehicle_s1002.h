@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 7414de1b67a521f33f72acebfb06dc875337d5a77b068e119fbe4e59e82cf3f9 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 72a407ee602f00a803a47692f4de46c659301fe92e6cd1ef8b2f39d9ef886a1e */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

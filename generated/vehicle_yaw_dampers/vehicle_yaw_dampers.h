@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 7318c1a006d797aa4c12aa157474d7c7119fe72faad2db0720078a033a81fe84 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 793579a197fea461bf982fcf556c5972726cad277c9c5e94ad3f8d3a9ebe9129 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

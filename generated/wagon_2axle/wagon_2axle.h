@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 22640e96dc01c13b704e586c1f3caa63ad6c376810bfe3379e6e7db89ca7783d */
+/* railhunt generated model "wagon_2axle" -- source sha256: 2211a09f5f025ac278736faf7cc4ec94549160dfed65cffa712f21c994f5aae0 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: f1f882eba3b9f7c71cebb6fc1b8af339d327560155311e0dd67f9c2d601d58fc */
+/* Named indices of railhunt model "wheelset" -- source sha256: 6d3d4bf485defec32f784ebf18bed8dd10dc216f16095437dec8c2007401e848 */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: 0c73bc22f8d87423fd2dffcaac288d3b46619e4d668c8c7ac78075d985677d13 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: f86c4f2ecd179b569e6d75743e92c6adcd4b7e329925326ec6ae2024d5eea2ee */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 825005ff058f37f47b35f1233c37c9a0cc071e6bb3688eb3b7a7b7462dea25ce */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 7343e24c49cd29e8dfe0c4e22bb2fd725542fd118624373dd2dc6f03efdf7206 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical_rigid" -- source sha256: a94c5eed2d40cbaf0f83ee63e7156b3af6549b7d7524430e379e280242ba3153 */
+/* railhunt generated model "wheelset_conical_rigid" -- source sha256: a297f9171df7a3b9061ba17b4a11f1f924fad20789aac620b572add6a4bcbf17 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_H
 #include "wheelset_conical_rigid_model.h"

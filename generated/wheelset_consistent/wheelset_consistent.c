@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: 9af84dd432b4dcc42e67a3e86b1c400d5125e35ab82001e7adf222f44e755ef3
+ * source sha256: c9681bab1284b7ca668f2839d8a46e068a1d1a0085ac7f6beb366acad076fb7b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -33326,7 +33326,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "9af84dd432b4dcc42e67a3e86b1c400d5125e35ab82001e7adf222f44e755ef3"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "c9681bab1284b7ca668f2839d8a46e068a1d1a0085ac7f6beb366acad076fb7b"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: 9af84dd432b4dcc42e67a3e86b1c400d5125e35ab82001e7adf222f44e755ef3 */
+/* railhunt generated model "wheelset_consistent" -- source sha256: c9681bab1284b7ca668f2839d8a46e068a1d1a0085ac7f6beb366acad076fb7b */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

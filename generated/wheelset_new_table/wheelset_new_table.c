@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: 2c898fd6bbd3e2bc1e7f4e9801874134ec4878b8c5609d6de35d7d0bc569b188
+ * source sha256: c945d1e846a75fbac1ed02bb3f90ad641abc9a2fefed185c591fb3fd33a4c4fb
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -11977,7 +11977,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "2c898fd6bbd3e2bc1e7f4e9801874134ec4878b8c5609d6de35d7d0bc569b188"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "c945d1e846a75fbac1ed02bb3f90ad641abc9a2fefed185c591fb3fd33a4c4fb"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 2c898fd6bbd3e2bc1e7f4e9801874134ec4878b8c5609d6de35d7d0bc569b188 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: c945d1e846a75fbac1ed02bb3f90ad641abc9a2fefed185c591fb3fd33a4c4fb */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: 17a61716bbf39a176a46940e93822bf9e99b651d09929a91691e3d877c63c351
+ * source sha256: a40fc14c50fd71de7901bc5a0b97a4698bfdc3b8221e5f54fed69d4300d2365f
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -21032,7 +21032,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "17a61716bbf39a176a46940e93822bf9e99b651d09929a91691e3d877c63c351"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "a40fc14c50fd71de7901bc5a0b97a4698bfdc3b8221e5f54fed69d4300d2365f"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 17a61716bbf39a176a46940e93822bf9e99b651d09929a91691e3d877c63c351 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: a40fc14c50fd71de7901bc5a0b97a4698bfdc3b8221e5f54fed69d4300d2365f */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6

@@ -23,8 +23,8 @@ from dataclasses import fields as _fields
 from pathlib import Path
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.options import CHOICES, OPTION_SETS, Options
 from railhunt.modelgen.assembly.spatial_spec import SpatialSpecError, load_spatial
+from railhunt.modelgen.options import CHOICES, OPTION_SETS, Options
 from railhunt.modelgen.physics import elements
 from railhunt.modelgen.tabulated.tables import check_files, check_pair, source_digest
 

@@ -25,8 +25,8 @@ import sympy as sp
 
 from railhunt.modelgen import registry
 from railhunt.modelgen.assembly.layouts import Topology, assemble, assemble_single_wheelset, assemble_wagon
-from railhunt.modelgen.assembly.spatial import assemble_spatial
 from railhunt.modelgen.assembly.model import SymbolicModel
+from railhunt.modelgen.assembly.spatial import assemble_spatial
 from railhunt.modelgen.assembly.spec import VehicleSpec, load_spec, shipped_specs, spec_hash_blob
 from railhunt.modelgen.assembly.structure import structure_block
 from railhunt.modelgen.emit.functions import build_functions, derivative_function, uses_splines

@@ -30,6 +30,11 @@ import numpy as np
 from railhunt.solvers.runtime.model import Model
 from railhunt.solvers.runtime.quiet import failure_dumps_silenced
 
+#: a three-dimensional vehicle's shooting step caps are this many times a planar one's: its wheels' contact modes
+#: (about 270 Hz on the Cooperrider car, undamped in its deck) ring after every flange contact, and CVODES follows
+#: them at 3e-5 s steps at rtol 1e-6 (measured; 30 times the thesis vehicle's steps a period)
+SPATIAL_STEPS_FACTOR = 30
+
 
 @dataclass
 class Switch:
@@ -75,7 +80,8 @@ class PiecewiseFlow:
         # (the Jacobian only steers Newton and gives the multipliers; the flow itself stays at rtol)
         # (and a step limit: on some Newton iterates' sliding segments the augmented system crawls for minutes
         # where the flow takes milliseconds; the shooting then reports a failed orbit and shortens its step)
-        sopts = dict(opts, abstol=sens_atol, reltol=sens_rtol, max_num_steps=20000)
+        sopts = dict(opts, abstol=sens_atol, reltol=sens_rtol, max_num_steps=20000 * (
+            SPATIAL_STEPS_FACTOR if model.vertical_states()[0] else 1))
         xs = ca.integrator("segment_s", "cvodes", dae, 0.0, 1.0, sopts)(x0=x0, p=ca.vertcat(dt, V))["xf"]
         self._sens_fn = ca.Function("flow_sens", [x0, dt, V], [ca.jacobian(xs, x0), ca.jacobian(xs, V)])
         self._dae = dae

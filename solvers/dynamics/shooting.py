@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from railhunt.solvers.dynamics.saltation import PiecewiseFlow
+from railhunt.solvers.dynamics.saltation import SPATIAL_STEPS_FACTOR, PiecewiseFlow
 from railhunt.solvers.dynamics.simulate import simulate
 from railhunt.solvers.dynamics.stability import equilibrium
 from railhunt.solvers.runtime.interrupt import check as interrupt_check
@@ -41,6 +41,10 @@ RESIDUAL_FLOOR = 1e-8
 #: orbit that needs several times that is reported as a failed shooting (vehicle_mixed's first orbit did, 24 s
 #: with 10000, while it was normalised on a leading wheelset that barely moves: 15 mm on its rear bogie)
 SHOOTING_MAX_STEPS = 10000
+def step_cap(model: Model, steps: int = SHOOTING_MAX_STEPS) -> int:
+    """The CVODES step cap of one shooting integration of ``model`` (``steps`` for a planar one; a three-
+    dimensional one gets ``SPATIAL_STEPS_FACTOR`` times that)."""
+    return steps * (SPATIAL_STEPS_FACTOR if model.vertical_states()[0] else 1)
 
 
 #: central-difference steps of the flow Jacobian by differences (``Shooting.jac_differences``): 1e-6 in each
@@ -107,14 +111,14 @@ class OrbitPoint:
 def _orbit_integrator(name: str, model: Model, rhs: ca.Function, u: np.ndarray, p: np.ndarray, rtol: float,
                       atol: float, steps_factor: int = 1) -> ca.Function:
     """CVODES over the unit time interval of x' = T f(x, u, p(V)), with parameters (T, V) (s, m/s), capped at
-    ``steps_factor`` x SHOOTING_MAX_STEPS steps (read when called)."""
+    ``steps_factor`` x ``step_cap(model)`` steps (read when called)."""
     x = ca.MX.sym("x", model.nx)
     par = ca.MX.sym("par", 2)  # T, V
     iv = model.speed_index
     pm = ca.vertcat(*[par[1] if i == iv else p[i] for i in range(model.np)])
     ode = par[0] * rhs(x, ca.DM(u), pm)
     return ca.integrator(name, "cvodes", {"x": x, "p": par, "ode": ode}, 0.0, 1.0,
-                         {"abstol": atol, "reltol": rtol, "max_num_steps": steps_factor * SHOOTING_MAX_STEPS})
+                         {"abstol": atol, "reltol": rtol, "max_num_steps": steps_factor * step_cap(model)})
 
 
 class Shooting:

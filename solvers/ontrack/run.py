@@ -137,7 +137,8 @@ def bogie_mass(model: Model, p: np.ndarray) -> float | None:
 def hunting_frequency(model: Model, p: np.ndarray, u: np.ndarray, speed: float) -> float:
     """Frequency (Hz) of the hunting mode of the linearised model at ``speed`` (m/s): the least-damped
     oscillatory mode (above 0.5 Hz) in which the wheelsets move laterally at least as much as any other body
-    (the carbody's sway modes are not hunting); else the least-damped oscillatory mode."""
+    (the carbody's sway modes are not hunting) and do move (a vertical mode is not); else the least-damped
+    oscillatory mode."""
 
     q = model.with_speed(p, speed)
     x = equilibrium(model, q, u)
@@ -152,7 +153,9 @@ def hunting_frequency(model: Model, p: np.ndarray, u: np.ndarray, speed: float) 
     for md in osc:
         w_amp = max(abs(md.shape[n]) for n in ws)
         o_amp = max((abs(md.shape[n]) for n in others), default=0.0)
-        if w_amp >= o_amp:
+        # (a three-dimensional vehicle's vertical modes move nothing laterally: the bogie pitch, undamped in the
+        # Cooperrider car's deck, is not hunting)
+        if w_amp >= o_amp and w_amp > 1e-6 * max(abs(v) for v in md.shape.values()):
             return float(md.frequency_hz)
     return float(osc[0].frequency_hz)
 
@@ -292,7 +295,8 @@ def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInput
         for c in out.values():
             if c["passed"] is not None:
                 c["passed"] = False
-    notes.append("wheel loads Q exclude the quasi-static load transfer of the carbody's cant-deficiency force "
-                 "(modelgen/physics/track.py)")
+    if not model.vertical_states()[0]:  # a three-dimensional vehicle's wheel loads come from its dynamics
+        notes.append("wheel loads Q exclude the quasi-static load transfer of the carbody's cant-deficiency force "
+                     "(modelgen/physics/track.py)")
     return TrackTestResult(model.name, V, f0, f0_src, out, sig, windows, sim, wall, float(track.fade_end),
                            P0, mb, notes)

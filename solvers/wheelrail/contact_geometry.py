@@ -152,6 +152,8 @@ class ContactPoint:
     f22_n: float | None = None
     f23_nm: float | None = None
     f33_nm2: float | None = None
+    #: Hertz's approach of the two bodies at the patch's normal force (m): the penetration that carries it
+    approach_m: float | None = None
 
 
 @dataclass
@@ -457,7 +459,7 @@ def _loads(points: list[ContactPoint], s: Setup) -> None:
         if n > 0 and c.hertzian:
             e = hertz.ellipse(A, B, n, s.young_pa, s.poisson)
             kc = kalker.coefficients(e.a, e.b, s.young_pa, s.poisson)
-            c.a_m, c.b_m, c.p0_pa = e.a, e.b, e.p0
+            c.a_m, c.b_m, c.p0_pa, c.approach_m = e.a, e.b, e.p0, e.approach
             c.c11, c.c22, c.c23, c.c33 = kc.c11, kc.c22, kc.c23, kc.c33
             c.f11_n, c.f22_n, c.f23_nm, c.f33_nm2 = kc.f11, kc.f22, kc.f23, kc.f33
 

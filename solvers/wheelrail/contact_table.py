@@ -157,12 +157,36 @@ def _name(i: int) -> str:
     return COLUMNS[i] if i < len(COLUMNS) else "a_w + y"
 
 
-def write(table: ContactTable, path: str | Path) -> None:
-    """Write ``table`` in the format ``read`` reads (the derived 13th column included)."""
+def text(table: ContactTable) -> str:
+    """``table`` in the format ``read`` reads (the derived 13th column included)."""
     data = table.columns()
     header = "#\n" + "\t".join(f'"{c}"' for c in (*COLUMNS, "a_w_m+y_m")) + "\n"
     body = "\n".join(" ".join(f"{v:.10e}" for v in (*row, row[5] + row[0])) for row in data)
-    Path(path).write_text(header + body + "\n")
+    return header + body + "\n"
+
+
+def write(table: ContactTable, path: str | Path) -> None:
+    """Write ``table`` to ``path`` (``text``)."""
+    Path(path).write_text(text(table))
+
+
+def from_contact_steps(steps: list, source: str) -> ContactTable:
+    """A table from the project's own contact search (``contact_geometry.table`` of a symmetric pair, at the
+    displacements of ``steps``, uniform and symmetric about 0): at each displacement the patch that carries most
+    of the load of the wheel a positive displacement moves towards its flange (the one on the positive side of
+    the contact search's track frame), with its Hertz ellipse, Kalker coefficients and approach at that load
+    (N0, q0).  ContactTableError where that patch is not Hertzian (a conformal contact has no ellipse)."""
+    side = "right" if steps and max(steps[0].right, key=lambda pt: pt.normal_force_n).y_track_m > 0 else "left"
+    rows = []
+    for st in steps:
+        c = max(getattr(st, side), key=lambda pt: pt.normal_force_n)
+        if c.a_m is None or c.approach_m is None:
+            raise _err(source, None, f"the left wheel's contact at y = {1e3 * st.y_m:.3f} mm is not Hertzian "
+                                     f"(conformal): a contact table needs its ellipse")
+        rows.append((st.y_m, c.normal_force_n, c.angle_rad, c.a_m, c.b_m, c.y_track_m - st.y_m, c.radius_m, c.c11,
+                     c.c22, c.c23, c.z_track_m, c.approach_m))
+    cols = np.array(rows, dtype=float).T
+    return ContactTable(source, *cols)
 
 
 def shipped(name: str = "RSGEO_1o40.dat") -> ContactTable:

@@ -88,3 +88,33 @@ def test_missing_short_and_binary_tables_are_refused(tmp_path):
 def test_a_valid_small_table_reads(tmp_path):
     t = ct.read(_table(tmp_path))
     assert len(t.y_m) == 20 and t.step_m == pytest.approx(2e-3 / 19)
+
+
+def test_the_projects_own_contact_search_writes_a_table_that_agrees_with_dytsis_on_the_tread(tmp_path):
+    """`railhunt contact-geometry --table`: S1002 on UIC60 1:40 by the project's contact search (an independent
+    code) against DTU's shipped table, where both have the wheel on its tread away from the flange (the flange
+    onsets differ by a millimetre or two: the set-ups are not the same), and the file reads back."""
+    from railhunt.tools.cli import main
+
+    out = tmp_path / "ours.dat"
+    assert main(["contact-geometry", "--wheel", "S1002", "--rail", "UIC60", "--radius", "0.425", "--load", "66600",
+                 "--y-max", "0.006", "--y-step", "0.0005", "--table", str(out)]) == 0
+    ours, ref = ct.read(out), ct.shipped()
+    assert ours.step_m == pytest.approx(5e-4) and ours.y_m[0] == pytest.approx(-0.006)
+    for y in (-0.006, -0.004):
+        k, i = int(np.argmin(np.abs(ours.y_m - y))), int(np.argmin(np.abs(ref.y_m - y)))
+        assert ours.r_m[k] == pytest.approx(ref.r_m[i], abs=2e-4)
+        assert ours.a_w_m[k] == pytest.approx(ref.a_w_m[i], abs=3e-3)
+        assert ours.delta[k] == pytest.approx(ref.delta[i], abs=5e-3)
+        assert ours.N0_N[k] == pytest.approx(ref.N0_N[i], rel=0.01)
+        assert ours.C11[k] == pytest.approx(ref.C11[i], rel=0.1)
+        assert ours.q0_m[k] == pytest.approx(ref.q0_m[i], rel=0.2)
+
+
+def test_a_table_of_asymmetric_profiles_is_refused(tmp_path, capsys):
+    from railhunt.tools.cli import main
+
+    assert main(["contact-geometry", "--wheel-left", "S1002", "--wheel-right", "R-UIC519-A", "--rail", "UIC60",
+                 "--table", str(tmp_path / "t.dat")]) != 0
+    assert "same profile to both wheels and both rails" in capsys.readouterr().err
+    assert not (tmp_path / "t.dat").exists()

@@ -18,6 +18,7 @@ import numpy as np
 
 from railhunt.solvers.wheelrail import conicity as co
 from railhunt.solvers.wheelrail import contact_geometry as cg
+from railhunt.solvers.wheelrail import contact_table
 from railhunt.solvers.wheelrail.contact_geometry import SETUP_KEYS, Setup
 from railhunt.solvers.wheelrail.profile_io import SHIPPED, ProfileError, catalogue, load, parse_inclination, tomllib
 from railhunt.tools import validate as val
@@ -215,9 +216,12 @@ def cmd_contact_geometry(args) -> int:
 
     val.figure_file(args.plot)
     csv_path = val.output_file(args.csv, "--csv", (".csv",))
+    table_path = val.output_file(args.table, "--table", (".dat",))
     o = resolve(args)
     ys = _displacements(o)
     p, prof = _pair(o)
+    if table_path:
+        _check_table_case(prof, ys)
     try:
         steps = cg.table(p, ys, progress=None if args.json else _progress)
     except ValueError as e:
@@ -231,6 +235,13 @@ def cmd_contact_geometry(args) -> int:
         contact_geometry_figure(p, steps, ev, title, args.plot)
     if csv_path:
         _write_csv(csv_path, steps)
+    if table_path:
+        try:
+            table = contact_table.from_contact_steps(steps, str(table_path))
+        except contact_table.ContactTableError as e:
+            raise InputError(str(e)) from None
+        with atomic_text(table_path) as f:
+            f.write(contact_table.text(table))
     if args.json:
         print(json.dumps({"setup": asdict(p.setup), "profiles": {k: v.source for k, v in prof.items()},
                           "steps": [s.as_dict() for s in steps], "events": [asdict(e) for e in ev]}, indent=1))
@@ -251,10 +262,20 @@ def cmd_contact_geometry(args) -> int:
     for e in ev:
         print(f"{e.kind.replace('_', ' ')} on the {e.side} wheel at y = {e.y_m * 1e3:.3f} mm (wheel contact "
               f"{e.from_y_wheel_m * 1e3:.2f} -> {e.to_y_wheel_m * 1e3:.2f} mm)")
-    for f in (args.plot, csv_path):
+    for f in (args.plot, csv_path, table_path):
         if f:
             print(f"wrote {f}")
     return 0
+
+
+def _check_table_case(prof: dict, ys: np.ndarray) -> None:
+    """A contact table holds one wheel (the other reads it mirrored) on a symmetric, uniform grid."""
+    if prof["wheel_left"].source != prof["wheel_right"].source or prof["rail_left"].source != prof["rail_right"].source:
+        raise InputError("--table: a contact table describes one wheel and mirrors it; give the same profile to "
+                         "both wheels and both rails")
+    if not np.isclose(ys[0], -ys[-1], atol=1e-12):
+        raise InputError(f"--table: the displacements must be symmetric about 0 (--y-min = -(--y-max)), got "
+                         f"{ys[0]:g} to {ys[-1]:g} m")
 
 
 CSV_COLUMNS = [("y_m", "y_m"), ("yaw_rad", "yaw_rad"), ("roll_rad", "roll_rad"), ("lift_m", "lift_m"),
@@ -337,6 +358,9 @@ def add_parsers(sub) -> None:
                                                   "coefficients of a wheel/rail profile pair across y")
     add_options(cgp, 0.0005)
     cgp.add_argument("--csv", help="write one row per contact patch to this .csv file (units in the column names)")
+    cgp.add_argument("--table", help="write a contact table (.dat, the format a spatial spec's contact_table reads, "
+                                     "docs/profiles.md): each wheel's main patch, its Hertz ellipse and Kalker "
+                                     "coefficients at --load (N per wheel); symmetric profiles and y range")
     cgp.set_defaults(func=cmd_contact_geometry)
     co = sub.add_parser("conicity", help="equivalent conicity of a wheel/rail profile pair (EN 15302 Annex B and C)")
     add_options(co, 0.00005)
