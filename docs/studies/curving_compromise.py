@@ -17,11 +17,11 @@ import tempfile
 from pathlib import Path
 
 from railhunt.solvers import load_model
-from railhunt.solvers.control import SwitchingLaw, controller
-from railhunt.solvers.irregularity import synthesise
-from railhunt.solvers.route import load_route
-from railhunt.solvers.track_inputs import track_inputs
-from railhunt.solvers.track_test import run_track_test
+from railhunt.solvers.control.laws import SwitchingLaw, controller
+from railhunt.solvers.ontrack.run import run_track_test
+from railhunt.solvers.track.inputs import track_inputs
+from railhunt.solvers.track.irregularity import synthesise
+from railhunt.solvers.track.route import load_route
 
 ROUTE = """
 [[segment]]

@@ -494,7 +494,7 @@ class Model:
         except KeyError:
             raise ValueError(f"model {self.name} has no initial state {name!r} "
                              f"(has {sorted(self.manifest['initial_states'])})") from None
-        return self.settled(x, None, p) if self.vertical_states() else x
+        return self.settled(x, None, p) if self.vertical_states()[0] else x
 
     def vertical_states(self) -> tuple[list[int], list[int]]:
         """(coordinates, their balances' rows) of the vertical freedoms of a three-dimensional model: bounce, roll
