@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 411a4c7e26a32929e32404ae198ec4770f0c42ce7e9965a183e9a2638efc7554 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 2da537c5ac723bf62fb7ca4889a6339579fd8737284671f6dfc3bab6b6738773 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "coach" -- source sha256: 910635f7e50dbe80b98c91ad05765d7b0918bcfa0d6aedcbfe550c0d9a6e65b4 */
+/* railhunt generated model "coach" -- source sha256: 1e1f59fe0e0a5e0525a5a8959d720d57a397f2a16ef9e81b907afd611c515146 */
 #ifndef RAILHUNT_COACH_H
 #define RAILHUNT_COACH_H
 #include "coach_model.h"

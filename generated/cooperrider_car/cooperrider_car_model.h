@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "cooperrider_car" -- source sha256: 2a08ca98bff98f669e05a76224cfe07ef4c8430f42eddef6468e20ec8119d65f */
+/* Named indices of railhunt model "cooperrider_car" -- source sha256: f0d3f00155c5907517c2d1b3b8785dc2a5ce24f17766d799d7c97c148ad5a48c */
 #ifndef RAILHUNT_COOPERRIDER_CAR_MODEL_H
 #define RAILHUNT_COOPERRIDER_CAR_MODEL_H
 #define RAILHUNT_COOPERRIDER_CAR_NX 66

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck" -- source sha256: 57ae9b119a0024a167b20f8014c6c38af4444441b51978acfb45b778a0490a19 */
+/* railhunt generated model "truck" -- source sha256: bda14389050b091ac201750e707e46bc115d59052d4c8dcbf7e94d0a5ec15867 */
 #ifndef RAILHUNT_TRUCK_H
 #define RAILHUNT_TRUCK_H
 #include "truck_model.h"

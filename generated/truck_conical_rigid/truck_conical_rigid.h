@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: 7243fd80fe0b4de396589215a26add62db0ed218368dfa751628f67423c005ae */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: b466da36cfa5324d21aace649446175ec5b16d0de66b2a2cb3ad75d2344fe19f */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_s1002" -- source sha256: d8835eed41719790cd294228bcb1d5a9cd19cfa8db6491c29c325f08edc2c4f6 */
+/* railhunt generated model "truck_s1002" -- source sha256: 4cd374be93f55d1e504a311faa950663d6fb1822cb302af1520bd945f11dfe2b */
 #ifndef RAILHUNT_TRUCK_S1002_H
 #define RAILHUNT_TRUCK_S1002_H
 #include "truck_s1002_model.h"

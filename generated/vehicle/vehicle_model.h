@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 75e3a792748828b75b8f6719a1ee54cd29e546ce5f34926d6cbf308c224c49da */
+/* Named indices of railhunt model "vehicle" -- source sha256: 2a28fe9a9d545754f1f3a64c10888638e26a9aea1f9fa4e60122734519adc9ef */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 9695c76ee4203be91b256831b8af484c161a76cf13bf65d0649d049e2e45b79a */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 40fbb41d5bbd2bb4a8fdd1d88f4b4b318214edafa016373174ba9f64b8956c14 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: eb80ec4175a851e49055619d51b7e2366b6a512958039331da739a554ce582a3 */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: 5817557f6439f3e915b1149b63d500b7dc7a3ce0dec3c8e80e8d7ac752aee94f */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

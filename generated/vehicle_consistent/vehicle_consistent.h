@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_consistent" -- source sha256: 72b903fe3854b893a073ae1df69f97744d76c8bad200cf429ae625cfd779f492 */
+/* railhunt generated model "vehicle_consistent" -- source sha256: aa4ab9e2cb989da6c4ce682f8d8aff6f046446a1c4e7f68bef898224c1bc29bb */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_H
 #define RAILHUNT_VEHICLE_CONSISTENT_H
 #include "vehicle_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: a3386b05f9620026c3df2ae144dc31e1c4669630dad169b55182c8c6edfdca22 */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 70efed17ea8b842ae5c582c5483679fa38278b2796944e4fb2b2a0f980dd5ecb */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 72a407ee602f00a803a47692f4de46c659301fe92e6cd1ef8b2f39d9ef886a1e */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 3b7c07d3c2017a7d5eefd7bc7ca63d8be738af860d9c75ddf953eadfce012606 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 793579a197fea461bf982fcf556c5972726cad277c9c5e94ad3f8d3a9ebe9129 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: e150107585f3ad3f1a473c0906b49959053122c9bfcd4da6fef2b910d39a3f18 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wagon_2axle" -- source sha256: 2211a09f5f025ac278736faf7cc4ec94549160dfed65cffa712f21c994f5aae0 */
+/* railhunt generated model "wagon_2axle" -- source sha256: a50e6f04b8129b38f0865cdb71813e8e9f515af233af62d94035a5b88301c9f2 */
 #ifndef RAILHUNT_WAGON_2AXLE_H
 #define RAILHUNT_WAGON_2AXLE_H
 #include "wagon_2axle_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: 6d3d4bf485defec32f784ebf18bed8dd10dc216f16095437dec8c2007401e848
+ * source sha256: c17f21a441b1b804f25a4633d80f2aa4284d06f1f24d56a0d7f663b468736011
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -24887,7 +24887,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_all_work_bytes(casadi_int *sz_arg, cas
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "6d3d4bf485defec32f784ebf18bed8dd10dc216f16095437dec8c2007401e848"; }
+const char* railhunt_wheelset_source_hash(void) { return "c17f21a441b1b804f25a4633d80f2aa4284d06f1f24d56a0d7f663b468736011"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 6d3d4bf485defec32f784ebf18bed8dd10dc216f16095437dec8c2007401e848 */
+/* railhunt generated model "wheelset" -- source sha256: c17f21a441b1b804f25a4633d80f2aa4284d06f1f24d56a0d7f663b468736011 */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

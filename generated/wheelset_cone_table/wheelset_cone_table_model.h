@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: f86c4f2ecd179b569e6d75743e92c6adcd4b7e329925326ec6ae2024d5eea2ee */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 58012f713e64fc4bdee43418e64263f843348d5bb0169655dd500b871117e272 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 7343e24c49cd29e8dfe0c4e22bb2fd725542fd118624373dd2dc6f03efdf7206 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 65ed8071fe177b4727300ce69046992eba72ce0688ed3e89b7859aa422cab589 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: a297f9171df7a3b9061ba17b4a11f1f924fad20789aac620b572add6a4bcbf17 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: bb1579bd75890a654d5dc2e1e30f57d98bdfeb2832ab048af7c3e49a22506654 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: c9681bab1284b7ca668f2839d8a46e068a1d1a0085ac7f6beb366acad076fb7b */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: d2146e8c31ad6f2b9b117fffb4d47db7c62b904eb4df99f4f84212097f7cbe5c */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

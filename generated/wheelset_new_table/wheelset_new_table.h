@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_new_table" -- source sha256: c945d1e846a75fbac1ed02bb3f90ad641abc9a2fefed185c591fb3fd33a4c4fb */
+/* railhunt generated model "wheelset_new_table" -- source sha256: 1a5ec9cc9fede06cda75ef2aeb28e861075743ecdad0cf655dcfcca1b5929f29 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_H
 #include "wheelset_new_table_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_s1002" -- source sha256: a40fc14c50fd71de7901bc5a0b97a4698bfdc3b8221e5f54fed69d4300d2365f */
+/* railhunt generated model "wheelset_s1002" -- source sha256: dc36a5cf3f96b94d2d81c6e828be49bbb5660f4bfa2de5143d7306c343313e45 */
 #ifndef RAILHUNT_WHEELSET_S1002_H
 #define RAILHUNT_WHEELSET_S1002_H
 #include "wheelset_s1002_model.h"

@@ -28,6 +28,8 @@ KEYS = ("name", "description", "extends", "layout", "options", "derivation", "va
         "contact_table")
 ELEMENT_KEYS = ("name", "kind", "between", "at", "axis", "k", "c", "clearance", "mirror")
 SPATIAL_KINDS = ("spring_damper", "bump_stop", elements.SERIES)
+#: what an element's name may be (planar and spatial specs)
+ELEMENT_NAME = r"[a-z][a-z0-9_]{0,30}"
 MAX_BODIES = 40
 
 
@@ -62,6 +64,23 @@ class SpatialSpec:
         return [b for b in self.bodies if b.kind == "wheelset"]
 
 
+def checked_entry(src: str, key: str, entry, keys, pattern: str, needs: str, err=None) -> tuple[str, str]:
+    """(name, its key ``<table>.<name>``) of one ``[[bodies]]`` or ``[[elements]]`` entry ``entry`` (at ``key``,
+    ``bodies[3]``): a table of the known ``keys`` whose name matches ``pattern`` (``needs`` says what the table
+    needs, for the message).  ``err(src, key, why)`` makes the error (the spec loader's own, or this module's)."""
+    err = err or _err
+    if not isinstance(entry, dict):
+        raise err(src, key, f"must be a table with {needs}, got {entry!r}")
+    for k in entry:
+        if k not in keys:
+            raise err(src, f"{key}.{k}", f"unknown key (known: {', '.join(keys)})")
+    name = entry.get("name")
+    if not isinstance(name, str) or not re.fullmatch(pattern, name):
+        what = "lower-case letters, digits and _" if "_" in pattern else "lower-case letters and digits"
+        raise err(src, f"{key}.name", f"missing or not {what}: {name!r}")
+    return name, f"{key.partition('[')[0]}.{name}"
+
+
 def _number(src: str, key: str, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or abs(v) == float("inf"):
         raise _err(src, key, f"must be a finite number (SI units), got {v!r}")
@@ -81,16 +100,8 @@ def _bodies(src: str, raw) -> tuple[SpatialBody, ...]:
         raise _err(src, "bodies", f"{len(raw)} bodies; at most {MAX_BODIES}")
     out: list[SpatialBody] = []
     for i, b in enumerate(raw):
-        key = f"bodies[{i}]"
-        if not isinstance(b, dict):
-            raise _err(src, key, f"must be a table with name, kind, freedoms and at, got {b!r}")
-        for k in b:
-            if k not in BODY_KEYS:
-                raise _err(src, f"{key}.{k}", f"unknown key (known: {', '.join(BODY_KEYS)})")
-        name = b.get("name")
-        if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9]{0,15}", name):
-            raise _err(src, f"{key}.name", f"missing or not lower-case letters and digits: {name!r}")
-        key = f"bodies.{name}"
+        name, key = checked_entry(src, f"bodies[{i}]", b, BODY_KEYS, r"[a-z][a-z0-9]{0,15}",
+                                  "name, kind, freedoms and at")
         if any(o.name == name for o in out):
             raise _err(src, f"{key}.name", "two bodies with this name")
         kind = b.get("kind")
@@ -153,16 +164,7 @@ def _elements(src: str, raw, bodies: tuple[SpatialBody, ...], values: dict) -> t
     by_name = {b.name: b for b in bodies}
     out: list[elements.Element] = []
     for i, e in enumerate(raw):
-        key = f"elements[{i}]"
-        if not isinstance(e, dict):
-            raise _err(src, key, f"must be a table with name, kind, between and at, got {e!r}")
-        for k in e:
-            if k not in ELEMENT_KEYS:
-                raise _err(src, f"{key}.{k}", f"unknown key (known: {', '.join(ELEMENT_KEYS)})")
-        name = e.get("name")
-        if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9_]{0,30}", name):
-            raise _err(src, f"{key}.name", f"missing or not lower-case letters, digits and _: {name!r}")
-        key = f"elements.{name}"
+        name, key = checked_entry(src, f"elements[{i}]", e, ELEMENT_KEYS, ELEMENT_NAME, "name, kind, between and at")
         kind = e.get("kind", "spring_damper")
         if kind not in SPATIAL_KINDS:
             raise _err(src, f"{key}.kind", f"{kind!r}: choose one of {', '.join(SPATIAL_KINDS)}")

@@ -23,7 +23,7 @@ from dataclasses import fields as _fields
 from pathlib import Path
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.assembly.spatial_spec import SpatialSpecError, load_spatial
+from railhunt.modelgen.assembly.spatial_spec import ELEMENT_NAME, SpatialSpecError, checked_entry, load_spatial
 from railhunt.modelgen.options import CHOICES, OPTION_SETS, Options
 from railhunt.modelgen.physics import elements
 from railhunt.modelgen.tabulated.tables import check_files, check_pair, source_digest
@@ -460,16 +460,8 @@ def _check_elements(spec: VehicleSpec, raw: list, src: str) -> tuple[tuple, dict
     taken = set(spec.bodies()) | set(bodies)
     out, values = [], {}
     for i, e in enumerate(raw):
-        key = f"elements[{i}]"
-        if not isinstance(e, dict):
-            raise _err(src, key, f"must be a table ([[elements]]) with name, kind and between, got {e!r}")
-        for k in e:
-            if k not in ELEMENT_KEYS:
-                raise _err(src, f"{key}.{k}", f"unknown key (known: {', '.join(ELEMENT_KEYS)})")
-        name = e.get("name")
-        if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9_]{0,30}", name):
-            raise _err(src, f"{key}.name", f"missing or not lower-case letters, digits and _: {name!r}")
-        key = f"elements.{name}"
+        name, key = checked_entry(src, f"elements[{i}]", e, ELEMENT_KEYS, ELEMENT_NAME,
+                                  "name, kind and between ([[elements]])", _err)
         if name in taken:
             raise _err(src, f"{key}.name", f"{name!r} is already a body or element name")
         taken.add(name)

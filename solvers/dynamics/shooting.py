@@ -41,10 +41,11 @@ RESIDUAL_FLOOR = 1e-8
 #: orbit that needs several times that is reported as a failed shooting (vehicle_mixed's first orbit did, 24 s
 #: with 10000, while it was normalised on a leading wheelset that barely moves: 15 mm on its rear bogie)
 SHOOTING_MAX_STEPS = 10000
-def step_cap(model: Model, steps: int = SHOOTING_MAX_STEPS) -> int:
-    """The CVODES step cap of one shooting integration of ``model`` (``steps`` for a planar one; a three-
-    dimensional one gets ``SPATIAL_STEPS_FACTOR`` times that)."""
-    return steps * (SPATIAL_STEPS_FACTOR if model.vertical_states()[0] else 1)
+def step_cap(model: Model) -> int:
+    """The CVODES step cap of one shooting integration of ``model``: ``SHOOTING_MAX_STEPS`` for a planar one, a
+    three-dimensional one ``SPATIAL_STEPS_FACTOR`` times that."""
+    # (the module's cap read when called: a test lowers it to force a failure)
+    return SHOOTING_MAX_STEPS * (SPATIAL_STEPS_FACTOR if model.vertical_states()[0] else 1)
 
 
 #: central-difference steps of the flow Jacobian by differences (``Shooting.jac_differences``): 1e-6 in each

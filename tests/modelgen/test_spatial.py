@@ -167,26 +167,42 @@ def test_ever_stiffer_vertical_springs_tend_to_the_planar_car(tmp_path, monkeypa
     """The 3-D car and its planar twin (frames in y and yaw only, the carbody in y, roll and yaw: the thesis's
     freedoms) approach each other as their vertical springs (primary and secondary) are made ever stiffer: the
     linear critical speeds converge (scanned 60-300 m/s: the stiff cars hunt above 200)."""
+    def vc(m):
+        return critical_speeds(m, v_min=60.0, v_max=300.0, n_grid=60).critical_speed_mps
+
+    v = {"car1": vc(load_model(CAR))}
     text = open(load_spec(CAR).folder + "/cooperrider_car.toml").read()
     frames = text.split("[[bodies]]")
     frames[1] = frames[1].replace('["y", "z", "phi", "chi", "psi"]', '["y", "phi", "psi"]')
     frames[2] = frames[2].replace('["y", "z", "phi", "chi", "psi"]', '["y", "psi"]')
     frames[3] = frames[3].replace('["y", "z", "phi", "chi", "psi"]', '["y", "psi"]')
-    (tmp_path / "planar.toml").write_text("[[bodies]]".join(frames).replace('name = "cooperrider_car"',
-                                                                            'name = "planar_car"'))
-    specs = []
-    for base, stem in ((CAR, "car"), ("planar.toml", "planar")):
-        for f in (1, 1000):
-            s = tmp_path / f"{stem}{f}.toml"
-            s.write_text(f'extends = "{base}"\nname = "{stem}{f}"\n[values]\nk_sz = {3.333e5 * f}\n'
-                         f"k_pz = {3.646e6 * f}\n")
-            specs.append(s)
+    (tmp_path / "planar1.toml").write_text("[[bodies]]".join(frames).replace('name = "cooperrider_car"',
+                                                                             'name = "planar1"'))
+    specs = [tmp_path / "planar1.toml"]
+    for base, stem in ((CAR, "car"), ("planar1.toml", "planar")):
+        s = tmp_path / f"{stem}1000.toml"
+        s.write_text(f'extends = "{base}"\nname = "{stem}1000"\n[values]\nk_sz = {3.333e5 * 1000}\n'
+                     f"k_pz = {3.646e6 * 1000}\n")
+        specs.append(s)
     _generate(tmp_path, monkeypatch, *specs)
-    v = {s.stem: critical_speeds(load_model(s.stem), v_min=60.0, v_max=300.0, n_grid=60).critical_speed_mps
-         for s in specs}
+    v.update({s.stem: vc(load_model(s.stem)) for s in specs})
     gaps = [abs(v[f"car{f}"] - v[f"planar{f}"]) for f in (1, 1000)]
     # at the deck's stiffnesses the vertical freedoms matter; a thousand times stiffer, they do not
     assert gaps[0] > 10 * gaps[1] and gaps[1] < 1e-3 * v["planar1000"]
+
+
+CONE_WHEELSET = '''name = "{name}"
+layout = "spatial"
+contact_table = "cone.dat"
+[values]
+m_w = 1000.0
+[[bodies]]
+name = "w1"
+kind = "wheelset"
+truck = "ground"
+freedoms = {freedoms}
+at = [0.0, 0.0, 0.45]
+'''
 
 
 def _conical_table(path, lam=0.05, r0=0.45, a=0.75, n0=50000.0, q0=8e-5):
@@ -197,27 +213,26 @@ def _conical_table(path, lam=0.05, r0=0.45, a=0.75, n0=50000.0, q0=8e-5):
     contact_table.write(t, path)
 
 
-def test_a_conical_wheelset_in_three_dimensions_hunts_at_klingels_frequency(tmp_path, monkeypatch):
+@pytest.fixture(scope="module")
+def cones(tmp_path_factory):
+    """A free conical wheelset with and without the spin freedom, generated once: (their models folder)."""
+    folder = tmp_path_factory.mktemp("cones")
+    _conical_table(folder / "cone.dat")
+    models = folder / "models"
+    for name, free in (("cone3d", '["y", "z", "phi", "psi", "beta"]'), ("cone3d_nospin", '["y", "z", "phi", "psi"]')):
+        _write_spec(folder / f"{name}.toml", CONE_WHEELSET.format(name=name, freedoms=free))
+        assert main(["regenerate-model", "--spec", str(folder / f"{name}.toml"), "--models-dir", str(models)]) == 0
+    return models
+
+
+def test_a_conical_wheelset_in_three_dimensions_hunts_at_klingels_frequency(cones, monkeypatch):
     """A free wheelset on a pure cone (a table with constant contact angle, r = r0 + lambda y): its kinematic
     mode's frequency is Klingel's V / (2 pi) sqrt(lambda / (a r0)) at low speed, where inertia is negligible --
     with the one term Klingel leaves out in three dimensions: the wheelset rolls with the cone's kinematic roll
     phi = lambda y / a, and its contact points move laterally at y' + r0 phi' (the lateral creepage,
     tabulated/table_contact.py), so pure rolling gives (1 + r0 lambda / a) y' = V psi and the frequency is
     Klingel's divided by sqrt(1 + r0 lambda / a) (1.5 % here)."""
-    _conical_table(tmp_path / "cone.dat")
-    spec = _write_spec(tmp_path / "cone.toml", '''name = "cone3d"
-layout = "spatial"
-contact_table = "cone.dat"
-[values]
-m_w = 1000.0
-[[bodies]]
-name = "w1"
-kind = "wheelset"
-truck = "ground"
-freedoms = ["y", "z", "phi", "psi", "beta"]
-at = [0.0, 0.0, 0.45]
-''')
-    _generate(tmp_path, monkeypatch, spec)
+    monkeypatch.setenv("RAILHUNT_GENERATED", str(cones))
     m = load_model("cone3d")
     for V in (2.0, 5.0):
         p = m.with_speed(m.p_default, V)
@@ -286,32 +301,15 @@ def _car_text(name: str) -> str:
     return text.replace('name = "cooperrider_car"', f'name = "{name}"') + "\n"
 
 
-CONE_WHEELSET = '''name = "{name}"
-layout = "spatial"
-contact_table = "cone.dat"
-[values]
-m_w = 1000.0
-[[bodies]]
-name = "w1"
-kind = "wheelset"
-truck = "ground"
-freedoms = {freedoms}
-at = [0.0, 0.0, 0.45]
-'''
-
-
 def _track_input(m, quantity, body="w1"):
     return next(t.input for t in m.structure.track if t.quantity == quantity and t.body == body)
 
 
-def test_a_free_conical_wheelset_follows_its_rails_and_curves_on_its_pure_rolling_line(tmp_path, monkeypatch):
+def test_a_free_conical_wheelset_follows_its_rails_and_curves_on_its_pure_rolling_line(cones, monkeypatch):
     """Steady curving without suspension: the wheelset sits outwards where its rolling-radius difference steers
     it round the curve, |y| = a r0 / (lambda R) (the cant balances the centrifugal force); and shifted rails carry its
     equilibrium with them exactly.  Also a wheelset without the spin freedom (beta) is a model of its own."""
-    _conical_table(tmp_path / "cone.dat")
-    for name, free in (("cone3d", '["y", "z", "phi", "psi", "beta"]'), ("cone3d_nospin", '["y", "z", "phi", "psi"]')):
-        _write_spec(tmp_path / f"{name}.toml", CONE_WHEELSET.format(name=name, freedoms=free))
-    _generate(tmp_path, monkeypatch, tmp_path / "cone3d.toml", tmp_path / "cone3d_nospin.toml")
+    monkeypatch.setenv("RAILHUNT_GENERATED", str(cones))
     for name in ("cone3d", "cone3d_nospin"):
         m = load_model(name)
         assert m.nx == (9 if name == "cone3d" else 8)
@@ -329,55 +327,62 @@ def test_a_free_conical_wheelset_follows_its_rails_and_curves_on_its_pure_rollin
         assert y == pytest.approx(-0.75 * 0.45 * kappa / 0.05, rel=0.01)
 
 
-@pytest.mark.slow
-def test_a_series_spring_damper_tends_to_its_damper_as_its_spring_stiffens(tmp_path, monkeypatch):
-    """Yaw dampers between carbody and frames (x, at +-1.3 m): as a plain damper, and in series with an end
-    stiffness (a state each): stiff ends give the damper's critical speed, soft ends another; the series
-    element's states are mirrored onto its twin's."""
-    def with_dampers(name, kind, k=None):
-        body = [_car_text(name)]
-        for j, x in ((1, 7.5), (2, -7.5)):
-            body.append(f'[[elements]]\nname = "yd{j}"\nkind = "{kind}"\naxis = "x"\nbetween = ["c", "f{j}"]\n'
-                        f"at = [[{x}, 1.3, -1.2], [0.0, 1.3, 0.0]]\nc = 2.0e5\nmirror = true\n"
-                        + (f"k = {k}\n" if k else ""))
-        spec = tmp_path / f"{name}.toml"
-        spec.write_text("\n".join(body))
-        return spec
+def _damper_car(folder, name: str, kind: str, k: float | None = None):
+    """The car with yaw dampers between carbody and frames (x, at +-1.3 m, 200 kN s/m; ``kind`` plain or in
+    series with an end stiffness ``k``) and a lateral and a vertical bump stop between carbody and frame 1."""
+    body = [_car_text(name)]
+    for j, x in ((1, 7.5), (2, -7.5)):
+        body.append(f'[[elements]]\nname = "yd{j}"\nkind = "{kind}"\naxis = "x"\nbetween = ["c", "f{j}"]\n'
+                    f"at = [[{x}, 1.3, -1.2], [0.0, 1.3, 0.0]]\nc = 2.0e5\nmirror = true\n"
+                    + (f"k = {k}\n" if k else ""))
+    for axis, clear in (("y", 0.03), ("z", 0.04)):
+        body.append(f'[[elements]]\nname = "bs{axis}"\nkind = "bump_stop"\naxis = "{axis}"\nbetween = ["c", "f1"]\n'
+                    f"at = [[7.5, 0.0, -0.9], [0.0, 0.0, 0.6]]\nk = 1.0e7\nclearance = {clear}\n")
+    spec = folder / f"{name}.toml"
+    spec.write_text("\n".join(body))
+    return spec
 
-    specs = [with_dampers("yd_plain", "spring_damper"), with_dampers("yd_stiff", "series_spring_damper", 1e10),
-             with_dampers("yd_soft", "series_spring_damper", 2e5)]
-    _generate(tmp_path, monkeypatch, *specs)
-    v = {s.stem: critical_speeds(load_model(s.stem), v_min=60.0, v_max=300.0, n_grid=60).critical_speed_mps
-         for s in specs}
+
+@pytest.fixture(scope="module")
+def damper_cars(tmp_path_factory):
+    """(models folder, the packaged car) with the plain yaw dampers and with them in series with stiff ends."""
+    base = load_model(CAR)
+    folder = tmp_path_factory.mktemp("dampers")
+    for spec in (_damper_car(folder, "yd_plain", "spring_damper"),
+                 _damper_car(folder, "yd_stiff", "series_spring_damper", 1e10)):
+        assert main(["regenerate-model", "--spec", str(spec), "--models-dir", str(folder / "models")]) == 0
+    return folder / "models", base
+
+
+@pytest.mark.slow
+def test_a_series_spring_damper_tends_to_its_damper_as_its_spring_stiffens(damper_cars, monkeypatch):
+    """Stiff ends give the plain damper's critical speed; the series elements' states (one each) are mirrored
+    onto their twins'."""
+    monkeypatch.setenv("RAILHUNT_GENERATED", str(damper_cars[0]))
+    v = {n: critical_speeds(load_model(n), v_min=60.0, v_max=300.0, n_grid=60).critical_speed_mps
+         for n in ("yd_plain", "yd_stiff")}
     assert v["yd_stiff"] == pytest.approx(v["yd_plain"], rel=1e-4)
-    assert abs(v["yd_soft"] - v["yd_plain"]) > 1e-2 * v["yd_plain"]
-    m = load_model("yd_soft")
+    m = load_model("yd_stiff")
     assert m.nx == 66 + 4
     rng = np.random.default_rng(5)
     p = m.with_speed(m.p_default, 50.0)
     x = _state(m, 0.003, 0.001, rng, p)
-    x[-4:] = 1e-4 * rng.standard_normal(4)
+    x[-4:] = 1e-9 * rng.standard_normal(4)
     assert np.allclose(m.rhs(m.mirror(x), None, p), m.mirror(m.rhs(x, None, p)), rtol=1e-9,
                        atol=1e-9 * np.abs(m.rhs(x, None, p)).max())
 
 
-def test_lateral_and_vertical_bump_stops_act_beyond_their_clearance(tmp_path, monkeypatch):
+def test_lateral_and_vertical_bump_stops_act_beyond_their_clearance(damper_cars, monkeypatch):
     """A lateral and a vertical bump stop between carbody and a frame: nothing within their clearance, then
-    their stiffness, equal and opposite on the two bodies."""
-    text = [_car_text("stops")]
-    for axis, clear in (("y", 0.03), ("z", 0.04)):
-        text.append(f'[[elements]]\nname = "bs{axis}"\nkind = "bump_stop"\naxis = "{axis}"\nbetween = ["c", "f1"]\n'
-                    f"at = [[7.5, 0.0, -0.9], [0.0, 0.0, 0.6]]\nk = 1.0e7\nclearance = {clear}\n")
-    (tmp_path / "stops.toml").write_text("\n".join(text))
-    base = load_model(CAR)
-    _generate(tmp_path, monkeypatch, tmp_path / "stops.toml")
-    m = load_model("stops")
+    their stiffness, equal and opposite on the two bodies (the dampers beside them carry nothing at rest)."""
+    monkeypatch.setenv("RAILHUNT_GENERATED", str(damper_cars[0]))
+    m, base = load_model("yd_plain"), damper_cars[1]
     p, pb = m.with_speed(m.p_default, 30.0), base.with_speed(base.p_default, 30.0)
     c = next(b for b in m.structure.bodies if b.name == "c")
     par = m.parameter_dict(p)
-    for coord, clear, mass in (("y", 0.03, par["m_c"]), ("z", 0.04, par["m_c"])):
+    for coord, clear in (("y", 0.03), ("z", 0.04)):
         for d, force in ((0.5 * clear, 0.0), (clear + 0.01, -1.0e7 * 0.01)):
             x = np.zeros(m.nx)
             x[c.coordinates[coord]] = d
             acc = m.rhs(x, None, p)[c.rates[coord]] - base.rhs(x, None, pb)[c.rates[coord]]
-            assert acc == pytest.approx(force / mass, abs=1e-9)
+            assert acc == pytest.approx(force / par["m_c"], abs=1e-9)

@@ -84,14 +84,7 @@ def simulation_figures(res, outdir) -> list[str]:
         for s in (1, -1):
             axs[0].axhline(s * 1e3 * y_fc, color="r", lw=0.6, ls=":",
                            label=f"flange clearance +-{1e3 * y_fc:.3g} mm" if s == 1 else None)
-    axs[0].set_ylabel("lateral displacement (mm)")
-    axs[1].set_ylabel("yaw angle (mrad)")
-    axs[1].set_xlabel("time (s)")
-    axs[0].set_title(title)
-    for a in axs:
-        a.grid(True)
-        # beside the axes: inside, a legend hides the curves it names
-        a.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    _two_panels(axs, "lateral displacement (mm)", "yaw angle (mrad)", title)
     save(fig, "time_histories.png")
 
     fig, axs = plt.subplots(1, 2, figsize=(10, 4.5))
@@ -153,14 +146,20 @@ def _vertical_figure(res, save, title: str) -> None:
     for b in structure.bodies:
         if "z" in b.coordinates and b.kind != "wheelset":
             axs[1].plot(res.t, 1e3 * res.x[:, b.coordinates["z"]], lw=0.8, label=b.label)
-    axs[0].set_ylabel("wheel load Q (kN)")
-    axs[1].set_ylabel("bounce from the loaded equilibrium (mm)")
+    _two_panels(axs, "wheel load Q (kN)", "bounce from the loaded equilibrium (mm)", title)
+    save(fig, "vertical.png")
+
+
+def _two_panels(axs, upper: str, lower: str, title: str) -> None:
+    """Labels, grid and legends of two time histories one above the other."""
+    axs[0].set_ylabel(upper)
+    axs[1].set_ylabel(lower)
     axs[1].set_xlabel("time (s)")
     axs[0].set_title(title)
     for a in axs:
         a.grid(True)
+        # beside the axes: inside, a legend hides the curves it names
         a.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    save(fig, "vertical.png")
 
 
 def bifurcation_diagram(branch, path: str, answer: tuple[float | None, str] | None = None) -> None:
