@@ -123,6 +123,7 @@ def _generate(tmp_path, monkeypatch, *specs):
     monkeypatch.setenv("RAILHUNT_GENERATED", str(models))
 
 
+@pytest.mark.slow
 def test_a_free_vertical_vibration_without_creep_and_damping_conserves_energy(tmp_path, monkeypatch):
     """Creep off (E tiny: Kalker's forces scale with G, the normal forces do not), dampers off: a bounce and pitch
     disturbance keeps T + U, U by integrating the generalised forces from the equilibrium (they derive from the
@@ -372,6 +373,7 @@ def test_a_series_spring_damper_tends_to_its_damper_as_its_spring_stiffens(dampe
                        atol=1e-9 * np.abs(m.rhs(x, None, p)).max())
 
 
+@pytest.mark.slow
 def test_lateral_and_vertical_bump_stops_act_beyond_their_clearance(damper_cars, monkeypatch):
     """A lateral and a vertical bump stop between carbody and a frame: nothing within their clearance, then
     their stiffness, equal and opposite on the two bodies (the dampers beside them carry nothing at rest)."""
