@@ -388,3 +388,16 @@ def test_lateral_and_vertical_bump_stops_act_beyond_their_clearance(damper_cars,
             x[c.coordinates[coord]] = d
             acc = m.rhs(x, None, p)[c.rates[coord]] - base.rhs(x, None, pb)[c.rates[coord]]
             assert acc == pytest.approx(force / par["m_c"], abs=1e-9)
+
+
+@pytest.mark.slow
+def test_a_semi_active_law_switches_the_three_dimensional_cars_primary_stiffness(car):
+    """The relative-yaw law on the car's k_px inputs (one per wheelset, from its spec's k = "k_px" elements):
+    above its threshold a wheelset goes stiff, below it soft, and the run says how often and how long."""
+    from railhunt.solvers.control.laws import SwitchingLaw
+    from railhunt.solvers.control.semiactive import run_law
+
+    law = SwitchingLaw("relative_yaw", k_lo=1.0e6, k_hi=3.646e6, threshold=0.001)
+    r = run_law(car, car.p_default, car.u_default, law, 141.0, t_end=2.0)
+    assert 0.0 < r.fraction_stiff < 1.0 and r.switches_per_s > 0.0
+    assert len(car.input_indices("k_px")) == 4
