@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 2da537c5ac723bf62fb7ca4889a6339579fd8737284671f6dfc3bab6b6738773 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: 4c33f1d82ab0fc8f55b0b571acd1a5358c61bed5cebf9cde076f1961eca9a520 */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "coach" -- source sha256: 1e1f59fe0e0a5e0525a5a8959d720d57a397f2a16ef9e81b907afd611c515146 */
+/* railhunt generated model "coach" -- source sha256: f588298d7720df203ce714a91863c8e8d8924031609bd309438903a832a87c27 */
 #ifndef RAILHUNT_COACH_H
 #define RAILHUNT_COACH_H
 #include "coach_model.h"

@@ -1,4 +1,4 @@
-/* railhunt generated model "cooperrider_car" -- source sha256: f0d3f00155c5907517c2d1b3b8785dc2a5ce24f17766d799d7c97c148ad5a48c */
+/* railhunt generated model "cooperrider_car" -- source sha256: 9ba5716113348e89384fbf94335538b906ddc8d7b61eae72b1117cb4d1e38e68 */
 #ifndef RAILHUNT_COOPERRIDER_CAR_H
 #define RAILHUNT_COOPERRIDER_CAR_H
 #include "cooperrider_car_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "cooperrider_car" -- source sha256: f0d3f00155c5907517c2d1b3b8785dc2a5ce24f17766d799d7c97c148ad5a48c */
+/* Named indices of railhunt model "cooperrider_car" -- source sha256: 9ba5716113348e89384fbf94335538b906ddc8d7b61eae72b1117cb4d1e38e68 */
 #ifndef RAILHUNT_COOPERRIDER_CAR_MODEL_H
 #define RAILHUNT_COOPERRIDER_CAR_MODEL_H
 #define RAILHUNT_COOPERRIDER_CAR_NX 66

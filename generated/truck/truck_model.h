@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: bda14389050b091ac201750e707e46bc115d59052d4c8dcbf7e94d0a5ec15867 */
+/* Named indices of railhunt model "truck" -- source sha256: d76f32a266ac605b104d1a035bbaafcbc95f152cdde0b67f37ed60130855a674 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: b466da36cfa5324d21aace649446175ec5b16d0de66b2a2cb3ad75d2344fe19f */
+/* Named indices of railhunt model "truck_conical_rigid" -- source sha256: a8fe36011398e4cefb9d939d9144067c049b4235fc099916e4a164f6c99743b0 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_NX 14

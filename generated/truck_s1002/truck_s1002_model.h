@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 4cd374be93f55d1e504a311faa950663d6fb1822cb302af1520bd945f11dfe2b */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 36431d1b15e8d786097123aa4796908e88e2d14616d343934ad5edc2b364cf1d */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

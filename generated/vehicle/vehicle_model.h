@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle" -- source sha256: 2a28fe9a9d545754f1f3a64c10888638e26a9aea1f9fa4e60122734519adc9ef */
+/* Named indices of railhunt model "vehicle" -- source sha256: 9a729653aebacc84be9f75ddd9932bd6c84e8c09c22b81bb4ba0a4a0732332e1 */
 #ifndef RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_MODEL_H
 #define RAILHUNT_VEHICLE_NX 42

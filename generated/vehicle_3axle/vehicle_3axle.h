@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_3axle" -- source sha256: 40fbb41d5bbd2bb4a8fdd1d88f4b4b318214edafa016373174ba9f64b8956c14 */
+/* railhunt generated model "vehicle_3axle" -- source sha256: 8f3cec597e8f7c0534f35e26458578d23ccd426d9fb78f22e004bbd57c72017d */
 #ifndef RAILHUNT_VEHICLE_3AXLE_H
 #define RAILHUNT_VEHICLE_3AXLE_H
 #include "vehicle_3axle_model.h"

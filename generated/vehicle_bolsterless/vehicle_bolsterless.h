@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_bolsterless" -- source sha256: 5817557f6439f3e915b1149b63d500b7dc7a3ce0dec3c8e80e8d7ac752aee94f */
+/* railhunt generated model "vehicle_bolsterless" -- source sha256: ff9cc900973a69c5e3de9daefe4cc8cd66e750a8e0c875a1a22324670415261f */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_H
 #include "vehicle_bolsterless_model.h"

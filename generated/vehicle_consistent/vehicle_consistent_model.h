@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: aa4ab9e2cb989da6c4ce682f8d8aff6f046446a1c4e7f68bef898224c1bc29bb */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: e42bc73d79bee9a59fbd77ede1fedfd200bc144165dad2e55407e30afe65acdf */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 70efed17ea8b842ae5c582c5483679fa38278b2796944e4fb2b2a0f980dd5ecb */
+/* Named indices of railhunt model "vehicle_mixed" -- source sha256: 1bd9d9060326f35ed1c31c3bcb2c3850f4ac42debe7866e1392879c1cec043e6 */
 #ifndef RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_MODEL_H
 #define RAILHUNT_VEHICLE_MIXED_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 3b7c07d3c2017a7d5eefd7bc7ca63d8be738af860d9c75ddf953eadfce012606 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 04a59b45fd209d647280d5361d5a28f18e6d7ff39fe1c65c03615b1cd7753732 */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

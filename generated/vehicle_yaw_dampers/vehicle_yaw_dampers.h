@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: e150107585f3ad3f1a473c0906b49959053122c9bfcd4da6fef2b910d39a3f18 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 0e239fd218133c0adca09ad8b893140eb7f1500cdc1ed265476dd458767e70b5 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

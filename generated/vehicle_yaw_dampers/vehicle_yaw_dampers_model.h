@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: e150107585f3ad3f1a473c0906b49959053122c9bfcd4da6fef2b910d39a3f18 */
+/* Named indices of railhunt model "vehicle_yaw_dampers" -- source sha256: 0e239fd218133c0adca09ad8b893140eb7f1500cdc1ed265476dd458767e70b5 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_MODEL_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_NX 42

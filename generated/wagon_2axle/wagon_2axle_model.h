@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: a50e6f04b8129b38f0865cdb71813e8e9f515af233af62d94035a5b88301c9f2 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 51dbfd895550a9f1c4f19a32a6427a0ca24d4ed940a2a63749a4140e93ddaf34 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: c17f21a441b1b804f25a4633d80f2aa4284d06f1f24d56a0d7f663b468736011
+ * source sha256: 654d7ec6c1920a1159b792c3ea8d18389db80e01a3a4c5b3a45edd8f38addc2f
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -24887,7 +24887,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_all_work_bytes(casadi_int *sz_arg, cas
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "c17f21a441b1b804f25a4633d80f2aa4284d06f1f24d56a0d7f663b468736011"; }
+const char* railhunt_wheelset_source_hash(void) { return "654d7ec6c1920a1159b792c3ea8d18389db80e01a3a4c5b3a45edd8f38addc2f"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

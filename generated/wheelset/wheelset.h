@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: c17f21a441b1b804f25a4633d80f2aa4284d06f1f24d56a0d7f663b468736011 */
+/* railhunt generated model "wheelset" -- source sha256: 654d7ec6c1920a1159b792c3ea8d18389db80e01a3a4c5b3a45edd8f38addc2f */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

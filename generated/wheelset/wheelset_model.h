@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: c17f21a441b1b804f25a4633d80f2aa4284d06f1f24d56a0d7f663b468736011 */
+/* Named indices of railhunt model "wheelset" -- source sha256: 654d7ec6c1920a1159b792c3ea8d18389db80e01a3a4c5b3a45edd8f38addc2f */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 58012f713e64fc4bdee43418e64263f843348d5bb0169655dd500b871117e272 */
+/* Named indices of railhunt model "wheelset_cone_table" -- source sha256: 1e8067dae60ac117034b42170042b01387e0af6dcf6d2e435fec7cd9ce2012a8 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_NX 6

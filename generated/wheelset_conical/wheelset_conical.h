@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_conical" -- source sha256: 65ed8071fe177b4727300ce69046992eba72ce0688ed3e89b7859aa422cab589 */
+/* railhunt generated model "wheelset_conical" -- source sha256: 87e2e475ecb1f464f746fbc53d9625f9d6673655368dcf07403e62255cc99d4c */
 #ifndef RAILHUNT_WHEELSET_CONICAL_H
 #define RAILHUNT_WHEELSET_CONICAL_H
 #include "wheelset_conical_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 65ed8071fe177b4727300ce69046992eba72ce0688ed3e89b7859aa422cab589 */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: 87e2e475ecb1f464f746fbc53d9625f9d6673655368dcf07403e62255cc99d4c */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: bb1579bd75890a654d5dc2e1e30f57d98bdfeb2832ab048af7c3e49a22506654 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 5da685cace9f01c8f0eceae1f5353418bbcac2af4e1228750c018e1247a135d4 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

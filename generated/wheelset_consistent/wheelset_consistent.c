@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: d2146e8c31ad6f2b9b117fffb4d47db7c62b904eb4df99f4f84212097f7cbe5c
+ * source sha256: b1f6642b4b0b592a42fa3b546d4bed1e225d0e2c22895e86175669ed674ae530
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -33326,7 +33326,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "d2146e8c31ad6f2b9b117fffb4d47db7c62b904eb4df99f4f84212097f7cbe5c"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "b1f6642b4b0b592a42fa3b546d4bed1e225d0e2c22895e86175669ed674ae530"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

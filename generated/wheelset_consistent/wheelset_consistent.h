@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_consistent" -- source sha256: d2146e8c31ad6f2b9b117fffb4d47db7c62b904eb4df99f4f84212097f7cbe5c */
+/* railhunt generated model "wheelset_consistent" -- source sha256: b1f6642b4b0b592a42fa3b546d4bed1e225d0e2c22895e86175669ed674ae530 */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_H
 #define RAILHUNT_WHEELSET_CONSISTENT_H
 #include "wheelset_consistent_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 1a5ec9cc9fede06cda75ef2aeb28e861075743ecdad0cf655dcfcca1b5929f29 */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 0a96c611318e9efe90ad0689e265ee1a20d06140d10f7249e9242a2a269a1f2e */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

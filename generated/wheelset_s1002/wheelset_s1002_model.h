@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: dc36a5cf3f96b94d2d81c6e828be49bbb5660f4bfa2de5143d7306c343313e45 */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: fdcc705074cffcd274b80990c98e31e6f305e86ff63aa4684be9cad8d898e83a */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6

@@ -27,7 +27,7 @@ from railhunt.modelgen.assembly.model import (
     SymbolicModel,
     parameter_symbols,
 )
-from railhunt.modelgen.assembly.structure import AxleLayout, Tag
+from railhunt.modelgen.assembly.structure import AxleLayout, Tag, thesis_disturbance
 from railhunt.modelgen.options import Options
 from railhunt.modelgen.physics.bodies import gravity_force
 from railhunt.modelgen.physics.contact import (
@@ -255,7 +255,7 @@ def assemble_single_wheelset(name: str, opts: Options, profile_name="new_wheel",
     (st, contact, conditions, rule), _ = _contact_groups(p, profile_name, 1, opts)
     profile = profile_object(profile_name).name
     # sections 2.3.2.1: y = 6.35 mm, y_dot = 0.01 m/s, psi = 1 mrad (the text's values, MODEL_NOTES.md)
-    x0 = [0.00635, 0.001, 0.010] + [0.0] * (len(syms) - 3)
+    x0 = list(thesis_disturbance(True)) + [0.0] * (len(syms) - 3)
     description = ("single wheelset on a fixed frame, thesis chapter 2 ("
                    + {"new_wheel": "new wheel with flange", "tabulated": "tabulated wheel/rail contact"}.get(
                        profile, "constant conicity, no flange") + ")")
@@ -326,7 +326,7 @@ def assemble_wagon(name: str, description: str, axles: tuple[float, ...], opts: 
     (st, contact, conditions, rule), (extra_groups, axle_group) = _contact_groups(p, profile_name, n, opts)
     x0 = [0.0] * len(syms)
     for a, idx in enumerate(axle_states):  # the thesis's disturbance on the leading axle, 3 mm on the others
-        x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if a == 0 else 0.003), 0.001, 0.01
+        x0[idx[0]], x0[idx[1]], x0[idx[2]] = thesis_disturbance(a == 0)
     layout = [AxleLayout(f"w{a + 1}", "c", a == 0) for a in range(n)]
     return SymbolicModel(
         name=name, description=description, options=opts, states=states, inputs=inputs + t_sig, state_symbols=syms,
@@ -538,8 +538,7 @@ def assemble(topo: Topology, opts: Options, profile_name="new_wheel") -> Symboli
     x0 = [0.0] * len(syms)
     # sections 3.3.1 / 4.3.1: leading wheelset of each truck 6.35 mm, 0.01 m/s, 1 mrad; trailing 3 mm, 0.01, 1 mrad
     for a, idx in enumerate(axle_states):
-        lead = layout_lead[a]
-        x0[idx[0]], x0[idx[1]], x0[idx[2]] = (0.00635 if lead else 0.003), 0.001, 0.01
+        x0[idx[0]], x0[idx[1]], x0[idx[2]] = thesis_disturbance(layout_lead[a])
     return SymbolicModel(
         name=topo.name, description=topo.description, options=opts, states=states, inputs=inputs + t_sig,
         state_symbols=syms, input_symbols=k_px + k_py + t_syms, param_symbols=p, body_rhs=body_rhs, w_symbols=w_syms,

@@ -31,7 +31,7 @@ import sympy as sp
 from railhunt.modelgen import registry
 from railhunt.modelgen.assembly.model import Signal, StateBook, SymbolicModel, parameter_symbols
 from railhunt.modelgen.assembly.spatial_spec import MASS_PARAMETERS, SpatialSpec, SpatialSpecError
-from railhunt.modelgen.assembly.structure import AxleLayout, Tag
+from railhunt.modelgen.assembly.structure import AxleLayout, Tag, thesis_disturbance
 from railhunt.modelgen.options import Options
 from railhunt.modelgen.physics.elements import FIXED, SERIES, BodyMotion, element_stretch, generalised_forces
 from railhunt.modelgen.physics.track import body_track, unbalanced_force
@@ -53,10 +53,6 @@ VERTICAL = ("z", "phi", "chi")
 WHEELSET_ORDER = ("y", "z", "phi", "psi")
 #: a static imbalance above this share of the vehicle's weight means the balances cannot hold a body
 STATIC_TOL = 1e-9
-#: sections 3.3.1 / 4.3.1's disturbance of a hunting run: leading wheelset of each truck 6.35 mm, trailing
-#: 3 mm; 1 mrad of yaw and 0.01 m/s lateral velocity on each
-THESIS_DISTURBANCE = {"lead": 0.00635, "trail": 0.003, "psi": 0.001, "yd": 0.01}
-
 
 def _states(spec: SpatialSpec, book: StateBook) -> tuple[dict, dict, dict]:
     """Create the states (each wheelset contiguous in its contact's order, then the other bodies) and return
@@ -102,7 +98,7 @@ class _Parameters:
 
     def __init__(self, spec: SpatialSpec):
         self.p = parameter_symbols()
-        self.inputs: dict[str, sp.Symbol] = {}
+        self.inputs: dict[tuple[str, str], sp.Symbol] = {}  # (k_px or k_py, wheelset) -> its input
         self.signals: list[Signal] = []
         index = {w.name: i + 1 for i, w in enumerate(spec.wheelsets())}
         for base in registry.INPUTS:
@@ -275,9 +271,8 @@ def assemble_spatial(name: str, description: str, spec: SpatialSpec, opts: Optio
         layout.append(AxleLayout(wn, None if body.truck == "ground" else body.truck,
                                  body.at[0] == max(b.at[0] for b in mates)))
     x0 = [0.0] * len(syms)
-    for ax, idx in zip(layout, axle_states, strict=True):
-        x0[idx[0]] = THESIS_DISTURBANCE["lead" if ax.leading else "trail"]
-        x0[idx[3]], x0[idx[4]] = THESIS_DISTURBANCE["psi"], THESIS_DISTURBANCE["yd"]
+    for ax, idx in zip(layout, axle_states, strict=True):  # (idx: y, z, phi, psi, yd, ...)
+        x0[idx[0]], x0[idx[3]], x0[idx[4]] = thesis_disturbance(ax.leading)
     mirror = _mirror(spec, book, series)
     statics = [(Signal(f"Q0_{wn}_{side[0].upper()}", "N", f"static vertical load of the {side} wheel of "
                        f"{wn} at rest (the balances' share of the weight)"), load)

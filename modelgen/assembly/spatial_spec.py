@@ -81,16 +81,18 @@ def checked_entry(src: str, key: str, entry, keys, pattern: str, needs: str, err
     return name, f"{key.partition('[')[0]}.{name}"
 
 
-def _number(src: str, key: str, v) -> float:
+def number(src: str, key: str, v, err=None) -> float:
+    """A spec's number at ``key`` as a float: finite, not a boolean (``err`` makes the error, as in
+    ``checked_entry``)."""
     if isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or abs(v) == float("inf"):
-        raise _err(src, key, f"must be a finite number (SI units), got {v!r}")
+        raise (err or _err)(src, key, f"must be a finite number (SI units), got {v!r}")
     return float(v)
 
 
 def _point(src: str, key: str, v) -> tuple[float, float, float]:
     if not (isinstance(v, list) and len(v) == 3):
         raise _err(src, key, f"must be a point [x, y, z] (m), got {v!r}")
-    return tuple(_number(src, key, c) for c in v)
+    return tuple(number(src, key, c) for c in v)
 
 
 def _bodies(src: str, raw) -> tuple[SpatialBody, ...]:
@@ -150,7 +152,7 @@ def _parameter(src: str, key: str, base: str, v, name: str, values: dict) -> str
         if p.unit != registry.get(base).unit:
             raise _err(src, key, f"{v} is in {p.unit}, this key takes {registry.get(base).unit}")
         return v
-    val = _number(src, key, v)
+    val = number(src, key, v)
     try:
         values[registry.scoped(base, name)] = registry.get(base).check(val)
     except ValueError as e:

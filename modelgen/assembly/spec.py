@@ -23,7 +23,7 @@ from dataclasses import fields as _fields
 from pathlib import Path
 
 from railhunt.modelgen import registry
-from railhunt.modelgen.assembly.spatial_spec import ELEMENT_NAME, SpatialSpecError, checked_entry, load_spatial
+from railhunt.modelgen.assembly.spatial_spec import ELEMENT_NAME, SpatialSpecError, checked_entry, load_spatial, number
 from railhunt.modelgen.options import CHOICES, OPTION_SETS, Options
 from railhunt.modelgen.physics import elements
 from railhunt.modelgen.tabulated.tables import check_files, check_pair, source_digest
@@ -217,11 +217,7 @@ def _check_axle_spacing(spec: VehicleSpec, src: str) -> None:
 
 
 def _number(src: str, key: str, v) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise _err(src, key, f"must be a number (SI units), got {v!r}")
-    if v != v or v in (float("inf"), float("-inf")):
-        raise _err(src, key, f"must be finite, got {v}")
-    return float(v)
+    return number(src, key, v, _err)
 
 
 def load_spec(path: str | Path) -> VehicleSpec:

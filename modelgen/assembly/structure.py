@@ -12,6 +12,18 @@ from dataclasses import dataclass
 
 #: Thesis run lengths of the nonlinear method (s): sections 2.3.2.1 (wheelset), 3.3.1 and 4.3.1.
 RUN_LENGTH_S = {"wheelset": 50.0, "truck": 10.0, "vehicle": 10.0}
+#: The thesis disturbance of a hunting run (sections 2.3.2.1, 3.3.1, 4.3.1; MODEL_NOTES.md): lateral 6.35 mm on a
+#: truck's leading wheelset (the single wheelset's), 3 mm on the others, with 1 mrad of yaw and 0.01 m/s lateral
+#: velocity on each
+THESIS_DISTURBANCE = {"lead_m": 0.00635, "trail_m": 0.003, "yaw_rad": 0.001, "rate_mps": 0.01}
+
+
+def thesis_disturbance(leading: bool) -> tuple[float, float, float]:
+    """(lateral m, yaw rad, lateral velocity m/s) of one wheelset in the thesis disturbance."""
+    d = THESIS_DISTURBANCE
+    return d["lead_m"] if leading else d["trail_m"], d["yaw_rad"], d["rate_mps"]
+
+
 #: the per-wheelset outputs the runtime looks up by role
 WHEELSET_OUTPUT_ROLES = ("Y_L", "Q_L", "Y_R", "Q_R", "YQ_L", "YQ_R", "TG_L", "TG_R")
 

@@ -26,7 +26,7 @@ from railhunt.solvers.control.laws import SwitchingLaw, controller, metrics
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.nonlinear import judge, lateral_motion, run_length_s
 from railhunt.solvers.dynamics.simulate import simulate
-from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.dynamics.stability import equilibrium, start_state
 from railhunt.solvers.runtime.model import Model
 
 
@@ -50,7 +50,7 @@ def run_law(model: Model, p: np.ndarray, u0: np.ndarray, law: SwitchingLaw | Non
     q[model.speed_index] = V
     t_end = run_length_s(model) if t_end is None else t_end
     xe = equilibrium(model, q, u0 if law is None else controller(model, law, u0).u_base)
-    x0 = xe + scale * (model.initial_state(p=q) - xe)
+    x0 = xe + scale * (start_state(model, q) - xe)
     ctrl = None if law is None else controller(model, law, u0)
     r = simulate(model, q, x0=x0, t_end=t_end, inputs=u0 if ctrl is None else None, control=ctrl, dt_out=dt_out)
     if r.status == "derailed":  # climbed beyond the flange region: flange hunting, whatever else

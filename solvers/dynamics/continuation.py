@@ -25,7 +25,7 @@ from railhunt.solvers.dynamics.shooting import (
     CorrectorStats,
     OrbitPoint,
 )
-from railhunt.solvers.dynamics.stability import equilibrium, modes, reference_wheelset
+from railhunt.solvers.dynamics.stability import equilibrium, modes, moves_wheelsets, reference_wheelset
 from railhunt.solvers.runtime.choices import one_of
 from railhunt.solvers.runtime.model import Model
 
@@ -201,7 +201,9 @@ def _hopf_guess(model: Model, p: np.ndarray, u: np.ndarray, Vh: float, amplitude
     q = model.with_speed(p, Vh)
     xe = equilibrium(model, q, u)
     md = modes(model, model.jac_x(xe, u, q))
-    hop = min((m for m in md if m.frequency_hz > 0), key=lambda m: abs(m.eigenvalue.real))
+    # the lateral mode nearest the imaginary axis (a 3-D vehicle's undamped bogie pitch lies nearer, 1e-8 1/s)
+    hop = min((m for m in md if m.frequency_hz > 0 and moves_wheelsets(model, m.shape)),
+              key=lambda m: abs(m.eigenvalue.real))
     v = np.array([hop.shape[s] for s in model.state_names])
     ref = reference_wheelset(model, v)
     theta = -np.angle(v[ref.lateral_rate]) + np.pi / 2

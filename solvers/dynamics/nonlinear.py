@@ -38,7 +38,7 @@ import numpy as np
 
 from railhunt.solvers.dynamics.critical import critical_speeds
 from railhunt.solvers.dynamics.simulate import simulate
-from railhunt.solvers.dynamics.stability import equilibrium
+from railhunt.solvers.dynamics.stability import equilibrium, start_state
 from railhunt.solvers.runtime.model import Model
 
 
@@ -364,7 +364,7 @@ def hunting_state(model: Model, p: np.ndarray, u: np.ndarray, t_s: float = 20.0)
     derail = np.repeat(model.derailment_excursions(p), 2)
     for _ in range(START_RETREATS + 1):
         q[model.speed_index] = V
-        x = simulate(model, q, x0=model.initial_state(p=q), t_end=t_s, inputs=u, stop_on_derailment=False).x[-1]
+        x = simulate(model, q, x0=start_state(model, q), t_end=t_s, inputs=u, stop_on_derailment=False).x[-1]
         if not np.any(model.rail_excursions(x, u) > derail):
             return x
         V *= START_RETREAT  # climbed off its rails (beyond a contact table's end): start lower, as the ramp does

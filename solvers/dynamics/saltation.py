@@ -81,7 +81,7 @@ class PiecewiseFlow:
         # (and a step limit: on some Newton iterates' sliding segments the augmented system crawls for minutes
         # where the flow takes milliseconds; the shooting then reports a failed orbit and shortens its step)
         sopts = dict(opts, abstol=sens_atol, reltol=sens_rtol, max_num_steps=20000 * (
-            SPATIAL_STEPS_FACTOR if model.vertical_states()[0] else 1))
+            SPATIAL_STEPS_FACTOR if model.spatial else 1))
         xs = ca.integrator("segment_s", "cvodes", dae, 0.0, 1.0, sopts)(x0=x0, p=ca.vertcat(dt, V))["xf"]
         self._sens_fn = ca.Function("flow_sens", [x0, dt, V], [ca.jacobian(xs, x0), ca.jacobian(xs, V)])
         self._dae = dae

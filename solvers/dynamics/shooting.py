@@ -45,7 +45,7 @@ def step_cap(model: Model) -> int:
     """The CVODES step cap of one shooting integration of ``model``: ``SHOOTING_MAX_STEPS`` for a planar one, a
     three-dimensional one ``SPATIAL_STEPS_FACTOR`` times that."""
     # (the module's cap read when called: a test lowers it to force a failure)
-    return SHOOTING_MAX_STEPS * (SPATIAL_STEPS_FACTOR if model.vertical_states()[0] else 1)
+    return SHOOTING_MAX_STEPS * (SPATIAL_STEPS_FACTOR if model.spatial else 1)
 
 
 #: central-difference steps of the flow Jacobian by differences (``Shooting.jac_differences``): 1e-6 in each

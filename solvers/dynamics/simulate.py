@@ -39,6 +39,7 @@ import casadi as ca
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from railhunt.solvers.dynamics.stability import start_state
 from railhunt.solvers.runtime import batch
 from railhunt.solvers.runtime.choices import one_of
 from railhunt.solvers.runtime.interrupt import check as check_interrupt
@@ -291,7 +292,7 @@ def simulate(model: Model, params: dict | np.ndarray | None = None, x0=None, t_e
     one_of("switch_handling", switch_handling, SWITCH_HANDLING)
     one_of("method", method, METHODS)
     p = model.parameters(params) if (params is None or isinstance(params, dict)) else np.asarray(params, float)
-    x = model.initial_state(p=p) if x0 is None else model.check_state(x0, "initial state").copy()
+    x = start_state(model, p) if x0 is None else model.check_state(x0, "initial state").copy()
     src = _input_source(model, inputs, control)
     V = model.speed_of(p)
     s_run0 = 0.0

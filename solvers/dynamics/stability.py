@@ -30,19 +30,19 @@ def equilibrium(model: Model, p: np.ndarray, u: np.ndarray | None = None, x0=Non
                 max_iter: int = 50) -> np.ndarray:
     """Centred equilibrium x* with rhs(x*) = 0, by Newton from x0 (default 0) with the exact Jacobian.
 
-    A three-dimensional vehicle (``Model.vertical_states``) without ``x0`` starts with its wheels on the rails:
+    A three-dimensional vehicle (``Model.spatial``) without ``x0`` starts with its wheels on the rails:
     each wheelset on its rails' centre line, its vertical coordinates settled; and its track inputs are reached
     in ``INPUT_STAGES`` steps from the design track, each solved from the last (one Newton step from the centred
     state into a curve would leave a wheel lifted, where its contact has no stiffness to guide the next).
     Raises EquilibriumError naming the residual if Newton does not converge.
     """
-    if x0 is None and model.vertical_states()[0]:
+    if x0 is None and model.spatial:
         u_end = model.u_default if u is None else np.asarray(u, dtype=float)
-        x = model.settled(np.zeros(model.nx), None, p)
+        x = settled(model, np.zeros(model.nx), None, p)
         stages = INPUT_STAGES if np.any(u_end != model.u_default) else 1
         for k in range(1, stages + 1):
             us = model.u_default + (u_end - model.u_default) * k / stages
-            x = _newton(model, p, us, model.settled(_on_rails(model, x, us), us, p) if k == 1 else x, tol, max_iter)
+            x = _newton(model, p, us, settled(model, _on_rails(model, x, us), us, p) if k == 1 else x, tol, max_iter)
         return x
     x = np.zeros(model.nx) if x0 is None else model.check_state(x0, "initial guess").copy()
     return _newton(model, p, u, x, tol, max_iter)
@@ -74,6 +74,42 @@ def _newton(model: Model, p: np.ndarray, u, x: np.ndarray, tol: float, max_iter:
                 np.abs(x) < 10.0):  # (not on a diverging iterate: equilibrium states are metres and radians)
             return x
     raise EquilibriumError(f"Newton did not converge in {max_iter} iterations (residual {res:.3e})")
+
+
+def settled(model: Model, x, u=None, p=None, stages: int = 10, max_iter: int = 30) -> np.ndarray:
+    """``x`` with the vertical coordinates and spin perturbations (``Model.vertical_states``) at rest and in
+    balance for its other coordinates, by Newton with the exact Jacobian: a lateral disturbance of a
+    three-dimensional vehicle starts with its wheels on the rails, not millimetres into them or above them (a
+    wheel's penetration is tens of micrometres).  The lateral state (and the track inputs ``u``) are reached in
+    ``stages`` steps from the centred one, each settled from the last: from the centred heights a wheel
+    millimetres out would be lifted off its rail, where its contact has no stiffness to guide Newton."""
+    unknowns, rows = model.vertical_states()
+    target = model.check_state(x).copy()
+    target[[r for r in rows if r not in unknowns]] = 0.0
+    held = np.ones(model.nx, dtype=bool)
+    held[unknowns] = False
+    x = np.zeros(model.nx)
+    u_end = model.u_default if u is None else np.asarray(u, dtype=float)
+    for stage in range(1, stages + 1):
+        x[held] = target[held] * stage / stages
+        us = model.u_default + (u_end - model.u_default) * stage / stages
+        for _ in range(max_iter):
+            f = model.rhs(x, us, p)[rows]
+            dx = np.linalg.solve(model.jac_x(x, us, p)[np.ix_(rows, unknowns)], -f)
+            x[unknowns] += dx
+            if np.max(np.abs(dx)) < 1e-11:  # (the spin's balance has a round-off floor of about 1e-12 rad/s)
+                break
+        else:
+            raise EquilibriumError(f"{model.name}: the vertical coordinates do not settle for this lateral state "
+                                   f"(residual {np.max(np.abs(f)):.3g}): a wheel off its rail?")
+    return x
+
+
+def start_state(model: Model, p: np.ndarray | None = None, name: str = "thesis") -> np.ndarray:
+    """The manifest's initial state ``name`` (the thesis disturbance) as a run starts from it at parameters ``p``:
+    a three-dimensional model's with its vertical coordinates settled (``settled``)."""
+    x = model.initial_state(name)
+    return settled(model, x, None, p) if model.spatial else x
 
 
 def _on_rails(model: Model, x: np.ndarray, u: np.ndarray | None) -> np.ndarray:
@@ -149,13 +185,30 @@ def reference_wheelset(model: Model, mode: np.ndarray):
     return ws[int(np.argmax(amps))]
 
 
+def moves_wheelsets(model: Model, shape) -> bool:
+    """Whether a mode of ``shape`` (complex, over the states; a vector or ``Mode.shape``) moves the wheelsets
+    laterally, as hunting does: a three-dimensional vehicle's vertical modes do not (the Cooperrider car's bogie
+    pitch, undamped in its deck, is the least-damped mode below its critical speed); every mode of a planar
+    model does."""
+    v = np.array([shape[n] for n in model.state_names]) if isinstance(shape, dict) else np.asarray(shape)
+    disp = sorted({k for b in model.structure.bodies for k in b.coordinates.values()})
+    lat = [w.lateral for w in model.structure.wheelsets]
+    return bool(np.max(np.abs(v[lat])) > LATERAL_SHARE * np.max(np.abs(v[disp])))
+
+
+#: the share of a mode's largest displacement below which its wheelsets' lateral motion counts as none
+#: (``moves_wheelsets``; a vertical mode's is round-off, 1e-16)
+LATERAL_SHARE = 1e-6
+
+
 def hunting_wheelset(model: Model, p: np.ndarray, u: np.ndarray | None = None, x: np.ndarray | None = None):
-    """``reference_wheelset`` of the least-damped oscillatory mode about the centred equilibrium (or ``x``)."""
+    """``reference_wheelset`` of the least-damped oscillatory mode that moves the wheelsets laterally
+    (``moves_wheelsets``) about the centred equilibrium (or ``x``)."""
     if len(model.structure.wheelsets) == 1:
         return model.structure.wheelsets[0]
     x = equilibrium(model, p, u) if x is None else x
     lam, vec = np.linalg.eig(model.jac_x(x, u, p))
-    osc = [k for k in range(len(lam)) if lam[k].imag > 1e-9]
+    osc = [k for k in range(len(lam)) if lam[k].imag > 1e-9 and moves_wheelsets(model, vec[:, k])]
     if not osc:
         return model.structure.wheelsets[0]
     k = max(osc, key=lambda k: lam[k].real)

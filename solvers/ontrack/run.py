@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from railhunt.solvers.dynamics.simulate import MAX_RESULT_BYTES, SimulationResult, result_bytes_per_sample, simulate
-from railhunt.solvers.dynamics.stability import equilibrium, modes
+from railhunt.solvers.dynamics.stability import equilibrium, modes, moves_wheelsets
 from railhunt.solvers.ontrack import criteria as crit
 from railhunt.solvers.runtime import batch
 from railhunt.solvers.runtime.model import Model
@@ -112,7 +112,7 @@ def static_axle_load(model: Model, p: np.ndarray) -> float:
     """P0 (N): the load a wheelset puts on the rails, N_axle + m_w g (eqs 2.14-2.15); on a three-dimensional
     vehicle, whose wheel loads come from its dynamics, Q_L + Q_R at its loaded equilibrium, the least over its
     wheelsets (the strictest Prud'homme limit)."""
-    if model.vertical_states()[0]:
+    if model.spatial:
         out = model.outputs(equilibrium(model, p), None, p)
         names = model.output_names
         return float(min(out[names[w.outputs["Q_L"]]] + out[names[w.outputs["Q_R"]]]
@@ -137,8 +137,8 @@ def bogie_mass(model: Model, p: np.ndarray) -> float | None:
 def hunting_frequency(model: Model, p: np.ndarray, u: np.ndarray, speed: float) -> float:
     """Frequency (Hz) of the hunting mode of the linearised model at ``speed`` (m/s): the least-damped
     oscillatory mode (above 0.5 Hz) in which the wheelsets move laterally at least as much as any other body
-    (the carbody's sway modes are not hunting) and do move (a vertical mode is not); else the least-damped
-    oscillatory mode."""
+    (the carbody's sway modes are not hunting) and do move (``stability.moves_wheelsets``: a vertical mode does
+    not); else the least-damped oscillatory mode."""
 
     q = model.with_speed(p, speed)
     x = equilibrium(model, q, u)
@@ -153,9 +153,7 @@ def hunting_frequency(model: Model, p: np.ndarray, u: np.ndarray, speed: float) 
     for md in osc:
         w_amp = max(abs(md.shape[n]) for n in ws)
         o_amp = max((abs(md.shape[n]) for n in others), default=0.0)
-        # (a three-dimensional vehicle's vertical modes move nothing laterally: the bogie pitch, undamped in the
-        # Cooperrider car's deck, is not hunting)
-        if w_amp >= o_amp and w_amp > 1e-6 * max(abs(v) for v in md.shape.values()):
+        if w_amp >= o_amp and moves_wheelsets(model, md.shape):
             return float(md.frequency_hz)
     return float(osc[0].frequency_hz)
 
@@ -295,7 +293,7 @@ def run_track_test(model: Model, p: np.ndarray, u: np.ndarray, track: TrackInput
         for c in out.values():
             if c["passed"] is not None:
                 c["passed"] = False
-    if not model.vertical_states()[0]:  # a three-dimensional vehicle's wheel loads come from its dynamics
+    if not model.spatial:  # a three-dimensional vehicle's wheel loads come from its dynamics
         notes.append("wheel loads Q exclude the quasi-static load transfer of the carbody's cant-deficiency force "
                      "(modelgen/physics/track.py)")
     return TrackTestResult(model.name, V, f0, f0_src, out, sig, windows, sim, wall, float(track.fade_end),

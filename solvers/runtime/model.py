@@ -486,15 +486,19 @@ class Model:
         y = np.array(self.functions["outputs"](*self._args(x, u, p))).ravel()
         return dict(zip(self.output_names, y.tolist(), strict=True))
 
-    def initial_state(self, name: str = "thesis", p: np.ndarray | None = None) -> np.ndarray:
-        """The manifest's initial state ``name``; on a model with vertical freedoms, with its vertical
-        coordinates settled for that lateral state at parameters ``p`` (``settled``)."""
+    def initial_state(self, name: str = "thesis") -> np.ndarray:
+        """The manifest's initial state ``name`` (a three-dimensional model's with its vertical coordinates at
+        zero: ``stability.start_state`` puts its wheels on the rails)."""
         try:
-            x = np.array(self.manifest["initial_states"][name], dtype=float)
+            return np.array(self.manifest["initial_states"][name], dtype=float)
         except KeyError:
             raise ValueError(f"model {self.name} has no initial state {name!r} "
                              f"(has {sorted(self.manifest['initial_states'])})") from None
-        return self.settled(x, None, p) if self.vertical_states()[0] else x
+
+    @property
+    def spatial(self) -> bool:
+        """Whether the model is three-dimensional: some body has vertical freedoms (``vertical_states``)."""
+        return any("z" in b.coordinates for b in self.structure.bodies)
 
     def vertical_states(self) -> tuple[list[int], list[int]]:
         """(coordinates, their balances' rows) of the vertical freedoms of a three-dimensional model: bounce, roll
@@ -504,38 +508,6 @@ class Model:
         rows = [b.rates[c] for b in bodies for c in ("z", "phi", "chi") if c in b.coordinates]
         spins = [b.rates["beta"] for b in bodies if "beta" in b.rates]
         return (coords + spins, rows + spins) if bodies else ([], [])
-
-    def settled(self, x, u=None, p=None, stages: int = 10, max_iter: int = 30) -> np.ndarray:
-        """``x`` with the vertical coordinates and spin perturbations (``vertical_states``) at rest and in
-        balance for its other coordinates, by Newton with the exact Jacobian: a lateral disturbance of a
-        three-dimensional vehicle starts with its wheels on the rails, not millimetres into them or above them
-        (a wheel's penetration is tens of micrometres).  The lateral state is reached in ``stages`` steps from the
-        centred one, each settled from the last: from the centred heights a wheel millimetres out would be lifted
-        off its rail, where its contact has no stiffness to guide Newton."""
-        unknowns, rows = self.vertical_states()
-        target = self.check_state(x).copy()
-        rates = [r for r in rows if r not in unknowns]
-        target[rates] = 0.0
-        held = np.ones(self.nx, dtype=bool)
-        held[unknowns] = False
-        x = np.where(held, 0.0, target * 0.0)
-        u_end = self.u_default if u is None else np.asarray(u, dtype=float)
-        for stage in range(1, stages + 1):
-            x[held] = target[held] * stage / stages
-            # the track inputs too: rails shifted by millimetres would lift a wheel as well
-            us = self.u_default + (u_end - self.u_default) * stage / stages
-            for _ in range(max_iter):
-                f = self.rhs(x, us, p)[rows]
-                J = self.jac_x(x, us, p)[np.ix_(rows, unknowns)]
-                dx = np.linalg.solve(J, -f)
-                x[unknowns] += dx
-                # (the spin's balance has a round-off floor of about 1e-12 rad/s)
-                if np.max(np.abs(dx)) < 1e-11:
-                    break
-            else:
-                raise ValueError(f"{self.name}: the vertical coordinates do not settle for this lateral state "
-                                 f"(residual {np.max(np.abs(f)):.3g}): a wheel off its rail?")
-        return x
 
     def mirror(self, x) -> np.ndarray:
         """S x: lateral motion and yaw negated, rails exchanged (MODEL_NOTES.md)."""

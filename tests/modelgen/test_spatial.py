@@ -11,7 +11,7 @@ from scipy.integrate import solve_ivp
 from railhunt.modelgen.assembly.spec import SpecError, load_spec
 from railhunt.solvers import load_model
 from railhunt.solvers.dynamics.critical import critical_speeds
-from railhunt.solvers.dynamics.stability import equilibrium, modes
+from railhunt.solvers.dynamics.stability import equilibrium, modes, settled
 from railhunt.solvers.wheelrail import contact_table
 from railhunt.tools.cli import main
 
@@ -29,7 +29,7 @@ def _state(m, y, psi=0.0, rng=None, p=None):
     x = np.zeros(m.nx)
     for w in m.structure.wheelsets:
         x[w.lateral], x[w.yaw] = y, psi
-    x = m.settled(x, None, p)
+    x = settled(m, x, None, p)
     if rng is not None:
         for b in m.structure.bodies:
             for k in b.rates.values():

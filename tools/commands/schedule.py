@@ -22,6 +22,7 @@ from railhunt.solvers.control.schedule import (
     stiff_decay_ratio,
     verified_time_schedule,
 )
+from railhunt.solvers.dynamics.stability import start_state
 from railhunt.tools import validate as val
 from railhunt.tools.commands import shared
 from railhunt.tools.validate import InputError, number
@@ -162,7 +163,7 @@ def _time(args, m, p, u, plt) -> int:
     """The time problem: k_px(t) per wheelset from IPOPT, verified on the exact model and compared with the
     switching laws on the same case."""
     q = m.with_speed(p, args.speed)
-    x0 = m.initial_state(p=q)
+    x0 = start_state(m, q)
     t0 = time.perf_counter()
     how = (f"Radau collocation every {args.collocation_dt:g} s of the smooth model" if args.method == "collocation"
            else "multiple shooting on the exact model")
