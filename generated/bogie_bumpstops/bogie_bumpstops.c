@@ -1,5 +1,5 @@
 /* railhunt generated model "bogie_bumpstops" -- do not edit; rebuild with `railhunt regenerate-model bogie_bumpstops`.
- * source sha256: 4c33f1d82ab0fc8f55b0b571acd1a5358c61bed5cebf9cde076f1961eca9a520
+ * source sha256: b7f4d2f5df8eb6c3b69a851e9401f87aa99781ec6c7bca31dd51dd3aae6cc87b
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: bogie_bumpstops_rhs, bogie_bumpstops_jac_x, bogie_bumpstops_jac_u, bogie_bumpstops_jac_p, bogie_bumpstops_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -13587,7 +13587,7 @@ CASADI_SYMBOL_EXPORT int jac_bogie_bumpstops_rhs_all_work_bytes(casadi_int *sz_a
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_bogie_bumpstops_source_hash(void) { return "4c33f1d82ab0fc8f55b0b571acd1a5358c61bed5cebf9cde076f1961eca9a520"; }
+const char* railhunt_bogie_bumpstops_source_hash(void) { return "b7f4d2f5df8eb6c3b69a851e9401f87aa99781ec6c7bca31dd51dd3aae6cc87b"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

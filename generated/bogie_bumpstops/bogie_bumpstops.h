@@ -1,4 +1,4 @@
-/* railhunt generated model "bogie_bumpstops" -- source sha256: 4c33f1d82ab0fc8f55b0b571acd1a5358c61bed5cebf9cde076f1961eca9a520 */
+/* railhunt generated model "bogie_bumpstops" -- source sha256: b7f4d2f5df8eb6c3b69a851e9401f87aa99781ec6c7bca31dd51dd3aae6cc87b */
 #ifndef RAILHUNT_BOGIE_BUMPSTOPS_H
 #define RAILHUNT_BOGIE_BUMPSTOPS_H
 #include "bogie_bumpstops_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "coach" -- do not edit; rebuild with `railhunt regenerate-model coach`.
- * source sha256: f588298d7720df203ce714a91863c8e8d8924031609bd309438903a832a87c27
+ * source sha256: c863b0f2a98330b7ace1ad40582dbc82b15b6944791b98ca3789b7fb151024f3
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: coach_rhs, coach_jac_x, coach_jac_u, coach_jac_p, coach_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -30008,7 +30008,7 @@ CASADI_SYMBOL_EXPORT int jac_coach_rhs_all_work_bytes(casadi_int *sz_arg, casadi
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_coach_source_hash(void) { return "f588298d7720df203ce714a91863c8e8d8924031609bd309438903a832a87c27"; }
+const char* railhunt_coach_source_hash(void) { return "c863b0f2a98330b7ace1ad40582dbc82b15b6944791b98ca3789b7fb151024f3"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

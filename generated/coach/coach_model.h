@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "coach" -- source sha256: f588298d7720df203ce714a91863c8e8d8924031609bd309438903a832a87c27 */
+/* Named indices of railhunt model "coach" -- source sha256: c863b0f2a98330b7ace1ad40582dbc82b15b6944791b98ca3789b7fb151024f3 */
 #ifndef RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_MODEL_H
 #define RAILHUNT_COACH_NX 42

@@ -1,4 +1,4 @@
-/* railhunt generated model "cooperrider_car" -- source sha256: 9ba5716113348e89384fbf94335538b906ddc8d7b61eae72b1117cb4d1e38e68 */
+/* railhunt generated model "cooperrider_car" -- source sha256: b9fae14beb8c371ee316fff6682c148fafa26b70e99c52af9ce3625d5164e4bc */
 #ifndef RAILHUNT_COOPERRIDER_CAR_H
 #define RAILHUNT_COOPERRIDER_CAR_H
 #include "cooperrider_car_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck" -- do not edit; rebuild with `railhunt regenerate-model truck`.
- * source sha256: d76f32a266ac605b104d1a035bbaafcbc95f152cdde0b67f37ed60130855a674
+ * source sha256: 4f623659f221b9b33e41657cc9331b1023ca9e4ed20fea10fca7c944d5c353a6
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_rhs, truck_jac_x, truck_jac_u, truck_jac_p, truck_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -26667,7 +26667,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_rhs_all_work_bytes(casadi_int *sz_arg, casadi
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_source_hash(void) { return "d76f32a266ac605b104d1a035bbaafcbc95f152cdde0b67f37ed60130855a674"; }
+const char* railhunt_truck_source_hash(void) { return "4f623659f221b9b33e41657cc9331b1023ca9e4ed20fea10fca7c944d5c353a6"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck" -- source sha256: d76f32a266ac605b104d1a035bbaafcbc95f152cdde0b67f37ed60130855a674 */
+/* Named indices of railhunt model "truck" -- source sha256: 4f623659f221b9b33e41657cc9331b1023ca9e4ed20fea10fca7c944d5c353a6 */
 #ifndef RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_MODEL_H
 #define RAILHUNT_TRUCK_NX 18

@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model truck_conical_rigid`.
- * source sha256: a8fe36011398e4cefb9d939d9144067c049b4235fc099916e4a164f6c99743b0
+ * source sha256: 01c55e65fb60deb035f73ddcbc231b4954067ac72f23ed2a053b3baf3d723804
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_conical_rigid_rhs, truck_conical_rigid_jac_x, truck_conical_rigid_jac_u, truck_conical_rigid_jac_p, truck_conical_rigid_outputs
  * states (14): y_w1, psi_w1, yd_w1, psid_w1, y_w2, psi_w2, yd_w2, psid_w2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -6356,7 +6356,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_conical_rigid_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_conical_rigid_source_hash(void) { return "a8fe36011398e4cefb9d939d9144067c049b4235fc099916e4a164f6c99743b0"; }
+const char* railhunt_truck_conical_rigid_source_hash(void) { return "01c55e65fb60deb035f73ddcbc231b4954067ac72f23ed2a053b3baf3d723804"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "truck_conical_rigid" -- source sha256: a8fe36011398e4cefb9d939d9144067c049b4235fc099916e4a164f6c99743b0 */
+/* railhunt generated model "truck_conical_rigid" -- source sha256: 01c55e65fb60deb035f73ddcbc231b4954067ac72f23ed2a053b3baf3d723804 */
 #ifndef RAILHUNT_TRUCK_CONICAL_RIGID_H
 #define RAILHUNT_TRUCK_CONICAL_RIGID_H
 #include "truck_conical_rigid_model.h"

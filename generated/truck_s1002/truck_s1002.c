@@ -1,5 +1,5 @@
 /* railhunt generated model "truck_s1002" -- do not edit; rebuild with `railhunt regenerate-model truck_s1002`.
- * source sha256: 36431d1b15e8d786097123aa4796908e88e2d14616d343934ad5edc2b364cf1d
+ * source sha256: 40c6f81f0813b22d2c927ea7644c810931c1257015954ed9fa424893d45bfc31
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: truck_s1002_rhs, truck_s1002_jac_x, truck_s1002_jac_u, truck_s1002_jac_p, truck_s1002_outputs
  * states (18): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f, psi_f, yd_f, psid_f, psi_b, psid_b
@@ -58893,7 +58893,7 @@ CASADI_SYMBOL_EXPORT int jac_truck_s1002_rhs_all_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_truck_s1002_source_hash(void) { return "36431d1b15e8d786097123aa4796908e88e2d14616d343934ad5edc2b364cf1d"; }
+const char* railhunt_truck_s1002_source_hash(void) { return "40c6f81f0813b22d2c927ea7644c810931c1257015954ed9fa424893d45bfc31"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "truck_s1002" -- source sha256: 36431d1b15e8d786097123aa4796908e88e2d14616d343934ad5edc2b364cf1d */
+/* Named indices of railhunt model "truck_s1002" -- source sha256: 40c6f81f0813b22d2c927ea7644c810931c1257015954ed9fa424893d45bfc31 */
 #ifndef RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_MODEL_H
 #define RAILHUNT_TRUCK_S1002_NX 18

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle" -- source sha256: 9a729653aebacc84be9f75ddd9932bd6c84e8c09c22b81bb4ba0a4a0732332e1 */
+/* railhunt generated model "vehicle" -- source sha256: 8eef6732e26994a23d36239917f85a579ae65dad7f66a783bf09684a014ef6c5 */
 #ifndef RAILHUNT_VEHICLE_H
 #define RAILHUNT_VEHICLE_H
 #include "vehicle_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_3axle" -- do not edit; rebuild with `railhunt regenerate-model vehicle_3axle`.
- * source sha256: 8f3cec597e8f7c0534f35e26458578d23ccd426d9fb78f22e004bbd57c72017d
+ * source sha256: 9d13a6e4febb379e0189d933a2b6c4b658db4258e9f5c14ed21e17a3a72ce0b8
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_3axle_rhs, vehicle_3axle_jac_x, vehicle_3axle_jac_u, vehicle_3axle_jac_p, vehicle_3axle_outputs
  * states (54): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_w5, psi_w5, yd_w5, psid_w5, y_rail_L5, y_rail_R5, y_w6, psi_w6, yd_w6, psid_w6, y_rail_L6, y_rail_R6, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -31674,7 +31674,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_3axle_rhs_all_work_bytes(casadi_int *sz_arg
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_3axle_source_hash(void) { return "8f3cec597e8f7c0534f35e26458578d23ccd426d9fb78f22e004bbd57c72017d"; }
+const char* railhunt_vehicle_3axle_source_hash(void) { return "9d13a6e4febb379e0189d933a2b6c4b658db4258e9f5c14ed21e17a3a72ce0b8"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 8f3cec597e8f7c0534f35e26458578d23ccd426d9fb78f22e004bbd57c72017d */
+/* Named indices of railhunt model "vehicle_3axle" -- source sha256: 9d13a6e4febb379e0189d933a2b6c4b658db4258e9f5c14ed21e17a3a72ce0b8 */
 #ifndef RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_MODEL_H
 #define RAILHUNT_VEHICLE_3AXLE_NX 54

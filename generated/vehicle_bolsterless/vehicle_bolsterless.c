@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_bolsterless" -- do not edit; rebuild with `railhunt regenerate-model vehicle_bolsterless`.
- * source sha256: ff9cc900973a69c5e3de9daefe4cc8cd66e750a8e0c875a1a22324670415261f
+ * source sha256: 0fb43ca76afe1dcc9b947773105a7a368f279c34ded198bd0d1c2474f050ee24
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_bolsterless_rhs, vehicle_bolsterless_jac_x, vehicle_bolsterless_jac_u, vehicle_bolsterless_jac_p, vehicle_bolsterless_outputs
  * states (38): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -29526,7 +29526,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_bolsterless_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_bolsterless_source_hash(void) { return "ff9cc900973a69c5e3de9daefe4cc8cd66e750a8e0c875a1a22324670415261f"; }
+const char* railhunt_vehicle_bolsterless_source_hash(void) { return "0fb43ca76afe1dcc9b947773105a7a368f279c34ded198bd0d1c2474f050ee24"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: ff9cc900973a69c5e3de9daefe4cc8cd66e750a8e0c875a1a22324670415261f */
+/* Named indices of railhunt model "vehicle_bolsterless" -- source sha256: 0fb43ca76afe1dcc9b947773105a7a368f279c34ded198bd0d1c2474f050ee24 */
 #ifndef RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_MODEL_H
 #define RAILHUNT_VEHICLE_BOLSTERLESS_NX 38

@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_consistent" -- do not edit; rebuild with `railhunt regenerate-model vehicle_consistent`.
- * source sha256: e42bc73d79bee9a59fbd77ede1fedfd200bc144165dad2e55407e30afe65acdf
+ * source sha256: aa4f5f7522c49bcd379a2e71e852c78594242939e776ed497efeee0a8b30d917
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_consistent_rhs, vehicle_consistent_jac_x, vehicle_consistent_jac_u, vehicle_consistent_jac_p, vehicle_consistent_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -38418,7 +38418,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_consistent_rhs_all_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_consistent_source_hash(void) { return "e42bc73d79bee9a59fbd77ede1fedfd200bc144165dad2e55407e30afe65acdf"; }
+const char* railhunt_vehicle_consistent_source_hash(void) { return "aa4f5f7522c49bcd379a2e71e852c78594242939e776ed497efeee0a8b30d917"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

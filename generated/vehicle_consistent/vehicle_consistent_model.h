@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "vehicle_consistent" -- source sha256: e42bc73d79bee9a59fbd77ede1fedfd200bc144165dad2e55407e30afe65acdf */
+/* Named indices of railhunt model "vehicle_consistent" -- source sha256: aa4f5f7522c49bcd379a2e71e852c78594242939e776ed497efeee0a8b30d917 */
 #ifndef RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_MODEL_H
 #define RAILHUNT_VEHICLE_CONSISTENT_NX 42

@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_mixed" -- do not edit; rebuild with `railhunt regenerate-model vehicle_mixed`.
- * source sha256: 1bd9d9060326f35ed1c31c3bcb2c3850f4ac42debe7866e1392879c1cec043e6
+ * source sha256: 1417730295a8671a5d16e12ebaa2b08c0c1295d856bb2a6009545546e790f68d
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_mixed_rhs, vehicle_mixed_jac_x, vehicle_mixed_jac_u, vehicle_mixed_jac_p, vehicle_mixed_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -30125,7 +30125,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_mixed_rhs_all_work_bytes(casadi_int *sz_arg
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_mixed_source_hash(void) { return "1bd9d9060326f35ed1c31c3bcb2c3850f4ac42debe7866e1392879c1cec043e6"; }
+const char* railhunt_vehicle_mixed_source_hash(void) { return "1417730295a8671a5d16e12ebaa2b08c0c1295d856bb2a6009545546e790f68d"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_mixed" -- source sha256: 1bd9d9060326f35ed1c31c3bcb2c3850f4ac42debe7866e1392879c1cec043e6 */
+/* railhunt generated model "vehicle_mixed" -- source sha256: 1417730295a8671a5d16e12ebaa2b08c0c1295d856bb2a6009545546e790f68d */
 #ifndef RAILHUNT_VEHICLE_MIXED_H
 #define RAILHUNT_VEHICLE_MIXED_H
 #include "vehicle_mixed_model.h"

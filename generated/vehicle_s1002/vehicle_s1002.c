@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_s1002" -- do not edit; rebuild with `railhunt regenerate-model vehicle_s1002`.
- * source sha256: 04a59b45fd209d647280d5361d5a28f18e6d7ff39fe1c65c03615b1cd7753732
+ * source sha256: 5cdc1986d9586075c37b0caf206b8bb9844aed2d828d3beb876f8ff55d20ac2c
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_s1002_rhs, vehicle_s1002_jac_x, vehicle_s1002_jac_u, vehicle_s1002_jac_p, vehicle_s1002_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -64440,7 +64440,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_s1002_rhs_all_work_bytes(casadi_int *sz_arg
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_s1002_source_hash(void) { return "04a59b45fd209d647280d5361d5a28f18e6d7ff39fe1c65c03615b1cd7753732"; }
+const char* railhunt_vehicle_s1002_source_hash(void) { return "5cdc1986d9586075c37b0caf206b8bb9844aed2d828d3beb876f8ff55d20ac2c"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_s1002" -- source sha256: 04a59b45fd209d647280d5361d5a28f18e6d7ff39fe1c65c03615b1cd7753732 */
+/* railhunt generated model "vehicle_s1002" -- source sha256: 5cdc1986d9586075c37b0caf206b8bb9844aed2d828d3beb876f8ff55d20ac2c */
 #ifndef RAILHUNT_VEHICLE_S1002_H
 #define RAILHUNT_VEHICLE_S1002_H
 #include "vehicle_s1002_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "vehicle_yaw_dampers" -- do not edit; rebuild with `railhunt regenerate-model vehicle_yaw_dampers`.
- * source sha256: 0e239fd218133c0adca09ad8b893140eb7f1500cdc1ed265476dd458767e70b5
+ * source sha256: aa2e26b10c9d1c3d0703e89c917764e0bd90fbe6580c8b9b1b7ed8e0a098aba8
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: vehicle_yaw_dampers_rhs, vehicle_yaw_dampers_jac_x, vehicle_yaw_dampers_jac_u, vehicle_yaw_dampers_jac_p, vehicle_yaw_dampers_outputs
  * states (42): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_f1, psi_f1, yd_f1, psid_f1, psi_b1, psid_b1, y_w3, psi_w3, yd_w3, psid_w3, y_rail_L3, y_rail_R3, y_w4, psi_w4, yd_w4, psid_w4, y_rail_L4, y_rail_R4, y_f2, psi_f2, yd_f2, psid_f2, psi_b2, psid_b2, y_c, psi_c, phi_c, yd_c, psid_c, phid_c
@@ -30621,7 +30621,7 @@ CASADI_SYMBOL_EXPORT int jac_vehicle_yaw_dampers_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_vehicle_yaw_dampers_source_hash(void) { return "0e239fd218133c0adca09ad8b893140eb7f1500cdc1ed265476dd458767e70b5"; }
+const char* railhunt_vehicle_yaw_dampers_source_hash(void) { return "aa2e26b10c9d1c3d0703e89c917764e0bd90fbe6580c8b9b1b7ed8e0a098aba8"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: 0e239fd218133c0adca09ad8b893140eb7f1500cdc1ed265476dd458767e70b5 */
+/* railhunt generated model "vehicle_yaw_dampers" -- source sha256: aa2e26b10c9d1c3d0703e89c917764e0bd90fbe6580c8b9b1b7ed8e0a098aba8 */
 #ifndef RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #define RAILHUNT_VEHICLE_YAW_DAMPERS_H
 #include "vehicle_yaw_dampers_model.h"

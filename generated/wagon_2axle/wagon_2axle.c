@@ -1,5 +1,5 @@
 /* railhunt generated model "wagon_2axle" -- do not edit; rebuild with `railhunt regenerate-model wagon_2axle`.
- * source sha256: 51dbfd895550a9f1c4f19a32a6427a0ca24d4ed940a2a63749a4140e93ddaf34
+ * source sha256: 260a3ba422ed5e045d5fd99567d2c944a2a45afd66124056fa66dc900aa00163
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wagon_2axle_rhs, wagon_2axle_jac_x, wagon_2axle_jac_u, wagon_2axle_jac_p, wagon_2axle_outputs
  * states (16): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1, y_w2, psi_w2, yd_w2, psid_w2, y_rail_L2, y_rail_R2, y_c, psi_c, yd_c, psid_c
@@ -26216,7 +26216,7 @@ CASADI_SYMBOL_EXPORT int jac_wagon_2axle_rhs_all_work_bytes(casadi_int *sz_arg, 
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wagon_2axle_source_hash(void) { return "51dbfd895550a9f1c4f19a32a6427a0ca24d4ed940a2a63749a4140e93ddaf34"; }
+const char* railhunt_wagon_2axle_source_hash(void) { return "260a3ba422ed5e045d5fd99567d2c944a2a45afd66124056fa66dc900aa00163"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

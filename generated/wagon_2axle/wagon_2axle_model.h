@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wagon_2axle" -- source sha256: 51dbfd895550a9f1c4f19a32a6427a0ca24d4ed940a2a63749a4140e93ddaf34 */
+/* Named indices of railhunt model "wagon_2axle" -- source sha256: 260a3ba422ed5e045d5fd99567d2c944a2a45afd66124056fa66dc900aa00163 */
 #ifndef RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_MODEL_H
 #define RAILHUNT_WAGON_2AXLE_NX 16

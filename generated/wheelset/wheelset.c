@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset" -- do not edit; rebuild with `railhunt regenerate-model wheelset`.
- * source sha256: 654d7ec6c1920a1159b792c3ea8d18389db80e01a3a4c5b3a45edd8f38addc2f
+ * source sha256: e19ccdd2d92e0f1b77727d9555f7112455a8cdd7c777efec421eef0e9b4d1ddb
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_rhs, wheelset_jac_x, wheelset_jac_u, wheelset_jac_p, wheelset_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -24887,7 +24887,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_rhs_all_work_bytes(casadi_int *sz_arg, cas
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_source_hash(void) { return "654d7ec6c1920a1159b792c3ea8d18389db80e01a3a4c5b3a45edd8f38addc2f"; }
+const char* railhunt_wheelset_source_hash(void) { return "e19ccdd2d92e0f1b77727d9555f7112455a8cdd7c777efec421eef0e9b4d1ddb"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset" -- source sha256: 654d7ec6c1920a1159b792c3ea8d18389db80e01a3a4c5b3a45edd8f38addc2f */
+/* railhunt generated model "wheelset" -- source sha256: e19ccdd2d92e0f1b77727d9555f7112455a8cdd7c777efec421eef0e9b4d1ddb */
 #ifndef RAILHUNT_WHEELSET_H
 #define RAILHUNT_WHEELSET_H
 #include "wheelset_model.h"

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset" -- source sha256: 654d7ec6c1920a1159b792c3ea8d18389db80e01a3a4c5b3a45edd8f38addc2f */
+/* Named indices of railhunt model "wheelset" -- source sha256: e19ccdd2d92e0f1b77727d9555f7112455a8cdd7c777efec421eef0e9b4d1ddb */
 #ifndef RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_MODEL_H
 #define RAILHUNT_WHEELSET_NX 6

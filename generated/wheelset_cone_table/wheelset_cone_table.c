@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_cone_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_cone_table`.
- * source sha256: 1e8067dae60ac117034b42170042b01387e0af6dcf6d2e435fec7cd9ce2012a8
+ * source sha256: 44967b7d417d8d5f5b79f650646b2bb39490e42311ad6cf8f3236a091d161ab9
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_cone_table_rhs, wheelset_cone_table_jac_x, wheelset_cone_table_jac_u, wheelset_cone_table_jac_p, wheelset_cone_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -8435,7 +8435,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_cone_table_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_cone_table_source_hash(void) { return "1e8067dae60ac117034b42170042b01387e0af6dcf6d2e435fec7cd9ce2012a8"; }
+const char* railhunt_wheelset_cone_table_source_hash(void) { return "44967b7d417d8d5f5b79f650646b2bb39490e42311ad6cf8f3236a091d161ab9"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* railhunt generated model "wheelset_cone_table" -- source sha256: 1e8067dae60ac117034b42170042b01387e0af6dcf6d2e435fec7cd9ce2012a8 */
+/* railhunt generated model "wheelset_cone_table" -- source sha256: 44967b7d417d8d5f5b79f650646b2bb39490e42311ad6cf8f3236a091d161ab9 */
 #ifndef RAILHUNT_WHEELSET_CONE_TABLE_H
 #define RAILHUNT_WHEELSET_CONE_TABLE_H
 #include "wheelset_cone_table_model.h"

@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical`.
- * source sha256: 87e2e475ecb1f464f746fbc53d9625f9d6673655368dcf07403e62255cc99d4c
+ * source sha256: f6b50ae6c9d9ae5e258bf946ff95e0748012fcd2a9f9b44936c19e6eeb7cb124
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rhs, wheelset_conical_jac_x, wheelset_conical_jac_u, wheelset_conical_jac_p, wheelset_conical_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -4883,7 +4883,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rhs_all_work_bytes(casadi_int *sz_
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_source_hash(void) { return "87e2e475ecb1f464f746fbc53d9625f9d6673655368dcf07403e62255cc99d4c"; }
+const char* railhunt_wheelset_conical_source_hash(void) { return "f6b50ae6c9d9ae5e258bf946ff95e0748012fcd2a9f9b44936c19e6eeb7cb124"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

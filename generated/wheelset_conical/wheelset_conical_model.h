@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical" -- source sha256: 87e2e475ecb1f464f746fbc53d9625f9d6673655368dcf07403e62255cc99d4c */
+/* Named indices of railhunt model "wheelset_conical" -- source sha256: f6b50ae6c9d9ae5e258bf946ff95e0748012fcd2a9f9b44936c19e6eeb7cb124 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_NX 6

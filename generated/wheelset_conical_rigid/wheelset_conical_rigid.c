@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_conical_rigid" -- do not edit; rebuild with `railhunt regenerate-model wheelset_conical_rigid`.
- * source sha256: 5da685cace9f01c8f0eceae1f5353418bbcac2af4e1228750c018e1247a135d4
+ * source sha256: 192929f4687c6fa873343690d2a1e2fd08b0bb1756905c2ef00af89049417dc9
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_conical_rigid_rhs, wheelset_conical_rigid_jac_x, wheelset_conical_rigid_jac_u, wheelset_conical_rigid_jac_p, wheelset_conical_rigid_outputs
  * states (4): y_w1, psi_w1, yd_w1, psid_w1
@@ -4816,7 +4816,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_conical_rigid_rhs_all_work_bytes(casadi_in
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "5da685cace9f01c8f0eceae1f5353418bbcac2af4e1228750c018e1247a135d4"; }
+const char* railhunt_wheelset_conical_rigid_source_hash(void) { return "192929f4687c6fa873343690d2a1e2fd08b0bb1756905c2ef00af89049417dc9"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

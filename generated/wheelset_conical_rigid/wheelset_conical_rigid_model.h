@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 5da685cace9f01c8f0eceae1f5353418bbcac2af4e1228750c018e1247a135d4 */
+/* Named indices of railhunt model "wheelset_conical_rigid" -- source sha256: 192929f4687c6fa873343690d2a1e2fd08b0bb1756905c2ef00af89049417dc9 */
 #ifndef RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_MODEL_H
 #define RAILHUNT_WHEELSET_CONICAL_RIGID_NX 4

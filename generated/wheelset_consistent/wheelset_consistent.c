@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_consistent" -- do not edit; rebuild with `railhunt regenerate-model wheelset_consistent`.
- * source sha256: b1f6642b4b0b592a42fa3b546d4bed1e225d0e2c22895e86175669ed674ae530
+ * source sha256: 857c7307ee2da986ee78f329568e24d5c6c994b4ebecf5b70c8a56010759975c
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_consistent_rhs, wheelset_consistent_jac_x, wheelset_consistent_jac_u, wheelset_consistent_jac_p, wheelset_consistent_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -33326,7 +33326,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_consistent_rhs_all_work_bytes(casadi_int *
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_consistent_source_hash(void) { return "b1f6642b4b0b592a42fa3b546d4bed1e225d0e2c22895e86175669ed674ae530"; }
+const char* railhunt_wheelset_consistent_source_hash(void) { return "857c7307ee2da986ee78f329568e24d5c6c994b4ebecf5b70c8a56010759975c"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_consistent" -- source sha256: b1f6642b4b0b592a42fa3b546d4bed1e225d0e2c22895e86175669ed674ae530 */
+/* Named indices of railhunt model "wheelset_consistent" -- source sha256: 857c7307ee2da986ee78f329568e24d5c6c994b4ebecf5b70c8a56010759975c */
 #ifndef RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_MODEL_H
 #define RAILHUNT_WHEELSET_CONSISTENT_NX 6

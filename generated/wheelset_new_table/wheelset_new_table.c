@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_new_table" -- do not edit; rebuild with `railhunt regenerate-model wheelset_new_table`.
- * source sha256: 0a96c611318e9efe90ad0689e265ee1a20d06140d10f7249e9242a2a269a1f2e
+ * source sha256: f24c387cde9c3bdf348496eb0bf220f07ff7c097bf3af1b03f0cfbe98243edf7
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_new_table_rhs, wheelset_new_table_jac_x, wheelset_new_table_jac_u, wheelset_new_table_jac_p, wheelset_new_table_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -11977,7 +11977,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_new_table_rhs_all_work_bytes(casadi_int *s
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_new_table_source_hash(void) { return "0a96c611318e9efe90ad0689e265ee1a20d06140d10f7249e9242a2a269a1f2e"; }
+const char* railhunt_wheelset_new_table_source_hash(void) { return "f24c387cde9c3bdf348496eb0bf220f07ff7c097bf3af1b03f0cfbe98243edf7"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

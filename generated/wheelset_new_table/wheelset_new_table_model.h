@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_new_table" -- source sha256: 0a96c611318e9efe90ad0689e265ee1a20d06140d10f7249e9242a2a269a1f2e */
+/* Named indices of railhunt model "wheelset_new_table" -- source sha256: f24c387cde9c3bdf348496eb0bf220f07ff7c097bf3af1b03f0cfbe98243edf7 */
 #ifndef RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_MODEL_H
 #define RAILHUNT_WHEELSET_NEW_TABLE_NX 6

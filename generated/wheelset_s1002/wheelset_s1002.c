@@ -1,5 +1,5 @@
 /* railhunt generated model "wheelset_s1002" -- do not edit; rebuild with `railhunt regenerate-model wheelset_s1002`.
- * source sha256: fdcc705074cffcd274b80990c98e31e6f305e86ff63aa4684be9cad8d898e83a
+ * source sha256: 41d19df125a8c47aa7635d6997d12d9f521c2b6823901b5b651d7eba652c3466
  * generator 0.1.0, CasADi 3.8.2, sympy 1.14.0
  * functions: wheelset_s1002_rhs, wheelset_s1002_jac_x, wheelset_s1002_jac_u, wheelset_s1002_jac_p, wheelset_s1002_outputs
  * states (6): y_w1, psi_w1, yd_w1, psid_w1, y_rail_L1, y_rail_R1
@@ -21032,7 +21032,7 @@ CASADI_SYMBOL_EXPORT int jac_wheelset_s1002_rhs_all_work_bytes(casadi_int *sz_ar
 #ifdef __cplusplus
 extern "C"
 #endif
-const char* railhunt_wheelset_s1002_source_hash(void) { return "fdcc705074cffcd274b80990c98e31e6f305e86ff63aa4684be9cad8d898e83a"; }
+const char* railhunt_wheelset_s1002_source_hash(void) { return "41d19df125a8c47aa7635d6997d12d9f521c2b6823901b5b651d7eba652c3466"; }
 
 
 /* On the thesis vehicle the u and p blocks of this Jacobian cost 3.6 times its x block (benchmarks/RESULTS.md). */

@@ -1,4 +1,4 @@
-/* Named indices of railhunt model "wheelset_s1002" -- source sha256: fdcc705074cffcd274b80990c98e31e6f305e86ff63aa4684be9cad8d898e83a */
+/* Named indices of railhunt model "wheelset_s1002" -- source sha256: 41d19df125a8c47aa7635d6997d12d9f521c2b6823901b5b651d7eba652c3466 */
 #ifndef RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_MODEL_H
 #define RAILHUNT_WHEELSET_S1002_NX 6

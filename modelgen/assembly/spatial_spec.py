@@ -85,7 +85,7 @@ def number(src: str, key: str, v, err=None) -> float:
     """A spec's number at ``key`` as a float: finite, not a boolean (``err`` makes the error, as in
     ``checked_entry``)."""
     if isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or abs(v) == float("inf"):
-        raise (err or _err)(src, key, f"must be a finite number (SI units), got {v!r}")
+        raise (err or _err)(src, key, f"must be a number (SI units, finite), got {v!r}")
     return float(v)
 
 
